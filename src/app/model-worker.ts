@@ -1,0 +1,66 @@
+/**
+ * Runs the modeling stage off the main thread so the page stays responsive while
+ * hair regrows. Holds the current head; a head that fails to load leaves it as it was.
+ */
+import { createMannequin } from '../core/mannequin.ts';
+import { measureLandmarks } from '../core/head-frame.ts';
+import { hairTriangleAreas } from '../core/hair-area.ts';
+import { growHair, prepareHead, type PreparedHead } from '../core/hair-model.ts';
+import { resolveParams, type ModelParams } from '../core/params.ts';
+import { HeadFileError, parseHeadFile } from '../io/head-file.ts';
+import type { FromWorker, ToWorker } from './worker-protocol.ts';
+
+const scope = self as unknown as { postMessage(m: FromWorker, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToWorker>) => void) | null };
+const mannequin = createMannequin();
+const reference = measureLandmarks(mannequin.positions);
+let prepared: PreparedHead | null = null;
+
+function setHead(p: PreparedHead): void {
+  prepared = p;
+  const { head } = p;
+  const area = hairTriangleAreas(head, p.hairArea).reduce((a, b) => a + b, 0);
+  // Copies travel, so the worker keeps its own head for the next growth.
+  scope.postMessage({ type: 'head', name: head.name, positions: head.positions.slice(), normals: head.normals.slice(), indices: head.indices.slice(), hairAreaCm2: area });
+}
+
+function grow(id: number, params: ModelParams): void {
+  if (!prepared) return;
+  const checked = resolveParams(params as unknown as Record<string, unknown>);
+  if (prepared.bufferResolution !== checked.collisionResolution) {
+    prepared = prepareHead(prepared.head, checked.collisionResolution, prepared.hairArea, prepared.directions);
+  }
+  const t = performance.now();
+  const { model } = growHair(prepared, checked);
+  const points = model.strands.positions(), offsets = model.strands.offsets();
+  scope.postMessage({ type: 'hair', id, points, offsets, keyHairs: model.keys.strandCount, ms: performance.now() - t }, [points.buffer, offsets.buffer]);
+}
+
+scope.onmessage = async (e) => {
+  const msg = e.data;
+  const id = msg.type === 'grow' ? msg.id : 0;
+  try {
+    switch (msg.type) {
+      case 'init':
+        setHead(prepareHead(mannequin, msg.params.collisionResolution));
+        grow(0, msg.params);
+        break;
+      case 'loadHead': {
+        const head = await parseHeadFile(msg.name, msg.bytes, reference);
+        let next: PreparedHead;
+        try {
+          next = prepareHead(head, msg.params.collisionResolution);
+        } catch (err) {
+          throw new HeadFileError(msg.name, (err as Error).message);
+        }
+        setHead(next);
+        grow(0, msg.params);
+        break;
+      }
+      case 'grow':
+        grow(msg.id, msg.params);
+        break;
+    }
+  } catch (err) {
+    scope.postMessage({ type: 'error', id, message: (err as Error).message ?? String(err) });
+  }
+};

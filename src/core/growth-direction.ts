@@ -1,0 +1,110 @@
+/**
+ * Growth directions (the paper §3.1): an initial orientation for every pore,
+ * tangent to the scalp. Hair radiates from a crown whorl with a swirl, each region
+ * can pull it toward its own direction, and an optional parting combs the top
+ * away from a line. Plain data, so the UI can edit and save it.
+ */
+import { REGION_COUNT } from './hair-area.ts';
+import { length3 } from './vec3.ts';
+
+export type Vec3 = [number, number, number];
+
+export interface RegionGrowth {
+  /** Direction (head frame, need not be unit or tangent) the region's hair leans toward. */
+  dir: Vec3;
+  /** 0: radial from the whorl only, 1: `dir` only. */
+  weight: number;
+}
+
+export interface GrowthDirections {
+  /** Crown whorl, head frame cm. */
+  whorl: Vec3;
+  /** Swirl at the whorl, radians (positive: counter-clockwise seen from above); fades over a few cm. */
+  twist: number;
+  /** A parting line x = `x` (cm) over the top, hair combed away from it. */
+  parting: { enabled: boolean; x: number };
+  /** One entry per region (REGION_NAMES). */
+  regions: RegionGrowth[];
+}
+
+/** Hair swept from the crown, the fringe off the face to the sides, sides and back falling down. */
+export function defaultGrowthDirections(): GrowthDirections {
+  const down: Vec3 = [0, -1, 0];
+  return {
+    whorl: [0.8, 11.6, -4.6],
+    twist: 0.9,
+    parting: { enabled: false, x: 2.5 },
+    regions: [
+      { dir: [0.5, 0.2, -1], weight: 0.85 }, { dir: [-0.5, 0.2, -1], weight: 0.85 },
+      { dir: [0.3, 0, -1], weight: 0.5 }, { dir: [-0.3, 0, -1], weight: 0.5 },
+      { dir: [0, 0, -1], weight: 0 },
+      { dir: [0, -1, -0.15], weight: 0.6 }, { dir: [0, -1, -0.15], weight: 0.6 },
+      { dir: down, weight: 0.5 }, { dir: down, weight: 0.5 },
+      { dir: down, weight: 0.8 },
+    ],
+  };
+}
+
+/** Regions the parting acts on: fringe and top. */
+const PARTED = [true, true, true, true, false, false, false, false, false, false];
+/** Distance over which the whorl's swirl fades, cm. */
+const TWIST_FALLOFF = 4;
+
+/**
+ * Unit growth direction at a scalp point (px, py, pz) with unit normal (nx, ny, nz)
+ * in `region`, written into out[o..o+2]. Always tangent to the scalp.
+ */
+export function growthDirection(
+  out: Float32Array, o: number, dirs: GrowthDirections, region: number,
+  px: number, py: number, pz: number, nx: number, ny: number, nz: number,
+): Float32Array {
+  // Radial from the whorl, in the tangent plane.
+  let rx = px - dirs.whorl[0], ry = py - dirs.whorl[1], rz = pz - dirs.whorl[2];
+  const dist = length3(rx, ry, rz);
+  let rn = rx * nx + ry * ny + rz * nz;
+  rx -= rn * nx; ry -= rn * ny; rz -= rn * nz;
+  let rl = length3(rx, ry, rz);
+  if (rl < 1e-6) {
+    // At the whorl itself: fall back to backward-down.
+    rx = 0; ry = -0.3; rz = -1;
+    rn = rx * nx + ry * ny + rz * nz;
+    rx -= rn * nx; ry -= rn * ny; rz -= rn * nz;
+    rl = length3(rx, ry, rz) || 1;
+  }
+  rx /= rl; ry /= rl; rz /= rl;
+  // Swirl: rotate about the normal, strongest at the whorl (Rodrigues, v ⟂ n).
+  const angle = dirs.twist * Math.exp(-dist / TWIST_FALLOFF);
+  const c = Math.cos(angle), s = Math.sin(angle);
+  const cx = ny * rz - nz * ry, cy = nz * rx - nx * rz, cz = nx * ry - ny * rx;
+  rx = rx * c + cx * s; ry = ry * c + cy * s; rz = rz * c + cz * s;
+
+  const rule = dirs.regions[region];
+  let wx = rule.dir[0], wy = rule.dir[1], wz = rule.dir[2], weight = rule.weight;
+  if (dirs.parting.enabled && PARTED[region]) {
+    wx = px >= dirs.parting.x ? 1 : -1; wy = -0.2; wz = 0;
+    weight = 0.85;
+  }
+  const wl = length3(wx, wy, wz) || 1;
+  let dx = rx * (1 - weight) + (wx / wl) * weight;
+  let dy = ry * (1 - weight) + (wy / wl) * weight;
+  let dz = rz * (1 - weight) + (wz / wl) * weight;
+  const dn = dx * nx + dy * ny + dz * nz;
+  dx -= dn * nx; dy -= dn * ny; dz -= dn * nz;
+  let dl = length3(dx, dy, dz);
+  if (dl < 1e-6) { dx = rx; dy = ry; dz = rz; dl = 1; }
+  out[o] = dx / dl; out[o + 1] = dy / dl; out[o + 2] = dz / dl;
+  return out;
+}
+
+/** Throws, naming the field, when a directions document is malformed. */
+export function validateGrowthDirections(d: GrowthDirections): void {
+  const finite3 = (v: unknown) => Array.isArray(v) && v.length === 3 && v.every((x) => Number.isFinite(x));
+  if (!finite3(d.whorl)) throw new Error('growth directions: whorl must be three finite numbers');
+  if (!Number.isFinite(d.twist)) throw new Error('growth directions: twist must be a finite number');
+  if (typeof d.parting?.enabled !== 'boolean' || !Number.isFinite(d.parting.x)) throw new Error('growth directions: parting needs enabled (boolean) and x (number)');
+  if (!Array.isArray(d.regions) || d.regions.length !== REGION_COUNT) throw new Error(`growth directions: regions must have ${REGION_COUNT} entries`);
+  d.regions.forEach((r, i) => {
+    if (!finite3(r.dir)) throw new Error(`growth directions: regions[${i}].dir must be three finite numbers`);
+    if (!(r.weight >= 0 && r.weight <= 1)) throw new Error(`growth directions: regions[${i}].weight must be between 0 and 1`);
+  });
+}

@@ -1,0 +1,117 @@
+/**
+ * The modeling stage of the paper (§3) end to end: growth map, key hairs bent as
+ * cantilever beams with collision, strands following their key hairs as wisps,
+ * and a last collision pass. Same head, parameters and seed: the same hair, bit for bit.
+ */
+import type { HeadMesh } from './head-mesh.ts';
+import type { HairArea } from './hair-area.ts';
+import { detectHairArea, validateHairArea } from './hair-area.ts';
+import type { GrowthDirections } from './growth-direction.ts';
+import { defaultGrowthDirections } from './growth-direction.ts';
+import type { GrowthMap } from './growth-map.ts';
+import { buildGrowthMap } from './growth-map.ts';
+import type { ContourBuffers } from './contour-buffers.ts';
+import { buildContourBuffers, pushOut } from './contour-buffers.ts';
+import { bendCantilever } from './cantilever.ts';
+import { followKey } from './wisp.ts';
+import type { Cluster } from './cluster.ts';
+import type { ModelParams } from './params.ts';
+import { createRandom, deriveSeed } from './random.ts';
+import { Strands } from './strands.ts';
+
+/** A head ready to grow hair on: its hair area and contour buffers, built once. */
+export interface PreparedHead {
+  head: HeadMesh;
+  hairArea: HairArea;
+  directions: GrowthDirections;
+  buffers: ContourBuffers;
+  bufferResolution: number;
+}
+
+export interface HairModel {
+  /** One strand per pore, sorted by wisp. */
+  strands: Strands;
+  /** One key hair per wisp. */
+  keys: Strands;
+  /** Per strand: its pore in `growth`, wisp, region and target length (cm). */
+  pore: Uint32Array;
+  wisp: Uint32Array;
+  region: Uint8Array;
+  length: Float32Array;
+  /** Strands of wisp w: wispOffsets[w] .. wispOffsets[w + 1] - 1. */
+  wispOffsets: Uint32Array;
+  clusters: Cluster[];
+  growth: GrowthMap;
+}
+
+export interface StageTimes {
+  growthMap: number;
+  keyHairs: number;
+  wisps: number;
+  collision: number;
+  total: number;
+}
+
+/** Distance kept between hair and skin, cm. */
+export const SKIN_MARGIN = 0.05;
+
+export function prepareHead(head: HeadMesh, resolution: number, hairArea?: HairArea, directions?: GrowthDirections): PreparedHead {
+  const area = hairArea ?? detectHairArea(head);
+  validateHairArea(head, area);
+  return {
+    head, hairArea: area, directions: directions ?? defaultGrowthDirections(),
+    buffers: buildContourBuffers(head, resolution), bufferResolution: resolution,
+  };
+}
+
+export function growHair(prepared: PreparedHead, params: ModelParams, now: () => number = () => performance.now()): { model: HairModel; times: StageTimes } {
+  const t0 = now();
+  const growth = buildGrowthMap(prepared.head, prepared.hairArea, prepared.directions, params.density, params.wispSize, params.seed);
+  const t1 = now();
+
+  const wispCount = growth.wispOffsets.length - 1;
+  const nodes = params.segments + 1;
+  const keys = Strands.uniform(wispCount, nodes);
+  const kp = keys.positionsForWrite();
+  const buffers = prepared.buffers;
+  const collide = (out: Float32Array, i: number) => pushOut(buffers, out, i, SKIN_MARGIN);
+  const lift = params.rootAngle * Math.PI / 180;
+  const cl = Math.cos(lift), sl = Math.sin(lift);
+  const gp = growth.positions, gd = growth.directions, gn = growth.normals;
+  for (let w = 0; w < wispCount; w++) {
+    const c = growth.wispOffsets[w] * 3;
+    bendCantilever(kp, w * nodes, gp[c], gp[c + 1], gp[c + 2],
+      gd[c] * cl + gn[c] * sl, gd[c + 1] * cl + gn[c + 1] * sl, gd[c + 2] * cl + gn[c + 2] * sl,
+      params, collide);
+  }
+  const t2 = now();
+
+  const n = growth.poreCount;
+  const strands = Strands.uniform(n, nodes);
+  const sp = strands.positionsForWrite();
+  const length = new Float32Array(n);
+  const random = createRandom(deriveSeed(params.seed, 2));
+  for (let w = 0; w < wispCount; w++) {
+    const c = growth.wispOffsets[w];
+    for (let i = c; i < growth.wispOffsets[w + 1]; i++) {
+      const scale = i === c ? 1 : 1 - params.lengthVariation * random();
+      length[i] = params.length * scale;
+      followKey(sp, i * nodes, kp, w * nodes, nodes,
+        gp[i * 3] - gp[c * 3], gp[i * 3 + 1] - gp[c * 3 + 1], gp[i * 3 + 2] - gp[c * 3 + 2], scale, params);
+    }
+  }
+  const t3 = now();
+
+  // Strands leave their key hair's path, so they are checked again; roots stay on the scalp.
+  for (let i = 0; i < n; i++) {
+    for (let j = i * nodes + 1; j < (i + 1) * nodes; j++) pushOut(buffers, sp, j, SKIN_MARGIN);
+  }
+  const t4 = now();
+
+  const model: HairModel = {
+    strands, keys, growth, length, clusters: [],
+    pore: Uint32Array.from({ length: n }, (_, i) => i),
+    wisp: growth.wisp, region: growth.region, wispOffsets: growth.wispOffsets,
+  };
+  return { model, times: { growthMap: t1 - t0, keyHairs: t2 - t1, wisps: t3 - t2, collision: t4 - t3, total: t4 - t0 } };
+}

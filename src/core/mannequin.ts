@@ -1,0 +1,244 @@
+/**
+ * A procedural mannequin bust (a hairdresser's practice head) built as a signed
+ * distance function and triangulated with `extractIsosurface`.
+ *
+ * Head frame throughout: centimetres, Y up, facing +Z, origin midway between the
+ * ear canals. `ax` is |x|: the bust is mirror-symmetric, so each paired part
+ * (eyes, cheeks, jaw, ears, shoulders) is written once for the +x side.
+ */
+
+import { type HeadMesh } from './head-mesh.ts';
+import { extractIsosurface } from './isosurface.ts';
+
+// ---------------------------------------------------------------------------
+// Distance primitives, scalar arguments so that evaluation allocates nothing.
+
+/** Approximate distance to an axis-aligned ellipsoid (exact on the surface, good near it). */
+function ellipsoid(x: number, y: number, z: number, cx: number, cy: number, cz: number, rx: number, ry: number, rz: number): number {
+  const px = (x - cx) / rx, py = (y - cy) / ry, pz = (z - cz) / rz;
+  const k0 = Math.sqrt(px * px + py * py + pz * pz);
+  const k1 = Math.sqrt((px * px) / (rx * rx) + (py * py) / (ry * ry) + (pz * pz) / (rz * rz));
+  return k1 > 1e-9 ? (k0 * (k0 - 1)) / k1 : -Math.min(rx, ry, rz);
+}
+
+/** Distance to a capsule from a to b whose radius goes linearly from ra to rb. */
+function taperedCapsule(
+  x: number, y: number, z: number,
+  ax: number, ay: number, az: number, ra: number,
+  bx: number, by: number, bz: number, rb: number,
+): number {
+  const ux = bx - ax, uy = by - ay, uz = bz - az;
+  const t = Math.min(1, Math.max(0, ((x - ax) * ux + (y - ay) * uy + (z - az) * uz) / (ux * ux + uy * uy + uz * uz)));
+  const dx = x - ax - ux * t, dy = y - ay - uy * t, dz = z - az - uz * t;
+  return Math.sqrt(dx * dx + dy * dy + dz * dz) - (ra + (rb - ra) * t);
+}
+
+/** Like `ellipsoid`, with the ellipsoid turned about Y so its x axis points along (cos a, 0, -sin a). */
+function yawedEllipsoid(x: number, y: number, z: number, cx: number, cy: number, cz: number, rx: number, ry: number, rz: number, cosA: number, sinA: number): number {
+  const dx = x - cx, dz = z - cz;
+  return ellipsoid(dx * cosA - dz * sinA, y, dx * sinA + dz * cosA, 0, cy, 0, rx, ry, rz);
+}
+
+/** Approximate signed distance, in the plane, to an ellipse of semi-axes a, b centred at the origin. */
+function ellipse2(p: number, q: number, a: number, b: number): number {
+  const k0 = Math.sqrt((p * p) / (a * a) + (q * q) / (b * b));
+  const k1 = Math.sqrt((p * p) / (a * a * a * a) + (q * q) / (b * b * b * b));
+  return k1 > 1e-9 ? (k0 * (k0 - 1)) / k1 : -Math.min(a, b);
+}
+
+/** 0 below e0, 1 above e1, smooth in between. */
+function smoothstep(e0: number, e1: number, v: number): number {
+  const t = Math.min(1, Math.max(0, (v - e0) / (e1 - e0)));
+  return t * t * (3 - 2 * t);
+}
+
+/** Smooth union: min blended over a band of width k, which rounds the crease into a fillet. */
+function smin(a: number, b: number, k: number): number {
+  const h = Math.max(k - Math.abs(a - b), 0) / k;
+  return Math.min(a, b) - h * h * k * 0.25;
+}
+
+/** Smooth subtraction of b from a over a band of width k. */
+function ssub(a: number, b: number, k: number): number {
+  return -smin(-a, b, k);
+}
+
+// ---------------------------------------------------------------------------
+// Parts of the bust. Each returns a signed distance in cm (negative inside).
+
+/** Skull: a long ellipsoid with a fuller, more upright forehead blended on. */
+function cranium(ax: number, y: number, z: number): number {
+  const vault = ellipsoid(ax, y, z, 0, 3.2, -0.6, 7.6, 9.8, 9.4);
+  const forehead = ellipsoid(ax, y, z, 0, 5.2, 2.6, 6.2, 6.4, 6.9);
+  return smin(vault, forehead, 3);
+}
+
+/** Face mass below the brow, cheeks and cheekbones, the jaw and the chin. */
+function face(ax: number, y: number, z: number): number {
+  let d = ellipsoid(ax, y, z, 0, -2.5, 2.8, 5.3, 7.4, 6.6);
+  d = smin(d, ellipsoid(ax, y, z, 3.9, -2.6, 5.4, 2.2, 2.4, 2.4), 2.5); // soft cheeks
+  d = smin(d, ellipsoid(ax, y, z, 4.7, -0.3, 5.3, 2.1, 1.4, 2.6), 1.5); // cheekbones
+  // Mandible: a ramus rising toward the ear and a body running to the chin.
+  d = smin(d, taperedCapsule(ax, y, z, 4.5, -2.5, -0.2, 1.1, 4.0, -7.0, 0.6, 1.1), 2.5);
+  d = smin(d, taperedCapsule(ax, y, z, 4.0, -7.0, 0.6, 1.1, 1.7, -9.3, 6.4, 1.2), 2.5);
+  d = smin(d, ellipsoid(ax, y, z, 0, -8.8, 7.3, 2.2, 1.8, 2.0), 1.5); // chin
+  d = smin(d, ellipsoid(ax, y, z, 0, -5.8, 5.5, 3.6, 3.2, 4.3), 2); // muzzle: the curved dental arch under the lips
+  return d;
+}
+
+// The brow follows the forehead's curve back toward the temples.
+const BROW_COS = Math.cos((25 * Math.PI) / 180), BROW_SIN = Math.sin((25 * Math.PI) / 180);
+
+/** Brow ridge, gentle eye sockets with closed lids, nose and lips, modelled onto the face. */
+function features(ax: number, y: number, z: number, d: number): number {
+  d = smin(d, yawedEllipsoid(ax, y, z, 2.6, 3.3, 8.5, 2.5, 0.85, 1.0, BROW_COS, BROW_SIN), 1.2); // brow ridge
+  d = ssub(d, ellipsoid(ax, y, z, 3.2, 1.2, 9.3, 2.0, 1.4, 1.6), 1.2); // eye socket
+  d = smin(d, ellipsoid(ax, y, z, 3.2, 1.0, 7.3, 1.4, 1.05, 1.3), 0.6); // closed eyelid over the eyeball
+  // Nose: a narrow bridge widening to a rounded tip, over a broad base carrying the wings (alae).
+  let nose = taperedCapsule(ax * 1.6, y, z, 0, 2.4, 9.0, 0.6, 0, -2.2, 11.1, 1.0);
+  nose = smin(nose, ellipsoid(ax, y, z, 0, -2.4, 11.2, 0.85, 0.85, 0.8), 1.0); // tip
+  nose = smin(nose, ellipsoid(ax, y, z, 0, -2.9, 10.2, 1.65, 0.75, 1.1), 1.0); // base and alae
+  d = smin(d, nose, 1.0);
+  // Lips: two soft rolls joined with little smoothing, so the mouth line is the crease between them.
+  const lips = Math.min(ellipsoid(ax, y, z, 0, -4.9, 9.45, 2.3, 0.62, 0.95), ellipsoid(ax, y, z, 0, -6.05, 9.25, 2.0, 0.7, 0.9));
+  d = smin(d, lips, 0.5);
+  return d;
+}
+
+// Ear frame: the ear's flat faces lateral-and-forward, hinged at its front root and flared
+// out toward the back, as real ears are, and its long axis leans back a little.
+// u is the lateral normal of the ear, w runs back along it, v up along it.
+const EAR_FLARE = (27 * Math.PI) / 180, EAR_LEAN = (12 * Math.PI) / 180;
+const FLARE_C = Math.cos(EAR_FLARE), FLARE_S = Math.sin(EAR_FLARE);
+const LEAN_C = Math.cos(EAR_LEAN), LEAN_S = Math.sin(EAR_LEAN);
+const EAR_ROOT_X = 6.9, EAR_ROOT_Z = 1.2;
+
+/**
+ * One ear: a rim (helix) as a tube around an egg-shaped outline, fading out at the front
+ * bottom where the concha opens; a membrane inside it, hollowed to sit below the rim, with an
+ * antihelix ridge and a deeper concha bowl; a tragus in front of the bowl and a lobe below.
+ */
+function ear(ax: number, y: number, z: number): number {
+  const rx = ax - EAR_ROOT_X, rz = z - EAR_ROOT_Z;
+  const u = rx * FLARE_C + rz * FLARE_S;
+  const wf = rx * FLARE_S - rz * FLARE_C;
+  const w = wf * LEAN_C - y * LEAN_S, v = wf * LEAN_S + y * LEAN_C;
+  // Helix: distance to the outline in the ear plane, and off the plane at the tube's height.
+  const dw = w - 1.9, dv = v - 0.45;
+  const outline = ellipse2(dw, dv, 1.7, 2.6);
+  const around = (0.8 * dw) / 1.7 + (0.6 * dv) / 2.6; // about -1 at the front bottom
+  const tube = 0.5 * smoothstep(-1.0, -0.45, around);
+  const du = u - 0.45;
+  let d = Math.sqrt(outline * outline + du * du) - tube;
+  d = smin(d, ellipsoid(u, v, w, 0.15, 0.45, 1.9, 0.45, 2.6, 1.7), 0.3); // membrane
+  d = ssub(d, ellipsoid(u, v, w, 0.95, 0.3, 1.85, 0.55, 2.0, 1.25), 0.3); // scapha and fossa
+  d = smin(d, taperedCapsule(u, v, w, 0.4, -0.9, 1.6, 0.3, 0.4, 1.8, 2.1, 0.3), 0.3); // antihelix
+  d = ssub(d, ellipsoid(u, v, w, 0.6, -0.5, 1.1, 0.5, 0.9, 0.75), 0.3); // concha
+  d = smin(d, ellipsoid(u, v, w, 0.55, -0.5, 0.05, 0.35, 0.5, 0.35), 0.3); // tragus
+  d = smin(d, ellipsoid(u, v, w, 0.2, -2.2, 1.5, 0.45, 0.95, 1.0), 0.6); // lobe
+  return d;
+}
+
+/** Neck, trapezius slope, shoulders and chest, cut flat at the bottom. */
+function body(ax: number, y: number, z: number): number {
+  let d = taperedCapsule(ax, y, z, 0, -5, -1.3, 5.2, 0, -21, -0.6, 5.8); // neck
+  d = smin(d, taperedCapsule(ax, y, z, 3, -14.5, -2.2, 3.6, 15.5, -21, -1.2, 3.3), 5); // trapezius
+  // The arms, cut off with the bust: a shoulder cap going down into the upper arm.
+  d = smin(d, taperedCapsule(ax, y, z, 16.2, -24.2, -0.8, 3.9, 15.6, -36, -0.5, 3.7), 3);
+  d = smin(d, ellipsoid(ax, y, z, 0, -27.5, 1.5, 12, 7, 6.8), 4); // chest
+  d = smin(d, ellipsoid(ax, y, z, 0, -25.5, -2, 12.5, 7.5, 7), 4); // upper back
+  d = smin(d, ellipsoid(ax, y, z, 0, -33, -0.3, 17.5, 12, 9), 4); // trunk
+  return ssub(d, y + 34, 0.8); // bottom cut, edge slightly rounded
+}
+
+/**
+ * Signed distance to the whole bust, cm. Parts are evaluated only inside boxes around them
+ * (chosen so that outside, they could not change the blend), which keeps sampling fast.
+ */
+function bustDistance(x: number, y: number, z: number): number {
+  const ax = Math.abs(x);
+  // A sphere around the whole head: beyond it, its distance is a safe stand-in for the head's.
+  const hy = y - 1.3, hz = z - 0.8;
+  let head = Math.sqrt(ax * ax + hy * hy + hz * hz) - 14.5;
+  if (head < 4) {
+    head = smin(cranium(ax, y, z), face(ax, y, z), 3);
+    if (z > 4.5 && ax < 7 && y > -9 && y < 5.5) head = features(ax, y, z, head);
+    if (ax > 5.5 && y > -5 && y < 5.5 && z > -5 && z < 3.5) head = smin(head, ear(ax, y, z), 0.6);
+  }
+  // The body's top (the neck's end cap) is at y = 0.2, so above that height is a lower bound.
+  const torso = y < 3 ? body(ax, y, z) : y - 0.2;
+  return smin(head, torso, 2);
+}
+
+/** Unit normals from the central-difference gradient of the distance, smoother than face averages on a grid mesh. */
+function gradientNormals(positions: Float32Array): Float32Array {
+  const normals = new Float32Array(positions.length);
+  const h = 0.02;
+  for (let i = 0; i < positions.length; i += 3) {
+    const x = positions[i], y = positions[i + 1], z = positions[i + 2];
+    const gx = bustDistance(x + h, y, z) - bustDistance(x - h, y, z);
+    const gy = bustDistance(x, y + h, z) - bustDistance(x, y - h, z);
+    const gz = bustDistance(x, y, z + h) - bustDistance(x, y, z - h);
+    const len = Math.sqrt(gx * gx + gy * gy + gz * gz);
+    if (!(len > 0)) throw new Error(`no distance gradient at vertex ${i / 3}`);
+    normals[i] = gx / len; normals[i + 1] = gy / len; normals[i + 2] = gz / len;
+  }
+  return normals;
+}
+
+// ---------------------------------------------------------------------------
+// Sampling grid. The face and ears need about twice the resolution of the torso, so the
+// grid is graded per axis: fine around the head, coarse outside it. The extractor runs on a
+// uniform grid of node indices and the result is mapped back through the axes; each axis map
+// is increasing and linear between nodes, so topology, welding and winding carry over exactly.
+
+/**
+ * Node coordinates (cm) covering lo..hi: spacing `fine` within fineLo..fineHi, ramping to
+ * `coarse` over one coarse step outside it. Stepped outward from `start` (a node), so an axis
+ * started at 0 can be mirrored into a symmetric one.
+ */
+function gradedNodes(start: number, end: number, fine: number, coarse: number, fineLo: number, fineHi: number): number[] {
+  const nodes = [start];
+  const dir = Math.sign(end - start);
+  for (let c = start; dir * (end - c) > 0;) {
+    const outside = Math.max(fineLo - c, c - fineHi, 0) / coarse;
+    c += dir * (fine + (coarse - fine) * Math.min(1, outside));
+    nodes.push(c);
+  }
+  return nodes;
+}
+
+/** Piecewise-linear map from a fractional node index to a coordinate. */
+function nodeCoordinate(nodes: Float64Array, q: number): number {
+  const i = Math.min(nodes.length - 2, Math.max(0, Math.floor(q)));
+  return nodes[i] + (q - i) * (nodes[i + 1] - nodes[i]);
+}
+
+/**
+ * A smooth, stylised adult mannequin bust in the head frame (cm, Y up, facing +Z,
+ * origin between the ear canals), closed by a flat cut at y = -34.
+ * `cellSize` is the grid step around the head in cm (default 0.45; the torso gets twice it);
+ * smaller gives more triangles.
+ */
+export function createMannequin(options: { cellSize?: number } = {}): HeadMesh {
+  const fine = options.cellSize ?? 0.45, coarse = 2 * fine;
+  // x mirrored about 0 so the mesh is exactly symmetric; fine across the head and ears.
+  const half = gradedNodes(0, 22, fine, coarse, 0, 10.5);
+  const xs = new Float64Array([...half.slice(1).reverse().map((c) => -c), ...half]);
+  const ys = new Float64Array(gradedNodes(-35.5, 14.5, fine, coarse, -14, 14.5));
+  const zs = new Float64Array(gradedNodes(-12.5, 14, fine, fine, -12.5, 14));
+  let evals = 0;
+  const field = (i: number, j: number, k: number) => (evals++, bustDistance)(nodeCoordinate(xs, i), nodeCoordinate(ys, j), nodeCoordinate(zs, k));
+  // In index units one step is at most `coarse` cm. The distance is close to 1-Lipschitz in cm;
+  // the narrowed nose stretches it by up to 1.6, so that bounds it, times the step.
+  const grid = extractIsosurface(field, [0, 0, 0, xs.length - 1, ys.length - 1, zs.length - 1], 1, { lipschitz: 1.6 * coarse });
+  console.log("evals", evals, xs.length * ys.length * zs.length); const tn = performance.now();
+  const positions = grid.positions;
+  for (let v = 0; v < positions.length; v += 3) {
+    positions[v] = nodeCoordinate(xs, positions[v]);
+    positions[v + 1] = nodeCoordinate(ys, positions[v + 1]);
+    positions[v + 2] = nodeCoordinate(zs, positions[v + 2]);
+  }
+  const normals = gradientNormals(positions); console.log("normals", (performance.now() - tn).toFixed(1));
+  return { name: "mannequin", positions, normals, indices: grid.indices };
+}

@@ -1,0 +1,108 @@
+/**
+ * Heads in: glTF/GLB and OBJ files parsed with three's loaders, merged into one
+ * welded triangle mesh and normalised to the head frame. Every failure is a
+ * HeadFileError naming the file and the reason; nothing is half-loaded.
+ */
+import { BufferAttribute, BufferGeometry, Mesh, type Object3D } from 'three';
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
+import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
+import type { HeadMesh } from '../core/head-mesh.ts';
+import { computeVertexNormals, meshBounds } from '../core/head-mesh.ts';
+import { fitToFrame, measureLandmarks, type HeadLandmarks } from '../core/head-frame.ts';
+
+export class HeadFileError extends Error {
+  constructor(readonly file: string, readonly reason: string) {
+    super(`${file}: ${reason}`);
+    this.name = 'HeadFileError';
+  }
+}
+
+/** Fewest and most triangles a head may have. */
+const MIN_TRIANGLES = 100;
+const MAX_TRIANGLES = 4_000_000;
+/** Top of head to chin, cm: the scale of a head that comes without shoulders. */
+const HEAD_LENGTH = 23.5;
+
+export const HEAD_FILE_EXTENSIONS = ['.glb', '.gltf', '.obj'] as const;
+
+/**
+ * Parses a head file and fits it to the frame of `reference` (the mannequin's
+ * landmarks). `fileName` picks the format by its extension and names the file in errors.
+ */
+export async function parseHeadFile(fileName: string, data: ArrayBuffer | Uint8Array, reference: HeadLandmarks): Promise<HeadMesh> {
+  const bytes = data instanceof Uint8Array ? data : new Uint8Array(data);
+  if (bytes.byteLength === 0) throw new HeadFileError(fileName, 'the file is empty');
+  const ext = fileName.slice(fileName.lastIndexOf('.')).toLowerCase();
+  let root: Object3D;
+  try {
+    if (ext === '.glb' || ext === '.gltf') root = await parseGltf(bytes);
+    else if (ext === '.obj') root = new OBJLoader().parse(new TextDecoder().decode(bytes));
+    else throw new HeadFileError(fileName, `unsupported format "${ext}" (expected ${HEAD_FILE_EXTENSIONS.join(', ')})`);
+  } catch (e) {
+    if (e instanceof HeadFileError) throw e;
+    throw new HeadFileError(fileName, `not a readable ${ext.slice(1).toUpperCase()} file (${(e as Error)?.message ?? e})`);
+  }
+  const { positions, indices } = collectTriangles(fileName, root);
+  const head: HeadMesh = { name: fileName.replace(/^.*[\\/]/, ''), positions, indices, normals: new Float32Array(0) };
+  try {
+    fitToFrame(positions, measureLandmarks(positions), reference, HEAD_LENGTH);
+  } catch (e) {
+    throw new HeadFileError(fileName, (e as Error).message);
+  }
+  head.normals = computeVertexNormals(positions, indices);
+  return head;
+}
+
+function parseGltf(bytes: Uint8Array): Promise<Object3D> {
+  const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
+  return new Promise((resolve, reject) => {
+    new GLTFLoader().parse(buffer, '', (gltf) => resolve(gltf.scene), (err) => reject(err));
+  });
+}
+
+/** All triangle meshes under `root`, in world space, merged and welded. */
+function collectTriangles(fileName: string, root: Object3D): { positions: Float32Array; indices: Uint32Array } {
+  const parts: BufferGeometry[] = [];
+  root.updateMatrixWorld(true);
+  root.traverse((o) => {
+    if (!(o instanceof Mesh) || !o.geometry?.attributes?.position) return;
+    const mode = (o as Mesh & { drawMode?: number }).drawMode;
+    if (mode !== undefined && mode !== 0) return;
+    const g = new BufferGeometry();
+    g.setAttribute('position', o.geometry.attributes.position.clone());
+    if (o.geometry.index) g.setIndex(o.geometry.index.clone());
+    g.applyMatrix4(o.matrixWorld);
+    parts.push(g.index ? g.toNonIndexed() : g);
+  });
+  let count = 0;
+  for (const g of parts) count += g.attributes.position.count;
+  if (count === 0) throw new HeadFileError(fileName, 'it contains no triangle mesh');
+  if (count / 3 < MIN_TRIANGLES) throw new HeadFileError(fileName, `it has only ${Math.floor(count / 3)} triangles; a head needs at least ${MIN_TRIANGLES}`);
+  if (count / 3 > MAX_TRIANGLES) throw new HeadFileError(fileName, `it has ${Math.floor(count / 3)} triangles; at most ${MAX_TRIANGLES} are supported`);
+  const soup = new Float32Array(count * 3);
+  let o = 0;
+  for (const g of parts) {
+    const a = g.attributes.position;
+    for (let i = 0; i < a.count; i++) { soup[o++] = a.getX(i); soup[o++] = a.getY(i); soup[o++] = a.getZ(i); }
+  }
+  for (let i = 0; i < soup.length; i++) {
+    if (!Number.isFinite(soup[i])) throw new HeadFileError(fileName, `vertex ${Math.floor(i / 3)} has a coordinate that is not a finite number`);
+  }
+  const b = meshBounds(soup);
+  const size = Math.max(b[3] - b[0], b[4] - b[1], b[5] - b[2]);
+  if (!(size > 0)) throw new HeadFileError(fileName, 'all its vertices are at one point');
+  // Weld coincident vertices (UV seams, split normals) so the surface is one connected shell.
+  const soupGeometry = new BufferGeometry();
+  soupGeometry.setAttribute('position', new BufferAttribute(soup, 3));
+  const welded = mergeVertices(soupGeometry, size * 1e-6);
+  const positions = Float32Array.from(welded.attributes.position.array as ArrayLike<number>);
+  const index = welded.index!.array;
+  // Drop triangles that welding collapsed.
+  const kept: number[] = [];
+  for (let t = 0; t < index.length; t += 3) {
+    const i0 = index[t], i1 = index[t + 1], i2 = index[t + 2];
+    if (i0 !== i1 && i1 !== i2 && i0 !== i2) kept.push(i0, i1, i2);
+  }
+  return { positions, indices: Uint32Array.from(kept) };
+}

@@ -1,0 +1,56 @@
+/**
+ * Builds the real app, serves it with the real server code and opens it in the
+ * system Chromium (WebGL2 on SwiftShader, so it runs on machines without a GPU).
+ */
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { AddressInfo } from 'node:net';
+import type { Server } from 'node:http';
+import { build } from 'vite';
+import { chromium, type Browser, type Page } from 'playwright-core';
+import { createStaticServer } from '../../src/server/static-server.ts';
+
+export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+
+export interface AppHarness {
+  url: string;
+  browser: Browser;
+  open(query?: string): Promise<Page>;
+  close(): Promise<void>;
+}
+
+export async function startApp(): Promise<AppHarness> {
+  const outDir = mkdtempSync(join(tmpdir(), 'coif-app-'));
+  await build({ logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+  const server: Server = createStaticServer(outDir);
+  await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
+  const url = `http://127.0.0.1:${(server.address() as AddressInfo).port}/`;
+  const browser = await chromium.launch({
+    executablePath: CHROMIUM,
+    args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
+  });
+  return {
+    url, browser,
+    async open(query = '') {
+      const page = await browser.newPage({ viewport: { width: 900, height: 700 } });
+      const errors: string[] = [];
+      page.on('pageerror', (e) => errors.push(e.message));
+      await page.goto(url + query);
+      (page as Page & { errors: string[] }).errors = errors;
+      return page;
+    },
+    async close() {
+      await browser.close();
+      await new Promise((r) => server.close(r));
+    },
+  };
+}
+
+/** Waits until hair is grown and at least one frame with it have been drawn. */
+export async function waitForHair(page: Page, timeout = 120_000): Promise<void> {
+  await page.waitForFunction(() => {
+    const s = (window as unknown as { coif?: { state(): { busy: boolean; hairFrames: number } } }).coif?.state();
+    return !!s && !s.busy && s.hairFrames >= 1;
+  }, undefined, { timeout, polling: 200 });
+}
