@@ -63,7 +63,8 @@ export async function modelCommand(argv: string[], print: (line: string) => void
   if (hairs !== undefined) params = resolveParams({ density: Math.min(1000, hairs / area) }, params);
   const { model, times: stages } = growHair(prepared, params);
   Object.assign(times, { growthMap: stages.growthMap, keyHairs: stages.keyHairs, wisps: stages.wisps, collision: stages.collision, model: stages.total });
-  const inside = time('check', () => new InsideTest(head).countInside(model.strands.positions()));
+  // Roots lie on the skin itself, where inside and outside are undecidable; every other node is tested.
+  const inside = time('check', () => new InsideTest(head).countInside(model.strands.positions(), params.segments + 1));
 
   const stats = {
     head: head.name,
@@ -74,6 +75,7 @@ export async function modelCommand(argv: string[], print: (line: string) => void
     keyHairs: model.keys.strandCount,
     nodes: model.strands.pointCount,
     nodesInside: inside,
+    nodesChecked: model.strands.pointCount - model.strands.strandCount,
     seed: params.seed,
     ms: Object.fromEntries(Object.entries(times).map(([k, v]) => [k, round(v, 1)])),
   };
@@ -82,7 +84,7 @@ export async function modelCommand(argv: string[], print: (line: string) => void
   print(`strands       ${stats.strands}`);
   print(`key hairs     ${stats.keyHairs}`);
   print(`nodes         ${stats.nodes}`);
-  print(`nodes inside  ${stats.nodesInside} (${round((100 * inside) / stats.nodes, 3)}%, exact test)`);
+  print(`nodes inside  ${stats.nodesInside} of ${stats.nodesChecked} above the roots (${round((100 * inside) / stats.nodesChecked, 3)}%, exact test)`);
   print('stage times (ms)');
   for (const [k, v] of Object.entries(stats.ms)) print(`  ${k.padEnd(15)} ${v.toFixed(1).padStart(8)}`);
 }

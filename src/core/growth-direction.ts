@@ -27,17 +27,17 @@ export interface GrowthDirections {
   regions: RegionGrowth[];
 }
 
-/** Hair swept from the crown, the fringe off the face to the sides, sides and back falling down. */
+/** Hair swept back from the face over the top, radiating from the crown whorl behind, sides and back falling down. */
 export function defaultGrowthDirections(): GrowthDirections {
   const down: Vec3 = [0, -1, 0];
   return {
-    whorl: [0.8, 11.6, -4.6],
+    whorl: [0.8, 11.4, -5.0],
     twist: 0.9,
     parting: { enabled: false, x: 2.5 },
     regions: [
       { dir: [0.5, 0.2, -1], weight: 0.85 }, { dir: [-0.5, 0.2, -1], weight: 0.85 },
-      { dir: [0.3, 0, -1], weight: 0.5 }, { dir: [-0.3, 0, -1], weight: 0.5 },
-      { dir: [0, 0, -1], weight: 0 },
+      { dir: [0.25, 0, -1], weight: 0.85 }, { dir: [-0.25, 0, -1], weight: 0.85 },
+      { dir: [0, -0.5, -1], weight: 0.3 },
       { dir: [0, -1, -0.15], weight: 0.6 }, { dir: [0, -1, -0.15], weight: 0.6 },
       { dir: down, weight: 0.5 }, { dir: down, weight: 0.5 },
       { dir: down, weight: 0.8 },

@@ -53,8 +53,10 @@ export function regionOf(x: number, y: number, z: number): number {
   const left = dx >= 0 ? 0 : 1;
   const deg = Math.PI / 180;
   if (a < 40 * deg && elevation < 62 * deg) return 0 + left;
-  if (elevation >= 55 * deg) return a > 130 * deg ? 4 : 2 + left;
-  if (a > 140 * deg && elevation >= 28 * deg) return 4;
+  // The crown lies behind and below the top; the top cap itself is split left and right.
+  if (elevation >= 66 * deg) return 2 + left;
+  if (a > 135 * deg && elevation >= 25 * deg) return 4;
+  if (elevation >= 55 * deg) return 2 + left;
   if (a < 105 * deg) return 5 + left;
   if (elevation < 0) return 9;
   return 7 + left;

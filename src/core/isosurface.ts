@@ -20,11 +20,19 @@ export type ScalarField = (x: number, y: number, z: number) => number;
 /** [minX, minY, minZ, maxX, maxY, maxZ], in the field's units. */
 export type Bounds = readonly [number, number, number, number, number, number];
 
+/** A rectilinear grid: the node coordinates along each axis, strictly increasing, field units. */
+export interface GridAxes {
+  xs: Float64Array;
+  ys: Float64Array;
+  zs: Float64Array;
+}
+
 export interface IsosurfaceOptions {
   /**
-   * If set, the field promises |field(p) - field(q)| <= lipschitz * |p - q| (a distance bound).
-   * Blocks of the grid whose centre value proves that the surface is farther than a cell away
-   * are then not sampled, which is most of the grid. Unset, every grid point is sampled.
+   * If set, the field promises never to overstate the distance to its surface by more than this
+   * factor: |field(p)| <= lipschitz * distance(p, surface), as any lipschitz-Lipschitz field does.
+   * Regions provably far from the surface are then not sampled point by point, which is most
+   * of the grid. Unset, every grid point is sampled.
    */
   lipschitz?: number;
 }
@@ -76,53 +84,57 @@ const FACE_EDGES: number[][] = [];
 }
 
 /**
- * Triangulates the zero level of `field` over `bounds`, sampled every `cellSize`
- * (same units). Vertices are welded (one per crossed grid edge, plus one per large loop).
+ * Triangulates the zero level of `field` over `bounds`, sampled every `cellSize` (same units).
+ * Vertices are welded: one per crossed grid edge, plus one per loop that no fan can split.
  * Throws when the surface reaches the bounds, since it could not be closed there.
  */
 export function extractIsosurface(field: ScalarField, bounds: Bounds, cellSize: number, options: IsosurfaceOptions = {}): IsosurfaceMesh {
   if (!(cellSize > 0)) throw new Error(`cellSize must be positive, got ${cellSize}`);
-  const [x0, y0, z0] = bounds;
-  const nx = Math.ceil((bounds[3] - x0) / cellSize) + 1;
-  const ny = Math.ceil((bounds[4] - y0) / cellSize) + 1;
-  const nz = Math.ceil((bounds[5] - z0) / cellSize) + 1;
+  const axis = (lo: number, hi: number) => {
+    const nodes = new Float64Array(Math.ceil((hi - lo) / cellSize) + 1);
+    for (let i = 0; i < nodes.length; i++) nodes[i] = lo + i * cellSize;
+    return nodes;
+  };
+  return extractIsosurfaceOnGrid(field, { xs: axis(bounds[0], bounds[3]), ys: axis(bounds[1], bounds[4]), zs: axis(bounds[2], bounds[5]) }, options);
+}
+
+/** As `extractIsosurface`, on a rectilinear grid (finer where its axes' nodes are denser). */
+export function extractIsosurfaceOnGrid(field: ScalarField, axes: GridAxes, options: IsosurfaceOptions = {}): IsosurfaceMesh {
+  const { xs, ys, zs } = axes;
+  const nx = xs.length, ny = ys.length, nz = zs.length;
+  for (const nodes of [xs, ys, zs]) {
+    if (nodes.length < 2) throw new Error('each grid axis needs at least two nodes');
+    for (let i = 1; i < nodes.length; i++) if (!(nodes[i] > nodes[i - 1])) throw new Error('grid axes must increase strictly');
+  }
   const sx = 1, sy = nx, sz = nx * ny, count = nx * ny * nz;
-  const values = sampleGrid(field, x0, y0, z0, nx, ny, nz, cellSize, options.lipschitz);
+  const values = sampleGrid(field, axes, options.lipschitz);
 
   const positions = new GrowableFloats(Math.max(1024, (count / 8) | 0));
   const indices = new GrowableInts(Math.max(1024, (count / 4) | 0));
 
-  // One vertex per grid edge whose ends differ in sign, at the linear zero crossing;
-  // edgeVertex[axis * count + p] is the vertex on the edge leaving point p along axis.
+  // One vertex per grid edge whose ends differ in sign, at the linear zero crossing, made when
+  // the first cube around the edge needs it; edgeVertex[axis * count + p] is the vertex on the
+  // edge leaving point p along axis.
   const edgeVertex = new Int32Array(3 * count).fill(-1);
-  const addVertex = (axis: number, p: number, i: number, j: number, k: number, a: number, b: number) => {
-    // Keep the vertex strictly inside the edge so that no two vertices coincide.
+  const vertexOnEdge = (i: number, j: number, k: number, axis: number): number => {
+    const p = i * sx + j * sy + k * sz, g = axis * count + p;
+    if (edgeVertex[g] >= 0) return edgeVertex[g];
+    const a = values[p], b = values[p + (axis === 0 ? sx : axis === 1 ? sy : sz)];
+    if ((a < 0) === (b < 0)) throw new Error('internal: contour segment on an uncrossed edge');
+    // Never exactly at a node, so that no two vertices coincide.
     const t = Math.min(0.999, Math.max(0.001, a / (a - b)));
-    edgeVertex[axis * count + p] = positions.length / 3;
+    const v = positions.length / 3;
     positions.push(
-      x0 + (i + (axis === 0 ? t : 0)) * cellSize,
-      y0 + (j + (axis === 1 ? t : 0)) * cellSize,
-      z0 + (k + (axis === 2 ? t : 0)) * cellSize,
+      axis === 0 ? xs[i] + t * (xs[i + 1] - xs[i]) : xs[i],
+      axis === 1 ? ys[j] + t * (ys[j + 1] - ys[j]) : ys[j],
+      axis === 2 ? zs[k] + t * (zs[k + 1] - zs[k]) : zs[k],
     );
+    edgeVertex[g] = v;
+    return v;
   };
-  for (let k = 0, p = 0; k < nz; k++) {
-    for (let j = 0; j < ny; j++) {
-      for (let i = 0; i < nx; i++, p++) {
-        const a = values[p], inA = a < 0;
-        if (i < nx - 1 && values[p + sx] < 0 !== inA) addVertex(0, p, i, j, k, a, values[p + sx]);
-        if (j < ny - 1 && values[p + sy] < 0 !== inA) addVertex(1, p, i, j, k, a, values[p + sy]);
-        if (k < nz - 1 && values[p + sz] < 0 !== inA) addVertex(2, p, i, j, k, a, values[p + sz]);
-      }
-    }
-  }
 
   const cornerOffset = new Int32Array(8);
   for (let c = 0; c < 8; c++) cornerOffset[c] = (c & 1) * sx + ((c >> 1) & 1) * sy + ((c >> 2) & 1) * sz;
-  const edgeGlobal = new Int32Array(12);
-  for (let e = 0; e < 12; e++) {
-    const axis = e >> 2;
-    edgeGlobal[e] = axis * count + cornerOffset[EDGE_CORNER[e]];
-  }
 
   // Per-cube scratch, reused: corner values, the outgoing segment of each edge, a loop.
   const corner = new Float64Array(8);
@@ -177,19 +189,18 @@ export function extractIsosurface(field: ScalarField, bounds: Bounds, cellSize: 
             const after = next[e];
             next[e] = -1;
             loopEdge[n] = e;
-            const v = edgeVertex[base + edgeGlobal[e]];
-            if (v < 0) throw new Error('internal: contour segment on an uncrossed edge');
-            loop[n++] = v;
+            const c = EDGE_CORNER[e];
+            loop[n++] = vertexOnEdge(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1), e >> 2);
             e = after;
           }
-          emitLoop(n);
+          emitLoop(n, Math.min(xs[i + 1] - xs[i], ys[j + 1] - ys[j], zs[k + 1] - zs[k]));
         }
       }
     }
   }
 
   // A loop runs clockwise seen from outside, so triangles are emitted in reverse loop order.
-  function emitLoop(n: number): void {
+  function emitLoop(n: number, cellSize: number): void {
     if (n === 3) {
       indices.push(loop[0], loop[2], loop[1]);
       return;
@@ -233,52 +244,65 @@ export function extractIsosurface(field: ScalarField, bounds: Bounds, cellSize: 
   return { positions: positions.toArray(), indices: indices.toArray() };
 }
 
-// Side, in cells, of the blocks that a distance bound may skip.
-const BLOCK = 4;
-
 /**
- * The field at every grid point, index i + nx * (j + ny * k). With a Lipschitz bound, a point
- * whose block is provably far from the surface gets the block centre's value instead: only its
- * sign is ever read, since every edge, face and cube around it then has a single sign.
+ * The field at every grid point, index i + nx * (j + ny * k). With a distance bound, the grid
+ * is split recursively into blocks; a block whose centre value proves that no surface lies
+ * within its points or one cell beyond them gets that value everywhere, unsampled. Only the
+ * sign of such a value is ever read, since every edge, face and cube touching the block then
+ * has a single sign.
  */
-function sampleGrid(
-  field: ScalarField, x0: number, y0: number, z0: number,
-  nx: number, ny: number, nz: number, cellSize: number, lipschitz: number | undefined,
-): Float32Array {
-  const bx = Math.ceil((nx - 1) / BLOCK), by = Math.ceil((ny - 1) / BLOCK), bz = Math.ceil((nz - 1) / BLOCK);
-  // Block value if the block is far from the surface, else NaN (sample its points).
-  const far = new Float32Array(bx * by * bz).fill(NaN);
-  if (lipschitz !== undefined) {
-    if (!(lipschitz > 0)) throw new Error(`lipschitz must be positive, got ${lipschitz}`);
-    // Far means: no sign change within a cell's diagonal of any point of the block.
-    const reach = lipschitz * cellSize * Math.sqrt(3) * (BLOCK / 2 + 1);
-    for (let c = 0, k = 0; k < bz; k++) {
-      for (let j = 0; j < by; j++) {
-        for (let i = 0; i < bx; i++, c++) {
-          const v = field(x0 + (i + 0.5) * BLOCK * cellSize, y0 + (j + 0.5) * BLOCK * cellSize, z0 + (k + 0.5) * BLOCK * cellSize);
-          if (Math.abs(v) > reach) far[c] = v;
-        }
-      }
+function sampleGrid(field: ScalarField, axes: GridAxes, lipschitz: number | undefined): Float32Array {
+  const { xs, ys, zs } = axes;
+  const nx = xs.length, ny = ys.length, nz = zs.length;
+  const values = new Float32Array(nx * ny * nz).fill(NaN);
+  if (lipschitz !== undefined && !(lipschitz > 0)) throw new Error(`lipschitz must be positive, got ${lipschitz}`);
+
+  const sample = (i: number, j: number, k: number) => {
+    const p = i + nx * (j + ny * k);
+    if (!Number.isNaN(values[p])) return;
+    const v = field(xs[i], ys[j], zs[k]);
+    if (Number.isNaN(v)) throw new Error(`field is NaN at grid point ${i},${j},${k}`);
+    if (v < 0 && (i === 0 || j === 0 || k === 0 || i === nx - 1 || j === ny - 1 || k === nz - 1)) {
+      throw new Error(`surface reaches the bounds at grid point ${i},${j},${k}; enlarge them`);
     }
-  }
-  const values = new Float32Array(nx * ny * nz);
-  for (let k = 0, p = 0; k < nz; k++) {
-    const ck = Math.min(bz - 1, (k / BLOCK) | 0) * by;
-    for (let j = 0; j < ny; j++) {
-      const cj = (ck + Math.min(by - 1, (j / BLOCK) | 0)) * bx;
-      for (let i = 0; i < nx; i++, p++) {
-        let v = far[cj + Math.min(bx - 1, (i / BLOCK) | 0)];
-        if (Number.isNaN(v)) {
-          v = field(x0 + i * cellSize, y0 + j * cellSize, z0 + k * cellSize);
-          if (Number.isNaN(v)) throw new Error(`field is NaN at grid point ${i},${j},${k}`);
+    values[p] = v;
+  };
+
+  // Points i0..i1 × j0..j1 × k0..k1, inclusive.
+  const fill = (i0: number, i1: number, j0: number, j1: number, k0: number, k1: number) => {
+    if (lipschitz !== undefined && (i1 - i0) + (j1 - j0) + (k1 - k0) > 3) {
+      const cx = (xs[i0] + xs[i1]) / 2, cy = (ys[j0] + ys[j1]) / 2, cz = (zs[k0] + zs[k1]) / 2;
+      // Farthest reach: the block grown by one cell on every side, centre to corner.
+      const rx = Math.max(cx - xs[Math.max(0, i0 - 1)], xs[Math.min(nx - 1, i1 + 1)] - cx);
+      const ry = Math.max(cy - ys[Math.max(0, j0 - 1)], ys[Math.min(ny - 1, j1 + 1)] - cy);
+      const rz = Math.max(cz - zs[Math.max(0, k0 - 1)], zs[Math.min(nz - 1, k1 + 1)] - cz);
+      const v = field(cx, cy, cz);
+      if (Math.abs(v) > lipschitz * Math.sqrt(rx * rx + ry * ry + rz * rz)) {
+        const onBounds = v < 0 && (i0 === 0 || j0 === 0 || k0 === 0 || i1 === nx - 1 || j1 === ny - 1 || k1 === nz - 1);
+        if (onBounds) throw new Error('surface reaches the bounds; enlarge them');
+        for (let k = k0; k <= k1; k++) {
+          for (let j = j0; j <= j1; j++) {
+            for (let i = i0, p = i0 + nx * (j + ny * k); i <= i1; i++, p++) if (Number.isNaN(values[p])) values[p] = v;
+          }
         }
-        if (v < 0 && (i === 0 || j === 0 || k === 0 || i === nx - 1 || j === ny - 1 || k === nz - 1)) {
-          throw new Error(`surface reaches the bounds at grid point ${i},${j},${k}; enlarge them`);
-        }
-        values[p] = v;
+        return;
       }
+      // Halve the longest index range.
+      if (i1 - i0 >= j1 - j0 && i1 - i0 >= k1 - k0) {
+        const m = (i0 + i1) >> 1;
+        fill(i0, m, j0, j1, k0, k1); fill(m, i1, j0, j1, k0, k1);
+      } else if (j1 - j0 >= k1 - k0) {
+        const m = (j0 + j1) >> 1;
+        fill(i0, i1, j0, m, k0, k1); fill(i0, i1, m, j1, k0, k1);
+      } else {
+        const m = (k0 + k1) >> 1;
+        fill(i0, i1, j0, j1, k0, m); fill(i0, i1, j0, j1, m, k1);
+      }
+      return;
     }
-  }
+    for (let k = k0; k <= k1; k++) for (let j = j0; j <= j1; j++) for (let i = i0; i <= i1; i++) sample(i, j, k);
+  };
+  fill(0, nx - 1, 0, ny - 1, 0, nz - 1);
   return values;
 }
 

@@ -8,7 +8,7 @@
  */
 
 import { type HeadMesh } from './head-mesh.ts';
-import { extractIsosurface } from './isosurface.ts';
+import { extractIsosurfaceOnGrid } from './isosurface.ts';
 
 // ---------------------------------------------------------------------------
 // Distance primitives, scalar arguments so that evaluation allocates nothing.
@@ -78,6 +78,7 @@ function face(ax: number, y: number, z: number): number {
   let d = ellipsoid(ax, y, z, 0, -2.5, 2.8, 5.3, 7.4, 6.6);
   d = smin(d, ellipsoid(ax, y, z, 3.9, -2.6, 5.4, 2.2, 2.4, 2.4), 2.5); // soft cheeks
   d = smin(d, ellipsoid(ax, y, z, 4.7, -0.3, 5.3, 2.1, 1.4, 2.6), 1.5); // cheekbones
+  d = smin(d, ellipsoid(ax, y, z, 4.6, -3.3, 2.6, 1.8, 3.0, 3.0), 3); // side of the face over the jaw muscle
   // Mandible: a ramus rising toward the ear and a body running to the chin.
   d = smin(d, taperedCapsule(ax, y, z, 4.5, -2.5, -0.2, 1.1, 4.0, -7.0, 0.6, 1.1), 2.5);
   d = smin(d, taperedCapsule(ax, y, z, 4.0, -7.0, 0.6, 1.1, 1.7, -9.3, 6.4, 1.2), 2.5);
@@ -95,7 +96,8 @@ function features(ax: number, y: number, z: number, d: number): number {
   d = ssub(d, ellipsoid(ax, y, z, 3.2, 1.2, 9.3, 2.0, 1.4, 1.6), 1.2); // eye socket
   d = smin(d, ellipsoid(ax, y, z, 3.2, 1.0, 7.3, 1.4, 1.05, 1.3), 0.6); // closed eyelid over the eyeball
   // Nose: a narrow bridge widening to a rounded tip, over a broad base carrying the wings (alae).
-  let nose = taperedCapsule(ax * 1.6, y, z, 0, 2.4, 9.0, 0.6, 0, -2.2, 11.1, 1.0);
+  // (Narrowed by scaling x; dividing by the scale keeps the distance from overstating.)
+  let nose = taperedCapsule(ax * 1.6, y, z, 0, 2.4, 9.0, 0.6, 0, -2.2, 11.1, 1.0) / 1.6;
   nose = smin(nose, ellipsoid(ax, y, z, 0, -2.4, 11.2, 0.85, 0.85, 0.8), 1.0); // tip
   nose = smin(nose, ellipsoid(ax, y, z, 0, -2.9, 10.2, 1.65, 0.75, 1.1), 1.0); // base and alae
   d = smin(d, nose, 1.0);
@@ -108,10 +110,10 @@ function features(ax: number, y: number, z: number, d: number): number {
 // Ear frame: the ear's flat faces lateral-and-forward, hinged at its front root and flared
 // out toward the back, as real ears are, and its long axis leans back a little.
 // u is the lateral normal of the ear, w runs back along it, v up along it.
-const EAR_FLARE = (27 * Math.PI) / 180, EAR_LEAN = (12 * Math.PI) / 180;
+const EAR_FLARE = (22 * Math.PI) / 180, EAR_LEAN = (12 * Math.PI) / 180;
 const FLARE_C = Math.cos(EAR_FLARE), FLARE_S = Math.sin(EAR_FLARE);
 const LEAN_C = Math.cos(EAR_LEAN), LEAN_S = Math.sin(EAR_LEAN);
-const EAR_ROOT_X = 6.9, EAR_ROOT_Z = 1.2;
+const EAR_ROOT_X = 7.25, EAR_ROOT_Z = 1.0;
 
 /**
  * One ear: a rim (helix) as a tube around an egg-shaped outline, fading out at the front
@@ -125,7 +127,7 @@ function ear(ax: number, y: number, z: number): number {
   const w = wf * LEAN_C - y * LEAN_S, v = wf * LEAN_S + y * LEAN_C;
   // Helix: distance to the outline in the ear plane, and off the plane at the tube's height.
   const dw = w - 1.9, dv = v - 0.45;
-  const outline = ellipse2(dw, dv, 1.7, 2.6);
+  const outline = ellipse2(dw, dv, 1.7, 2.75);
   const around = (0.8 * dw) / 1.7 + (0.6 * dv) / 2.6; // about -1 at the front bottom
   const tube = 0.5 * smoothstep(-1.0, -0.45, around);
   const du = u - 0.45;
@@ -133,8 +135,8 @@ function ear(ax: number, y: number, z: number): number {
   d = smin(d, ellipsoid(u, v, w, 0.15, 0.45, 1.9, 0.45, 2.6, 1.7), 0.3); // membrane
   d = ssub(d, ellipsoid(u, v, w, 0.95, 0.3, 1.85, 0.55, 2.0, 1.25), 0.3); // scapha and fossa
   d = smin(d, taperedCapsule(u, v, w, 0.4, -0.9, 1.6, 0.3, 0.4, 1.8, 2.1, 0.3), 0.3); // antihelix
-  d = ssub(d, ellipsoid(u, v, w, 0.6, -0.5, 1.1, 0.5, 0.9, 0.75), 0.3); // concha
-  d = smin(d, ellipsoid(u, v, w, 0.55, -0.5, 0.05, 0.35, 0.5, 0.35), 0.3); // tragus
+  d = ssub(d, ellipsoid(u, v, w, 0.65, -0.5, 1.1, 0.5, 0.9, 0.75), 0.5); // concha
+  d = smin(d, ellipsoid(u, v, w, 0.45, -0.5, 0.05, 0.45, 0.6, 0.45), 0.5); // tragus
   d = smin(d, ellipsoid(u, v, w, 0.2, -2.2, 1.5, 0.45, 0.95, 1.0), 0.6); // lobe
   return d;
 }
@@ -142,13 +144,14 @@ function ear(ax: number, y: number, z: number): number {
 /** Neck, trapezius slope, shoulders and chest, cut flat at the bottom. */
 function body(ax: number, y: number, z: number): number {
   let d = taperedCapsule(ax, y, z, 0, -5, -1.3, 5.2, 0, -21, -0.6, 5.8); // neck
+  if (y > -5) return d; // Nothing below reaches this high, not even through its blend.
   d = smin(d, taperedCapsule(ax, y, z, 3, -14.5, -2.2, 3.6, 15.5, -21, -1.2, 3.3), 5); // trapezius
   // The arms, cut off with the bust: a shoulder cap going down into the upper arm.
   d = smin(d, taperedCapsule(ax, y, z, 16.2, -24.2, -0.8, 3.9, 15.6, -36, -0.5, 3.7), 3);
-  d = smin(d, ellipsoid(ax, y, z, 0, -27.5, 1.5, 12, 7, 6.8), 4); // chest
+  d = smin(d, ellipsoid(ax, y, z, 0, -27.5, 1.5, 12, 7, 6.8), 6); // chest
   d = smin(d, ellipsoid(ax, y, z, 0, -25.5, -2, 12.5, 7.5, 7), 4); // upper back
   d = smin(d, ellipsoid(ax, y, z, 0, -33, -0.3, 17.5, 12, 9), 4); // trunk
-  return ssub(d, y + 34, 0.8); // bottom cut, edge slightly rounded
+  return ssub(d, y + 34, 2.5); // bottom cut, its edge rounded as on a finished bust
 }
 
 /**
@@ -158,10 +161,11 @@ function body(ax: number, y: number, z: number): number {
 function bustDistance(x: number, y: number, z: number): number {
   const ax = Math.abs(x);
   // A sphere around the whole head: beyond it, its distance is a safe stand-in for the head's.
-  const hy = y - 1.3, hz = z - 0.8;
-  let head = Math.sqrt(ax * ax + hy * hy + hz * hz) - 14.5;
-  if (head < 4) {
-    head = smin(cranium(ax, y, z), face(ax, y, z), 3);
+  const hy = y - 1.3, hz = z - 1;
+  let head = Math.sqrt(ax * ax + hy * hy + hz * hz) - 14;
+  if (head < 3) {
+    head = cranium(ax, y, z);
+    if (z > -7 && y < 8) head = smin(head, face(ax, y, z), 3);
     if (z > 4.5 && ax < 7 && y > -9 && y < 5.5) head = features(ax, y, z, head);
     if (ax > 5.5 && y > -5 && y < 5.5 && z > -5 && z < 3.5) head = smin(head, ear(ax, y, z), 0.6);
   }
@@ -170,15 +174,20 @@ function bustDistance(x: number, y: number, z: number): number {
   return smin(head, torso, 2);
 }
 
-/** Unit normals from the central-difference gradient of the distance, smoother than face averages on a grid mesh. */
+// Tetrahedron offsets for the gradient: four samples instead of six central differences.
+const TETRA = [1, -1, -1, -1, -1, 1, -1, 1, -1, 1, 1, 1];
+
+/** Unit normals from the gradient of the distance, smoother than face averages on a grid mesh. */
 function gradientNormals(positions: Float32Array): Float32Array {
   const normals = new Float32Array(positions.length);
   const h = 0.02;
   for (let i = 0; i < positions.length; i += 3) {
     const x = positions[i], y = positions[i + 1], z = positions[i + 2];
-    const gx = bustDistance(x + h, y, z) - bustDistance(x - h, y, z);
-    const gy = bustDistance(x, y + h, z) - bustDistance(x, y - h, z);
-    const gz = bustDistance(x, y, z + h) - bustDistance(x, y, z - h);
+    let gx = 0, gy = 0, gz = 0;
+    for (let t = 0; t < 12; t += 3) {
+      const f = bustDistance(x + h * TETRA[t], y + h * TETRA[t + 1], z + h * TETRA[t + 2]);
+      gx += TETRA[t] * f; gy += TETRA[t + 1] * f; gz += TETRA[t + 2] * f;
+    }
     const len = Math.sqrt(gx * gx + gy * gy + gz * gz);
     if (!(len > 0)) throw new Error(`no distance gradient at vertex ${i / 3}`);
     normals[i] = gx / len; normals[i + 1] = gy / len; normals[i + 2] = gz / len;
@@ -187,15 +196,13 @@ function gradientNormals(positions: Float32Array): Float32Array {
 }
 
 // ---------------------------------------------------------------------------
-// Sampling grid. The face and ears need about twice the resolution of the torso, so the
-// grid is graded per axis: fine around the head, coarse outside it. The extractor runs on a
-// uniform grid of node indices and the result is mapped back through the axes; each axis map
-// is increasing and linear between nodes, so topology, welding and winding carry over exactly.
+// Sampling grid. The face and ears need about twice the resolution of the torso, so the grid
+// is graded per axis: fine around the head, coarse outside it.
 
 /**
- * Node coordinates (cm) covering lo..hi: spacing `fine` within fineLo..fineHi, ramping to
- * `coarse` over one coarse step outside it. Stepped outward from `start` (a node), so an axis
- * started at 0 can be mirrored into a symmetric one.
+ * Node coordinates (cm) from `start` toward `end` (at least reaching it): spacing `fine` within
+ * fineLo..fineHi, ramping to `coarse` over one coarse step outside. Stepping outward from a
+ * node at 0 gives a half axis that mirrors into a symmetric one.
  */
 function gradedNodes(start: number, end: number, fine: number, coarse: number, fineLo: number, fineHi: number): number[] {
   const nodes = [start];
@@ -208,12 +215,6 @@ function gradedNodes(start: number, end: number, fine: number, coarse: number, f
   return nodes;
 }
 
-/** Piecewise-linear map from a fractional node index to a coordinate. */
-function nodeCoordinate(nodes: Float64Array, q: number): number {
-  const i = Math.min(nodes.length - 2, Math.max(0, Math.floor(q)));
-  return nodes[i] + (q - i) * (nodes[i + 1] - nodes[i]);
-}
-
 /**
  * A smooth, stylised adult mannequin bust in the head frame (cm, Y up, facing +Z,
  * origin between the ear canals), closed by a flat cut at y = -34.
@@ -223,22 +224,14 @@ function nodeCoordinate(nodes: Float64Array, q: number): number {
 export function createMannequin(options: { cellSize?: number } = {}): HeadMesh {
   const fine = options.cellSize ?? 0.45, coarse = 2 * fine;
   // x mirrored about 0 so the mesh is exactly symmetric; fine across the head and ears.
-  const half = gradedNodes(0, 22, fine, coarse, 0, 10.5);
-  const xs = new Float64Array([...half.slice(1).reverse().map((c) => -c), ...half]);
-  const ys = new Float64Array(gradedNodes(-35.5, 14.5, fine, coarse, -14, 14.5));
-  const zs = new Float64Array(gradedNodes(-12.5, 14, fine, fine, -12.5, 14));
-  let evals = 0;
-  const field = (i: number, j: number, k: number) => (evals++, bustDistance)(nodeCoordinate(xs, i), nodeCoordinate(ys, j), nodeCoordinate(zs, k));
-  // In index units one step is at most `coarse` cm. The distance is close to 1-Lipschitz in cm;
-  // the narrowed nose stretches it by up to 1.6, so that bounds it, times the step.
-  const grid = extractIsosurface(field, [0, 0, 0, xs.length - 1, ys.length - 1, zs.length - 1], 1, { lipschitz: 1.6 * coarse });
-  console.log("evals", evals, xs.length * ys.length * zs.length); const tn = performance.now();
-  const positions = grid.positions;
-  for (let v = 0; v < positions.length; v += 3) {
-    positions[v] = nodeCoordinate(xs, positions[v]);
-    positions[v + 1] = nodeCoordinate(ys, positions[v + 1]);
-    positions[v + 2] = nodeCoordinate(zs, positions[v + 2]);
-  }
-  const normals = gradientNormals(positions); console.log("normals", (performance.now() - tn).toFixed(1));
-  return { name: "mannequin", positions, normals, indices: grid.indices };
+  const half = gradedNodes(0, 21.2, fine, coarse, 0, 10.5);
+  const axes = {
+    xs: new Float64Array([...half.slice(1).reverse().map((c) => -c), ...half]),
+    ys: new Float64Array(gradedNodes(-34.8, 14, fine, coarse, -14, 14)),
+    zs: new Float64Array(gradedNodes(-11, 13.2, fine, fine, -11, 13.2)),
+  };
+  // The distance is built from near-exact parts and 1-Lipschitz blends; a little slack covers
+  // the ellipsoid approximation.
+  const { positions, indices } = extractIsosurfaceOnGrid(bustDistance, axes, { lipschitz: 1.25 });
+  return { name: 'mannequin', positions, normals: gradientNormals(positions), indices };
 }

@@ -1,0 +1,105 @@
+/** The real app in real Chromium: first frame, hair drawn, head loading and its errors. */
+import { mkdirSync, readFileSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { PNG } from 'pngjs';
+import type { Page } from 'playwright-core';
+import { startApp, waitForHair, type AppHarness } from './app-harness.ts';
+import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
+
+const OUT = 'test-output';
+type CoifState = { strands: number; nodes: number; head: string; error: string; busy: boolean };
+const state = (page: Page) => page.evaluate(() => (window as unknown as { coif: { state(): CoifState } }).coif.state());
+
+/** Pixels that differ by more than `threshold` in any channel, inside the canvas. */
+function countDifferent(a: Buffer, b: Buffer, threshold = 24): number {
+  const pa = PNG.sync.read(a), pb = PNG.sync.read(b);
+  let n = 0;
+  for (let i = 0; i < pa.data.length; i += 4) {
+    if (Math.abs(pa.data[i] - pb.data[i]) > threshold || Math.abs(pa.data[i + 1] - pb.data[i + 1]) > threshold || Math.abs(pa.data[i + 2] - pb.data[i + 2]) > threshold) n++;
+  }
+  return n;
+}
+
+/** Share of pixels that are hair-coloured (dark, warm) in a region of the screenshot. */
+function hairShare(png: Buffer, x0: number, y0: number, x1: number, y1: number): number {
+  const p = PNG.sync.read(png);
+  let hair = 0, total = 0;
+  for (let y = y0; y < y1; y++) for (let x = x0; x < x1; x++) {
+    const i = (y * p.width + x) * 4;
+    const r = p.data[i], g = p.data[i + 1], b = p.data[i + 2];
+    total++;
+    if (r >= b + 8 && r + g + b < 300) hair++;
+  }
+  return hair / total;
+}
+
+describe('the viewer', () => {
+  let app: AppHarness;
+  let page: Page;
+  beforeAll(async () => {
+    mkdirSync(OUT, { recursive: true });
+    app = await startApp();
+    page = await app.open();
+    await waitForHair(page);
+  });
+  afterAll(async () => { await app?.close(); });
+
+  it('draws the mannequin with about 80,000 strands of hair', async () => {
+    const s = await state(page);
+    expect(s.head).toBe('mannequin');
+    expect(s.strands).toBeGreaterThan(70_000);
+    expect(s.strands).toBeLessThan(90_000);
+    const status = await page.textContent('#status');
+    expect(status).toContain(s.strands.toLocaleString('en'));
+    expect(status).toMatch(/model \d+ ms/);
+  });
+
+  it('draws hair pixels that the bald head does not have', async () => {
+    const withHair = await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer.png` });
+    await page.evaluate(() => (window as unknown as { coif: { setHairVisible(v: boolean): void } }).coif.setHairVisible(false));
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const bald = await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer-bald.png` });
+    await page.evaluate(() => (window as unknown as { coif: { setHairVisible(v: boolean): void } }).coif.setHairVisible(true));
+    const png = PNG.sync.read(withHair);
+    expect(countDifferent(withHair, bald)).toBeGreaterThan(png.width * png.height * 0.05);
+    // The top of the head is covered with hair-coloured pixels only when hair is shown.
+    const cx = Math.round(png.width * 0.48), top = Math.round(png.height * 0.3);
+    expect(hairShare(withHair, cx - 40, top - 20, cx + 40, top + 20)).toBeGreaterThan(0.5);
+    expect(hairShare(bald, cx - 40, top - 20, cx + 40, top + 20)).toBeLessThan(0.1);
+  });
+
+  it('regrows the hair when a slider moves', async () => {
+    const before = await state(page);
+    await page.locator('#param-density').fill('60');
+    await page.waitForFunction((n) => {
+      const s = (window as unknown as { coif: { state(): CoifState } }).coif.state();
+      return !s.busy && s.strands !== n;
+    }, before.strands, { timeout: 60_000 });
+    const after = await state(page);
+    expect(after.strands).toBeLessThan(before.strands * 0.6);
+    await page.locator('#param-density').fill(String(130));
+    await waitForHair(page);
+  });
+
+  it('refuses a broken head file with a message naming it, and keeps the head it had', async () => {
+    await page.setInputFiles('#head-file', { name: 'broken.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from('glTF this is not a real file') });
+    await page.waitForFunction(() => document.getElementById('message')!.textContent !== '', undefined, { timeout: 30_000 });
+    expect(await page.textContent('#message')).toMatch(/^broken\.glb: /);
+    const s = await state(page);
+    expect(s.head).toBe('mannequin');
+    expect(s.strands).toBeGreaterThan(70_000);
+    await page.setInputFiles('#head-file', { name: 'empty.obj', mimeType: 'text/plain', buffer: Buffer.alloc(0) });
+    await page.waitForFunction(() => /empty\.obj/.test(document.getElementById('message')!.textContent ?? ''), undefined, { timeout: 30_000 });
+    expect(await page.textContent('#message')).toContain('empty.obj: the file is empty');
+  });
+
+  it.skipIf(!hasShared)('loads the lee-perry-smith head and grows hair on it', async () => {
+    await page.setInputFiles('#head-file', { name: 'LeePerrySmith.glb', mimeType: 'model/gltf-binary', buffer: readFileSync(LEE_PERRY_SMITH) });
+    await page.waitForFunction(() => (window as unknown as { coif: { state(): CoifState } }).coif.state().head === 'LeePerrySmith.glb', undefined, { timeout: 60_000 });
+    await waitForHair(page);
+    const s = await state(page);
+    expect(s.strands).toBeGreaterThan(40_000);
+    expect(await page.textContent('#message')).toBe('');
+    await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer-lee-perry-smith.png` });
+  });
+});

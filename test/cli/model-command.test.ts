@@ -1,0 +1,59 @@
+import { execFile } from 'node:child_process';
+import { promisify } from 'node:util';
+import { describe, expect, it } from 'vitest';
+import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
+
+const run = promisify(execFile);
+const coif = (...args: string[]) => run(process.execPath, ['bin/coif.mjs', ...args], { maxBuffer: 1 << 24 });
+
+async function fails(...args: string[]): Promise<{ code: number; stderr: string }> {
+  try {
+    await coif(...args);
+  } catch (e) {
+    const err = e as { code: number; stderr: string };
+    return { code: err.code, stderr: err.stderr };
+  }
+  throw new Error('expected the command to fail');
+}
+
+describe('coif model', () => {
+  it('grows hair on the mannequin and prints its statistics as JSON', async () => {
+    const { stdout } = await coif('model', '--hairs', '5000', '--seed', '7', '--json');
+    const stats = JSON.parse(stdout);
+    expect(stats.head).toBe('mannequin');
+    expect(Math.abs(stats.strands - 5000)).toBeLessThanOrEqual(1);
+    expect(stats.nodes).toBe(stats.strands * 25);
+    expect(stats.keyHairs).toBeGreaterThan(100);
+    expect(stats.nodesInside / stats.nodesChecked).toBeLessThan(0.001);
+    for (const stage of ['head', 'contourBuffers', 'growthMap', 'keyHairs', 'wisps', 'collision', 'model']) expect(stats.ms[stage]).toBeGreaterThan(0);
+    const again = JSON.parse((await coif('model', '--hairs', '5000', '--seed', '7', '--json')).stdout);
+    expect(again.nodesInside).toBe(stats.nodesInside);
+  });
+
+  it('prints a readable table without --json', async () => {
+    const { stdout } = await coif('model', '--hairs', '2000');
+    expect(stdout).toMatch(/strands\s+2000/);
+    expect(stdout).toMatch(/nodes inside\s+\d+/);
+    expect(stdout).toMatch(/growthMap\s+\d+\.\d/);
+  });
+
+  it.skipIf(!hasShared)('grows on a given head', async () => {
+    const stats = JSON.parse((await coif('model', '--head', LEE_PERRY_SMITH, '--hairs', '3000', '--json')).stdout);
+    expect(stats.head).toBe('LeePerrySmith.glb');
+    expect(stats.nodesInside / stats.nodesChecked).toBeLessThan(0.001);
+  });
+
+  it('names the file and the reason when a head cannot be read', async () => {
+    const r = await fails('model', '--head', 'no/such/head.glb');
+    expect(r.code).toBe(1);
+    expect(r.stderr).toContain('no/such/head.glb: file not found');
+    const e = await fails('model', '--head', 'package.json');
+    expect(e.stderr).toContain('package.json: unsupported format ".json"');
+  });
+
+  it('refuses bad options with the range', async () => {
+    expect((await fails('model', '--hairs', 'many')).stderr).toContain('--hairs must be an integer between 1 and 2000000');
+    expect((await fails('model', '--seed=-3')).stderr).toContain('seed must be an integer between 0 and 4294967295');
+    expect((await fails('model', '--bogus')).code).toBe(2);
+  });
+});
