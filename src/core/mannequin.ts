@@ -92,7 +92,11 @@ const BROW_COS = Math.cos((25 * Math.PI) / 180), BROW_SIN = Math.sin((25 * Math.
 
 /** Brow ridge, gentle eye sockets with closed lids, nose and lips, modelled onto the face. */
 function features(ax: number, y: number, z: number, d: number): number {
-  d = smin(d, yawedEllipsoid(ax, y, z, 2.6, 3.3, 8.5, 2.5, 0.85, 1.0, BROW_COS, BROW_SIN), 1.2); // brow ridge
+  // Brow ridge: the two brows meet over the nose, so they are blended with their mirror images
+  // rather than mirrored by |x|, which would leave a crease down the middle.
+  const browNear = yawedEllipsoid(ax, y, z, 2.6, 3.3, 8.5, 2.5, 0.85, 1.0, BROW_COS, BROW_SIN);
+  const browFar = yawedEllipsoid(-ax, y, z, 2.6, 3.3, 8.5, 2.5, 0.85, 1.0, BROW_COS, BROW_SIN);
+  d = smin(d, smin(browNear, browFar, 1), 1.2);
   d = ssub(d, ellipsoid(ax, y, z, 3.2, 1.2, 9.3, 2.0, 1.4, 1.6), 1.2); // eye socket
   d = smin(d, ellipsoid(ax, y, z, 3.2, 1.0, 7.3, 1.4, 1.05, 1.3), 0.6); // closed eyelid over the eyeball
   // Nose: a narrow bridge widening to a rounded tip, over a broad base carrying the wings (alae).
@@ -143,9 +147,9 @@ function ear(ax: number, y: number, z: number): number {
 
 /** Neck, trapezius slope, shoulders and chest, cut flat at the bottom. */
 function body(ax: number, y: number, z: number): number {
-  let d = taperedCapsule(ax, y, z, 0, -5, -1.3, 5.2, 0, -21, -0.6, 5.8); // neck
+  let d = taperedCapsule(ax, y, z, 0, -5, -1.2, 4.9, 0, -21, -0.6, 5.6); // neck
   if (y > -5) return d; // Nothing below reaches this high, not even through its blend.
-  d = smin(d, taperedCapsule(ax, y, z, 3, -14.5, -2.2, 3.6, 15.5, -21, -1.2, 3.3), 5); // trapezius
+  d = smin(d, taperedCapsule(ax, y, z, 2.5, -16, -2.4, 3.4, 15.5, -21, -1.2, 3.3), 5); // trapezius
   // The arms, cut off with the bust: a shoulder cap going down into the upper arm.
   d = smin(d, taperedCapsule(ax, y, z, 16.2, -24.2, -0.8, 3.9, 15.6, -36, -0.5, 3.7), 3);
   d = smin(d, ellipsoid(ax, y, z, 0, -27.5, 1.5, 12, 7, 6.8), 6); // chest
@@ -222,12 +226,12 @@ function gradedNodes(start: number, end: number, fine: number, coarse: number, f
  * smaller gives more triangles.
  */
 export function createMannequin(options: { cellSize?: number } = {}): HeadMesh {
-  const fine = options.cellSize ?? 0.45, coarse = 2 * fine;
+  const fine = options.cellSize ?? 0.45, coarse = 2.25 * fine;
   // x mirrored about 0 so the mesh is exactly symmetric; fine across the head and ears.
-  const half = gradedNodes(0, 21.2, fine, coarse, 0, 10.5);
+  const half = gradedNodes(0, 21.2, fine, coarse, 0, 10);
   const axes = {
     xs: new Float64Array([...half.slice(1).reverse().map((c) => -c), ...half]),
-    ys: new Float64Array(gradedNodes(-34.8, 14, fine, coarse, -14, 14)),
+    ys: new Float64Array(gradedNodes(-34.8, 14, fine, coarse, -12.5, 14)),
     zs: new Float64Array(gradedNodes(-11, 13.2, fine, fine, -11, 13.2)),
   };
   // The distance is built from near-exact parts and 1-Lipschitz blends; a little slack covers
