@@ -1,6 +1,7 @@
 /**
  * Isosurface extraction: the zero level of a signed distance function
- * (negative inside) on a regular grid, as a closed, welded triangle mesh.
+ * (negative inside) sampled on a regular or rectilinear grid, as a closed,
+ * welded triangle mesh.
  *
  * The method is marching cubes without its 256-case table. Each cube face
  * gets contour segments from its four corner signs alone; an ambiguous face
@@ -121,8 +122,8 @@ export function extractIsosurfaceOnGrid(field: ScalarField, axes: GridAxes, opti
     if (edgeVertex[g] >= 0) return edgeVertex[g];
     const a = values[p], b = values[p + (axis === 0 ? sx : axis === 1 ? sy : sz)];
     if ((a < 0) === (b < 0)) throw new Error('internal: contour segment on an uncrossed edge');
-    // Never exactly at a node, so that no two vertices coincide.
-    const t = Math.min(0.999, Math.max(0.001, a / (a - b)));
+    // Never exactly at a node, so that no two vertices coincide (and mid-edge if the values are infinite).
+    const r = a / (a - b), t = Number.isNaN(r) ? 0.5 : Math.min(0.999, Math.max(0.001, r));
     const v = positions.length / 3;
     positions.push(
       axis === 0 ? xs[i] + t * (xs[i + 1] - xs[i]) : xs[i],
@@ -200,7 +201,8 @@ export function extractIsosurfaceOnGrid(field: ScalarField, axes: GridAxes, opti
   }
 
   // A loop runs clockwise seen from outside, so triangles are emitted in reverse loop order.
-  function emitLoop(n: number, cellSize: number): void {
+  // `cell` is the cube's shortest side, the scale for the centroid's correction.
+  function emitLoop(n: number, cell: number): void {
     if (n === 3) {
       indices.push(loop[0], loop[2], loop[1]);
       return;
@@ -227,13 +229,13 @@ export function extractIsosurfaceOnGrid(field: ScalarField, axes: GridAxes, opti
     }
     cx /= n; cy /= n; cz /= n;
     // One Newton step along the central-difference gradient, limited to a fraction of a cell.
-    const h = cellSize * 0.25, f = field(cx, cy, cz);
+    const h = cell * 0.25, f = field(cx, cy, cz);
     const gx = (field(cx + h, cy, cz) - field(cx - h, cy, cz)) / (2 * h);
     const gy = (field(cx, cy + h, cz) - field(cx, cy - h, cz)) / (2 * h);
     const gz = (field(cx, cy, cz + h) - field(cx, cy, cz - h)) / (2 * h);
     const g2 = gx * gx + gy * gy + gz * gz;
     if (g2 > 1e-12) {
-      const step = Math.max(-0.3 * cellSize, Math.min(0.3 * cellSize, f / Math.sqrt(g2))) / Math.sqrt(g2);
+      const step = Math.max(-0.3 * cell, Math.min(0.3 * cell, f / Math.sqrt(g2))) / Math.sqrt(g2);
       cx -= gx * step; cy -= gy * step; cz -= gz * step;
     }
     const c = positions.length / 3;

@@ -1,6 +1,7 @@
 /**
- * A procedural mannequin bust (a hairdresser's practice head) built as a signed
- * distance function and triangulated with `extractIsosurface`.
+ * A procedural mannequin bust (a hairdresser's practice head): a signed distance function
+ * made of ellipsoids and capsules joined by smooth unions and subtractions, triangulated
+ * by `extractIsosurfaceOnGrid`.
  *
  * Head frame throughout: centimetres, Y up, facing +Z, origin midway between the
  * ear canals. `ax` is |x|: the bust is mirror-symmetric, so each paired part
@@ -159,8 +160,9 @@ function body(ax: number, y: number, z: number): number {
 }
 
 /**
- * Signed distance to the whole bust, cm. Parts are evaluated only inside boxes around them
- * (chosen so that outside, they could not change the blend), which keeps sampling fast.
+ * Signed distance to the whole bust, cm. Detailed parts are evaluated only inside boxes
+ * around them, drawn wide enough that outside them the part could not move the surface;
+ * this keeps sampling fast.
  */
 function bustDistance(x: number, y: number, z: number): number {
   const ax = Math.abs(x);
@@ -222,12 +224,15 @@ function gradedNodes(start: number, end: number, fine: number, coarse: number, f
 /**
  * A smooth, stylised adult mannequin bust in the head frame (cm, Y up, facing +Z,
  * origin between the ear canals), closed by a flat cut at y = -34.
- * `cellSize` is the grid step around the head in cm (default 0.45; the torso gets twice it);
- * smaller gives more triangles.
+ * `cellSize` is the grid step around the head in cm (default 0.45, about 37,000 triangles;
+ * the torso gets 2.25 times it); smaller gives more triangles.
  */
 export function createMannequin(options: { cellSize?: number } = {}): HeadMesh {
   const fine = options.cellSize ?? 0.45, coarse = 2.25 * fine;
-  // x mirrored about 0 so the mesh is exactly symmetric; fine across the head and ears.
+  if (!(fine > 0)) throw new Error(`cellSize must be positive, got ${fine}`);
+  // x mirrored about 0 so the mesh is exactly symmetric; fine across the head and ears. Every
+  // axis ends beyond the bust (top 13.1, chin 10.6 below the origin, cut at -34, back -10,
+  // nose 12.4, shoulders 20.2), so the outermost nodes are all outside.
   const half = gradedNodes(0, 21.2, fine, coarse, 0, 10);
   const axes = {
     xs: new Float64Array([...half.slice(1).reverse().map((c) => -c), ...half]),
@@ -235,7 +240,7 @@ export function createMannequin(options: { cellSize?: number } = {}): HeadMesh {
     zs: new Float64Array(gradedNodes(-11, 13.2, fine, fine, -11, 13.2)),
   };
   // The distance is built from near-exact parts and 1-Lipschitz blends; a little slack covers
-  // the ellipsoid approximation.
+  // the ellipsoid approximation. (Checked: the mesh is identical with every point sampled.)
   const { positions, indices } = extractIsosurfaceOnGrid(bustDistance, axes, { lipschitz: 1.25 });
   return { name: 'mannequin', positions, normals: gradientNormals(positions), indices };
 }

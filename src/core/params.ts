@@ -48,7 +48,7 @@ export const PARAM_RANGES: Record<keyof ModelParams, Range> = {
 };
 
 export const DEFAULT_PARAMS: Readonly<ModelParams> = {
-  density: 130,
+  density: 136,
   wispSize: 32,
   clumpDegree: 0.45,
   clumpRate: 0.3,

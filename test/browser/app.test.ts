@@ -77,7 +77,7 @@ describe('the viewer', () => {
     }, before.strands, { timeout: 60_000 });
     const after = await state(page);
     expect(after.strands).toBeLessThan(before.strands * 0.6);
-    await page.locator('#param-density').fill(String(130));
+    await page.locator('#param-density').fill(String(136));
     await waitForHair(page);
   });
 
