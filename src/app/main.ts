@@ -45,6 +45,10 @@ function resize(): void {
   const w = viewport.clientWidth, h = viewport.clientHeight;
   renderer.setSize(w, h, false);
   camera.aspect = w / h;
+  // Centre the head in the part of the view the panel leaves free.
+  const panel = document.getElementById('panel')!;
+  const shift = w > 2 * panel.offsetWidth ? (panel.offsetWidth + 12) / 2 : 0;
+  camera.setViewOffset(w, h, shift, 0, w, h);
   camera.updateProjectionMatrix();
 }
 window.addEventListener('resize', resize);

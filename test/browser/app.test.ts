@@ -33,6 +33,20 @@ function hairShare(png: Buffer, x0: number, y0: number, x1: number, y1: number):
   return hair / total;
 }
 
+/** Centre x and y of the topmost row of skin-coloured pixels, left of the panel (whose sliders are orange). */
+function crownOf(png: Buffer): [number, number] {
+  const p = PNG.sync.read(png);
+  for (let y = 0; y < p.height; y++) {
+    let sum = 0, n = 0;
+    for (let x = 0; x < p.width * 0.65; x++) {
+      const i = (y * p.width + x) * 4;
+      if (p.data[i] > 150 && p.data[i] > p.data[i + 2] + 20) { sum += x; n++; }
+    }
+    if (n > 10) return [Math.round(sum / n), y];
+  }
+  throw new Error('no skin in the bald image');
+}
+
 describe('the viewer', () => {
   let app: AppHarness;
   let page: Page;
@@ -62,10 +76,10 @@ describe('the viewer', () => {
     await page.evaluate(() => (window as unknown as { coif: { setHairVisible(v: boolean): void } }).coif.setHairVisible(true));
     const png = PNG.sync.read(withHair);
     expect(countDifferent(withHair, bald)).toBeGreaterThan(png.width * png.height * 0.05);
-    // The top of the head is covered with hair-coloured pixels only when hair is shown.
-    const cx = Math.round(png.width * 0.48), top = Math.round(png.height * 0.3);
-    expect(hairShare(withHair, cx - 40, top - 20, cx + 40, top + 20)).toBeGreaterThan(0.5);
-    expect(hairShare(bald, cx - 40, top - 20, cx + 40, top + 20)).toBeLessThan(0.1);
+    // The crown, found as the topmost skin of the bald head, is covered with hair only when hair is shown.
+    const [cx, top] = crownOf(bald);
+    expect(hairShare(withHair, cx - 30, top + 10, cx + 30, top + 40)).toBeGreaterThan(0.6);
+    expect(hairShare(bald, cx - 30, top + 10, cx + 30, top + 40)).toBeLessThan(0.05);
   });
 
   it('regrows the hair when a slider moves', async () => {
