@@ -4,7 +4,7 @@
  * {"case", "stage", "ms" (median), "min", "runs", ...}. Run: npm run bench
  */
 import { createMannequin } from '../src/core/mannequin.ts';
-import { hairTriangleAreas } from '../src/core/hair-area.ts';
+import { hairAreaCm2 } from '../src/core/hair-area.ts';
 import { growHair, prepareHead, type StageTimes } from '../src/core/hair-model.ts';
 import { DEFAULT_PARAMS, resolveParams } from '../src/core/params.ts';
 
@@ -28,7 +28,7 @@ for (let r = 0; r < RUNS; r++) {
 emit({ case: 'mannequin', stage: 'head', ms: round(median(headTimes)), min: round(Math.min(...headTimes)), runs: RUNS, triangles: prepared.head.indices.length / 3 });
 emit({ case: 'mannequin', stage: 'hairArea+contourBuffers', ms: round(median(prepTimes)), min: round(Math.min(...prepTimes)), runs: RUNS, resolution: DEFAULT_PARAMS.collisionResolution });
 
-const area = hairTriangleAreas(prepared.head, prepared.hairArea).reduce((a, b) => a + b, 0);
+const area = hairAreaCm2(prepared.head, prepared.hairArea);
 for (const strands of COUNTS) {
   const params = resolveParams({ density: strands / area, segments: 24 });
   growHair(prepared, params); // warm-up: JIT

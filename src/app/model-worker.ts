@@ -4,7 +4,7 @@
  */
 import { createMannequin } from '../core/mannequin.ts';
 import { measureLandmarks } from '../core/head-frame.ts';
-import { hairTriangleAreas } from '../core/hair-area.ts';
+import { hairAreaCm2 } from '../core/hair-area.ts';
 import { growHair, prepareHead, type PreparedHead } from '../core/hair-model.ts';
 import { resolveParams, type ModelParams } from '../core/params.ts';
 import { HeadFileError, parseHeadFile } from '../io/head-file.ts';
@@ -18,7 +18,7 @@ let prepared: PreparedHead | null = null;
 function setHead(p: PreparedHead): void {
   prepared = p;
   const { head } = p;
-  const area = hairTriangleAreas(head, p.hairArea).reduce((a, b) => a + b, 0);
+  const area = hairAreaCm2(head, p.hairArea);
   // Copies travel, so the worker keeps its own head for the next growth.
   scope.postMessage({ type: 'head', name: head.name, positions: head.positions.slice(), normals: head.normals.slice(), indices: head.indices.slice(), hairAreaCm2: area });
 }

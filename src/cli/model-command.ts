@@ -8,7 +8,7 @@ import { createMannequin } from '../core/mannequin.ts';
 import { measureLandmarks } from '../core/head-frame.ts';
 import { parseHeadFile, HeadFileError } from '../io/head-file.ts';
 import { DEFAULT_PARAMS, resolveParams } from '../core/params.ts';
-import { hairTriangleAreas } from '../core/hair-area.ts';
+import { hairAreaCm2 } from '../core/hair-area.ts';
 import { growHair, prepareHead } from '../core/hair-model.ts';
 import { InsideTest } from '../core/inside-test.ts';
 import type { HeadMesh } from '../core/head-mesh.ts';
@@ -59,7 +59,7 @@ export async function modelCommand(argv: string[], print: (line: string) => void
   }
   times.head = performance.now() - t0;
   const prepared = time('contourBuffers', () => prepareHead(head, params.collisionResolution));
-  const area = hairTriangleAreas(head, prepared.hairArea).reduce((a, b) => a + b, 0);
+  const area = hairAreaCm2(head, prepared.hairArea);
   if (hairs !== undefined) params = resolveParams({ density: Math.min(1000, hairs / area) }, params);
   const { model, times: stages } = growHair(prepared, params);
   Object.assign(times, { growthMap: stages.growthMap, keyHairs: stages.keyHairs, wisps: stages.wisps, collision: stages.collision, model: stages.total });

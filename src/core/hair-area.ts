@@ -102,6 +102,13 @@ export function hairTriangleAreas(head: HeadMesh, area: HairArea): Float64Array 
   return out;
 }
 
+/** Total hair area, cm². */
+export function hairAreaCm2(head: HeadMesh, area: HairArea): number {
+  let total = 0;
+  for (const a of hairTriangleAreas(head, area)) total += a;
+  return total;
+}
+
 /** Checks that an area refers to real triangles of `head` with valid regions; throws naming the field. */
 export function validateHairArea(head: HeadMesh, area: HairArea): void {
   const n = head.indices.length / 3;

@@ -108,9 +108,11 @@ export function growHair(prepared: PreparedHead, params: ModelParams, now: () =>
   }
   const t4 = now();
 
+  // Strands are grown in pore order, so strand i comes from pore i.
+  const pore = new Uint32Array(n);
+  for (let i = 0; i < n; i++) pore[i] = i;
   const model: HairModel = {
-    strands, keys, growth, length, clusters: [],
-    pore: Uint32Array.from({ length: n }, (_, i) => i),
+    strands, keys, growth, length, clusters: [], pore,
     wisp: growth.wisp, region: growth.region, wispOffsets: growth.wispOffsets,
   };
   return { model, times: { growthMap: t1 - t0, keyHairs: t2 - t1, wisps: t3 - t2, collision: t4 - t3, total: t4 - t0 } };

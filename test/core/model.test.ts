@@ -2,7 +2,7 @@ import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { createMannequin } from '../../src/core/mannequin.ts';
 import { measureLandmarks } from '../../src/core/head-frame.ts';
-import { hairTriangleAreas, REGION_COUNT } from '../../src/core/hair-area.ts';
+import { hairAreaCm2, REGION_COUNT } from '../../src/core/hair-area.ts';
 import { growHair, prepareHead, type HairModel, type PreparedHead } from '../../src/core/hair-model.ts';
 import { DEFAULT_PARAMS, type ModelParams } from '../../src/core/params.ts';
 import { InsideTest } from '../../src/core/inside-test.ts';
@@ -56,7 +56,7 @@ describe('modeling stage on the mannequin', () => {
     const { hairArea } = prepared;
     const seen = new Set(hairArea.regions);
     expect(seen.size).toBe(REGION_COUNT);
-    const area = hairTriangleAreas(mannequin, hairArea).reduce((a, b) => a + b, 0);
+    const area = hairAreaCm2(mannequin, hairArea);
     expect(area).toBeGreaterThan(350);
     expect(area).toBeLessThan(900);
     const p = mannequin.positions, idx = mannequin.indices;
@@ -69,7 +69,7 @@ describe('modeling stage on the mannequin', () => {
   });
 
   it('grows pores within 5% of density × area, each on a hair triangle', () => {
-    const area = hairTriangleAreas(mannequin, prepared.hairArea).reduce((a, b) => a + b, 0);
+    const area = hairAreaCm2(mannequin, prepared.hairArea);
     const g = model.growth;
     expect(Math.abs(g.poreCount - params.density * area) / (params.density * area)).toBeLessThan(0.05);
     const hairTris = new Set(prepared.hairArea.triangles);
@@ -185,7 +185,7 @@ describe.skipIf(!hasShared)('modeling stage on the lee-perry-smith head', () => 
 
   it('detects a plausible scalp and grows hair with fewer than 0.1% of nodes inside', () => {
     const prepared = prepareHead(head, 256);
-    const area = hairTriangleAreas(head, prepared.hairArea).reduce((a, b) => a + b, 0);
+    const area = hairAreaCm2(head, prepared.hairArea);
     expect(area).toBeGreaterThan(300);
     expect(area).toBeLessThan(1000);
     expect(new Set(prepared.hairArea.regions).size).toBe(REGION_COUNT);
