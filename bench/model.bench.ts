@@ -39,7 +39,7 @@ for (const strands of COUNTS) {
     made = model.strands.strandCount;
     runs.push(times);
   }
-  for (const stage of ['growthMap', 'keyHairs', 'wisps', 'collision', 'total'] as const) {
+  for (const stage of ['growthMap', 'keyHairs', 'strands', 'total'] as const) {
     const xs = runs.map((t) => t[stage]);
     emit({ case: `model ${strands} strands x 24 segments`, stage, ms: round(median(xs)), min: round(Math.min(...xs)), runs: RUNS, strands: made });
   }

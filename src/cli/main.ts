@@ -1,5 +1,7 @@
 /** The `coif` command: dispatches to its subcommands. */
 import { modelCommand, MODEL_USAGE } from './model-command.ts';
+import { applyCommand, APPLY_USAGE } from './apply-command.ts';
+import { StyleError } from '../style/read-style.ts';
 import { UsageError } from './usage-error.ts';
 import { HeadFileError } from '../io/head-file.ts';
 import { ParamError } from '../core/params.ts';
@@ -7,8 +9,11 @@ import { ParamError } from '../core/params.ts';
 const USAGE = `usage: coif <command> [options]
 commands:
   model    grow the default hairstyle and print its statistics
+  apply    replay a style document and print statistics of the result
 
-${MODEL_USAGE}`;
+${MODEL_USAGE}
+
+${APPLY_USAGE}`;
 
 export async function main(argv: string[]): Promise<number> {
   const print = (line: string) => process.stdout.write(line + '\n');
@@ -16,12 +21,13 @@ export async function main(argv: string[]): Promise<number> {
   try {
     switch (command) {
       case 'model': await modelCommand(rest, print); return 0;
+      case 'apply': await applyCommand(rest, print); return 0;
       case undefined: case '--help': case '-h': case 'help': print(USAGE); return command === undefined ? 2 : 0;
       default: throw new UsageError(`unknown command "${command}"\n${USAGE}`);
     }
   } catch (e) {
     if (e instanceof UsageError) { process.stderr.write(`coif: ${e.message}\n`); return 2; }
-    if (e instanceof HeadFileError || e instanceof ParamError) { process.stderr.write(`coif: ${e.message}\n`); return 1; }
+    if (e instanceof HeadFileError || e instanceof ParamError || e instanceof StyleError) { process.stderr.write(`coif: ${e.message}\n`); return 1; }
     throw e;
   }
 }

@@ -1,21 +1,21 @@
 /**
- * `coif model`: grows the default hairstyle on the mannequin or a given head and
- * prints its statistics and the time of each stage.
+ * `coif model`: grows the default hairstyle (or a style document's hair) on the
+ * mannequin or a given head and prints its statistics and the time of each stage.
  */
-import { readFile } from 'node:fs/promises';
 import { parseArgs } from 'node:util';
-import { createMannequin } from '../core/mannequin.ts';
-import { measureLandmarks } from '../core/head-frame.ts';
-import { parseHeadFile, HeadFileError } from '../io/head-file.ts';
 import { DEFAULT_PARAMS, resolveParams } from '../core/params.ts';
 import { hairAreaCm2 } from '../core/hair-area.ts';
 import { growHair, prepareHead } from '../core/hair-model.ts';
-import { InsideTest } from '../core/inside-test.ts';
-import type { HeadMesh } from '../core/head-mesh.ts';
+import { StyleSession } from '../style/style-session.ts';
+import { headReference } from '../style/style-document.ts';
 import { UsageError } from './usage-error.ts';
+import { loadHead, loadStyle } from './load-head.ts';
+import { hairStats, round } from './hair-stats.ts';
 
-export const MODEL_USAGE = `usage: coif model [--head FILE] [--hairs N] [--seed S] [--json]
-  --head FILE   grow on this head (.glb, .gltf or .obj) instead of the mannequin
+export const MODEL_USAGE = `usage: coif model [--head FILE] [--style FILE] [--hairs N] [--seed S] [--json]
+  --head FILE   grow on this head (.glb, .gltf or .obj) instead of the mannequin (or the style's head)
+  --style FILE  grow the hair of this style document (.coif.json) and apply its operations;
+                --hairs and --seed then change the hair and keep the groom
   --hairs N     number of strands (default: ${DEFAULT_PARAMS.density} per cm² of hair area)
   --seed S      seed of every random choice (default ${DEFAULT_PARAMS.seed})
   --json        print one JSON object`;
@@ -25,7 +25,7 @@ export async function modelCommand(argv: string[], print: (line: string) => void
   try {
     ({ values } = parseArgs({
       args: argv,
-      options: { head: { type: 'string' }, hairs: { type: 'string' }, seed: { type: 'string' }, json: { type: 'boolean' }, help: { type: 'boolean', short: 'h' } },
+      options: { head: { type: 'string' }, style: { type: 'string' }, hairs: { type: 'string' }, seed: { type: 'string' }, json: { type: 'boolean' }, help: { type: 'boolean', short: 'h' } },
       strict: true, allowPositionals: false,
     }));
   } catch (e) {
@@ -36,7 +36,8 @@ export async function modelCommand(argv: string[], print: (line: string) => void
   if (hairs !== undefined && !(Number.isInteger(hairs) && hairs >= 1 && hairs <= 2_000_000)) {
     throw new UsageError(`--hairs must be an integer between 1 and 2000000 (got "${values.hairs}")`);
   }
-  let params = resolveParams({ seed: values.seed });
+  const style = values.style ? await loadStyle(values.style) : undefined;
+  let params = resolveParams({ seed: values.seed }, style?.doc.params ?? DEFAULT_PARAMS);
 
   const times: Record<string, number> = {};
   const time = <T>(stage: string, f: () => T): T => {
@@ -45,51 +46,43 @@ export async function modelCommand(argv: string[], print: (line: string) => void
     times[stage] = performance.now() - t;
     return r;
   };
-  let head: HeadMesh;
   const t0 = performance.now();
-  const mannequin = createMannequin();
-  if (values.head) {
-    const file = values.head;
-    const data = await readFile(file).catch((e: NodeJS.ErrnoException) => {
-      throw new HeadFileError(file, e.code === 'ENOENT' ? 'file not found' : e.code === 'EISDIR' ? 'is a directory, not a file' : e.message);
-    });
-    head = await parseHeadFile(file, data, measureLandmarks(mannequin.positions));
-  } else {
-    head = mannequin;
-  }
+  const head = await loadHead(values.head ?? style?.headFile);
   times.head = performance.now() - t0;
   const prepared = time('contourBuffers', () => prepareHead(head, params.collisionResolution));
   const area = hairAreaCm2(head, prepared.hairArea);
   if (hairs !== undefined) params = resolveParams({ density: Math.min(1000, hairs / area) }, params);
-  const { model, times: stages } = growHair(prepared, params);
-  Object.assign(times, { growthMap: stages.growthMap, keyHairs: stages.keyHairs, wisps: stages.wisps, collision: stages.collision, model: stages.total });
-  // Roots lie on the skin itself, where inside and outside are undecidable; every other node is tested.
-  const inside = time('check', () => new InsideTest(head).countInside(model.strands.positions(), params.segments + 1));
+  let model, operations = 0;
+  if (style) {
+    const doc = { ...style.doc, params, head: values.head ? headReference(head) : style.doc.head };
+    model = time('model', () => StyleSession.replay(prepared, doc, 1).model);
+    operations = doc.operations.length;
+  } else {
+    const grown = growHair(prepared, params);
+    model = grown.model;
+    Object.assign(times, { growthMap: grown.times.growthMap, keyHairs: grown.times.keyHairs, strands: grown.times.strands, model: grown.times.total });
+  }
+  const t1 = performance.now();
+  const hair = hairStats(head, model);
+  times.check = performance.now() - t1;
 
   const stats = {
     head: head.name,
     triangles: head.indices.length / 3,
     hairAreaCm2: round(area, 1),
     hairTriangles: prepared.hairArea.triangles.length,
-    strands: model.strands.strandCount,
-    keyHairs: model.keys.strandCount,
-    nodes: model.strands.pointCount,
-    nodesInside: inside,
-    nodesChecked: model.strands.pointCount - model.strands.strandCount,
+    ...hair,
+    ...(style ? { style: values.style, operations } : {}),
     seed: params.seed,
     ms: Object.fromEntries(Object.entries(times).map(([k, v]) => [k, round(v, 1)])),
   };
   if (values.json) { print(JSON.stringify(stats)); return; }
   print(`head          ${stats.head} (${stats.triangles} triangles, hair area ${stats.hairAreaCm2} cm² on ${stats.hairTriangles} triangles)`);
-  print(`strands       ${stats.strands}`);
+  if (style) print(`style         ${values.style} (${operations} operations)`);
+  print(`strands       ${stats.strands} (${stats.cutStrands} cut; mean length ${stats.meanLengthCm} cm, longest ${stats.maxLengthCm} cm)`);
   print(`key hairs     ${stats.keyHairs}`);
   print(`nodes         ${stats.nodes}`);
-  print(`nodes inside  ${stats.nodesInside} of ${stats.nodesChecked} above the roots (${round((100 * inside) / stats.nodesChecked, 3)}%, exact test)`);
+  print(`nodes inside  ${stats.nodesInside} of ${stats.nodesChecked} above the roots (${round((100 * stats.nodesInside) / stats.nodesChecked, 3)}%, exact test)`);
   print('stage times (ms)');
   for (const [k, v] of Object.entries(stats.ms)) print(`  ${k.padEnd(15)} ${v.toFixed(1).padStart(8)}`);
-}
-
-function round(x: number, digits: number): number {
-  const f = 10 ** digits;
-  return Math.round(x * f) / f;
 }

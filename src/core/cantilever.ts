@@ -6,6 +6,7 @@
  * and renormalised, which keeps every segment length exact.
  */
 import { length3 } from './vec3.ts';
+import { settleNode, type NodeConstraint } from './follow-the-leader.ts';
 
 export interface BeamParams {
   /** Strand length, cm. */
@@ -20,9 +21,6 @@ export interface BeamParams {
 
 /** Largest turn of one segment, radians: the model is a small-deflection one. */
 const MAX_TURN = 0.6;
-
-/** Called after each node is placed; may move node `index` of `out` (collision) and says whether it did. */
-export type NodeConstraint = (out: Float32Array, index: number) => boolean;
 
 /**
  * Writes the segments + 1 nodes of one strand into `out` starting at point
@@ -55,21 +53,18 @@ export function bendCantilever(
       nx *= y * s; ny *= y * s; nz *= y * s;
       ex = tx * d + nx; ey = ty * d + ny; ez = tz * d + nz;
     }
-    let inv = 1 / length3(ex, ey, ez);
+    const inv = 1 / length3(ex, ey, ez);
     tx = ex * inv; ty = ey * inv; tz = ez * inv;
     o += 3;
     out[o] = px + d * tx; out[o + 1] = py + d * ty; out[o + 2] = pz + d * tz;
-    // A moved node is pulled back to distance d from its parent, which keeps the
-    // segment length exact and carries the new direction on; alternating the two settles it within a few rounds.
-    for (let round = 0; constraint && round < 8 && constraint(out, first + i); round++) {
+    // Collision moves the node; it is pulled back to distance d from its parent,
+    // which keeps the segment length exact and carries the new direction on.
+    if (constraint) {
+      settleNode(out, first + i, d, constraint, tx, ty, tz);
       ex = out[o] - px; ey = out[o + 1] - py; ez = out[o + 2] - pz;
-      const len = length3(ex, ey, ez);
-      if (len < 1e-12) break;
-      inv = 1 / len;
-      tx = ex * inv; ty = ey * inv; tz = ez * inv;
-      out[o] = px + d * tx; out[o + 1] = py + d * ty; out[o + 2] = pz + d * tz;
+      tx = ex / d; ty = ey / d; tz = ez / d;
     }
-    px += d * tx; py += d * ty; pz += d * tz;
+    px = out[o]; py = out[o + 1]; pz = out[o + 2];
   }
   return out;
 }

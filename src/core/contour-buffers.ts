@@ -9,6 +9,9 @@
 import type { HeadMesh } from './head-mesh.ts';
 import { meshBounds } from './head-mesh.ts';
 
+/** Distance kept between hair and skin, cm. */
+export const SKIN_MARGIN = 0.05;
+
 export interface ContourBuffers {
   /** Cell size, cm. */
   cell: number;
@@ -25,6 +28,12 @@ export interface ContourBuffers {
   front: Float32Array;
   /** Min z over (x, y). */
   back: Float32Array;
+  /**
+   * One bit per cell (ix + nx (iy + ny iz)): set where some point of the cell may be
+   * inside all five bounds. Most hair nodes are far from the body, and this lets
+   * them leave after one lookup.
+   */
+  occupied: Uint32Array;
 }
 
 /** Builds the buffers with `resolution` cells along the body's longest side. */
@@ -42,6 +51,7 @@ export function buildContourBuffers(head: HeadMesh, resolution = 256): ContourBu
     right: new Float32Array(ny * nz).fill(-Infinity),
     front: new Float32Array(nx * ny).fill(-Infinity),
     back: new Float32Array(nx * ny).fill(Infinity),
+    occupied: new Uint32Array(Math.ceil(nx * ny * nz / 32)),
   };
   // Each buffer is a z-buffer of the mesh along one axis: (u, v) are the plane axes, w the depth axis.
   rasterize(head, buffers, 0, 2, 1, buffers.up, null);
@@ -53,7 +63,32 @@ export function buildContourBuffers(head: HeadMesh, resolution = 256): ContourBu
   dilate(buffers.left, ny, nz, -1);
   dilate(buffers.front, nx, ny, 1);
   dilate(buffers.back, nx, ny, -1);
+  markOccupied(buffers);
   return buffers;
+}
+
+/** Sets the bit of every cell that any of its points could be inside (the cell's whole extent is tested). */
+function markOccupied(buf: ContourBuffers): void {
+  const { cell, min, dims, occupied } = buf;
+  const [nx, ny, nz] = dims;
+  const h = cell / 2;
+  for (let iz = 0; iz < nz; iz++) {
+    const z = min[2] + iz * cell;
+    for (let iy = 0; iy < ny; iy++) {
+      const y = min[1] + iy * cell;
+      const kyz = iy + iz * ny;
+      const right = buf.right[kyz], left = buf.left[kyz];
+      if (!(right > left)) continue;
+      for (let ix = 0; ix < nx; ix++) {
+        const x = min[0] + ix * cell;
+        if (!(y - h < buf.up[ix + iz * nx] && x - h < right && x + h > left)) continue;
+        const kxy = ix + iy * nx;
+        if (!(z - h < buf.front[kxy] && z + h > buf.back[kxy])) continue;
+        const bit = ix + nx * (iy + ny * iz);
+        occupied[bit >>> 5] |= 1 << (bit & 31);
+      }
+    }
+  }
 }
 
 function rasterize(head: HeadMesh, buf: ContourBuffers, u: number, v: number, w: number, maxOut: Float32Array, minOut: Float32Array | null): void {
@@ -130,11 +165,13 @@ export function resolveCollisions(buf: ContourBuffers, points: Float32Array, fir
 
 /** Pushes point i of `points` out of the body; true when it was inside. */
 export function pushOut(buf: ContourBuffers, points: Float32Array, i: number, margin: number): boolean {
-  const { cell, min, dims } = buf;
-  const [nx, ny, nz] = dims;
+  const cell = buf.cell, min = buf.min, dims = buf.dims;
+  const nx = dims[0], ny = dims[1], nz = dims[2];
   const x = points[i * 3], y = points[i * 3 + 1], z = points[i * 3 + 2];
   const ix = Math.round((x - min[0]) / cell), iy = Math.round((y - min[1]) / cell), iz = Math.round((z - min[2]) / cell);
-  if (ix < 0 || iy < 0 || iz < 0 || ix >= nx || iy >= ny || iz >= nz) return false;
+  if (!(ix >= 0 && iy >= 0 && iz >= 0 && ix < nx && iy < ny && iz < nz)) return false;
+  const bit = ix + nx * (iy + ny * iz);
+  if ((buf.occupied[bit >>> 5] & (1 << (bit & 31))) === 0) return false;
   const up = buf.up[ix + iz * nx];
   const pu = up - y;
   if (!(pu > 0)) return false;

@@ -11,9 +11,9 @@ import { defaultGrowthDirections } from './growth-direction.ts';
 import type { GrowthMap } from './growth-map.ts';
 import { buildGrowthMap } from './growth-map.ts';
 import type { ContourBuffers } from './contour-buffers.ts';
-import { buildContourBuffers, pushOut } from './contour-buffers.ts';
+import { buildContourBuffers, pushOut, SKIN_MARGIN } from './contour-buffers.ts';
 import { bendCantilever } from './cantilever.ts';
-import { followKey } from './wisp.ts';
+import { regrowWisps } from './strand-regrowth.ts';
 import type { Cluster } from './cluster.ts';
 import type { ModelParams } from './params.ts';
 import { createRandom, deriveSeed } from './random.ts';
@@ -33,11 +33,13 @@ export interface HairModel {
   strands: Strands;
   /** One key hair per wisp. */
   keys: Strands;
-  /** Per strand: its pore in `growth`, wisp, region and target length (cm). */
+  /** Per strand: its pore in `growth`, wisp, region and grown length (cm). */
   pore: Uint32Array;
   wisp: Uint32Array;
   region: Uint8Array;
   length: Float32Array;
+  /** Per strand: the length the scissors left, cm (= length while uncut). */
+  cut: Float32Array;
   /** Strands of wisp w: wispOffsets[w] .. wispOffsets[w + 1] - 1. */
   wispOffsets: Uint32Array;
   clusters: Cluster[];
@@ -47,13 +49,10 @@ export interface HairModel {
 export interface StageTimes {
   growthMap: number;
   keyHairs: number;
-  wisps: number;
-  collision: number;
+  /** Strands following their key hairs, with their lengths and collision. */
+  strands: number;
   total: number;
 }
-
-/** Distance kept between hair and skin, cm. */
-export const SKIN_MARGIN = 0.05;
 
 export function prepareHead(head: HeadMesh, resolution: number, hairArea?: HairArea, directions?: GrowthDirections): PreparedHead {
   const area = hairArea ?? detectHairArea(head);
@@ -87,33 +86,22 @@ export function growHair(prepared: PreparedHead, params: ModelParams, now: () =>
   const t2 = now();
 
   const n = growth.poreCount;
-  const strands = Strands.uniform(n, nodes);
-  const sp = strands.positionsForWrite();
   const length = new Float32Array(n);
   const random = createRandom(deriveSeed(params.seed, 2));
   for (let w = 0; w < wispCount; w++) {
     const c = growth.wispOffsets[w];
-    for (let i = c; i < growth.wispOffsets[w + 1]; i++) {
-      const scale = i === c ? 1 : 1 - params.lengthVariation * random();
-      length[i] = params.length * scale;
-      followKey(sp, i * nodes, kp, w * nodes, nodes,
-        gp[i * 3] - gp[c * 3], gp[i * 3 + 1] - gp[c * 3 + 1], gp[i * 3 + 2] - gp[c * 3 + 2], scale, params);
-    }
+    for (let i = c; i < growth.wispOffsets[w + 1]; i++) length[i] = params.length * (i === c ? 1 : 1 - params.lengthVariation * random());
   }
-  const t3 = now();
-
-  // Strands leave their key hair's path, so they are checked again; roots stay on the scalp.
-  for (let i = 0; i < n; i++) {
-    for (let j = i * nodes + 1; j < (i + 1) * nodes; j++) pushOut(buffers, sp, j, SKIN_MARGIN);
-  }
-  const t4 = now();
-
   // Strands are grown in pore order, so strand i comes from pore i.
   const pore = new Uint32Array(n);
   for (let i = 0; i < n; i++) pore[i] = i;
   const model: HairModel = {
-    strands, keys, growth, length, clusters: [], pore,
+    strands: Strands.uniform(n, nodes), keys, growth, length, cut: length.slice(), clusters: [], pore,
     wisp: growth.wisp, region: growth.region, wispOffsets: growth.wispOffsets,
   };
-  return { model, times: { growthMap: t1 - t0, keyHairs: t2 - t1, wisps: t3 - t2, collision: t4 - t3, total: t4 - t0 } };
+  const all = new Uint32Array(wispCount);
+  for (let w = 0; w < wispCount; w++) all[w] = w;
+  regrowWisps(model, all, params, buffers);
+  const t3 = now();
+  return { model, times: { growthMap: t1 - t0, keyHairs: t2 - t1, strands: t3 - t2, total: t3 - t0 } };
 }

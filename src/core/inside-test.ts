@@ -45,14 +45,14 @@ export class InsideTest {
     return votes >= 2;
   }
 
-  /** Number of points (xyz triples) inside the mesh, skipping every `skipEvery`-th point from 0 (strand roots on the skin). */
-  countInside(points: Float32Array, skipEvery = 0): number {
+  /** Number of points (xyz triples) inside the mesh; with strand `offsets`, each strand's first point (its root, on the skin) is skipped. */
+  countInside(points: Float32Array, offsets?: Uint32Array): number {
     const grid = this.voxels();
     const { cell, nx, ny, nz } = grid;
     const b = this.bounds;
-    let n = 0;
+    let n = 0, strand = 0;
     for (let i = 0; i < points.length / 3; i++) {
-      if (skipEvery > 0 && i % skipEvery === 0) continue;
+      if (offsets && i === offsets[strand]) { strand++; continue; }
       const x = points[i * 3], y = points[i * 3 + 1], z = points[i * 3 + 2];
       const ix = Math.floor((x - b[0]) / cell), iy = Math.floor((y - b[1]) / cell), iz = Math.floor((z - b[2]) / cell);
       if (ix < 0 || iy < 0 || iz < 0 || ix >= nx || iy >= ny || iz >= nz) continue;

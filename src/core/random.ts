@@ -23,3 +23,16 @@ export function deriveSeed(seed: number, stage: number): number {
   h ^= h >>> 15;
   return h >>> 0;
 }
+
+/**
+ * A uniform number in [0, 1) from a seed and three integers, without a stream:
+ * the same arguments always give the same number, whatever else is drawn.
+ */
+export function hashUniform(seed: number, a: number, b: number, c: number): number {
+  let h = deriveSeed(seed, a);
+  h = Math.imul(h ^ (b >>> 0), 0x85ebca6b) ^ Math.imul((c >>> 0) + 0x632be5ab, 0xc2b2ae35);
+  h ^= h >>> 13;
+  h = Math.imul(h, 0x27d4eb2f);
+  h ^= h >>> 16;
+  return (h >>> 0) / 4294967296;
+}

@@ -25,7 +25,7 @@ describe('coif model', () => {
     expect(stats.nodes).toBe(stats.strands * 25);
     expect(stats.keyHairs).toBeGreaterThan(100);
     expect(stats.nodesInside / stats.nodesChecked).toBeLessThan(0.001);
-    for (const stage of ['head', 'contourBuffers', 'growthMap', 'keyHairs', 'wisps', 'collision', 'model']) expect(stats.ms[stage]).toBeGreaterThan(0);
+    for (const stage of ['head', 'contourBuffers', 'growthMap', 'keyHairs', 'strands', 'model']) expect(stats.ms[stage]).toBeGreaterThan(0);
     const again = JSON.parse((await coif('model', '--hairs', '5000', '--seed', '7', '--json')).stdout);
     expect(again.nodesInside).toBe(stats.nodesInside);
   });

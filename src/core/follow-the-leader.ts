@@ -1,0 +1,67 @@
+/**
+ * Follow-the-leader length constraint (as in Blender's curves sculpt brushes):
+ * each node is pulled to its rest distance from its parent, root first, so a
+ * tool may move nodes freely and the strand keeps every segment length. Points
+ * are flat xyz arrays in the head frame, cm.
+ */
+import { length3 } from './vec3.ts';
+
+/** May move node `index` of `out` (collision) and says whether it did. */
+export type NodeConstraint = (out: Float32Array, index: number) => boolean;
+
+/**
+ * Moves node `index` onto the sphere of radius `segment` around node `index - 1`,
+ * toward where it is now, then lets `constraint` push it (collision) and pulls it
+ * back to the sphere, a few rounds, so the segment length stays exact.
+ * (fx, fy, fz): direction used when the node sits on its parent.
+ */
+export function settleNode(
+  out: Float32Array, index: number, segment: number, constraint: NodeConstraint | undefined,
+  fx: number, fy: number, fz: number,
+): void {
+  const o = index * 3, q = o - 3;
+  const px = out[q], py = out[q + 1], pz = out[q + 2];
+  project(out, o, px, py, pz, segment, fx, fy, fz);
+  for (let round = 0; constraint && round < 8 && constraint(out, index); round++) {
+    project(out, o, px, py, pz, segment, fx, fy, fz);
+  }
+}
+
+function project(out: Float32Array, o: number, px: number, py: number, pz: number, segment: number, fx: number, fy: number, fz: number): void {
+  let ex = out[o] - px, ey = out[o + 1] - py, ez = out[o + 2] - pz;
+  let len = length3(ex, ey, ez);
+  if (len < 1e-9) { ex = fx; ey = fy; ez = fz; len = length3(ex, ey, ez) || 1; }
+  const s = segment / len;
+  out[o] = px + ex * s; out[o + 1] = py + ey * s; out[o + 2] = pz + ez * s;
+}
+
+/**
+ * Restores the segment lengths of the `count` nodes at point `first`, all equal
+ * to `segment` cm, from node `from` (>= 1) to the tip; the nodes before stay as they are.
+ */
+export function followTheLeader(
+  out: Float32Array, first: number, count: number, segment: number, constraint?: NodeConstraint, from = 1,
+): Float32Array {
+  const start = Math.max(1, from);
+  let o = (first + start - 1) * 3;
+  let px = out[o], py = out[o + 1], pz = out[o + 2];
+  // Direction of the parent segment, used when a node sits on its parent (hangs down at the root).
+  let fx = 0, fy = -1, fz = 0;
+  if (start > 1) { fx = px - out[o - 3]; fy = py - out[o - 2]; fz = pz - out[o - 1]; }
+  for (let j = start; j < count; j++) {
+    o += 3;
+    const ex = out[o] - px, ey = out[o + 1] - py, ez = out[o + 2] - pz;
+    const len = Math.sqrt(ex * ex + ey * ey + ez * ez);
+    if (len > 1e-9) {
+      const s = segment / len;
+      out[o] = px + ex * s; out[o + 1] = py + ey * s; out[o + 2] = pz + ez * s;
+    } else {
+      settleNode(out, first + j, segment, undefined, fx, fy, fz);
+    }
+    if (constraint && constraint(out, first + j)) settleNode(out, first + j, segment, constraint, fx, fy, fz);
+    const x = out[o], y = out[o + 1], z = out[o + 2];
+    fx = x - px; fy = y - py; fz = z - pz;
+    px = x; py = y; pz = z;
+  }
+  return out;
+}

@@ -1,0 +1,203 @@
+/**
+ * Reads a style document from outside: migrates older versions, then checks
+ * every field before anything is applied. The first bad field is reported by its
+ * JSON path ("operations[2].params.radius") and the reason.
+ */
+import { REGION_NAMES } from '../core/hair-area.ts';
+import { ParamError, resolveParams } from '../core/params.ts';
+import type { Vec3 } from '../core/growth-direction.ts';
+import type { ParamSpec, ToolName } from '../tools/tool-params.ts';
+import { TOOL_PARAMS } from '../tools/tool-params.ts';
+import type { SelectionSpec, RegionName } from '../tools/selection.ts';
+import type { ToolSample } from '../tools/tool-sample.ts';
+import { normalizeSample } from '../tools/tool-sample.ts';
+import type { Operation } from './operation.ts';
+import { OPERATION_TOOLS } from './operation.ts';
+import type { HeadReference, StyleDocument } from './style-document.ts';
+import { STYLE_FORMAT, STYLE_VERSION } from './style-document.ts';
+
+export class StyleError extends Error {
+  constructor(readonly path: string, readonly reason: string) {
+    super(path ? `${path}: ${reason}` : reason);
+    this.name = 'StyleError';
+  }
+}
+
+type Json = unknown;
+const isObject = (v: Json): v is Record<string, Json> => typeof v === 'object' && v !== null && !Array.isArray(v);
+const describe = (v: Json) => (v === undefined ? 'nothing' : JSON.stringify(v)?.slice(0, 40) ?? String(v));
+
+function object(v: Json, path: string): Record<string, Json> {
+  if (!isObject(v)) throw new StyleError(path, `must be an object (got ${describe(v)})`);
+  return v;
+}
+
+function onlyKeys(o: Record<string, Json>, path: string, allowed: readonly string[]): void {
+  for (const k of Object.keys(o)) if (!allowed.includes(k)) throw new StyleError(join(path, k), `unknown field (expected one of ${allowed.join(', ')})`);
+}
+
+const join = (path: string, key: string | number) => (typeof key === 'number' ? `${path}[${key}]` : path ? `${path}.${key}` : key);
+
+function finite(v: Json, path: string, min = -Infinity, max = Infinity): number {
+  if (typeof v !== 'number' || !Number.isFinite(v)) throw new StyleError(path, `must be a number (got ${describe(v)})`);
+  if (v < min || v > max) throw new StyleError(path, `must be between ${min} and ${max} (got ${v})`);
+  return v;
+}
+
+function boolean(v: Json, path: string, fallback: boolean): boolean {
+  if (v === undefined) return fallback;
+  if (typeof v !== 'boolean') throw new StyleError(path, `must be true or false (got ${describe(v)})`);
+  return v;
+}
+
+function string(v: Json, path: string): string {
+  if (typeof v !== 'string' || v.length === 0 || v.length > 200) throw new StyleError(path, `must be a name of 1 to 200 characters (got ${describe(v)})`);
+  return v;
+}
+
+function array(v: Json, path: string, min: number, max: number): Json[] {
+  if (!Array.isArray(v)) throw new StyleError(path, `must be a list (got ${describe(v)})`);
+  if (v.length < min || v.length > max) throw new StyleError(path, `must hold ${min === max ? min : `${min} to ${max}`} entries (got ${v.length})`);
+  return v;
+}
+
+/** Coordinates are kept to a box well around any head, cm. */
+const REACH = 1000;
+
+function vec3(v: Json, path: string): Vec3 {
+  const a = array(v, path, 3, 3);
+  return [finite(a[0], join(path, 0), -REACH, REACH), finite(a[1], join(path, 1), -REACH, REACH), finite(a[2], join(path, 2), -REACH, REACH)];
+}
+
+function sample(v: Json, path: string): ToolSample {
+  const a = array(v, path, 6, 6);
+  const n = a.map((x, i) => finite(x, join(path, i), -REACH, REACH));
+  if (!(Math.hypot(n[3], n[4], n[5]) > 1e-6)) throw new StyleError(path, 'the direction (entries 3 to 5) must not be zero');
+  return normalizeSample({ position: [n[0], n[1], n[2]], direction: [n[3], n[4], n[5]] });
+}
+
+function selection(v: Json, path: string): SelectionSpec | undefined {
+  if (v === undefined) return undefined;
+  const o = object(v, path);
+  onlyKeys(o, path, ['regions', 'spheres', 'set', 'invert']);
+  const out: SelectionSpec = {};
+  if (o.regions !== undefined) {
+    out.regions = array(o.regions, join(path, 'regions'), 1, REGION_NAMES.length).map((r, i) => {
+      if (!REGION_NAMES.includes(r as RegionName)) throw new StyleError(join(join(path, 'regions'), i), `unknown region ${describe(r)} (regions: ${REGION_NAMES.join(', ')})`);
+      return r as RegionName;
+    });
+  }
+  if (o.spheres !== undefined) {
+    out.spheres = array(o.spheres, join(path, 'spheres'), 1, 10_000).map((s, i) => {
+      const p = join(join(path, 'spheres'), i), so = object(s, p);
+      onlyKeys(so, p, ['centre', 'radius']);
+      return { centre: vec3(so.centre, join(p, 'centre')), radius: finite(so.radius, join(p, 'radius'), 0, REACH) };
+    });
+  }
+  if (o.set !== undefined) out.set = string(o.set, join(path, 'set'));
+  if (o.invert !== undefined) out.invert = boolean(o.invert, join(path, 'invert'), false);
+  return out;
+}
+
+function toolParams(tool: ToolName, v: Json, path: string): Record<string, number | string> {
+  const specs = TOOL_PARAMS[tool] as Record<string, ParamSpec>;
+  const o = v === undefined ? {} : object(v, path);
+  onlyKeys(o, path, Object.keys(specs));
+  const out: Record<string, number | string> = {};
+  for (const [name, spec] of Object.entries(specs)) {
+    const x = o[name], p = join(path, name);
+    if (x === undefined) { out[name] = spec.default; continue; }
+    if (spec.kind === 'choice') {
+      if (typeof x !== 'string' || !spec.values.includes(x)) throw new StyleError(p, `must be one of ${spec.values.join(', ')} (got ${describe(x)})`);
+      out[name] = x;
+    } else {
+      out[name] = finite(x, p, spec.min, spec.max);
+      if (spec.integer && !Number.isInteger(x)) throw new StyleError(p, `must be an integer (got ${x})`);
+    }
+  }
+  return out;
+}
+
+function operation(v: Json, path: string): Operation {
+  const o = object(v, path);
+  const tool = o.tool;
+  if (typeof tool !== 'string' || !(OPERATION_TOOLS as readonly string[]).includes(tool)) {
+    throw new StyleError(join(path, 'tool'), `unknown tool ${describe(tool)} (tools: ${OPERATION_TOOLS.join(', ')})`);
+  }
+  const t = tool as Operation['tool'];
+  switch (t) {
+    case 'lock':
+      onlyKeys(o, path, ['tool', 'selection', 'locked', 'symmetry']);
+      return { tool: t, selection: selection(o.selection, join(path, 'selection')), locked: boolean(o.locked, join(path, 'locked'), true), symmetry: boolean(o.symmetry, join(path, 'symmetry'), false) };
+    case 'set': {
+      onlyKeys(o, path, ['tool', 'name', 'selection', 'remove']);
+      const remove = boolean(o.remove, join(path, 'remove'), false);
+      return { tool: t, name: string(o.name, join(path, 'name')), selection: selection(o.selection, join(path, 'selection')), ...(remove ? { remove } : {}) };
+    }
+    case 'braid': {
+      onlyKeys(o, path, ['tool', 'params', 'clusters', 'symmetry']);
+      const clusters = array(o.clusters, join(path, 'clusters'), 3, 3).map((c, i) => selection(c, join(join(path, 'clusters'), i)) ?? {});
+      return { tool: t, params: toolParams(t, o.params, join(path, 'params')) as never, clusters: clusters as [SelectionSpec, SelectionSpec, SelectionSpec], symmetry: boolean(o.symmetry, join(path, 'symmetry'), false) };
+    }
+    default: {
+      onlyKeys(o, path, ['tool', 'params', 'path', 'selection', 'symmetry']);
+      const samples = array(o.path, join(path, 'path'), 1, 100_000).map((s, i) => sample(s, join(join(path, 'path'), i)));
+      return {
+        tool: t, params: toolParams(t, o.params, join(path, 'params')) as never, path: samples,
+        selection: selection(o.selection, join(path, 'selection')), symmetry: boolean(o.symmetry, join(path, 'symmetry'), false),
+      };
+    }
+  }
+}
+
+function headReference(v: Json, path: string): HeadReference {
+  const o = object(v, path);
+  onlyKeys(o, path, ['name', 'file', 'vertices', 'triangles']);
+  const out: HeadReference = {
+    name: string(o.name, join(path, 'name')),
+    vertices: finite(o.vertices, join(path, 'vertices'), 3, 1e8),
+    triangles: finite(o.triangles, join(path, 'triangles'), 1, 1e8),
+  };
+  if (o.file !== undefined) out.file = string(o.file, join(path, 'file'));
+  return out;
+}
+
+/** Migrations from each older version to the next; none yet, version 1 is the first. */
+const MIGRATIONS: Record<number, (doc: Record<string, Json>) => Record<string, Json>> = {};
+
+/** Checks a parsed document and returns it typed; throws StyleError naming the first bad field. */
+export function readStyleDocument(json: Json): StyleDocument {
+  let o = object(json, '');
+  if (o.format !== STYLE_FORMAT) throw new StyleError('format', `must be "${STYLE_FORMAT}": this is not a Coif style document (got ${describe(o.format)})`);
+  const version = o.version;
+  if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) throw new StyleError('version', `must be a whole number from 1 (got ${describe(version)})`);
+  if (version > STYLE_VERSION) throw new StyleError('version', `this document is version ${version}, newer than this Coif reads (up to ${STYLE_VERSION}); update Coif to open it`);
+  for (let v = version; v < STYLE_VERSION; v++) o = MIGRATIONS[v](o);
+  onlyKeys(o, '', ['format', 'version', 'head', 'params', 'operations']);
+  const head = headReference(o.head, 'head');
+  let params;
+  try {
+    params = resolveParams(object(o.params ?? {}, 'params'));
+  } catch (e) {
+    if (e instanceof ParamError) throw new StyleError(join('params', e.param), e.message);
+    throw e;
+  }
+  const operations = array(o.operations ?? [], 'operations', 0, 1_000_000).map((op, i) => operation(op, join('operations', i)));
+  return { head, params, operations };
+}
+
+/** Parses and checks document text; `file` names it in the error. */
+export function parseStyleDocument(text: string, file: string): StyleDocument {
+  let json: Json;
+  try {
+    json = JSON.parse(text);
+  } catch (e) {
+    throw new StyleError('', `${file}: not valid JSON (${(e as Error).message})`);
+  }
+  try {
+    return readStyleDocument(json);
+  } catch (e) {
+    if (e instanceof StyleError) throw new StyleError(e.path, `${e.reason} (in ${file})`);
+    throw e;
+  }
+}

@@ -1,0 +1,42 @@
+/**
+ * The style document (`*.coif.json`): the head it was made on, the modeling
+ * parameters and seed, and the ordered operations with every parameter and tool
+ * path. Replaying it on the same head gives the same hair, bit for bit. Tool
+ * samples are stored as [x, y, z, dx, dy, dz] (head frame, cm; unit direction).
+ */
+import type { ModelParams } from '../core/params.ts';
+import type { HeadMesh } from '../core/head-mesh.ts';
+import type { Operation } from './operation.ts';
+
+export const STYLE_FORMAT = 'coif-style';
+/** The version this build writes and the newest it reads. */
+export const STYLE_VERSION = 1;
+
+export interface HeadReference {
+  /** 'mannequin' for the built-in head, else the head file's name. */
+  name: string;
+  /** Path of the head file, relative to the document, when it came from one. */
+  file?: string;
+  /** Counts that tell a different head from the one the style was made on. */
+  vertices: number;
+  triangles: number;
+}
+
+export interface StyleDocument {
+  head: HeadReference;
+  params: ModelParams;
+  operations: Operation[];
+}
+
+export function headReference(head: HeadMesh, file?: string): HeadReference {
+  return { name: head.name, ...(file ? { file } : {}), vertices: head.positions.length / 3, triangles: head.indices.length / 3 };
+}
+
+/** The document as JSON text. */
+export function writeStyleDocument(doc: StyleDocument): string {
+  const operations = doc.operations.map((op) => {
+    if (!('path' in op)) return op;
+    return { ...op, path: op.path.map((s) => [...s.position, ...s.direction]) };
+  });
+  return JSON.stringify({ format: STYLE_FORMAT, version: STYLE_VERSION, head: doc.head, params: doc.params, operations }, null, 1) + '\n';
+}

@@ -1,0 +1,150 @@
+/**
+ * The styling engine: hair grown from parameters, the operations applied to it
+ * in order, and their undo history. The UI, the CLI and the tests all drive it
+ * through this API. Every operation is all or nothing: one that fails is rolled
+ * back before the error is passed on.
+ */
+import type { PreparedHead } from '../core/hair-model.ts';
+import { growHair } from '../core/hair-model.ts';
+import type { ModelParams } from '../core/params.ts';
+import type { Groom } from '../tools/groom.ts';
+import { beginRecord, createGroom, endRecord, swapRecord } from '../tools/groom.ts';
+import { Stroke, type StrokeSettings } from '../tools/stroke.ts';
+import type { ToolSample } from '../tools/tool-sample.ts';
+import { normalizeSample } from '../tools/tool-sample.ts';
+import type { Operation } from './operation.ts';
+import { applyOperation } from './operation.ts';
+import { History } from './history.ts';
+import type { HeadReference, StyleDocument } from './style-document.ts';
+import { StyleError } from './read-style.ts';
+
+export class StyleSession {
+  readonly history: History;
+  private readonly ops: Operation[] = [];
+  private live: LiveStroke | null = null;
+
+  private constructor(readonly prepared: PreparedHead, readonly head: HeadReference, readonly groom: Groom, historyLimit?: number) {
+    this.history = new History(historyLimit);
+  }
+
+  /** Grows fresh hair with `params` on the prepared head. */
+  static grow(prepared: PreparedHead, params: ModelParams, head: HeadReference, historyLimit?: number): StyleSession {
+    if (prepared.bufferResolution !== params.collisionResolution) {
+      throw new Error(`StyleSession: the head was prepared at collision resolution ${prepared.bufferResolution}, the parameters ask for ${params.collisionResolution}`);
+    }
+    const { model } = growHair(prepared, params);
+    return new StyleSession(prepared, head, createGroom(prepared, params, model), historyLimit);
+  }
+
+  /** Grows the document's hair and applies its operations; the head must be the one it names. */
+  static replay(prepared: PreparedHead, doc: StyleDocument, historyLimit?: number): StyleSession {
+    const h = prepared.head, vertices = h.positions.length / 3, triangles = h.indices.length / 3;
+    if (doc.head.vertices !== vertices || doc.head.triangles !== triangles) {
+      throw new StyleError('head', `the style was made on head "${doc.head.name}" (${doc.head.vertices} vertices, ${doc.head.triangles} triangles); this head "${h.name}" has ${vertices} vertices and ${triangles} triangles`);
+    }
+    const session = StyleSession.grow(prepared, doc.params, doc.head, historyLimit);
+    doc.operations.forEach((op, i) => {
+      try {
+        session.apply(op);
+      } catch (e) {
+        throw new StyleError(`operations[${i}]`, (e as Error).message);
+      }
+    });
+    return session;
+  }
+
+  get params(): ModelParams { return this.groom.params; }
+  get model() { return this.groom.model; }
+  get operations(): readonly Operation[] { return this.ops; }
+
+  document(): StyleDocument {
+    return { head: this.head, params: { ...this.params }, operations: [...this.ops] };
+  }
+
+  /** Applies one operation, all or nothing, as one undoable step. */
+  apply(operation: Operation): void {
+    this.assertIdle();
+    const op = 'path' in operation ? { ...operation, path: operation.path.map(normalizeSample) } : operation;
+    const record = beginRecord(this.groom);
+    try {
+      applyOperation(this.groom, op);
+    } catch (e) {
+      endRecord(this.groom);
+      swapRecord(this.groom, record);
+      throw e;
+    }
+    endRecord(this.groom);
+    this.ops.push(op);
+    this.history.push({ operation: op, record });
+  }
+
+  /** Starts a stroke that is applied sample by sample as the user drags the tool. */
+  beginStroke(settings: StrokeSettings): LiveStroke {
+    this.assertIdle();
+    beginRecord(this.groom);
+    const stroke = new Stroke(this.groom, settings);
+    this.live = new LiveStroke(stroke, (commit) => {
+      this.live = null;
+      const record = endRecord(this.groom);
+      if (!commit || stroke.samples.length === 0) { swapRecord(this.groom, record); return; }
+      const op = { tool: settings.tool, params: settings.params, path: [...stroke.samples], selection: settings.selection, symmetry: settings.symmetry } as Operation;
+      this.ops.push(op);
+      this.history.push({ operation: op, record });
+    });
+    return this.live;
+  }
+
+  undo(): boolean {
+    this.assertIdle();
+    const step = this.history.takeUndo();
+    if (!step) return false;
+    swapRecord(this.groom, step.record);
+    this.ops.pop();
+    return true;
+  }
+
+  redo(): boolean {
+    this.assertIdle();
+    const step = this.history.takeRedo();
+    if (!step) return false;
+    swapRecord(this.groom, step.record);
+    this.ops.push(step.operation);
+    return true;
+  }
+
+  /**
+   * The same groom on hair grown with other parameters (density, wisp size,
+   * length...): the operations are replayed, anchored to the scalp. The new
+   * session starts a fresh history.
+   */
+  withParams(params: ModelParams): StyleSession {
+    this.assertIdle();
+    return StyleSession.replay(this.prepared, { ...this.document(), params });
+  }
+
+  private assertIdle(): void {
+    if (this.live) throw new Error('StyleSession: a stroke is in progress; end or cancel it first');
+  }
+}
+
+/** A stroke in progress: each sample is applied at once; end() makes it one undoable step, cancel() rolls it back. */
+export class LiveStroke {
+  private done = false;
+
+  constructor(private readonly stroke: Stroke, private readonly finish: (commit: boolean) => void) {}
+
+  /** Applies the tool at the next sample; returns how many key hairs (strands, for scissors) changed. */
+  add(sample: ToolSample): number {
+    if (this.done) throw new Error('LiveStroke: the stroke has ended');
+    return this.stroke.add(normalizeSample(sample));
+  }
+
+  /** Ends the stroke as one step; a stroke with no samples leaves none. */
+  end(): void {
+    if (!this.done) { this.done = true; this.finish(true); }
+  }
+
+  cancel(): void {
+    if (!this.done) { this.done = true; this.finish(false); }
+  }
+}

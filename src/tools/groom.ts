@@ -1,0 +1,172 @@
+/**
+ * The hair being styled: the model plus what styling adds to it (locks, saved
+ * selection sets), and the bookkeeping that makes every change undoable. Tools
+ * change key hairs, cut lengths, locks and sets only through the functions here,
+ * which log the old values into the current EditRecord and mark the wisps whose
+ * strands must be regrown; `finishStep` regrows them.
+ */
+import type { PreparedHead, HairModel } from '../core/hair-model.ts';
+import type { ModelParams } from '../core/params.ts';
+import type { Cluster } from '../core/cluster.ts';
+import { regrowWisps, relayoutStrands } from '../core/strand-regrowth.ts';
+import { EditRecord } from './edit-record.ts';
+import type { SelectionSpec } from './selection.ts';
+
+export interface Groom {
+  prepared: PreparedHead;
+  params: ModelParams;
+  model: HairModel;
+  /** 1 per locked wisp: no tool changes it. */
+  locked: Uint8Array;
+  /** Saved selection sets by name. */
+  sets: Map<string, SelectionSpec>;
+  /** Per wisp: how far its strand roots lie from its key root, cm (never changes). */
+  wispRadius: Float32Array;
+  /** Where changes are logged; null while nothing records. */
+  record: EditRecord | null;
+  /** Internal: stamps that find first touches in O(1). */
+  recordStamp: Uint32Array;
+  cutStamp: Uint32Array;
+  lockStamp: Uint32Array;
+  recordId: number;
+  dirtyStamp: Uint32Array;
+  dirtyId: number;
+  dirty: number[];
+  cutChanged: boolean;
+}
+
+export function createGroom(prepared: PreparedHead, params: ModelParams, model: HairModel): Groom {
+  const wisps = model.wispOffsets.length - 1;
+  const wispRadius = new Float32Array(wisps);
+  const gp = model.growth.positions;
+  for (let w = 0; w < wisps; w++) {
+    const c = model.pore[model.wispOffsets[w]] * 3;
+    let r = 0;
+    for (let i = model.wispOffsets[w]; i < model.wispOffsets[w + 1]; i++) {
+      const p = model.pore[i] * 3;
+      r = Math.max(r, Math.hypot(gp[p] - gp[c], gp[p + 1] - gp[c + 1], gp[p + 2] - gp[c + 2]));
+    }
+    wispRadius[w] = r;
+  }
+  return {
+    prepared, params, model, locked: new Uint8Array(wisps), sets: new Map(), wispRadius, record: null,
+    recordStamp: new Uint32Array(wisps), cutStamp: new Uint32Array(model.length.length), lockStamp: new Uint32Array(wisps), recordId: 0, dirtyStamp: new Uint32Array(wisps), dirtyId: 1, dirty: [], cutChanged: false,
+  };
+}
+
+/** Starts logging changes into a new record. */
+export function beginRecord(groom: Groom): EditRecord {
+  groom.record = new EditRecord();
+  groom.recordId++;
+  return groom.record;
+}
+
+/** Stops logging; returns the record. */
+export function endRecord(groom: Groom): EditRecord {
+  const r = groom.record;
+  if (!r) throw new Error('endRecord: nothing is recording');
+  groom.record = null;
+  return r;
+}
+
+function markDirty(groom: Groom, w: number): void {
+  if (groom.dirtyStamp[w] !== groom.dirtyId) { groom.dirtyStamp[w] = groom.dirtyId; groom.dirty.push(w); }
+}
+
+/** Call before writing the key hair of wisp w: logs its nodes once per record and marks its strands for regrowth. */
+export function touchWisp(groom: Groom, w: number): void {
+  markDirty(groom, w);
+  const r = groom.record;
+  if (!r || groom.recordStamp[w] === groom.recordId) return;
+  groom.recordStamp[w] = groom.recordId;
+  const ko = groom.model.keys.offsets(), kp = groom.model.keys.positions();
+  const n = (ko[w + 1] - ko[w]) * 3, at = r.wisps.length * n;
+  if (r.keyNodes.length < at + n) {
+    const grown = new Float32Array(Math.max(at + n, r.keyNodes.length * 2));
+    grown.set(r.keyNodes);
+    r.keyNodes = grown;
+  }
+  r.keyNodes.set(kp.subarray(ko[w] * 3, ko[w + 1] * 3), at);
+  r.wisps.push(w);
+}
+
+/** Sets the kept length of strand i, cm. */
+export function setCut(groom: Groom, i: number, kept: number): void {
+  const model = groom.model;
+  if (model.cut[i] === kept) return;
+  if (groom.record && groom.cutStamp[i] !== groom.recordId) {
+    groom.cutStamp[i] = groom.recordId;
+    groom.record.cutStrands.push(i);
+    groom.record.cutValues.push(model.cut[i]);
+  }
+  model.cut[i] = kept;
+  groom.cutChanged = true;
+  markDirty(groom, model.wisp[i]);
+}
+
+export function setLocked(groom: Groom, w: number, locked: boolean): void {
+  const v = locked ? 1 : 0;
+  if (groom.locked[w] === v) return;
+  if (groom.record && groom.lockStamp[w] !== groom.recordId) {
+    groom.lockStamp[w] = groom.recordId;
+    groom.record.lockWisps.push(w);
+    groom.record.lockValues.push(groom.locked[w]);
+  }
+  groom.locked[w] = v;
+}
+
+export function setSelectionSet(groom: Groom, name: string, spec: SelectionSpec | undefined): void {
+  if (groom.record && !groom.record.sets.has(name)) groom.record.sets.set(name, groom.sets.get(name));
+  if (spec) groom.sets.set(name, spec); else groom.sets.delete(name);
+}
+
+export function setClusters(groom: Groom, clusters: Cluster[]): void {
+  if (groom.record && groom.record.clusters === null) groom.record.clusters = groom.model.clusters;
+  groom.model.clusters = clusters;
+}
+
+/** Regrows the strands of every wisp changed since the last call (after a new layout if cut lengths changed). */
+export function finishStep(groom: Groom): void {
+  const { model, params } = groom;
+  if (groom.cutChanged) {
+    for (const i of relayoutStrands(model, params.segments)) markDirty(groom, model.wisp[i]);
+    groom.cutChanged = false;
+  }
+  if (groom.dirty.length > 0) regrowWisps(model, groom.dirty, params, groom.prepared.buffers);
+  groom.dirty = [];
+  groom.dirtyId++;
+}
+
+/**
+ * Puts the values a record holds back into the model and the model's current
+ * values into the record, then regrows: applied once it undoes, applied again it redoes.
+ */
+export function swapRecord(groom: Groom, r: EditRecord): void {
+  const model = groom.model;
+  const ko = model.keys.offsets(), kp = model.keys.positionsForWrite();
+  let at = 0;
+  for (const w of r.wisps) {
+    const a = ko[w] * 3, n = ko[w + 1] * 3 - a;
+    for (let k = 0; k < n; k++) { const t = kp[a + k]; kp[a + k] = r.keyNodes[at + k]; r.keyNodes[at + k] = t; }
+    at += n;
+    markDirty(groom, w);
+  }
+  // Each value is logged once per record, so the order of the swaps does not matter.
+  for (let k = 0; k < r.cutStrands.length; k++) {
+    const i = r.cutStrands[k], t = model.cut[i];
+    model.cut[i] = r.cutValues[k]; r.cutValues[k] = t;
+    groom.cutChanged = true;
+    markDirty(groom, model.wisp[i]);
+  }
+  for (let k = 0; k < r.lockWisps.length; k++) {
+    const w = r.lockWisps[k], t = groom.locked[w];
+    groom.locked[w] = r.lockValues[k]; r.lockValues[k] = t;
+  }
+  for (const [name, spec] of r.sets) {
+    const now = groom.sets.get(name);
+    if (spec) groom.sets.set(name, spec); else groom.sets.delete(name);
+    r.sets.set(name, now);
+  }
+  if (r.clusters !== null) { const t = model.clusters; model.clusters = r.clusters; r.clusters = t; }
+  finishStep(groom);
+}

@@ -1,0 +1,110 @@
+/**
+ * A stroke: one tool dragged along a path, applied once per sample (Blender's
+ * brush steps). It holds what lasts the whole stroke: the wisps its selection
+ * allows (fixed at the start), the mirror passes, and the once-per-wisp marks.
+ * Each sample changes key hairs (or cut lengths) and regrows the strands it touched.
+ * The fields of a stroke and its mirror image are added up at the same node
+ * positions, so a symmetric stroke gives a symmetric result whatever the order.
+ */
+import type { Groom } from './groom.ts';
+import { finishStep } from './groom.ts';
+import type { SelectionSpec } from './selection.ts';
+import { mirrorSelection, selectedWisps } from './selection.ts';
+import type { ToolSample } from './tool-sample.ts';
+import { mirrorSample } from './tool-sample.ts';
+import type { StrokeStep } from './stroke-context.ts';
+import type { ToolName, ToolParams } from './tool-params.ts';
+import type { KeyField } from './key-field.ts';
+import { applyKeyField } from './key-field.ts';
+import { combField } from './comb.ts';
+import { scissorsStep } from './scissors.ts';
+import { curlerStep } from './curler.ts';
+import { dryerStepField } from './dryer.ts';
+import { circularBrushField } from './circular-brush.ts';
+import { fluffField } from './fluffing.ts';
+
+export type StrokeTool = Exclude<ToolName, 'braid'>;
+export const STROKE_TOOLS: readonly StrokeTool[] = ['comb', 'scissors', 'curler', 'dryer', 'brush', 'fluff'];
+
+/** A stroke tool with its parameters, the selection it may touch, and whether its mirror image (across x = 0) applies too. */
+export type StrokeSettings = {
+  [T in StrokeTool]: { tool: T; params: ToolParams<T>; selection?: SelectionSpec; symmetry: boolean }
+}[StrokeTool];
+
+interface Pass { wisps: Uint32Array; mask: Uint8Array; mirrored: boolean }
+
+export class Stroke {
+  readonly samples: ToolSample[] = [];
+  private readonly passes: Pass[];
+  private readonly once: Uint8Array;
+
+  /** Wisps of any pass, ascending. */
+  private readonly reach: Uint32Array;
+
+  constructor(private readonly groom: Groom, readonly settings: StrokeSettings) {
+    const wisps = groom.model.wispOffsets.length - 1;
+    const pass = (spec: SelectionSpec | undefined, mirrored: boolean): Pass => {
+      const list = selectedWisps(groom, spec), mask = new Uint8Array(wisps);
+      for (const w of list) mask[w] = 1;
+      return { wisps: list, mask, mirrored };
+    };
+    this.passes = [pass(settings.selection, false)];
+    if (settings.symmetry) this.passes.push(pass(mirrorSelection(groom, settings.selection), true));
+    const union = new Uint8Array(wisps);
+    for (const p of this.passes) for (const w of p.wisps) union[w] = 1;
+    const reach: number[] = [];
+    union.forEach((on, w) => { if (on) reach.push(w); });
+    this.reach = Uint32Array.from(reach);
+    this.once = new Uint8Array(wisps);
+  }
+
+  /** Applies the tool at the next sample; returns how many key hairs (strands, for scissors) it changed. */
+  add(sample: ToolSample): number {
+    const k = this.samples.length;
+    const previous = k > 0 ? this.samples[k - 1] : null;
+    this.samples.push(sample);
+    const steps = this.passes.map((pass): StrokeStep => ({
+      groom: this.groom, wisps: pass.wisps, step: k, once: this.once,
+      sample: pass.mirrored ? mirrorSample(sample) : sample,
+      previous: previous && (pass.mirrored ? mirrorSample(previous) : previous),
+      handedness: pass.mirrored ? -1 : 1,
+    }));
+    let changed = 0;
+    const p = this.settings.params;
+    switch (this.settings.tool) {
+      case 'scissors': for (const s of steps) changed += scissorsStep(s, p as ToolParams<'scissors'>); break;
+      case 'curler': for (const s of steps) changed += curlerStep(s, p as ToolParams<'curler'>); break;
+      default: changed = this.applyFields(steps.map((s) => fieldOf(s, this.settings)));
+    }
+    finishStep(this.groom);
+    return changed;
+  }
+
+  private applyFields(fields: (KeyField | null)[]): number {
+    if (fields.length === 1) return fields[0] ? applyKeyField(this.groom, this.passes[0].wisps, fields[0]) : 0;
+    const masks = this.passes.map((p) => p.mask);
+    const sum = new Float64Array(3);
+    return applyKeyField(this.groom, this.reach, (x, y, z, w, j, out) => {
+      let any = false;
+      out[0] = 0; out[1] = 0; out[2] = 0;
+      for (let k = 0; k < fields.length; k++) {
+        const f = fields[k];
+        if (!f || !masks[k][w] || !f(x, y, z, w, j, sum)) continue;
+        out[0] += sum[0]; out[1] += sum[1]; out[2] += sum[2];
+        any = true;
+      }
+      return any;
+    });
+  }
+}
+
+function fieldOf(s: StrokeStep, settings: StrokeSettings): KeyField | null {
+  const p = settings.params;
+  switch (settings.tool) {
+    case 'comb': return combField(s, p as ToolParams<'comb'>);
+    case 'dryer': return dryerStepField(s, p as ToolParams<'dryer'>);
+    case 'brush': return circularBrushField(s, p as ToolParams<'brush'>);
+    case 'fluff': return fluffField(s, p as ToolParams<'fluff'>);
+    case 'scissors': case 'curler': throw new Error(`${settings.tool} is not a field tool`);
+  }
+}
