@@ -164,4 +164,12 @@ renderer.setAnimationLoop(() => {
   loadHead,
   setCamera(x: number, y: number, z: number) { camera.position.set(x, y, z); controls.update(); invalidate(); },
   setParams(p: Partial<ModelParams>) { Object.assign(params, p); requestGrowth({ ...params }); },
+  /** Shows the hair of a style document (`*.coif.json` text) on the current head. */
+  loadStyle(name: string, text: string) {
+    running = nextId++;
+    busy = true;
+    lastError = '';
+    showStatus();
+    post({ type: 'style', id: running, name, text });
+  },
 };

@@ -8,6 +8,9 @@ import { hairAreaCm2 } from '../core/hair-area.ts';
 import { growHair, prepareHead, type PreparedHead } from '../core/hair-model.ts';
 import { resolveParams, type ModelParams } from '../core/params.ts';
 import { HeadFileError, parseHeadFile } from '../io/head-file.ts';
+import type { HairModel } from '../core/hair-model.ts';
+import { parseStyleDocument } from '../style/read-style.ts';
+import { StyleSession } from '../style/style-session.ts';
 import type { FromWorker, ToWorker } from './worker-protocol.ts';
 
 const scope = self as unknown as { postMessage(m: FromWorker, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToWorker>) => void) | null };
@@ -23,21 +26,36 @@ function setHead(p: PreparedHead): void {
   scope.postMessage({ type: 'head', name: head.name, positions: head.positions.slice(), normals: head.normals.slice(), indices: head.indices.slice(), hairAreaCm2: area });
 }
 
+function preparedFor(params: ModelParams): PreparedHead {
+  if (!prepared) throw new Error('no head loaded yet');
+  if (prepared.bufferResolution !== params.collisionResolution) {
+    prepared = prepareHead(prepared.head, params.collisionResolution, prepared.hairArea, prepared.directions);
+  }
+  return prepared;
+}
+
+function sendHair(id: number, model: HairModel, started: number): void {
+  const points = model.strands.positions(), offsets = model.strands.offsets();
+  scope.postMessage({ type: 'hair', id, points, offsets, keyHairs: model.keys.strandCount, ms: performance.now() - started }, [points.buffer, offsets.buffer]);
+}
+
 function grow(id: number, params: ModelParams): void {
   if (!prepared) return;
   const checked = resolveParams(params as unknown as Record<string, unknown>);
-  if (prepared.bufferResolution !== checked.collisionResolution) {
-    prepared = prepareHead(prepared.head, checked.collisionResolution, prepared.hairArea, prepared.directions);
-  }
   const t = performance.now();
-  const { model } = growHair(prepared, checked);
-  const points = model.strands.positions(), offsets = model.strands.offsets();
-  scope.postMessage({ type: 'hair', id, points, offsets, keyHairs: model.keys.strandCount, ms: performance.now() - t }, [points.buffer, offsets.buffer]);
+  sendHair(id, growHair(preparedFor(checked), checked).model, t);
+}
+
+/** Replays a style document on the current head (the one it was made on). */
+function replayStyle(id: number, name: string, text: string): void {
+  const doc = parseStyleDocument(text, name);
+  const t = performance.now();
+  sendHair(id, StyleSession.replay(preparedFor(doc.params), doc, { limit: 1, strandBudget: 0 }).model, t);
 }
 
 scope.onmessage = async (e) => {
   const msg = e.data;
-  const id = msg.type === 'grow' ? msg.id : 0;
+  const id = msg.type === 'grow' || msg.type === 'style' ? msg.id : 0;
   try {
     switch (msg.type) {
       case 'init':
@@ -58,6 +76,9 @@ scope.onmessage = async (e) => {
       }
       case 'grow':
         grow(msg.id, msg.params);
+        break;
+      case 'style':
+        replayStyle(msg.id, msg.name, msg.text);
         break;
     }
   } catch (err) {

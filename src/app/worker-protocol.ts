@@ -4,7 +4,8 @@ import type { ModelParams } from '../core/params.ts';
 export type ToWorker =
   | { type: 'init'; params: ModelParams }
   | { type: 'loadHead'; name: string; bytes: ArrayBuffer; params: ModelParams }
-  | { type: 'grow'; id: number; params: ModelParams };
+  | { type: 'grow'; id: number; params: ModelParams }
+  | { type: 'style'; id: number; name: string; text: string };
 
 export interface HeadMessage {
   type: 'head';

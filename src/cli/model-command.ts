@@ -55,7 +55,7 @@ export async function modelCommand(argv: string[], print: (line: string) => void
   let model, operations = 0;
   if (style) {
     const doc = { ...style.doc, params, head: values.head ? headReference(head) : style.doc.head };
-    model = time('model', () => StyleSession.replay(prepared, doc, 1).model);
+    model = time('model', () => StyleSession.replay(prepared, doc, { limit: 1, strandBudget: 0 }).model);
     operations = doc.operations.length;
   } else {
     const grown = growHair(prepared, params);

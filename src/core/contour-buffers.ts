@@ -13,8 +13,9 @@ import { meshBounds } from './head-mesh.ts';
 export const SKIN_MARGIN = 0.05;
 
 export interface ContourBuffers {
-  /** Cell size, cm. */
+  /** Cell size, cm, and its inverse. */
   cell: number;
+  inverseCell: number;
   /** Grid origin (cell centre 0) and cell counts along x, y, z. */
   min: [number, number, number];
   dims: [number, number, number];
@@ -45,7 +46,7 @@ export function buildContourBuffers(head: HeadMesh, resolution = 256): ContourBu
   const dims: [number, number, number] = [0, 1, 2].map((k) => Math.ceil((b[k + 3] - b[k]) / cell) + 5) as [number, number, number];
   const [nx, ny, nz] = dims;
   const buffers: ContourBuffers = {
-    cell, min, dims,
+    cell, inverseCell: 1 / cell, min, dims,
     up: new Float32Array(nx * nz).fill(-Infinity),
     left: new Float32Array(ny * nz).fill(Infinity),
     right: new Float32Array(ny * nz).fill(-Infinity),
@@ -165,10 +166,11 @@ export function resolveCollisions(buf: ContourBuffers, points: Float32Array, fir
 
 /** Pushes point i of `points` out of the body; true when it was inside. */
 export function pushOut(buf: ContourBuffers, points: Float32Array, i: number, margin: number): boolean {
-  const cell = buf.cell, min = buf.min, dims = buf.dims;
+  const inv = buf.inverseCell, min = buf.min, dims = buf.dims;
   const nx = dims[0], ny = dims[1], nz = dims[2];
   const x = points[i * 3], y = points[i * 3 + 1], z = points[i * 3 + 2];
-  const ix = Math.round((x - min[0]) / cell), iy = Math.round((y - min[1]) / cell), iz = Math.round((z - min[2]) / cell);
+  // Nearest cell; truncation maps points just below the grid to its empty border cells, which is the same answer.
+  const ix = ((x - min[0]) * inv + 0.5) | 0, iy = ((y - min[1]) * inv + 0.5) | 0, iz = ((z - min[2]) * inv + 0.5) | 0;
   if (!(ix >= 0 && iy >= 0 && iz >= 0 && ix < nx && iy < ny && iz < nz)) return false;
   const bit = ix + nx * (iy + ny * iz);
   if ((buf.occupied[bit >>> 5] & (1 << (bit & 31))) === 0) return false;

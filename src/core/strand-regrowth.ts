@@ -7,7 +7,7 @@
  */
 import type { HairModel } from './hair-model.ts';
 import type { ClumpParams } from './wisp.ts';
-import { followKey } from './wisp.ts';
+import { firstNodeFollowing, followKey } from './wisp.ts';
 import { followTheLeader } from './follow-the-leader.ts';
 import type { ContourBuffers } from './contour-buffers.ts';
 import { pushOut, SKIN_MARGIN } from './contour-buffers.ts';
@@ -27,35 +27,57 @@ export function keptPointCount(length: number, kept: number, segments: number): 
 }
 
 /**
- * Builds the strand layout that the cut lengths call for. Strands whose point
- * count is unchanged keep their points; the others are returned to be regrown.
+ * Builds the strand layout that the cut lengths call for, after the cut lengths
+ * of `candidates` changed. Strands whose point count is unchanged keep their
+ * points; the others are returned to be regrown. Points move within the array
+ * that holds them while it is large enough, so cutting and undoing cuts cost no new array.
  */
-export function relayoutStrands(model: HairModel, segments: number): Uint32Array {
+export function relayoutStrands(model: HairModel, segments: number, candidates: readonly number[]): Uint32Array {
   const old = model.strands, oldOff = old.offsets(), oldPts = old.positions();
   const n = old.strandCount;
-  const off = new Uint32Array(n + 1);
-  const changed: number[] = [];
-  for (let i = 0; i < n; i++) {
+  const counts = new Map<number, number>();
+  let shrinkOnly = true, growOnly = true;
+  for (const i of candidates) {
     const count = keptPointCount(model.length[i], model.cut[i], segments);
-    off[i + 1] = off[i] + count;
-    if (count !== oldOff[i + 1] - oldOff[i]) changed.push(i);
+    if (count === oldOff[i + 1] - oldOff[i]) continue;
+    counts.set(i, count);
+    if (count > oldOff[i + 1] - oldOff[i]) shrinkOnly = false; else growOnly = false;
   }
-  if (changed.length === 0) return new Uint32Array(0);
-  const pts = new Float32Array(off[n] * 3);
-  // Copy runs of unchanged strands in one call each.
+  if (counts.size === 0) return new Uint32Array(0);
+  const changed = Uint32Array.from(counts.keys()).sort();
+  const off = new Uint32Array(n + 1);
+  for (let i = 0; i < n; i++) off[i + 1] = off[i] + (counts.get(i) ?? oldOff[i + 1] - oldOff[i]);
+  const total = off[n] * 3;
+  // Cuts leave the array at its first size, so undoing them can move points back up in place.
+  const backing = new Float32Array(oldPts.buffer, oldPts.byteOffset, (oldPts.buffer.byteLength - oldPts.byteOffset) / 4);
+  const pts = shrinkOnly || growOnly && backing.length >= total ? backing : new Float32Array(total);
+  const runs: [number, number][] = [];
   let run = 0;
-  for (const i of [...changed, n]) {
-    if (i > run) pts.set(oldPts.subarray(oldOff[run] * 3, oldOff[i] * 3), off[run] * 3);
-    run = i + 1;
+  for (const i of [...changed, n]) { if (i > run) runs.push([run, i]); run = i + 1; }
+  if (pts !== backing) {
+    for (const [a, b] of runs) pts.set(oldPts.subarray(oldOff[a] * 3, oldOff[b] * 3), off[a] * 3);
+  } else if (shrinkOnly) {
+    // Runs move down, in order: none is overwritten before it has moved.
+    for (const [a, b] of runs) pts.copyWithin(off[a] * 3, oldOff[a] * 3, oldOff[b] * 3);
+  } else {
+    // Runs move up, last first.
+    for (let k = runs.length - 1; k >= 0; k--) pts.copyWithin(off[runs[k][0]] * 3, oldOff[runs[k][0]] * 3, oldOff[runs[k][1]] * 3);
   }
-  model.strands.replace(pts, off);
-  return Uint32Array.from(changed);
+  model.strands.replace(pts.length === total ? pts : pts.subarray(0, total), off);
+  return changed;
 }
 
 let scratch = new Float32Array(0);
 
-/** Regrows every strand of the given wisps from its key hair; the layout must match the cut lengths. */
-export function regrowWisps(model: HairModel, wisps: ArrayLike<number>, params: RegrowthParams, buffers: ContourBuffers): void {
+/**
+ * Regrows every strand of the given wisps from its key hair; the layout must
+ * match the cut lengths. With `grown` (the key hairs as they were when the
+ * strands were last regrown), only what follows the first changed key node is
+ * recomputed: earlier strand nodes would come out the same, bit for bit, since
+ * each node depends only on the nodes before it. `grown` is then brought up to
+ * date. A wisp whose `grown` root is NaN is regrown whole.
+ */
+export function regrowWisps(model: HairModel, wisps: ArrayLike<number>, params: RegrowthParams, buffers: ContourBuffers, grown?: Float32Array): void {
   const nodes = params.segments + 1;
   if (scratch.length < nodes * 3) scratch = new Float32Array(nodes * 3);
   const tmp = scratch;
@@ -67,17 +89,35 @@ export function regrowWisps(model: HairModel, wisps: ArrayLike<number>, params: 
   for (let k = 0; k < wisps.length; k++) {
     const w = wisps[k];
     const c = pore[wispOffsets[w]] * 3;
+    let changed = 0;
+    if (grown) {
+      const a = ko[w] * 3, n = nodes * 3;
+      while (changed < n && grown[a + changed] === kp[a + changed]) changed++;
+      changed = Math.floor(changed / 3);
+      if (changed === nodes) continue;
+      grown.set(kp.subarray(a, a + n), a);
+    }
     for (let i = wispOffsets[w]; i < wispOffsets[w + 1]; i++) {
-      const r = pore[i] * 3;
-      followKey(tmp, 0, kp, ko[w], nodes, gp[r] - gp[c], gp[r + 1] - gp[c + 1], gp[r + 2] - gp[c + 2], length[i] / params.length, params);
+      const r = pore[i] * 3, scale = length[i] / params.length, o = so[i] * 3;
+      const isCut = cut[i] < length[i];
       const segment = length[i] / params.segments;
-      followTheLeader(tmp, 0, nodes, segment, collide);
-      const count = so[i + 1] - so[i], o = so[i] * 3;
-      if (!(cut[i] < length[i])) { sp.set(tmp.subarray(0, nodes * 3), o); continue; }
+      const full = isCut ? Math.min(Math.floor(cut[i] / segment), params.segments - 1) : params.segments;
+      // Nodes before `from` stay; the tip of a cut strand comes from nodes full and full + 1.
+      const from = changed > 0 ? firstNodeFollowing(changed, nodes, scale) : 0;
+      if (from > full + (isCut ? 1 : 0)) continue;
+      const ox = gp[r] - gp[c], oy = gp[r + 1] - gp[c + 1], oz = gp[r + 2] - gp[c + 2];
+      if (!isCut) {
+        // Whole strands are regrown where they lie.
+        followKey(sp, so[i], kp, ko[w], nodes, ox, oy, oz, scale, params, from);
+        followTheLeader(sp, so[i], nodes, segment, collide, Math.max(1, from));
+        continue;
+      }
+      if (from > 0) tmp.set(sp.subarray(o, o + from * 3));
+      followKey(tmp, 0, kp, ko[w], nodes, ox, oy, oz, scale, params, from);
+      followTheLeader(tmp, 0, nodes, segment, collide, Math.max(1, from));
       // Cut: the full segments, then a last node exactly at the kept length.
-      const full = Math.min(Math.floor(cut[i] / segment), params.segments - 1);
-      sp.set(tmp.subarray(0, (full + 1) * 3), o);
-      if (count === full + 2) {
+      sp.set(tmp.subarray(from * 3, (full + 1) * 3), o + from * 3);
+      if (so[i + 1] - so[i] === full + 2) {
         const t = (cut[i] - full * segment) / segment, a = full * 3, e = o + (full + 1) * 3;
         sp[e] = tmp[a] + (tmp[a + 3] - tmp[a]) * t;
         sp[e + 1] = tmp[a + 1] + (tmp[a + 4] - tmp[a + 1]) * t;

@@ -13,12 +13,14 @@ export interface HistoryStep {
 }
 
 export const DEFAULT_HISTORY_LIMIT = 1000;
+/** Bytes of strand copies the history keeps; beyond it the oldest steps drop theirs and undo regrows them. */
+export const DEFAULT_STRAND_BUDGET = 256 * 2 ** 20;
 
 export class History {
   private readonly undoStack: HistoryStep[] = [];
   private readonly redoStack: HistoryStep[] = [];
 
-  constructor(readonly limit = DEFAULT_HISTORY_LIMIT) {
+  constructor(readonly limit = DEFAULT_HISTORY_LIMIT, readonly strandBudget = DEFAULT_STRAND_BUDGET) {
     if (!(limit >= 1)) throw new Error('History: the limit must be at least 1');
   }
 
@@ -26,6 +28,12 @@ export class History {
     this.undoStack.push(step);
     if (this.undoStack.length > this.limit) this.undoStack.shift();
     this.redoStack.length = 0;
+    let kept = 0;
+    for (const s of this.undoStack) kept += s.record.strandBytes;
+    for (let k = 0; kept > this.strandBudget && k < this.undoStack.length; k++) {
+      kept -= this.undoStack[k].record.strandBytes;
+      this.undoStack[k].record.dropStrands();
+    }
   }
 
   /** The step to undo, moved to the redo stack; undefined when there is none. */

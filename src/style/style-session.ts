@@ -18,31 +18,37 @@ import { History } from './history.ts';
 import type { HeadReference, StyleDocument } from './style-document.ts';
 import { StyleError } from './read-style.ts';
 
+/** How many steps the history keeps, and how many bytes of strand copies (see History). */
+export interface HistoryOptions {
+  limit?: number;
+  strandBudget?: number;
+}
+
 export class StyleSession {
   readonly history: History;
   private readonly ops: Operation[] = [];
   private live: LiveStroke | null = null;
 
-  private constructor(readonly prepared: PreparedHead, readonly head: HeadReference, readonly groom: Groom, historyLimit?: number) {
-    this.history = new History(historyLimit);
+  private constructor(readonly prepared: PreparedHead, readonly head: HeadReference, readonly groom: Groom, history: HistoryOptions) {
+    this.history = new History(history.limit, history.strandBudget);
   }
 
   /** Grows fresh hair with `params` on the prepared head. */
-  static grow(prepared: PreparedHead, params: ModelParams, head: HeadReference, historyLimit?: number): StyleSession {
+  static grow(prepared: PreparedHead, params: ModelParams, head: HeadReference, history: HistoryOptions = {}): StyleSession {
     if (prepared.bufferResolution !== params.collisionResolution) {
       throw new Error(`StyleSession: the head was prepared at collision resolution ${prepared.bufferResolution}, the parameters ask for ${params.collisionResolution}`);
     }
     const { model } = growHair(prepared, params);
-    return new StyleSession(prepared, head, createGroom(prepared, params, model), historyLimit);
+    return new StyleSession(prepared, head, createGroom(prepared, params, model), history);
   }
 
   /** Grows the document's hair and applies its operations; the head must be the one it names. */
-  static replay(prepared: PreparedHead, doc: StyleDocument, historyLimit?: number): StyleSession {
+  static replay(prepared: PreparedHead, doc: StyleDocument, history: HistoryOptions = {}): StyleSession {
     const h = prepared.head, vertices = h.positions.length / 3, triangles = h.indices.length / 3;
     if (doc.head.vertices !== vertices || doc.head.triangles !== triangles) {
       throw new StyleError('head', `the style was made on head "${doc.head.name}" (${doc.head.vertices} vertices, ${doc.head.triangles} triangles); this head "${h.name}" has ${vertices} vertices and ${triangles} triangles`);
     }
-    const session = StyleSession.grow(prepared, doc.params, doc.head, historyLimit);
+    const session = StyleSession.grow(prepared, doc.params, doc.head, history);
     doc.operations.forEach((op, i) => {
       try {
         session.apply(op);

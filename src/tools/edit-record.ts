@@ -1,9 +1,11 @@
 /**
  * What one operation changed, as the values before it (tldraw's reversible
  * diffs): the key hairs of the wisps it touched, cut lengths, locks, named
- * selection sets and braid clusters. Strands are not stored: they are regrown
- * from key hairs and cut lengths, which gives them back bit for bit. Swapping a
- * record with the model undoes it and turns it into the record that redoes it.
+ * selection sets and braid clusters. Strands are derived from key hairs and cut
+ * lengths, so regrowing them gives them back bit for bit; a record also keeps a
+ * copy of the touched wisps' strands, while the history's memory allows, so that
+ * undo is a copy instead of a regrowth. Swapping a record with the model undoes
+ * it and turns it into the record that redoes it.
  */
 import type { Cluster } from '../core/cluster.ts';
 import type { SelectionSpec } from './selection.ts';
@@ -12,6 +14,12 @@ export class EditRecord {
   /** Touched wisps, in the order first touched; their key nodes are in `keyNodes`. */
   readonly wisps: number[] = [];
   keyNodes: Float32Array = new Float32Array(64);
+  /**
+   * The points of the touched wisps' strands, in the same order; null once
+   * dropped (to save memory) or when cut lengths changed the strand layout.
+   */
+  strandPoints: Float32Array | null = new Float32Array(0);
+  strandLength = 0;
   /** Strands whose cut length changed, and those lengths. */
   readonly cutStrands: number[] = [];
   readonly cutValues: number[] = [];
@@ -25,7 +33,36 @@ export class EditRecord {
 
   /** Bytes this record holds, for the history's report. */
   get bytes(): number {
-    return this.wisps.length * 4 + this.keyNodes.byteLength + this.cutStrands.length * 16 + this.lockWisps.length * 16;
+    return this.wisps.length * 4 + this.keyNodes.byteLength + this.strandBytes + this.cutStrands.length * 16 + this.lockWisps.length * 16;
+  }
+
+  get strandBytes(): number {
+    return this.strandPoints ? this.strandPoints.byteLength : 0;
+  }
+
+  /** Appends points to the strand copy. */
+  keepStrands(points: Float32Array): void {
+    const kept = this.strandPoints;
+    if (!kept) return;
+    const end = this.strandLength + points.length;
+    if (kept.length < end) {
+      const grown = new Float32Array(Math.max(end, kept.length * 2));
+      grown.set(kept.subarray(0, this.strandLength));
+      this.strandPoints = grown;
+    }
+    this.strandPoints!.set(points, this.strandLength);
+    this.strandLength = end;
+  }
+
+  /** Forgets the strand copy: undo then regrows. */
+  dropStrands(): void {
+    this.strandPoints = null;
+    this.strandLength = 0;
+  }
+
+  /** Trims the strand copy's spare capacity once the record is complete. */
+  seal(): void {
+    if (this.strandPoints && this.strandPoints.length > this.strandLength) this.strandPoints = this.strandPoints.slice(0, this.strandLength);
   }
 
   get empty(): boolean {

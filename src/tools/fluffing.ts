@@ -23,8 +23,7 @@ export function noiseVector(seed: number, step: number, anchor: number, node: nu
 
 /** An integer naming a wisp by its root position (0.1 mm grid), not by its index. */
 function rootAnchor(x: number, y: number, z: number): number {
-  const q = (t: number) => Math.round(t * 100) | 0;
-  return Math.imul(q(x), 73856093) ^ Math.imul(q(y), 19349663) ^ Math.imul(q(z), 83492791);
+  return Math.imul(Math.round(x * 100) | 0, 73856093) ^ Math.imul(Math.round(y * 100) | 0, 19349663) ^ Math.imul(Math.round(z * 100) | 0, 83492791);
 }
 
 export function fluffField(s: StrokeStep, params: ToolParams<'fluff'>): KeyField {

@@ -22,6 +22,8 @@ export interface Groom {
   sets: Map<string, SelectionSpec>;
   /** Per wisp: how far its strand roots lie from its key root, cm (never changes). */
   wispRadius: Float32Array;
+  /** The key hairs as the strands were last regrown from them (a NaN root: regrow the wisp whole). */
+  grownKeys: Float32Array;
   /** Where changes are logged; null while nothing records. */
   record: EditRecord | null;
   /** Internal: stamps that find first touches in O(1). */
@@ -32,7 +34,8 @@ export interface Groom {
   dirtyStamp: Uint32Array;
   dirtyId: number;
   dirty: number[];
-  cutChanged: boolean;
+  /** Strands whose cut length changed since the last step. */
+  recut: number[];
 }
 
 export function createGroom(prepared: PreparedHead, params: ModelParams, model: HairModel): Groom {
@@ -50,7 +53,8 @@ export function createGroom(prepared: PreparedHead, params: ModelParams, model: 
   }
   return {
     prepared, params, model, locked: new Uint8Array(wisps), sets: new Map(), wispRadius, record: null,
-    recordStamp: new Uint32Array(wisps), cutStamp: new Uint32Array(model.length.length), lockStamp: new Uint32Array(wisps), recordId: 0, dirtyStamp: new Uint32Array(wisps), dirtyId: 1, dirty: [], cutChanged: false,
+    grownKeys: model.keys.positions().slice(),
+    recordStamp: new Uint32Array(wisps), cutStamp: new Uint32Array(model.length.length), lockStamp: new Uint32Array(wisps), recordId: 0, dirtyStamp: new Uint32Array(wisps), dirtyId: 1, dirty: [], recut: [],
   };
 }
 
@@ -66,11 +70,18 @@ export function endRecord(groom: Groom): EditRecord {
   const r = groom.record;
   if (!r) throw new Error('endRecord: nothing is recording');
   groom.record = null;
+  r.seal();
   return r;
 }
 
 function markDirty(groom: Groom, w: number): void {
   if (groom.dirtyStamp[w] !== groom.dirtyId) { groom.dirtyStamp[w] = groom.dirtyId; groom.dirty.push(w); }
+}
+
+/** Marks wisp w for a whole regrowth: its strands' cut or layout changed, not only its key hair. */
+function markRecut(groom: Groom, w: number): void {
+  groom.grownKeys[groom.model.keys.offsets()[w] * 3] = NaN;
+  markDirty(groom, w);
 }
 
 /** Call before writing the key hair of wisp w: logs its nodes once per record and marks its strands for regrowth. */
@@ -88,6 +99,8 @@ export function touchWisp(groom: Groom, w: number): void {
   }
   r.keyNodes.set(kp.subarray(ko[w] * 3, ko[w + 1] * 3), at);
   r.wisps.push(w);
+  const model = groom.model, so = model.strands.offsets();
+  r.keepStrands(model.strands.positions().subarray(so[model.wispOffsets[w]] * 3, so[model.wispOffsets[w + 1]] * 3));
 }
 
 /** Sets the kept length of strand i, cm. */
@@ -98,10 +111,12 @@ export function setCut(groom: Groom, i: number, kept: number): void {
     groom.cutStamp[i] = groom.recordId;
     groom.record.cutStrands.push(i);
     groom.record.cutValues.push(model.cut[i]);
+    // The strand layout changes, so copied strands no longer fit it.
+    groom.record.dropStrands();
   }
   model.cut[i] = kept;
-  groom.cutChanged = true;
-  markDirty(groom, model.wisp[i]);
+  groom.recut.push(i);
+  markRecut(groom, model.wisp[i]);
 }
 
 export function setLocked(groom: Groom, w: number, locked: boolean): void {
@@ -128,11 +143,11 @@ export function setClusters(groom: Groom, clusters: Cluster[]): void {
 /** Regrows the strands of every wisp changed since the last call (after a new layout if cut lengths changed). */
 export function finishStep(groom: Groom): void {
   const { model, params } = groom;
-  if (groom.cutChanged) {
-    for (const i of relayoutStrands(model, params.segments)) markDirty(groom, model.wisp[i]);
-    groom.cutChanged = false;
+  if (groom.recut.length > 0) {
+    for (const i of relayoutStrands(model, params.segments, groom.recut)) markRecut(groom, model.wisp[i]);
+    groom.recut = [];
   }
-  if (groom.dirty.length > 0) regrowWisps(model, groom.dirty, params, groom.prepared.buffers);
+  if (groom.dirty.length > 0) regrowWisps(model, groom.dirty, params, groom.prepared.buffers, groom.grownKeys);
   groom.dirty = [];
   groom.dirtyId++;
 }
@@ -144,19 +159,29 @@ export function finishStep(groom: Groom): void {
 export function swapRecord(groom: Groom, r: EditRecord): void {
   const model = groom.model;
   const ko = model.keys.offsets(), kp = model.keys.positionsForWrite();
-  let at = 0;
+  const copied = r.strandPoints !== null && r.cutStrands.length === 0 ? r.strandPoints : null;
+  const sp = model.strands.positionsForWrite(), so = model.strands.offsets();
+  let at = 0, atStrand = 0;
   for (const w of r.wisps) {
     const a = ko[w] * 3, n = ko[w + 1] * 3 - a;
-    for (let k = 0; k < n; k++) { const t = kp[a + k]; kp[a + k] = r.keyNodes[at + k]; r.keyNodes[at + k] = t; }
+    swapRange(kp, a, r.keyNodes, at, n);
     at += n;
-    markDirty(groom, w);
+    if (copied) {
+      // The copied strands come back with their key hair: nothing to regrow.
+      const b = so[model.wispOffsets[w]] * 3, m = so[model.wispOffsets[w + 1]] * 3 - b;
+      swapRange(sp, b, copied, atStrand, m);
+      atStrand += m;
+      groom.grownKeys.set(kp.subarray(a, a + n), a);
+    } else {
+      markDirty(groom, w);
+    }
   }
   // Each value is logged once per record, so the order of the swaps does not matter.
   for (let k = 0; k < r.cutStrands.length; k++) {
     const i = r.cutStrands[k], t = model.cut[i];
     model.cut[i] = r.cutValues[k]; r.cutValues[k] = t;
-    groom.cutChanged = true;
-    markDirty(groom, model.wisp[i]);
+    groom.recut.push(i);
+    markRecut(groom, model.wisp[i]);
   }
   for (let k = 0; k < r.lockWisps.length; k++) {
     const w = r.lockWisps[k], t = groom.locked[w];
@@ -169,4 +194,8 @@ export function swapRecord(groom: Groom, r: EditRecord): void {
   }
   if (r.clusters !== null) { const t = model.clusters; model.clusters = r.clusters; r.clusters = t; }
   finishStep(groom);
+}
+
+function swapRange(a: Float32Array, ai: number, b: Float32Array, bi: number, n: number): void {
+  for (let k = 0; k < n; k++) { const t = a[ai + k]; a[ai + k] = b[bi + k]; b[bi + k] = t; }
 }

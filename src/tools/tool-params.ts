@@ -26,8 +26,8 @@ export const TOOL_PARAMS = {
   },
   /** strength: kappa, the displacement 1 cm in front of the nozzle, falling with 1/d². */
   dryer: {
-    radius: radius(25), strength: { kind: 'number', min: 0, max: 100, default: 4, unit: 'cm³' }, falloff: falloff('smooth'),
-    cone: { kind: 'number', min: 1, max: 89, default: 25, unit: '°' },
+    radius: radius(20), strength: { kind: 'number', min: 0, max: 100, default: 4, unit: 'cm³' }, falloff: falloff('smooth'),
+    cone: { kind: 'number', min: 1, max: 89, default: 20, unit: '°' },
   },
   /** strength: kappa, the tangential displacement at 1 cm from the axis (kappa / r); core: the barrel radius. */
   brush: {

@@ -1,0 +1,96 @@
+/**
+ * Benchmark of the styling stage on the 144,360-strand mannequin model: the
+ * median time of one brush step (one tool application over 1 cm of stroke,
+ * including regrowing the strands it touched and collision) over 100 steps per
+ * tool, and the time to undo and redo. One JSON object per line with "case" and
+ * "ms" (the median). Run: npm run bench
+ */
+import { createMannequin } from '../src/core/mannequin.ts';
+import { hairAreaCm2 } from '../src/core/hair-area.ts';
+import { prepareHead } from '../src/core/hair-model.ts';
+import { resolveParams } from '../src/core/params.ts';
+import type { Vec3 } from '../src/core/growth-direction.ts';
+import { StyleSession } from '../src/style/style-session.ts';
+import { headReference } from '../src/style/style-document.ts';
+import { defaultToolParams } from '../src/tools/tool-params.ts';
+import type { StrokeSettings } from '../src/tools/stroke.ts';
+import type { ToolSample } from '../src/tools/tool-sample.ts';
+
+const STRANDS = 144_360, STEPS = Number(process.env.BENCH_STEPS ?? 100);
+const stats = (xs: number[]) => {
+  const s = [...xs].sort((a, b) => a - b);
+  const r = (x: number) => Math.round(x * 100) / 100;
+  return { ms: r(s[Math.floor(s.length / 2)]), min: r(s[0]), p90: r(s[Math.floor(s.length * 0.9)]), runs: s.length };
+};
+const emit = (o: Record<string, unknown>) => process.stdout.write(JSON.stringify(o) + '\n');
+
+const head = createMannequin();
+const prepared0 = prepareHead(head, 256);
+const params = resolveParams({ density: STRANDS / hairAreaCm2(head, prepared0.hairArea) });
+const session = StyleSession.grow(prepared0, params, headReference(head));
+const strands = session.model.strands.strandCount;
+
+/** Samples 1 cm apart on a loop around the head at height y, radius r (cm), the tool pointing `dir(angle)`. */
+function loop(y: number, r: number, count: number, dir: (a: number) => Vec3): ToolSample[] {
+  return Array.from({ length: count }, (_, k) => { const a = k / r; return { position: [r * Math.sin(a), y, r * Math.cos(a)], direction: dir(a) }; });
+}
+const up = (): Vec3 => [0, 1, 0];
+const inward = (a: number): Vec3 => [-Math.sin(a), 0, -Math.cos(a)];
+const outward = (a: number): Vec3 => [Math.sin(a), 0, Math.cos(a)];
+
+const tools: [StrokeSettings, ToolSample[]][] = [
+  [{ tool: 'comb', params: defaultToolParams('comb'), symmetry: false }, loop(-2, 11, STEPS + 1, up)],
+  [{ tool: 'scissors', params: defaultToolParams('scissors'), symmetry: false }, loop(-12, 11, STEPS + 1, up)],
+  [{ tool: 'curler', params: defaultToolParams('curler'), symmetry: false }, loop(-6, 11, STEPS + 1, outward)],
+  [{ tool: 'dryer', params: defaultToolParams('dryer'), symmetry: false }, loop(0, 25, STEPS + 1, inward)],
+  [{ tool: 'brush', params: defaultToolParams('brush'), symmetry: false }, loop(-4, 11, STEPS + 1, up)],
+  [{ tool: 'fluff', params: defaultToolParams('fluff'), symmetry: false }, loop(0, 11, STEPS + 1, up)],
+];
+
+// Warm-up: JIT every tool once on a short stroke, then put the hair back.
+for (const [settings, path] of tools) {
+  const s = session.beginStroke(settings);
+  for (const smp of path.slice(0, 6)) s.add(smp);
+  s.cancel();
+}
+
+for (const [settings, path] of tools) {
+  const stroke = session.beginStroke(settings);
+  stroke.add(path[0]);
+  const times: number[] = [];
+  let touched = 0;
+  for (const smp of path.slice(1)) {
+    const t = performance.now();
+    touched += stroke.add(smp);
+    times.push(performance.now() - t);
+  }
+  stroke.end();
+  emit({ case: `brush step ${settings.tool}`, ...stats(times), strands, changedPerStep: Math.round(touched / times.length) });
+  // Undo and redo the whole 100 cm stroke, a few times.
+  const undo: number[] = [], redo: number[] = [];
+  for (let r = 0; r < 5; r++) {
+    let t = performance.now(); session.undo(); undo.push(performance.now() - t);
+    t = performance.now(); session.redo(); redo.push(performance.now() - t);
+  }
+  emit({ case: `undo ${settings.tool} stroke of ${STEPS} cm`, ...stats(undo), strands });
+  emit({ case: `redo ${settings.tool} stroke of ${STEPS} cm`, ...stats(redo), strands });
+}
+
+// Undo of single steps: one-step operations, then undone one by one.
+const stepTimes: number[] = [];
+const comb = { tool: 'comb' as const, params: defaultToolParams('comb'), symmetry: false };
+const path = loop(-2, 11, 41, up);
+for (let k = 0; k + 1 < path.length; k++) session.apply({ ...comb, path: [path[k], path[k + 1]] });
+for (let k = 0; k + 1 < path.length; k++) { const t = performance.now(); session.undo(); stepTimes.push(performance.now() - t); }
+emit({ case: 'undo one comb step', ...stats(stepTimes), strands });
+
+const braidTimes: number[] = [], braidUndo: number[] = [];
+for (let r = 0; r < 5; r++) {
+  let t = performance.now();
+  session.apply({ tool: 'braid', params: defaultToolParams('braid'), clusters: [{ regions: ['back left'] }, { regions: ['nape'] }, { regions: ['back right'] }], symmetry: false });
+  braidTimes.push(performance.now() - t);
+  t = performance.now(); session.undo(); braidUndo.push(performance.now() - t);
+}
+emit({ case: 'braid (back left, nape, back right)', ...stats(braidTimes), strands });
+emit({ case: 'undo braid', ...stats(braidUndo), strands });
+emit({ case: 'history memory', ms: 0, steps: session.history.undoCount + session.history.redoCount, bytes: session.history.bytes });

@@ -1,0 +1,73 @@
+import { describe, expect, it } from 'vitest';
+import { parseStyleDocument, readStyleDocument, StyleError } from '../../src/style/read-style.ts';
+import { STYLE_VERSION, writeStyleDocument } from '../../src/style/style-document.ts';
+import { DEFAULT_PARAMS } from '../../src/core/params.ts';
+
+const valid = () => ({
+  format: 'coif-style', version: 1,
+  head: { name: 'mannequin', vertices: 18000, triangles: 36000 },
+  params: { ...DEFAULT_PARAMS },
+  operations: [
+    { tool: 'comb', params: { radius: 2 }, path: [[0, 1, 2, 0, 0, 1], [0, 0, 2, 0, 0, 2]], symmetry: true },
+    { tool: 'braid', clusters: [{ regions: ['back left'] }, { regions: ['nape'] }, { spheres: [{ centre: [-3, 0, -9], radius: 2 }] }] },
+    { tool: 'set', name: 'fringe', selection: { regions: ['fringe left', 'fringe right'] } },
+    { tool: 'lock', selection: { set: 'fringe', invert: true } },
+  ],
+});
+
+/** The error a change to a valid document gives. */
+function errorOf(change: (d: ReturnType<typeof valid> & Record<string, unknown>) => void): StyleError {
+  const d = valid() as ReturnType<typeof valid> & Record<string, unknown>;
+  change(d);
+  try {
+    readStyleDocument(JSON.parse(JSON.stringify(d)));
+  } catch (e) {
+    expect(e).toBeInstanceOf(StyleError);
+    return e as StyleError;
+  }
+  throw new Error('expected the document to be refused');
+}
+
+describe('reading style documents', () => {
+  it('reads a valid document, fills defaults, normalises directions, and writes it back the same', () => {
+    const doc = readStyleDocument(valid());
+    const comb = doc.operations[0];
+    expect(comb.tool).toBe('comb');
+    if (comb.tool !== 'comb') return;
+    expect(comb.params).toEqual({ radius: 2, strength: 0.8, falloff: 'smooth' });
+    expect(comb.path[1].direction).toEqual([0, 0, 1]);
+    const again = readStyleDocument(JSON.parse(writeStyleDocument(doc)));
+    expect(again).toEqual(doc);
+  });
+
+  it('names the JSON path of the first bad field and why', () => {
+    const cases: [(d: ReturnType<typeof valid> & Record<string, unknown>) => void, string, RegExp][] = [
+      [(d) => { (d.operations[0].params as Record<string, unknown>).radius = 'big'; }, 'operations[0].params.radius', /must be a number \(got "big"\)/],
+      [(d) => { (d.operations[0].params as Record<string, unknown>).radius = 500; }, 'operations[0].params.radius', /between 0.1 and 100/],
+      [(d) => { (d.operations[0].params as Record<string, unknown>).bristles = 3; }, 'operations[0].params.bristles', /unknown field/],
+      [(d) => { (d.operations[0].path as unknown[])[1] = [0, 0, 0, 0, 0, 0]; }, 'operations[0].path[1]', /direction .* must not be zero/],
+      [(d) => { (d.operations[0].path as unknown[])[0] = [0, 1, 2]; }, 'operations[0].path[0]', /must hold 6 entries/],
+      [(d) => { (d.operations[1] as Record<string, unknown>).clusters = [{}, {}]; }, 'operations[1].clusters', /must hold 3 entries/],
+      [(d) => { (d.operations[1].clusters as Record<string, unknown>[])[0] = { regions: ['fringe middle'] }; }, 'operations[1].clusters[0].regions[0]', /unknown region "fringe middle"/],
+      [(d) => { (d.operations[3] as Record<string, unknown>).locked = 'yes'; }, 'operations[3].locked', /true or false/],
+      [(d) => { d.operations[2] = { tool: 'perm' } as never; }, 'operations[2].tool', /unknown tool "perm" \(tools: comb, scissors/],
+      [(d) => { (d.params as Record<string, unknown>).density = -4; }, 'params.density', /density must be between 1 and 1000/],
+      [(d) => { d.head = { name: 'x' } as never; }, 'head.vertices', /must be a number/],
+      [(d) => { d.format = 'blender'; }, 'format', /not a Coif style document/],
+      [(d) => { d.extra = 1; }, 'extra', /unknown field/],
+    ];
+    for (const [change, path, reason] of cases) {
+      const e = errorOf(change);
+      expect(e.path).toBe(path);
+      expect(e.message).toMatch(reason);
+      expect(e.message.startsWith(path + ': ')).toBe(true);
+    }
+  });
+
+  it('refuses a newer version with a clear message, and text that is not JSON', () => {
+    const e = errorOf((d) => { d.version = STYLE_VERSION + 1; });
+    expect(e.message).toMatch(/version 2, newer than this Coif reads \(up to 1\); update Coif/);
+    expect(() => parseStyleDocument('{"format": "coif-style",', 'broken.coif.json')).toThrow(/broken.coif.json: not valid JSON/);
+    expect(() => parseStyleDocument('{"format": "coif-style", "version": 1, "head": 3}', 'h.coif.json')).toThrow(/^head: must be an object \(got 3\) \(in h.coif.json\)$/);
+  });
+});
