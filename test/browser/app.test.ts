@@ -95,6 +95,29 @@ describe('the viewer', () => {
     await waitForHair(page);
   });
 
+  it('shows the hair of a style document, and refuses a broken one naming the field', async () => {
+    const loadStyle = (name: string, text: string) => page.evaluate(([n, t]) => (window as unknown as { coif: { loadStyle(n: string, t: string): void } }).coif.loadStyle(n, t), [name, text]);
+    const plain = await page.locator('#viewport canvas').screenshot();
+    const text = readFileSync('examples/braid.coif.json', 'utf8');
+    const doc = JSON.parse(text);
+    await loadStyle('braid.coif.json', text);
+    await waitForHair(page);
+    const s = await state(page);
+    expect(s.error).toBe('');
+    expect(s.strands).toBeGreaterThan(70_000);
+    // 42 segments a strand, fewer where the scissors cut.
+    expect(s.nodes).toBeLessThan(s.strands * (doc.params.segments + 1) * 0.95);
+    const styled = await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer-style.png` });
+    expect(countDifferent(plain, styled)).toBeGreaterThan(10_000);
+    doc.operations[1].params.strength = 7;
+    await loadStyle('bad.coif.json', JSON.stringify(doc));
+    await page.waitForFunction(() => document.getElementById('message')!.textContent !== '', undefined, { timeout: 30_000 });
+    expect(await page.textContent('#message')).toBe('operations[1].params.strength: must be between 0 and 1 (got 7) (in bad.coif.json)');
+    expect((await state(page)).nodes).toBe(s.nodes);
+    await page.evaluate(() => (window as unknown as { coif: { setParams(p: object): void } }).coif.setParams({}));
+    await waitForHair(page);
+  });
+
   it('refuses a broken head file with a message naming it, and keeps the head it had', async () => {
     await page.setInputFiles('#head-file', { name: 'broken.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from('glTF this is not a real file') });
     await page.waitForFunction(() => document.getElementById('message')!.textContent !== '', undefined, { timeout: 30_000 });
