@@ -1,24 +1,12 @@
-import { execFile } from 'node:child_process';
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { promisify } from 'node:util';
 import { describe, expect, it } from 'vitest';
+import { coif, fails } from './run-coif.ts';
 import { createMannequin } from '../../src/core/mannequin.ts';
 import { resolveParams } from '../../src/core/params.ts';
 import { headReference, writeStyleDocument } from '../../src/style/style-document.ts';
 import { defaultToolParams } from '../../src/tools/tool-params.ts';
-
-const run = promisify(execFile);
-const coif = (...args: string[]) => run(process.execPath, ['bin/coif.mjs', ...args], { maxBuffer: 1 << 24 });
-async function fails(...args: string[]): Promise<{ code: number; stderr: string }> {
-  try {
-    await coif(...args);
-  } catch (e) {
-    return e as { code: number; stderr: string };
-  }
-  throw new Error('expected the command to fail');
-}
 
 const dir = mkdtempSync(join(tmpdir(), 'coif-apply-'));
 const file = (name: string, text: string) => { const p = join(dir, name); writeFileSync(p, text); return p; };

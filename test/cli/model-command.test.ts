@@ -1,20 +1,6 @@
-import { execFile } from 'node:child_process';
-import { promisify } from 'node:util';
 import { describe, expect, it } from 'vitest';
+import { coif, fails } from './run-coif.ts';
 import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
-
-const run = promisify(execFile);
-const coif = (...args: string[]) => run(process.execPath, ['bin/coif.mjs', ...args], { maxBuffer: 1 << 24 });
-
-async function fails(...args: string[]): Promise<{ code: number; stderr: string }> {
-  try {
-    await coif(...args);
-  } catch (e) {
-    const err = e as { code: number; stderr: string };
-    return { code: err.code, stderr: err.stderr };
-  }
-  throw new Error('expected the command to fail');
-}
 
 describe('coif model', () => {
   it('grows hair on the mannequin and prints its statistics as JSON', async () => {

@@ -1,0 +1,18 @@
+/** Runs the real `coif` command in a child process. */
+import { execFile } from 'node:child_process';
+import { promisify } from 'node:util';
+
+const run = promisify(execFile);
+
+export const coif = (...args: string[]) => run(process.execPath, ['bin/coif.mjs', ...args], { maxBuffer: 1 << 24 });
+
+/** The exit code and stderr of a run that must fail. */
+export async function fails(...args: string[]): Promise<{ code: number; stderr: string }> {
+  try {
+    await coif(...args);
+  } catch (e) {
+    const err = e as { code: number; stderr: string };
+    return { code: err.code, stderr: err.stderr };
+  }
+  throw new Error('expected the command to fail');
+}
