@@ -71,7 +71,7 @@ export class StyleSession {
   apply(operation: Operation): void {
     this.assertIdle();
     const op = 'path' in operation ? { ...operation, path: operation.path.map(normalizeSample) } : operation;
-    const record = beginRecord(this.groom);
+    const record = beginRecord(this.groom, this.history.strandBudget > 0);
     try {
       applyOperation(this.groom, op);
     } catch (e) {
@@ -87,7 +87,7 @@ export class StyleSession {
   /** Starts a stroke that is applied sample by sample as the user drags the tool. */
   beginStroke(settings: StrokeSettings): LiveStroke {
     this.assertIdle();
-    beginRecord(this.groom);
+    beginRecord(this.groom, this.history.strandBudget > 0);
     const stroke = new Stroke(this.groom, settings);
     this.live = new LiveStroke(stroke, (commit) => {
       this.live = null;

@@ -58,9 +58,10 @@ export function createGroom(prepared: PreparedHead, params: ModelParams, model: 
   };
 }
 
-/** Starts logging changes into a new record. */
-export function beginRecord(groom: Groom): EditRecord {
+/** Starts logging changes into a new record; `copyStrands` false: keep no strand copies (undo will regrow). */
+export function beginRecord(groom: Groom, copyStrands = true): EditRecord {
   groom.record = new EditRecord();
+  if (!copyStrands) groom.record.dropStrands();
   groom.recordId++;
   return groom.record;
 }

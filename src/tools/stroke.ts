@@ -74,6 +74,15 @@ export class Stroke {
     switch (this.settings.tool) {
       case 'scissors': for (const s of steps) changed += scissorsStep(s, p as ToolParams<'scissors'>); break;
       case 'curler': for (const s of steps) changed += curlerStep(s, p as ToolParams<'curler'>); break;
+      case 'comb': {
+        // A comb drags only the hair it passes: a long move is combed in pieces of at most COMB_PIECE cm.
+        const d = previous ? Math.hypot(...sample.position.map((v, i) => v - previous.position[i])) : 0;
+        const pieces = Math.max(1, Math.ceil(d / COMB_PIECE - 1e-9));
+        for (let k = 1; k <= pieces; k++) {
+          changed += this.applyFields(steps.map((s) => fieldOf(pieces === 1 ? s : piece(s, (k - 1) / pieces, k / pieces), this.settings)));
+        }
+        break;
+      }
       default: changed = this.applyFields(steps.map((s) => fieldOf(s, this.settings)));
     }
     finishStep(this.groom);
@@ -96,6 +105,16 @@ export class Stroke {
       return any;
     });
   }
+}
+
+/** Longest piece of a comb's move applied at once, cm. */
+export const COMB_PIECE = 1;
+
+/** The part of a step's move from fraction a to b of the way. */
+function piece(s: StrokeStep, a: number, b: number): StrokeStep {
+  const from = s.previous!, to = s.sample;
+  const at = (t: number): ToolSample => ({ position: from.position.map((v, i) => v + (to.position[i] - v) * t) as ToolSample['position'], direction: to.direction });
+  return { ...s, previous: at(a), sample: at(b) };
 }
 
 function fieldOf(s: StrokeStep, settings: StrokeSettings): KeyField | null {

@@ -73,6 +73,22 @@ describe('comb', () => {
     for (let i = 0; i < g.model.strands.strandCount; i++) expect(g.model.strands.strandLength(i)).toBeCloseTo(20, 3);
   });
 
+  it('combs the same whether the stroke is sampled every centimetre or seldom', () => {
+    const from: Vec3 = [X - 3, -6, -5], to: Vec3 = [X + 3, -8, 4];
+    const length = Math.hypot(6, 2, 9);
+    const comb = (samples: number) => {
+      const g = straightGroom(row(7), { perWisp: 2 });
+      const stroke = new Stroke(g, { tool: 'comb', params: { ...defaultToolParams('comb'), radius: 2 }, symmetry: false });
+      for (let k = 0; k <= samples; k++) stroke.add(sample(from.map((v, i) => v + (to[i] - v) * k / samples) as Vec3));
+      return g.model.strands.positions();
+    };
+    // 11 samples 1 cm apart; then only the two ends, which the comb splits into the same 1 cm pieces.
+    expect(length).toBe(11);
+    const dense = comb(11), sparse = comb(1);
+    expect(firstDifference(dense, sparse)).toBe(-1);
+    expect(firstDifference(dense, straightGroom(row(7), { perWisp: 2 }).model.strands.positions())).toBeGreaterThanOrEqual(0);
+  });
+
   it('keeps roots on the scalp and nodes out of the head on real hair', () => {
     const g = headGroom();
     const roots = Array.from({ length: g.model.strands.strandCount }, (_, i) => g.model.strands.offsets()[i]);
