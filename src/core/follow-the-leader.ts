@@ -5,6 +5,8 @@
  * are flat xyz arrays in the head frame, cm.
  */
 import { length3 } from './vec3.ts';
+import type { ContourBuffers } from './contour-buffers.ts';
+import { pushOut, SKIN_MARGIN } from './contour-buffers.ts';
 
 /** May move node `index` of `out` (collision) and says whether it did. */
 export type NodeConstraint = (out: Float32Array, index: number) => boolean;
@@ -35,12 +37,21 @@ function project(out: Float32Array, o: number, px: number, py: number, pz: numbe
   out[o] = px + ex * s; out[o + 1] = py + ey * s; out[o + 2] = pz + ez * s;
 }
 
+/** Pushes a node out of the body held by `buffers`, to SKIN_MARGIN beyond the skin. */
+export function collisionWith(buffers: ContourBuffers): NodeConstraint {
+  let c = constraints.get(buffers);
+  if (!c) { c = (out, i) => pushOut(buffers, out, i, SKIN_MARGIN); constraints.set(buffers, c); }
+  return c;
+}
+const constraints = new WeakMap<ContourBuffers, NodeConstraint>();
+
 /**
  * Restores the segment lengths of the `count` nodes at point `first`, all equal
- * to `segment` cm, from node `from` (>= 1) to the tip; the nodes before stay as they are.
+ * to `segment` cm, from node `from` (>= 1) to the tip, keeping nodes out of the
+ * body in `buffers` (if given); the nodes before `from` stay as they are.
  */
 export function followTheLeader(
-  out: Float32Array, first: number, count: number, segment: number, constraint?: NodeConstraint, from = 1,
+  out: Float32Array, first: number, count: number, segment: number, buffers?: ContourBuffers, from = 1,
 ): Float32Array {
   const start = Math.max(1, from);
   let o = (first + start - 1) * 3;
@@ -58,7 +69,8 @@ export function followTheLeader(
     } else {
       settleNode(out, first + j, segment, undefined, fx, fy, fz);
     }
-    if (constraint && constraint(out, first + j)) settleNode(out, first + j, segment, constraint, fx, fy, fz);
+    // pushOut is called directly (not through a closure) on this hot path; only the rare hit settles.
+    if (buffers && pushOut(buffers, out, first + j, SKIN_MARGIN)) settleNode(out, first + j, segment, collisionWith(buffers), fx, fy, fz);
     const x = out[o], y = out[o + 1], z = out[o + 2];
     fx = x - px; fy = y - py; fz = z - pz;
     px = x; py = y; pz = z;

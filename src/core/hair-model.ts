@@ -11,7 +11,8 @@ import { defaultGrowthDirections } from './growth-direction.ts';
 import type { GrowthMap } from './growth-map.ts';
 import { buildGrowthMap } from './growth-map.ts';
 import type { ContourBuffers } from './contour-buffers.ts';
-import { buildContourBuffers, pushOut, SKIN_MARGIN } from './contour-buffers.ts';
+import { buildContourBuffers } from './contour-buffers.ts';
+import { collisionWith } from './follow-the-leader.ts';
 import { bendCantilever } from './cantilever.ts';
 import { regrowWisps } from './strand-regrowth.ts';
 import type { Cluster } from './cluster.ts';
@@ -73,7 +74,7 @@ export function growHair(prepared: PreparedHead, params: ModelParams, now: () =>
   const keys = Strands.uniform(wispCount, nodes);
   const kp = keys.positionsForWrite();
   const buffers = prepared.buffers;
-  const collide = (out: Float32Array, i: number) => pushOut(buffers, out, i, SKIN_MARGIN);
+  const collide = collisionWith(buffers);
   const lift = params.rootAngle * Math.PI / 180;
   const cl = Math.cos(lift), sl = Math.sin(lift);
   const gp = growth.positions, gd = growth.directions, gn = growth.normals;

@@ -10,7 +10,6 @@ import type { ClumpParams } from './wisp.ts';
 import { firstNodeFollowing, followKey } from './wisp.ts';
 import { followTheLeader } from './follow-the-leader.ts';
 import type { ContourBuffers } from './contour-buffers.ts';
-import { pushOut, SKIN_MARGIN } from './contour-buffers.ts';
 
 export interface RegrowthParams extends ClumpParams {
   /** Key hair length, cm (the uncut length of the longest strands). */
@@ -81,7 +80,6 @@ export function regrowWisps(model: HairModel, wisps: ArrayLike<number>, params: 
   const nodes = params.segments + 1;
   if (scratch.length < nodes * 3) scratch = new Float32Array(nodes * 3);
   const tmp = scratch;
-  const collide = (out: Float32Array, i: number) => pushOut(buffers, out, i, SKIN_MARGIN);
   const kp = model.keys.positions(), ko = model.keys.offsets();
   const gp = model.growth.positions;
   const sp = model.strands.positionsForWrite(), so = model.strands.offsets();
@@ -109,12 +107,12 @@ export function regrowWisps(model: HairModel, wisps: ArrayLike<number>, params: 
       if (!isCut) {
         // Whole strands are regrown where they lie.
         followKey(sp, so[i], kp, ko[w], nodes, ox, oy, oz, scale, params, from);
-        followTheLeader(sp, so[i], nodes, segment, collide, Math.max(1, from));
+        followTheLeader(sp, so[i], nodes, segment, buffers, Math.max(1, from));
         continue;
       }
       if (from > 0) tmp.set(sp.subarray(o, o + from * 3));
       followKey(tmp, 0, kp, ko[w], nodes, ox, oy, oz, scale, params, from);
-      followTheLeader(tmp, 0, nodes, segment, collide, Math.max(1, from));
+      followTheLeader(tmp, 0, nodes, segment, buffers, Math.max(1, from));
       // Cut: the full segments, then a last node exactly at the kept length.
       sp.set(tmp.subarray(from * 3, (full + 1) * 3), o + from * 3);
       if (so[i + 1] - so[i] === full + 2) {

@@ -16,7 +16,6 @@ import { centralWisp } from '../core/cluster.ts';
 import { FramedPolyline } from '../core/framed-polyline.ts';
 import { walkCurve } from '../core/walk-curve.ts';
 import { followTheLeader } from '../core/follow-the-leader.ts';
-import { pushOut, SKIN_MARGIN } from '../core/contour-buffers.ts';
 import type { Groom } from './groom.ts';
 import { setClusters, touchWisp } from './groom.ts';
 import type { SelectionSpec } from './selection.ts';
@@ -75,7 +74,6 @@ export function braid(groom: Groom, specs: readonly SelectionSpec[], params: Too
 
   const segment = groom.params.length / groom.params.segments;
   const buffers = groom.prepared.buffers;
-  const collide = (out: Float32Array, i: number) => pushOut(buffers, out, i, SKIN_MARGIN);
   const bundle = (1 - params.tightness) * a;
   clusters.forEach((c, k) => {
     const lo = ko[c.keyWisp] * 3;
@@ -95,7 +93,7 @@ export function braid(groom: Groom, specs: readonly SelectionSpec[], params: Too
       touchWisp(groom, w);
       const out = keys.positionsForWrite();
       walkCurve(out, ko[w], count, segment, curve, segment / 8);
-      followTheLeader(out, ko[w], count, segment, collide);
+      followTheLeader(out, ko[w], count, segment, buffers);
     }
   });
   setClusters(groom, [...model.clusters, ...clusters]);

@@ -12,7 +12,6 @@
 import { walkCurve } from '../core/walk-curve.ts';
 import { FramedPolyline } from '../core/framed-polyline.ts';
 import { followTheLeader } from '../core/follow-the-leader.ts';
-import { pushOut, SKIN_MARGIN } from '../core/contour-buffers.ts';
 import { falloffWeight } from './falloff.ts';
 import { touchWisp } from './groom.ts';
 import type { StrokeStep } from './stroke-context.ts';
@@ -25,7 +24,6 @@ export function curlerStep(s: StrokeStep, params: ToolParams<'curler'>): number 
   const [px, py, pz] = s.sample.position;
   const reach2 = params.radius * params.radius;
   const buffers = groom.prepared.buffers;
-  const collide = (out: Float32Array, i: number) => pushOut(buffers, out, i, SKIN_MARGIN);
   let curled = 0;
   for (const w of s.wisps) {
     if (s.once[w]) continue;
@@ -45,7 +43,7 @@ export function curlerStep(s: StrokeStep, params: ToolParams<'curler'>): number 
     const axis = new FramedPolyline(kp, first + j0, count - j0, s.sample.direction);
     const out = keys.positionsForWrite();
     walkCurve(out, first + j0, count - j0, segment, curlCurve(axis, radius, params.angle * Math.PI / 180, segment, params.shape, s.handedness), segment / 16);
-    followTheLeader(out, first, count, segment, collide, j0 + 1);
+    followTheLeader(out, first, count, segment, buffers, j0 + 1);
     curled++;
   }
   return curled;

@@ -6,7 +6,6 @@
  * stay bit for bit as they were.
  */
 import { followTheLeader } from '../core/follow-the-leader.ts';
-import { pushOut, SKIN_MARGIN } from '../core/contour-buffers.ts';
 import type { Groom } from './groom.ts';
 import { touchWisp } from './groom.ts';
 
@@ -25,7 +24,6 @@ export function applyKeyField(groom: Groom, wisps: ArrayLike<number>, field: Key
   const kp = keys.positions();
   const segment = groom.params.length / groom.params.segments;
   const buffers = groom.prepared.buffers;
-  const collide = (out: Float32Array, i: number) => pushOut(buffers, out, i, SKIN_MARGIN);
   let moved = 0;
   for (let k = 0; k < wisps.length; k++) {
     const w = wisps[k];
@@ -38,7 +36,7 @@ export function applyKeyField(groom: Groom, wisps: ArrayLike<number>, field: Key
       kp[o] += v[0]; kp[o + 1] += v[1]; kp[o + 2] += v[2];
     }
     if (from === 0) continue;
-    followTheLeader(keys.positionsForWrite(), first, count, segment, collide, from);
+    followTheLeader(keys.positionsForWrite(), first, count, segment, buffers, from);
     moved++;
   }
   return moved;
