@@ -6,7 +6,8 @@
  * lies beside it (toward the sample's direction) and runs along the hair's
  * former path: nodes lie on circles of that radius about the roller's axis, each
  * segment keeps its length, and the curl springs up as a real one does. 'wave'
- * swings the hair from side to side in one plane instead.
+ * swings the hair from side to side in one plane instead; 'ringlet' is a
+ * corkscrew that narrows to half its radius toward the tip.
  * Each wisp is curled once per stroke.
  */
 import { walkCurve } from '../core/walk-curve.ts';
@@ -42,7 +43,7 @@ export function curlerStep(s: StrokeStep, params: ToolParams<'curler'>): number 
     touchWisp(groom, w);
     const axis = new FramedPolyline(kp, first + j0, count - j0, s.sample.direction);
     const out = keys.positionsForWrite();
-    walkCurve(out, first + j0, count - j0, segment, curlCurve(axis, radius, params.angle * Math.PI / 180, segment, params.shape, s.handedness), segment / 16);
+    walkCurve(out, first + j0, count - j0, segment, curlCurve(axis, count - j0, radius, params.angle * Math.PI / 180, segment, params.shape, s.handedness), segment / 16);
     followTheLeader(out, first, count, segment, buffers, j0 + 1);
     curled++;
   }
@@ -58,7 +59,7 @@ export function curlStep(radius: number, angle: number, segment: number): { angl
 }
 
 /** The curl's path; handedness -1 winds the mirror image (a left-handed helix). */
-function curlCurve(axis: FramedPolyline, radius: number, angle: number, segment: number, shape: 'helix' | 'wave', handedness: number) {
+function curlCurve(axis: FramedPolyline, nodes: number, radius: number, angle: number, segment: number, shape: 'helix' | 'wave' | 'ringlet', handedness: number) {
   const p = new Float64Array(3), e1 = new Float64Array(3), e2 = new Float64Array(3);
   if (shape === 'wave') {
     const rate = angle / segment;
@@ -70,10 +71,13 @@ function curlCurve(axis: FramedPolyline, radius: number, angle: number, segment:
   }
   const step = curlStep(radius, angle, segment);
   const rate = step.angle / step.advance;
+  // A ringlet narrows to half its radius over the axis length the curl takes up.
+  const taper = shape === 'ringlet' ? 0.5 / Math.max(1e-6, (nodes - 1) * step.advance) : 0;
   return (u: number, out: Float64Array) => {
     axis.at(u, p, e1, e2);
     const a = rate * u, c = Math.cos(a), sn = handedness * Math.sin(a);
-    // The roller's axis is radius * e1 beside the hair; the hair winds about it.
-    for (let k = 0; k < 3; k++) out[k] = p[k] + radius * (e1[k] - c * e1[k] - sn * e2[k]);
+    const r = radius * Math.max(0.5, 1 - taper * u);
+    // The roller's axis is r * e1 beside the hair; the hair winds about it.
+    for (let k = 0; k < 3; k++) out[k] = p[k] + r * (e1[k] - c * e1[k] - sn * e2[k]);
   };
 }

@@ -22,7 +22,7 @@ export const TOOL_PARAMS = {
     radius: radius(2), strength: { kind: 'number', min: 0, max: 1, default: 1, unit: '' }, falloff: falloff('constant'),
     curlRadius: { kind: 'number', min: 0.05, max: 10, default: 1, unit: 'cm' },
     angle: { kind: 'number', min: 1, max: 170, default: 40, unit: '°/node' },
-    shape: { kind: 'choice', values: ['helix', 'wave'], default: 'helix' },
+    shape: { kind: 'choice', values: ['helix', 'wave', 'ringlet'], default: 'helix' },
   },
   /** strength: kappa, the displacement 1 cm in front of the nozzle, falling with 1/d². */
   dryer: {

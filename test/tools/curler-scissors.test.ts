@@ -53,6 +53,16 @@ describe('curler', () => {
     expect(signs).toBeGreaterThanOrEqual(3);
     for (const len of keySegments(w, 0)) expect(len).toBeCloseTo(1, 5);
   });
+
+  it('makes ringlets that narrow toward the tip', () => {
+    const g = straightGroom([[X, 0, 0]], { length: 30, segments: 30 });
+    new Stroke(g, { tool: 'curler', params: { ...defaultToolParams('curler'), curlRadius: 1.2, angle: 60, shape: 'ringlet' }, symmetry: false }).add(sample([X, -3, 0], [0, 0, 1]));
+    // The corkscrew's width: the spread in x of the nodes over one turn (6 nodes at 60 degrees).
+    const width = (from: number) => { const xs = Array.from({ length: 6 }, (_, k) => keyNode(g, 0, from + k)[0]); return Math.max(...xs) - Math.min(...xs); };
+    expect(width(4)).toBeGreaterThan(2 * 1.2 * 0.8);
+    expect(width(24)).toBeLessThan(width(4) * 0.75);
+    for (const len of keySegments(g, 0)) expect(len).toBeCloseTo(1, 5);
+  });
 });
 
 describe('scissors', () => {
