@@ -42,7 +42,9 @@ const tools: [StrokeSettings, ToolSample[]][] = [
   [{ tool: 'comb', params: defaultToolParams('comb'), symmetry: false }, loop(-2, 11, STEPS + 1, up)],
   [{ tool: 'scissors', params: defaultToolParams('scissors'), symmetry: false }, loop(-12, 11, STEPS + 1, up)],
   [{ tool: 'curler', params: defaultToolParams('curler'), symmetry: false }, loop(-6, 11, STEPS + 1, outward)],
+  // The dryer about 15 cm from the hair, then about 8 cm.
   [{ tool: 'dryer', params: defaultToolParams('dryer'), symmetry: false }, loop(0, 25, STEPS + 1, inward)],
+  [{ tool: 'dryer', params: defaultToolParams('dryer'), symmetry: false }, loop(0, 18, STEPS + 1, inward)],
   [{ tool: 'brush', params: defaultToolParams('brush'), symmetry: false }, loop(-4, 11, STEPS + 1, up)],
   [{ tool: 'fluff', params: defaultToolParams('fluff'), symmetry: false }, loop(0, 11, STEPS + 1, up)],
 ];
@@ -65,15 +67,18 @@ for (const [settings, path] of tools) {
     times.push(performance.now() - t);
   }
   stroke.end();
-  emit({ case: `brush step ${settings.tool}`, ...stats(times), strands, changedPerStep: Math.round(touched / times.length) });
+  // The hair's outer surface is about 10 cm from the head's axis at these heights.
+  const r = Math.round(Math.hypot(path[0].position[0], path[0].position[2]));
+  const where = settings.tool === 'dryer' ? ` ${r - 10} cm from the hair` : '';
+  emit({ case: `brush step ${settings.tool}${where}`, ...stats(times), strands, changedPerStep: Math.round(touched / times.length) });
   // Undo and redo the whole 100 cm stroke, a few times.
   const undo: number[] = [], redo: number[] = [];
   for (let r = 0; r < 5; r++) {
     let t = performance.now(); session.undo(); undo.push(performance.now() - t);
     t = performance.now(); session.redo(); redo.push(performance.now() - t);
   }
-  emit({ case: `undo ${settings.tool} stroke of ${STEPS} cm`, ...stats(undo), strands });
-  emit({ case: `redo ${settings.tool} stroke of ${STEPS} cm`, ...stats(redo), strands });
+  emit({ case: `undo ${settings.tool}${where} stroke of ${STEPS} cm`, ...stats(undo), strands });
+  emit({ case: `redo ${settings.tool}${where} stroke of ${STEPS} cm`, ...stats(redo), strands });
 }
 
 // Undo of single steps: one-step operations, then undone one by one.
