@@ -129,5 +129,28 @@ describe('style session', () => {
     };
     expect(curled(s)).toBeGreaterThan(3);
     expect(curled(denser)).toBeGreaterThan(curled(s));
+    // And a braid hangs where it did: its three bundles' key hairs pass close to where they were.
+    const braided = grow();
+    braided.apply({ tool: 'braid', params: { ...defaultToolParams('braid'), length: 10 }, clusters: [{ regions: ['back left'] }, { regions: ['nape'] }, { regions: ['back right'] }], symmetry: false });
+    const braidedDenser = braided.withParams({ ...params, density: 50, wispSize: 24 });
+    expect(braidedDenser.model.clusters).toHaveLength(3);
+    const leadAt = (session: StyleSession, k: number, j: number) => {
+      const o = (session.model.keys.offsets()[session.model.clusters[k].keyWisp] + j) * 3, p = session.model.keys.positions();
+      return [p[o], p[o + 1], p[o + 2]];
+    };
+    // In both, the three bundles are gathered into one braid (A and C hang apart unbraided).
+    for (const session of [braided, braidedDenser]) {
+      const [a, c] = [leadAt(session, 0, 20), leadAt(session, 2, 20)];
+      expect(Math.hypot(a[0] - c[0], a[1] - c[1], a[2] - c[2])).toBeLessThan(2 * defaultToolParams('braid').width + 0.5);
+    }
+    const unbraided = grow();
+    const leadOf = (k: number) => { const w = braided.model.clusters[k].keyWisp, o = (unbraided.model.keys.offsets()[w] + 20) * 3, p = unbraided.model.keys.positions(); return [p[o], p[o + 1], p[o + 2]]; };
+    expect(Math.hypot(...leadOf(0).map((v, i) => v - leadOf(2)[i]))).toBeGreaterThan(2 * defaultToolParams('braid').width + 0.5);
+    for (let k = 0; k < 3; k++) {
+      for (const j of [16, 20, 24]) {
+        const a = leadAt(braided, k, j), b = leadAt(braidedDenser, k, j);
+        expect(Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2])).toBeLessThan(1.5);
+      }
+    }
   });
 });
