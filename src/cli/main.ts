@@ -1,6 +1,8 @@
 /** The `coif` command: dispatches to its subcommands. */
 import { modelCommand, MODEL_USAGE } from './model-command.ts';
 import { applyCommand, APPLY_USAGE } from './apply-command.ts';
+import { renderCommand, RENDER_USAGE, RenderError } from './render-command.ts';
+import { RenderSettingsError } from '../render/render-settings.ts';
 import { StyleError } from '../style/read-style.ts';
 import { UsageError } from './usage-error.ts';
 import { HeadFileError } from '../io/head-file.ts';
@@ -10,10 +12,13 @@ const USAGE = `usage: coif <command> [options]
 commands:
   model    grow the default hairstyle and print its statistics
   apply    replay a style document and print statistics of the result
+  render   render the default hair or a style document to a PNG
 
 ${MODEL_USAGE}
 
-${APPLY_USAGE}`;
+${APPLY_USAGE}
+
+${RENDER_USAGE}`;
 
 export async function main(argv: string[]): Promise<number> {
   const print = (line: string) => process.stdout.write(line + '\n');
@@ -22,12 +27,13 @@ export async function main(argv: string[]): Promise<number> {
     switch (command) {
       case 'model': await modelCommand(rest, print); return 0;
       case 'apply': await applyCommand(rest, print); return 0;
+      case 'render': await renderCommand(rest, print, (line) => process.stderr.write(line + '\n')); return 0;
       case undefined: case '--help': case '-h': case 'help': print(USAGE); return command === undefined ? 2 : 0;
       default: throw new UsageError(`unknown command "${command}"\n${USAGE}`);
     }
   } catch (e) {
     if (e instanceof UsageError) { process.stderr.write(`coif: ${e.message}\n`); return 2; }
-    if (e instanceof HeadFileError || e instanceof ParamError || e instanceof StyleError) { process.stderr.write(`coif: ${e.message}\n`); return 1; }
+    if (e instanceof HeadFileError || e instanceof ParamError || e instanceof StyleError || e instanceof RenderError || e instanceof RenderSettingsError) { process.stderr.write(`coif: ${e.message}\n`); return 1; }
     throw e;
   }
 }

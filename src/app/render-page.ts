@@ -1,0 +1,79 @@
+/**
+ * A page that only renders: `coif render` and the render tests drive it in
+ * headless Chromium through `window.coifRender.render(request)`, which grows the
+ * hair (or replays a style document) on the mannequin and returns the image.
+ */
+import { WebGLRenderer } from 'three';
+import { createMannequin } from '../core/mannequin.ts';
+import { hairAreaCm2 } from '../core/hair-area.ts';
+import { growHair, prepareHead, type HairModel } from '../core/hair-model.ts';
+import { resolveParams } from '../core/params.ts';
+import { parseStyleDocument } from '../style/read-style.ts';
+import { StyleSession } from '../style/style-session.ts';
+import { HairRenderer } from '../render/hair-renderer.ts';
+import { FINAL, INTERACTIVE, LIGHT_PRESETS, RenderSettingsError, resolveRenderSettings, type RenderSettings } from '../render/render-settings.ts';
+
+export interface RenderRequest {
+  preset?: 'final' | 'interactive';
+  lights?: string;
+  settings?: Partial<RenderSettings>;
+  /** Strands wanted (default: the default density). */
+  hairs?: number;
+  style?: { name: string; text: string };
+  /** Wait for each pass, so that pass times are their own. */
+  timePasses?: boolean;
+  /** Render the head alone. */
+  bald?: boolean;
+}
+
+const gl = new WebGLRenderer({ antialias: false });
+const renderer = new HairRenderer(gl);
+const mannequin = createMannequin();
+renderer.setHead(mannequin);
+let prepared = prepareHead(mannequin, 256);
+let loaded = '';
+let model: HairModel | null = null;
+
+function hairFor(req: RenderRequest): HairModel {
+  const key = JSON.stringify([req.hairs, req.style?.name, req.style?.text.length, req.style?.text]);
+  if (model && key === loaded) return model;
+  if (req.style) {
+    const doc = parseStyleDocument(req.style.text, req.style.name);
+    const params = req.hairs ? resolveParams({ density: Math.min(1000, req.hairs / hairAreaCm2(mannequin, prepared.hairArea)) }, doc.params) : doc.params;
+    if (prepared.bufferResolution !== params.collisionResolution) prepared = prepareHead(mannequin, params.collisionResolution);
+    model = StyleSession.replay(prepared, { ...doc, params }, { limit: 1, strandBudget: 0 }).model;
+  } else {
+    const params = resolveParams(req.hairs ? { density: Math.min(1000, req.hairs / hairAreaCm2(mannequin, prepared.hairArea)) } : {});
+    model = growHair(prepared, params).model;
+  }
+  loaded = key;
+  renderer.setHair(model.strands.positions(), model.strands.offsets());
+  return model;
+}
+
+function toBase64(bytes: Uint8Array): string {
+  let s = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(s);
+}
+
+(window as unknown as { coifRender: unknown }).coifRender = {
+  render(req: RenderRequest) {
+    const base = req.preset === 'interactive' ? INTERACTIVE : FINAL;
+    if (req.lights !== undefined && !(req.lights in LIGHT_PRESETS)) {
+      throw new RenderSettingsError('lights', `unknown preset "${req.lights}" (presets: ${Object.keys(LIGHT_PRESETS).join(', ')})`);
+    }
+    const settings = resolveRenderSettings({ ...(req.lights ? { lights: LIGHT_PRESETS[req.lights] } : {}), ...req.settings }, base);
+    const t = performance.now();
+    const m = hairFor(req);
+    const modelMs = performance.now() - t;
+    if (req.bald) renderer.setHair(new Float32Array(0), new Uint32Array(1));
+    const image = renderer.render(settings, req.timePasses ?? false);
+    if (req.bald) { renderer.setHair(m.strands.positions(), m.strands.offsets()); }
+    return {
+      width: image.width, height: image.height, pixels: toBase64(image.pixels), passes: image.passes,
+      strands: m.strands.strandCount, segments: m.strands.pointCount - m.strands.strandCount, modelMs,
+    };
+  },
+};
+(window as unknown as { coifRenderReady: boolean }).coifRenderReady = true;

@@ -1,0 +1,97 @@
+/**
+ * `coif render`: renders the default hairstyle, or a style document's, with the
+ * app's own WebGL2 renderer in headless Chromium (playwright-core) and writes a PNG.
+ * The render page is served from the sources by Vite, so no build step is needed.
+ */
+import { existsSync } from 'node:fs';
+import { readFile, writeFile } from 'node:fs/promises';
+import { dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
+import { PNG } from 'pngjs';
+import { UsageError } from './usage-error.ts';
+import { LIGHT_PRESETS } from '../render/render-settings.ts';
+import { StyleError } from '../style/read-style.ts';
+
+export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--size N] [--filter 1|2|4] [--hairs N] [--lights PRESET] [--json]
+  -o, --out FILE    the PNG to write
+  --size N          width and height in pixels (default 512)
+  --filter F        supersampling: the hair is drawn at F x the size (1, 2 or 4; default 4)
+  --hairs N         number of strands (default: the style's or the default density)
+  --lights PRESET   ${Object.keys(LIGHT_PRESETS).join(', ')} (default studio)
+  --json            print one JSON object at the end
+  Chromium: CHROMIUM_PATH, or /usr/bin/chromium`;
+
+/** A failure outside the user's options: no browser, no WebGL. Exit code 1. */
+export class RenderError extends Error {
+  override name = 'RenderError';
+}
+
+const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+
+function integer(v: string | undefined, name: string, min: number, max: number, fallback: number): number {
+  if (v === undefined) return fallback;
+  const n = Number(v);
+  if (!Number.isInteger(n) || n < min || n > max) throw new UsageError(`--${name} must be an integer between ${min} and ${max} (got "${v}")`);
+  return n;
+}
+
+export async function renderCommand(argv: string[], print: (line: string) => void, progress: (line: string) => void): Promise<void> {
+  let values, positionals;
+  try {
+    ({ values, positionals } = parseArgs({
+      args: argv,
+      options: {
+        out: { type: 'string', short: 'o' }, size: { type: 'string' }, filter: { type: 'string' }, hairs: { type: 'string' },
+        lights: { type: 'string' }, json: { type: 'boolean' }, help: { type: 'boolean', short: 'h' },
+      },
+      strict: true, allowPositionals: true,
+    }));
+  } catch (e) {
+    throw new UsageError(`${(e as Error).message}\n${RENDER_USAGE}`);
+  }
+  if (values.help) { print(RENDER_USAGE); return; }
+  if (!values.out) throw new UsageError(`give the PNG to write with -o\n${RENDER_USAGE}`);
+  if (positionals.length > 1) throw new UsageError(`give at most one style document (got ${positionals.length})`);
+  const size = integer(values.size, 'size', 16, 4096, 512);
+  const filter = integer(values.filter, 'filter', 1, 4, 4);
+  if (filter === 3) throw new UsageError('--filter must be 1, 2 or 4 (got "3")');
+  const hairs = values.hairs === undefined ? undefined : integer(values.hairs, 'hairs', 1, 2_000_000, 0);
+  if (values.lights !== undefined && !(values.lights in LIGHT_PRESETS)) throw new UsageError(`--lights must be one of ${Object.keys(LIGHT_PRESETS).join(', ')} (got "${values.lights}")`);
+  const styleFile = positionals[0];
+  const style = styleFile ? { name: styleFile, text: await readFile(styleFile, 'utf8').catch((e: NodeJS.ErrnoException) => { throw new StyleError('', `${styleFile}: ${e.code === 'ENOENT' ? 'file not found' : e.message}`); }) } : undefined;
+
+  const chromium = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+  if (!existsSync(chromium)) throw new RenderError(`no Chromium at ${chromium}: install the Debian package "chromium" or set CHROMIUM_PATH`);
+  const t0 = performance.now();
+  progress('starting the render page…');
+  const { createServer } = await import('vite');
+  const server = await createServer({ root: ROOT, configFile: resolve(ROOT, 'vite.config.ts'), logLevel: 'silent', server: { port: 0, host: '127.0.0.1', hmr: false } });
+  await server.listen();
+  const { chromium: launcher } = await import('playwright-core');
+  const browser = await launcher.launch({ executablePath: chromium, args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'] });
+  try {
+    const page = await browser.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(`${server.resolvedUrls!.local[0]}render.html`);
+    await page.waitForFunction(() => (window as unknown as { coifRenderReady?: boolean }).coifRenderReady || document.title === 'error', undefined, { timeout: 120_000 })
+      .catch(() => { throw new RenderError(`the render page did not start${errors.length ? ': ' + errors.join('; ') : ''}`); });
+    progress(`growing ${style ? `the hair of ${styleFile}` : 'the default hair'} and rendering ${size}×${size} with a ${filter}×${filter} filter…`);
+    const request = { preset: 'final', lights: values.lights, hairs, style, settings: { width: size, height: size, filter } };
+    const result = await page.evaluate((req) => (window as unknown as { coifRender: { render(r: unknown): unknown } }).coifRender.render(req), request)
+      .catch((e: Error) => { throw new RenderError(e.message.replace(/^.*?Error: /s, '').split('\n')[0]); }) as {
+        width: number; height: number; pixels: string; passes: { pass: string; ms: number }[]; strands: number; segments: number; modelMs: number;
+      };
+    const png = new PNG({ width: result.width, height: result.height });
+    png.data = Buffer.from(result.pixels, 'base64');
+    await writeFile(values.out, PNG.sync.write(png));
+    const ms = performance.now() - t0;
+    const stats = { out: values.out, width: result.width, height: result.height, filter, strands: result.strands, segments: result.segments, modelMs: Math.round(result.modelMs), passes: result.passes.map((p) => ({ pass: p.pass, ms: Math.round(p.ms) })), ms: Math.round(ms) };
+    if (values.json) print(JSON.stringify(stats));
+    else print(`wrote ${values.out}: ${result.width}×${result.height}, ${result.strands.toLocaleString('en')} strands, ${(ms / 1000).toFixed(1)} s`);
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+}

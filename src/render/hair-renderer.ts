@@ -1,0 +1,308 @@
+/**
+ * The rendering stage of the paper (§5), in WebGL2 through three.js:
+ *  1. a shadow map and a density map (deep opacity map) for each shadow-casting light;
+ *  2. the head rasterised with its shadows, hair shadows included, at output size;
+ *  3. the hair rasterised at filter x output size with Goldman's illumination
+ *     (Kajiya-Kay diffuse and specular times rho_reflect / rho_transmit by the
+ *     side it is lit from), self-shadowed through the density maps, which gives
+ *     the back-lit halo; colours are computed at segment end points and
+ *     interpolated, as in the paper, and strands thin from root to tip by
+ *     sub-pixel coverage (stochastic, so the filter turns it into partial coverage);
+ *  4. the hair image averaged down to output size and blended over the head by coverage.
+ * Used by the app and, in headless Chromium, by `coif render`.
+ */
+import {
+  BufferAttribute, BufferGeometry, Color, GLSL3, LineSegments, Mesh, PerspectiveCamera, Scene, ShaderMaterial, Sphere,
+  Vector3, WebGLRenderTarget, type WebGLRenderer, Box3, HalfFloatType, NearestFilter, PlaneGeometry, OrthographicCamera,
+} from 'three';
+import type { HeadMesh } from '../core/head-mesh.ts';
+import { subdivideCardinal } from '../core/cardinal-spline.ts';
+import { buildHairGeometry } from './hair-lines.ts';
+import { bindLightMaps, depthOnly, LightMaps, transmittanceChunk } from './light-maps.ts';
+import type { RenderSettings } from './render-settings.ts';
+
+export interface PassTime { pass: string; ms: number }
+export interface RenderResult {
+  /** RGBA, rows from the top, width x height. */
+  pixels: Uint8Array;
+  width: number;
+  height: number;
+  passes: PassTime[];
+}
+
+const AMBIENT = 0.12;
+/** Linear light to display: an exposure curve that never clips, then sRGB gamma. */
+const DISPLAY = 'vec3 display(vec3 c) { return pow(1.0 - exp(-1.3 * max(c, vec3(0.0))), vec3(1.0 / 2.2)); }';
+const SURFACE_BIAS = 0.004;
+
+export class HairRenderer {
+  private head: Mesh | null = null;
+  private hair: LineSegments | null = null;
+  private hairSource: { points: Float32Array; offsets: Uint32Array } | null = null;
+  private hairSubdivisions = 0;
+  private maps: LightMaps[] = [];
+
+  constructor(private readonly renderer: WebGLRenderer) {}
+
+  setHead(head: HeadMesh | null): void {
+    this.head?.geometry.dispose();
+    this.head = null;
+    if (!head) return;
+    const g = new BufferGeometry();
+    g.setAttribute('position', new BufferAttribute(head.positions, 3));
+    g.setAttribute('normal', new BufferAttribute(head.normals, 3));
+    g.setIndex(new BufferAttribute(head.indices, 1));
+    g.computeBoundingSphere();
+    this.head = new Mesh(g);
+    this.head.frustumCulled = false;
+  }
+
+  setHair(points: Float32Array, offsets: Uint32Array): void {
+    this.hairSource = { points, offsets };
+    this.hairSubdivisions = 0;
+  }
+
+  /** Renders one image; `sync` waits for each pass so that its time is its own (for benchmarks). */
+  render(settings: RenderSettings, sync = false): RenderResult {
+    const gl = this.renderer;
+    // Passes share depth buffers across draws: clearing is done here, not by three.
+    const autoClear = gl.autoClear;
+    gl.autoClear = false;
+    const passes: PassTime[] = [];
+    let t = performance.now();
+    const mark = (pass: string, target?: WebGLRenderTarget) => {
+      // Reading a pixel back is the one wait that Chromium's GPU process honours.
+      if (sync && target) gl.readRenderTargetPixels(target, 0, 0, 1, 1, target.texture.type === HalfFloatType ? new Uint16Array(4) : new Uint8Array(4));
+      const now = performance.now();
+      passes.push({ pass, ms: now - t });
+      t = now;
+    };
+    const hair = this.hairFor(settings.subdivisions);
+    mark('geometry');
+    const bounds = this.bounds(hair);
+    const W = settings.width, H = settings.height, f = settings.filter;
+    const camera = new PerspectiveCamera(settings.camera.fov, W / H, 1, 2000);
+    camera.position.set(...settings.camera.position);
+    camera.lookAt(new Vector3(...settings.camera.target));
+    camera.updateMatrixWorld();
+
+    // 1. Maps for each light that casts shadows.
+    const shadowing = settings.shadows ? settings.lights.map((l, i) => (l.shadows ? i : -1)).filter((i) => i >= 0) : [];
+    while (this.maps.length < shadowing.length) this.maps.push(new LightMaps(settings.shadowSize));
+    this.maps.forEach((m, k) => { if (m.size !== settings.shadowSize) { m.dispose(); this.maps[k] = new LightMaps(settings.shadowSize); } });
+    shadowing.forEach((li, k) => {
+      if (!hair) return;
+      const m = this.maps[k];
+      m.aim(new Vector3(...settings.lights[li].direction), bounds);
+      m.render(gl, this.head, hair, settings.strandOpacity);
+    });
+    mark('light maps', this.maps[0]?.opacity);
+    const lit = settings.lights.map((l, i) => ({ light: l, maps: shadowing.includes(i) ? this.maps[shadowing.indexOf(i)] : null }));
+
+    // 2. The head at output size.
+    const headTarget = new WebGLRenderTarget(W, H, { depthBuffer: true });
+    const scene = new Scene();
+    gl.setRenderTarget(headTarget);
+    gl.setClearColor(new Color(...settings.background), 1);
+    gl.clear(true, true, true);
+    if (this.head) {
+      this.head.material = shadedMaterial(lit, settings, 'head');
+      scene.add(this.head);
+      gl.render(scene, camera);
+      scene.remove(this.head);
+    }
+    mark('head', headTarget);
+
+    // 3. The hair at filter x output size, behind the head's depth.
+    const hairTarget = new WebGLRenderTarget(W * f, H * f, { depthBuffer: true, minFilter: NearestFilter, magFilter: NearestFilter });
+    gl.setRenderTarget(hairTarget);
+    gl.setClearColor(0x000000, 0);
+    gl.clear(true, true, true);
+    if (this.head) {
+      this.head.material = depthOnly;
+      scene.add(this.head);
+      gl.render(scene, camera);
+      scene.remove(this.head);
+    }
+    if (hair) {
+      hair.material = shadedMaterial(lit, settings, 'hair');
+      scene.add(hair);
+      gl.render(scene, camera);
+      scene.remove(hair);
+    }
+    mark('hair', hairTarget);
+
+    // 4. Average the hair down and blend it over the head by coverage.
+    const out = new WebGLRenderTarget(W, H, { depthBuffer: false });
+    compositeMaterial.uniforms.hair.value = hairTarget.texture;
+    compositeMaterial.uniforms.head.value = headTarget.texture;
+    compositeMaterial.uniforms.factor.value = f;
+    gl.setRenderTarget(out);
+    gl.render(quadScene, quadCamera);
+    const pixels = new Uint8Array(W * H * 4);
+    gl.readRenderTargetPixels(out, 0, 0, W, H, pixels);
+    gl.setRenderTarget(null);
+    mark('filter');
+    for (const target of [headTarget, hairTarget, out]) target.dispose();
+    gl.autoClear = autoClear;
+    return { pixels: flipRows(pixels, W, H), width: W, height: H, passes };
+  }
+
+  private hairFor(subdivisions: number): LineSegments | null {
+    if (!this.hairSource) return null;
+    if (this.hair && this.hairSubdivisions === subdivisions) return this.hair;
+    this.hair?.geometry.dispose();
+    const { points, offsets } = subdivisions > 1 ? subdivideCardinal(this.hairSource.points, this.hairSource.offsets, subdivisions) : this.hairSource;
+    const g = buildHairGeometry(points, offsets);
+    // A random number per strand, for its sub-pixel coverage.
+    const seed = new Float32Array(points.length / 3);
+    for (let s = 0; s + 1 < offsets.length; s++) seed.fill(((s * 2654435761) >>> 0) / 4294967296, offsets[s], offsets[s + 1]);
+    g.setAttribute('seed', new BufferAttribute(seed, 1));
+    this.hair = new LineSegments(g);
+    this.hair.frustumCulled = false;
+    this.hairSubdivisions = subdivisions;
+    return this.hair;
+  }
+
+  private bounds(hair: LineSegments | null): Sphere {
+    const box = new Box3();
+    if (this.head) box.expandByObject(this.head);
+    if (hair) box.expandByObject(hair);
+    return box.isEmpty() ? new Sphere(new Vector3(), 30) : box.getBoundingSphere(new Sphere());
+  }
+
+  dispose(): void {
+    this.head?.geometry.dispose();
+    this.hair?.geometry.dispose();
+    for (const m of this.maps) m.dispose();
+  }
+}
+
+function flipRows(p: Uint8Array, w: number, h: number): Uint8Array {
+  const out = new Uint8Array(p.length), row = w * 4;
+  for (let y = 0; y < h; y++) out.set(p.subarray((h - 1 - y) * row, (h - y) * row), y * row);
+  return out;
+}
+
+type Lit = { light: RenderSettings['lights'][number]; maps: LightMaps | null }[];
+
+const materials = new Map<string, ShaderMaterial>();
+
+/**
+ * The head's or the hair's shading for these lights. GLSL is generated per light
+ * (so samplers are indexed by constants) and compiled once per light setup.
+ */
+function shadedMaterial(lit: Lit, s: RenderSettings, what: 'head' | 'hair'): ShaderMaterial {
+  const key = what + lit.map((l) => (l.maps ? 's' : 'n')).join('');
+  let material = materials.get(key);
+  if (!material) { material = buildMaterial(lit, what); materials.set(key, material); }
+  const u = material.uniforms;
+  u.hairBase.value.set(...s.hairBase); u.hairTip.value.set(...s.hairTip); u.specularColor.value.set(...s.specular);
+  u.shininess.value = s.shininess; u.reflectance.value = s.reflect; u.transmittance.value = s.transmit; u.tipWidth.value = s.tipWidth;
+  lit.forEach(({ light, maps }, i) => {
+    u[`lightDir${i}`].value.set(...light.direction).normalize();
+    u[`lightColor${i}`].value.set(...light.color).multiplyScalar(light.intensity);
+    if (maps) bindLightMaps(u, i, maps);
+  });
+  return material;
+}
+
+function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
+  const uniforms: Record<string, { value: unknown }> = {
+    hairBase: { value: new Vector3() }, hairTip: { value: new Vector3() }, specularColor: { value: new Vector3() },
+    shininess: { value: 1 }, reflectance: { value: 1 }, transmittance: { value: 0 }, tipWidth: { value: 1 },
+  };
+  const chunks: string[] = [];
+  const terms: string[] = [];
+  lit.forEach(({ maps }, i) => {
+    uniforms[`lightDir${i}`] = { value: new Vector3() };
+    uniforms[`lightColor${i}`] = { value: new Vector3() };
+    chunks.push(`uniform vec3 lightDir${i};\nuniform vec3 lightColor${i};`);
+    if (maps) chunks.push(transmittanceChunk(i));
+    const shadow = maps ? `transmittance${i}(world, ${SURFACE_BIAS.toFixed(4)})` : '1.0';
+    terms.push(what === 'hair'
+      ? `c += lightColor${i} * ${shadow} * goldman(T, lightDir${i}, E, base);`
+      : `c += lightColor${i} * ${shadow} * albedo * max(dot(N, lightDir${i}), 0.0);`);
+  });
+  if (what === 'head') {
+    return new ShaderMaterial({
+      glslVersion: GLSL3, uniforms,
+      vertexShader: /* glsl */ `
+        out vec3 vWorld; out vec3 vNormal;
+        void main() { vWorld = position; vNormal = normal; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }`,
+      fragmentShader: /* glsl */ `
+        in vec3 vWorld; in vec3 vNormal; out vec4 color;
+        ${DISPLAY}
+        ${chunks.join('\n')}
+        void main() {
+          vec3 N = normalize(vNormal), world = vWorld + N * 0.05;
+          vec3 albedo = vec3(0.62, 0.5, 0.42);
+          vec3 c = albedo * ${AMBIENT.toFixed(3)};
+          ${terms.join('\n          ')}
+          color = vec4(display(c), 1.0);
+        }`,
+    });
+  }
+  return new ShaderMaterial({
+    glslVersion: GLSL3, uniforms,
+    vertexShader: /* glsl */ `
+      in vec3 tangent; in float along; in float seed;
+      out vec3 vColor; out float vAlong; out float vSeed;
+      uniform vec3 hairBase, hairTip, specularColor;
+      uniform float shininess, reflectance, transmittance;
+      ${chunks.join('\n')}
+      // Goldman 1997: Kajiya-Kay diffuse and specular, attenuated by the side the light comes from.
+      vec3 goldman(vec3 T, vec3 L, vec3 E, vec3 base) {
+        float tl = dot(T, L), te = dot(T, E);
+        float sinTL = sqrt(max(0.0, 1.0 - tl * tl)), sinTE = sqrt(max(0.0, 1.0 - te * te));
+        float spec = pow(max(0.0, sinTL * sinTE - tl * te), shininess);
+        vec3 a = cross(T, L), b = cross(T, E);
+        float kappa = clamp(dot(a, b) / max(1e-6, length(a) * length(b)), -1.0, 1.0);
+        float fdir = 0.5 * (1.0 + kappa) * reflectance + 0.5 * (1.0 - kappa) * transmittance;
+        return fdir * (base * sinTL + specularColor * spec);
+      }
+      void main() {
+        vec3 world = position;
+        vec3 T = normalize(tangent), E = normalize(cameraPosition - world);
+        vec3 base = mix(hairBase, hairTip, along);
+        vec3 c = base * ${AMBIENT.toFixed(3)};
+        ${terms.join('\n        ')}
+        vColor = c; vAlong = along; vSeed = seed;
+        gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+      }`,
+    fragmentShader: /* glsl */ `
+      in vec3 vColor; in float vAlong; in float vSeed; out vec4 color;
+      uniform float tipWidth;
+      ${DISPLAY}
+      void main() {
+        // Thinner toward the tip: a stable share of the strand's pixels is left out.
+        float width = mix(1.0, tipWidth, vAlong);
+        if (fract(sin(dot(gl_FragCoord.xy, vec2(12.9898, 78.233)) + vSeed * 43.17) * 43758.5453) > width) discard;
+        color = vec4(display(vColor), 1.0);
+      }`,
+  });
+}
+
+const compositeMaterial = new ShaderMaterial({
+  glslVersion: GLSL3,
+  uniforms: { hair: { value: null }, head: { value: null }, factor: { value: 1 } },
+  vertexShader: 'void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }',
+  fragmentShader: /* glsl */ `
+    uniform sampler2D hair, head;
+    uniform int factor;
+    out vec4 color;
+    void main() {
+      ivec2 p = ivec2(gl_FragCoord.xy);
+      vec4 sum = vec4(0.0);
+      for (int y = 0; y < 4; y++) for (int x = 0; x < 4; x++) {
+        if (x < factor && y < factor) { vec4 h = texelFetch(hair, p * factor + ivec2(x, y), 0); sum += vec4(h.rgb * h.a, h.a); }
+      }
+      sum /= float(factor * factor);
+      vec3 under = texelFetch(head, p, 0).rgb;
+      color = vec4(sum.rgb + under * (1.0 - sum.a), 1.0);
+    }`,
+  depthTest: false, depthWrite: false,
+});
+const quadScene = new Scene();
+quadScene.add(new Mesh(new PlaneGeometry(2, 2), compositeMaterial));
+const quadCamera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);

@@ -1,0 +1,117 @@
+/**
+ * What a render looks like and how it is made: image size and supersampling
+ * filter, hair colour and Goldman's reflect/transmit, up to four lights, the
+ * camera; presets for the viewport (fluid) and for final images. Every value
+ * from outside goes through `resolveRenderSettings`, which names a bad field.
+ */
+import type { Vec3 } from '../core/growth-direction.ts';
+
+export type Rgb = [number, number, number];
+
+export interface RenderLight {
+  /** Direction toward the light, head frame (need not be unit). */
+  direction: Vec3;
+  color: Rgb;
+  intensity: number;
+  /** Casts shadows (a shadow map and a density map for it). */
+  shadows: boolean;
+}
+
+export interface RenderSettings {
+  width: number;
+  height: number;
+  /** Supersampling: the hair is drawn at filter x the output size, then averaged down. */
+  filter: 1 | 2 | 4;
+  hairBase: Rgb;
+  hairTip: Rgb;
+  specular: Rgb;
+  shininess: number;
+  /** Goldman's directional attenuation: light reflected from the front, transmitted from behind. */
+  reflect: number;
+  transmit: number;
+  /** Opacity of one strand crossing a density-map texel, and the map's size. */
+  strandOpacity: number;
+  shadowSize: number;
+  /** Strand width at the tip as a share of the root (hair thins toward the tip). */
+  tipWidth: number;
+  /** Points per segment when strands are drawn as Cardinal splines (1: straight segments). */
+  subdivisions: number;
+  shadows: boolean;
+  lights: RenderLight[];
+  background: Rgb;
+  camera: { position: Vec3; target: Vec3; fov: number };
+}
+
+export const LIGHT_PRESETS: Record<string, RenderLight[]> = {
+  /** Key from the upper left front, fill from the right, rim from behind. */
+  studio: [
+    { direction: [-0.5, 0.8, 0.6], color: [1, 0.97, 0.92], intensity: 1.1, shadows: true },
+    { direction: [0.9, 0.1, 0.4], color: [0.8, 0.85, 1], intensity: 0.3, shadows: false },
+    { direction: [0.2, 0.5, -1], color: [1, 0.9, 0.8], intensity: 0.9, shadows: true },
+  ],
+  /** One light behind the head, facing the camera: the halo. */
+  backlit: [
+    { direction: [0, 0.25, -1], color: [1, 0.95, 0.85], intensity: 1.8, shadows: true },
+    { direction: [0, 0.3, 1], color: [0.7, 0.75, 0.85], intensity: 0.2, shadows: false },
+  ],
+  /** One light from the front left. */
+  key: [{ direction: [-0.5, 0.8, 0.6], color: [1, 1, 1], intensity: 1.3, shadows: true }],
+};
+
+const BASE: Omit<RenderSettings, 'width' | 'height' | 'filter' | 'subdivisions' | 'shadowSize'> = {
+  hairBase: [0.1, 0.055, 0.03], hairTip: [0.2, 0.12, 0.07], specular: [0.35, 0.32, 0.3], shininess: 60,
+  reflect: 1, transmit: 0.8, strandOpacity: 0.25, tipWidth: 0.35, shadows: true,
+  lights: LIGHT_PRESETS.studio, background: [0.16, 0.17, 0.2],
+  camera: { position: [42, 4, 78], target: [0, -3, 0], fov: 35 },
+};
+
+/** The viewport: no supersampling, straight segments, small maps. */
+export const INTERACTIVE: RenderSettings = { ...BASE, width: 1280, height: 720, filter: 1, subdivisions: 1, shadowSize: 512 };
+/** Final images: 4x4 supersampling, spline strands, large maps. */
+export const FINAL: RenderSettings = { ...BASE, width: 512, height: 512, filter: 4, subdivisions: 2, shadowSize: 2048 };
+
+export class RenderSettingsError extends Error {
+  constructor(readonly field: string, reason: string) {
+    super(`${field}: ${reason}`);
+    this.name = 'RenderSettingsError';
+  }
+}
+
+const num = (v: unknown, field: string, min: number, max: number, integer = false): number => {
+  if (typeof v !== 'number' || !Number.isFinite(v) || v < min || v > max || (integer && !Number.isInteger(v))) {
+    throw new RenderSettingsError(field, `must be ${integer ? 'an integer' : 'a number'} between ${min} and ${max} (got ${JSON.stringify(v)})`);
+  }
+  return v;
+};
+const triple = (v: unknown, field: string, min: number, max: number): [number, number, number] => {
+  if (!Array.isArray(v) || v.length !== 3) throw new RenderSettingsError(field, `must be a list of 3 numbers (got ${JSON.stringify(v)})`);
+  return [num(v[0], `${field}[0]`, min, max), num(v[1], `${field}[1]`, min, max), num(v[2], `${field}[2]`, min, max)];
+};
+
+/** Merges `input` over `base` and checks every field; throws RenderSettingsError naming the first bad one. */
+export function resolveRenderSettings(input: Partial<RenderSettings>, base: RenderSettings = FINAL): RenderSettings {
+  const s = { ...base, ...input, camera: { ...base.camera, ...input.camera } };
+  num(s.width, 'width', 1, 8192, true);
+  num(s.height, 'height', 1, 8192, true);
+  if (![1, 2, 4].includes(s.filter)) throw new RenderSettingsError('filter', `must be 1, 2 or 4 (got ${JSON.stringify(s.filter)})`);
+  if (s.width * s.filter > 16384 || s.height * s.filter > 16384) throw new RenderSettingsError('filter', `size × filter must stay within 16384 pixels a side (got ${s.width * s.filter} × ${s.height * s.filter})`);
+  for (const k of ['hairBase', 'hairTip', 'specular', 'background'] as const) triple(s[k], k, 0, 1);
+  num(s.shininess, 'shininess', 1, 1000);
+  num(s.reflect, 'reflect', 0, 1);
+  num(s.transmit, 'transmit', 0, 1);
+  num(s.strandOpacity, 'strandOpacity', 0, 1);
+  num(s.shadowSize, 'shadowSize', 64, 8192, true);
+  num(s.tipWidth, 'tipWidth', 0.05, 1);
+  num(s.subdivisions, 'subdivisions', 1, 8, true);
+  if (!Array.isArray(s.lights) || s.lights.length < 1 || s.lights.length > 4) throw new RenderSettingsError('lights', `must hold 1 to 4 lights (got ${Array.isArray(s.lights) ? s.lights.length : JSON.stringify(s.lights)})`);
+  s.lights.forEach((l, i) => {
+    const d = triple(l.direction, `lights[${i}].direction`, -1e6, 1e6);
+    if (!(Math.hypot(...d) > 0)) throw new RenderSettingsError(`lights[${i}].direction`, 'must not be zero');
+    triple(l.color, `lights[${i}].color`, 0, 1);
+    num(l.intensity, `lights[${i}].intensity`, 0, 100);
+  });
+  triple(s.camera.position, 'camera.position', -1e4, 1e4);
+  triple(s.camera.target, 'camera.target', -1e4, 1e4);
+  num(s.camera.fov, 'camera.fov', 1, 170);
+  return s;
+}
