@@ -8,6 +8,9 @@ import { DEFAULT_PARAMS, type ModelParams } from '../core/params.ts';
 import { createHairLines, createHairMaterial } from '../render/hair-lines.ts';
 import { createHeadObject } from '../render/head-view.ts';
 import { createParamPanel } from './param-panel.ts';
+import { createRenderPanel } from './render-panel.ts';
+import { HairRenderer } from '../render/hair-renderer.ts';
+import { FINAL, LIGHT_PRESETS, resolveRenderSettings } from '../render/render-settings.ts';
 import type { FromWorker, ToWorker } from './worker-protocol.ts';
 
 const viewport = document.getElementById('viewport')!;
@@ -40,6 +43,7 @@ let hairObject: LineSegments | null = null;
 let headName = 'mannequin';
 let strandCount = 0, nodeCount = 0, keyHairs = 0, modelMs = 0;
 let frames = 0, hairFrames = 0, busy = true, lastError = '';
+let hairOffsets: Uint32Array = new Uint32Array(1);
 
 function resize(): void {
   const w = viewport.clientWidth, h = viewport.clientHeight;
@@ -83,6 +87,7 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
     case 'head': {
       if (headObject) { scene.remove(headObject); headObject.geometry.dispose(); }
       headObject = createHeadObject({ name: msg.name, positions: msg.positions, normals: msg.normals, indices: msg.indices });
+      finalRenderer?.setHead({ name: msg.name, positions: msg.positions, normals: msg.normals, indices: msg.indices });
       scene.add(headObject);
       invalidate();
       headName = msg.name;
@@ -92,10 +97,12 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
     case 'hair': {
       if (hairObject) { scene.remove(hairObject); hairObject.geometry.dispose(); }
       hairObject = createHairLines(msg.points, msg.offsets, hairMaterial);
+      finalRenderer?.setHair(msg.points, msg.offsets);
       hairObject.visible = hairVisible;
       scene.add(hairObject);
       invalidate();
       strandCount = msg.offsets.length - 1;
+      hairOffsets = msg.offsets;
       nodeCount = msg.points.length / 3;
       keyHairs = msg.keyHairs;
       modelMs = msg.ms;
@@ -119,6 +126,28 @@ running = -1;
 post({ type: 'init', params: { ...params } });
 
 createParamPanel(document.getElementById('params')!, params, (p) => requestGrowth(p));
+
+// Final images of what the view shows, with the renderer `coif render` uses.
+let finalRenderer: HairRenderer | null = null;
+createRenderPanel(document.getElementById('render-settings')!, async (choice, progress) => {
+  if (!headObject || !hairObject) throw new Error('the hair is still growing');
+  if (!finalRenderer) {
+    finalRenderer = new HairRenderer(renderer);
+    const g = headObject.geometry;
+    finalRenderer.setHead({ name: headName, positions: g.getAttribute('position').array as Float32Array, normals: g.getAttribute('normal').array as Float32Array, indices: g.getIndex()!.array as Uint32Array });
+    const h = hairObject.geometry;
+    finalRenderer.setHair(h.getAttribute('position').array as Float32Array, hairOffsets);
+  }
+  const settings = resolveRenderSettings({
+    width: choice.size, height: choice.size, filter: choice.filter, lights: LIGHT_PRESETS[choice.lights],
+    camera: { position: camera.position.toArray(), target: controls.target.toArray(), fov: camera.fov },
+  }, FINAL);
+  try {
+    return await finalRenderer.renderAsync(settings, (pass, done) => progress(pass, done));
+  } finally {
+    invalidate();
+  }
+});
 
 const fileInput = document.getElementById('head-file') as HTMLInputElement;
 fileInput.addEventListener('change', async () => {

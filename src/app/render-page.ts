@@ -11,20 +11,9 @@ import { resolveParams } from '../core/params.ts';
 import { parseStyleDocument } from '../style/read-style.ts';
 import { StyleSession } from '../style/style-session.ts';
 import { HairRenderer } from '../render/hair-renderer.ts';
-import { FINAL, INTERACTIVE, LIGHT_PRESETS, RenderSettingsError, resolveRenderSettings, type RenderSettings } from '../render/render-settings.ts';
+import { FINAL, INTERACTIVE, LIGHT_PRESETS, RenderSettingsError, resolveRenderSettings } from '../render/render-settings.ts';
+import type { RenderRequest } from '../render/render-request.ts';
 
-export interface RenderRequest {
-  preset?: 'final' | 'interactive';
-  lights?: string;
-  settings?: Partial<RenderSettings>;
-  /** Strands wanted (default: the default density). */
-  hairs?: number;
-  style?: { name: string; text: string };
-  /** Wait for each pass, so that pass times are their own. */
-  timePasses?: boolean;
-  /** Render the head alone. */
-  bald?: boolean;
-}
 
 const gl = new WebGLRenderer({ antialias: false });
 const renderer = new HairRenderer(gl);

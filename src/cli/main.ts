@@ -1,7 +1,8 @@
 /** The `coif` command: dispatches to its subcommands. */
 import { modelCommand, MODEL_USAGE } from './model-command.ts';
 import { applyCommand, APPLY_USAGE } from './apply-command.ts';
-import { renderCommand, RENDER_USAGE, RenderError } from './render-command.ts';
+import { renderCommand, RENDER_USAGE } from './render-command.ts';
+import { RenderError } from './render-page-host.ts';
 import { RenderSettingsError } from '../render/render-settings.ts';
 import { StyleError } from '../style/read-style.ts';
 import { UsageError } from './usage-error.ts';

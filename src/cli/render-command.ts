@@ -5,13 +5,13 @@
  */
 import { existsSync } from 'node:fs';
 import { readFile, writeFile } from 'node:fs/promises';
-import { dirname, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 import { PNG } from 'pngjs';
 import { UsageError } from './usage-error.ts';
 import { LIGHT_PRESETS } from '../render/render-settings.ts';
 import { StyleError } from '../style/read-style.ts';
+import { openRenderPage, RenderError } from './render-page-host.ts';
+import type { RenderRequest } from '../render/render-request.ts';
 
 export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--size N] [--filter 1|2|4] [--hairs N] [--lights PRESET] [--json]
   -o, --out FILE    the PNG to write
@@ -22,12 +22,6 @@ export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--
   --json            print one JSON object at the end
   Chromium: CHROMIUM_PATH, or /usr/bin/chromium`;
 
-/** A failure outside the user's options: no browser, no WebGL. Exit code 1. */
-export class RenderError extends Error {
-  override name = 'RenderError';
-}
-
-const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 
 function integer(v: string | undefined, name: string, min: number, max: number, fallback: number): number {
   if (v === undefined) return fallback;
@@ -65,24 +59,11 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
   if (!existsSync(chromium)) throw new RenderError(`no Chromium at ${chromium}: install the Debian package "chromium" or set CHROMIUM_PATH`);
   const t0 = performance.now();
   progress('starting the render page…');
-  const { createServer } = await import('vite');
-  const server = await createServer({ root: ROOT, configFile: resolve(ROOT, 'vite.config.ts'), logLevel: 'silent', server: { port: 0, host: '127.0.0.1', hmr: false } });
-  await server.listen();
-  const { chromium: launcher } = await import('playwright-core');
-  const browser = await launcher.launch({ executablePath: chromium, args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'] });
+  const host = await openRenderPage(chromium);
   try {
-    const page = await browser.newPage();
-    const errors: string[] = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(`${server.resolvedUrls!.local[0]}render.html`);
-    await page.waitForFunction(() => (window as unknown as { coifRenderReady?: boolean }).coifRenderReady || document.title === 'error', undefined, { timeout: 120_000 })
-      .catch(() => { throw new RenderError(`the render page did not start${errors.length ? ': ' + errors.join('; ') : ''}`); });
     progress(`growing ${style ? `the hair of ${styleFile}` : 'the default hair'} and rendering ${size}×${size} with a ${filter}×${filter} filter…`);
-    const request = { preset: 'final', lights: values.lights, hairs, style, settings: { width: size, height: size, filter } };
-    const result = await page.evaluate((req) => (window as unknown as { coifRender: { render(r: unknown): unknown } }).coifRender.render(req), request)
-      .catch((e: Error) => { throw new RenderError(e.message.replace(/^.*?Error: /s, '').split('\n')[0]); }) as {
-        width: number; height: number; pixels: string; passes: { pass: string; ms: number }[]; strands: number; segments: number; modelMs: number;
-      };
+    const request: RenderRequest = { preset: 'final', lights: values.lights, hairs, style, settings: { width: size, height: size, filter: filter as 1 | 2 | 4 } };
+    const result = await host.render(request);
     const png = new PNG({ width: result.width, height: result.height });
     png.data = Buffer.from(result.pixels, 'base64');
     await writeFile(values.out, PNG.sync.write(png));
@@ -91,7 +72,6 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
     if (values.json) print(JSON.stringify(stats));
     else print(`wrote ${values.out}: ${result.width}×${result.height}, ${result.strands.toLocaleString('en')} strands, ${(ms / 1000).toFixed(1)} s`);
   } finally {
-    await browser.close();
-    await server.close();
+    await host.close();
   }
 }

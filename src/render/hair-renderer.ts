@@ -30,7 +30,11 @@ export interface RenderResult {
   passes: PassTime[];
 }
 
+/** The passes, in order, as `renderAsync` reports them. */
+export const PASSES = ['geometry', 'light maps', 'head', 'hair', 'filter'] as const;
 const AMBIENT = 0.12;
+/** Strands drawn into the density maps at most (see lightHair). */
+const MAP_STRANDS = 40_000;
 /** Linear light to display: an exposure curve that never clips, then sRGB gamma. */
 const DISPLAY = 'vec3 display(vec3 c) { return pow(1.0 - exp(-1.3 * max(c, vec3(0.0))), vec3(1.0 / 2.2)); }';
 const SURFACE_BIAS = 0.004;
@@ -40,6 +44,9 @@ export class HairRenderer {
   private hair: LineSegments | null = null;
   private hairSource: { points: Float32Array; offsets: Uint32Array } | null = null;
   private hairSubdivisions = 0;
+  /** The hair as the lights see it: straight segments, every `mapStride`-th strand. */
+  private mapHair: LineSegments | null = null;
+  private mapStride = 1;
   private maps: LightMaps[] = [];
 
   constructor(private readonly renderer: WebGLRenderer) {}
@@ -60,92 +67,118 @@ export class HairRenderer {
   setHair(points: Float32Array, offsets: Uint32Array): void {
     this.hairSource = { points, offsets };
     this.hairSubdivisions = 0;
+    this.mapHair?.geometry.dispose();
+    this.mapHair = null;
   }
 
   /** Renders one image; `sync` waits for each pass so that its time is its own (for benchmarks). */
   render(settings: RenderSettings, sync = false): RenderResult {
+    const steps = this.steps(settings, sync);
+    for (;;) { const r = steps.next(); if (r.done) return r.value; }
+  }
+
+  /** The same, letting the caller run between passes (a progress bar): `onPass(pass, done, total)`. */
+  async renderAsync(settings: RenderSettings, onPass: (pass: string, done: number, total: number) => Promise<void>): Promise<RenderResult> {
+    const steps = this.steps(settings, true);
+    for (let done = 1; ; done++) {
+      const r = steps.next();
+      if (r.done) return r.value;
+      await onPass(r.value, done, PASSES.length);
+    }
+  }
+
+  private *steps(settings: RenderSettings, sync: boolean): Generator<string, RenderResult> {
     const gl = this.renderer;
     // Passes share depth buffers across draws: clearing is done here, not by three.
     const autoClear = gl.autoClear;
     gl.autoClear = false;
-    const passes: PassTime[] = [];
-    let t = performance.now();
-    const mark = (pass: string, target?: WebGLRenderTarget) => {
-      // Reading a pixel back is the one wait that Chromium's GPU process honours.
-      if (sync && target) gl.readRenderTargetPixels(target, 0, 0, 1, 1, target.texture.type === HalfFloatType ? new Uint16Array(4) : new Uint8Array(4));
-      const now = performance.now();
-      passes.push({ pass, ms: now - t });
-      t = now;
-    };
-    const hair = this.hairFor(settings.subdivisions);
-    mark('geometry');
-    const bounds = this.bounds(hair);
-    const W = settings.width, H = settings.height, f = settings.filter;
-    const camera = new PerspectiveCamera(settings.camera.fov, W / H, 1, 2000);
-    camera.position.set(...settings.camera.position);
-    camera.lookAt(new Vector3(...settings.camera.target));
-    camera.updateMatrixWorld();
+    try {
+      const passes: PassTime[] = [];
+      let t = performance.now();
+      const mark = (pass: string, target?: WebGLRenderTarget) => {
+        // Reading a pixel back is the one wait that Chromium's GPU process honours.
+        if (sync && target) gl.readRenderTargetPixels(target, 0, 0, 1, 1, target.texture.type === HalfFloatType ? new Uint16Array(4) : new Uint8Array(4));
+        const now = performance.now();
+        passes.push({ pass, ms: now - t });
+        t = now;
+      };
+      const hair = this.hairFor(settings.subdivisions);
+      mark('geometry');
+      yield 'geometry';
+      const bounds = this.bounds(hair);
+      const W = settings.width, H = settings.height, f = settings.filter;
+      const camera = new PerspectiveCamera(settings.camera.fov, W / H, 1, 2000);
+      camera.position.set(...settings.camera.position);
+      camera.lookAt(new Vector3(...settings.camera.target));
+      camera.updateMatrixWorld();
 
-    // 1. Maps for each light that casts shadows.
-    const shadowing = settings.shadows ? settings.lights.map((l, i) => (l.shadows ? i : -1)).filter((i) => i >= 0) : [];
-    while (this.maps.length < shadowing.length) this.maps.push(new LightMaps(settings.shadowSize));
-    this.maps.forEach((m, k) => { if (m.size !== settings.shadowSize) { m.dispose(); this.maps[k] = new LightMaps(settings.shadowSize); } });
-    shadowing.forEach((li, k) => {
-      if (!hair) return;
-      const m = this.maps[k];
-      m.aim(new Vector3(...settings.lights[li].direction), bounds);
-      m.render(gl, this.head, hair, settings.strandOpacity);
-    });
-    mark('light maps', this.maps[0]?.opacity);
-    const lit = settings.lights.map((l, i) => ({ light: l, maps: shadowing.includes(i) ? this.maps[shadowing.indexOf(i)] : null }));
+      // 1. Maps for each light that casts shadows.
+      const shadowing = settings.shadows ? settings.lights.map((l, i) => (l.shadows ? i : -1)).filter((i) => i >= 0) : [];
+      while (this.maps.length < shadowing.length) this.maps.push(new LightMaps(settings.shadowSize));
+      this.maps.forEach((m, k) => { if (m.size !== settings.shadowSize) { m.dispose(); this.maps[k] = new LightMaps(settings.shadowSize); } });
+      shadowing.forEach((li, k) => {
+        if (!hair) return;
+        const m = this.maps[k];
+        m.aim(new Vector3(...settings.lights[li].direction), bounds);
+        const seen = this.lightHair();
+        if (seen) m.render(gl, this.head, seen, settings.strandOpacity * this.mapStride);
+      });
+      mark('light maps', this.maps[0]?.opacity);
+      yield 'light maps';
+      const lit = settings.lights.map((l, i) => ({ light: l, maps: shadowing.includes(i) ? this.maps[shadowing.indexOf(i)] : null }));
 
-    // 2. The head at output size.
-    const headTarget = new WebGLRenderTarget(W, H, { depthBuffer: true });
-    const scene = new Scene();
-    gl.setRenderTarget(headTarget);
-    gl.setClearColor(new Color(...settings.background), 1);
-    gl.clear(true, true, true);
-    if (this.head) {
-      this.head.material = shadedMaterial(lit, settings, 'head');
-      scene.add(this.head);
-      gl.render(scene, camera);
-      scene.remove(this.head);
+      // 2. The head at output size.
+      const headTarget = new WebGLRenderTarget(W, H, { depthBuffer: true });
+      const scene = new Scene();
+      gl.setRenderTarget(headTarget);
+      gl.setClearColor(new Color(...settings.background), 1);
+      gl.clear(true, true, true);
+      if (this.head) {
+        this.head.material = shadedMaterial(lit, settings, 'head');
+        scene.add(this.head);
+        gl.render(scene, camera);
+        scene.remove(this.head);
+      }
+      mark('head', headTarget);
+      yield 'head';
+
+      // 3. The hair at filter x output size, behind the head's depth.
+      const hairTarget = new WebGLRenderTarget(W * f, H * f, { depthBuffer: true, minFilter: NearestFilter, magFilter: NearestFilter });
+      gl.setRenderTarget(hairTarget);
+      gl.setClearColor(0x000000, 0);
+      gl.clear(true, true, true);
+      if (this.head) {
+        this.head.material = depthOnly;
+        scene.add(this.head);
+        gl.render(scene, camera);
+        scene.remove(this.head);
+      }
+      if (hair) {
+        hair.material = shadedMaterial(lit, settings, 'hair');
+        scene.add(hair);
+        gl.render(scene, camera);
+        scene.remove(hair);
+      }
+      mark('hair', hairTarget);
+      yield 'hair';
+
+      // 4. Average the hair down and blend it over the head by coverage.
+      const out = new WebGLRenderTarget(W, H, { depthBuffer: false });
+      compositeMaterial.uniforms.hair.value = hairTarget.texture;
+      compositeMaterial.uniforms.head.value = headTarget.texture;
+      compositeMaterial.uniforms.factor.value = f;
+      gl.setRenderTarget(out);
+      gl.render(quadScene, quadCamera);
+      const pixels = new Uint8Array(W * H * 4);
+      gl.readRenderTargetPixels(out, 0, 0, W, H, pixels);
+      gl.setRenderTarget(null);
+      mark('filter');
+      for (const target of [headTarget, hairTarget, out]) target.dispose();
+      return { pixels: flipRows(pixels, W, H), width: W, height: H, passes };
+    } finally {
+      gl.autoClear = autoClear;
+      gl.setRenderTarget(null);
     }
-    mark('head', headTarget);
-
-    // 3. The hair at filter x output size, behind the head's depth.
-    const hairTarget = new WebGLRenderTarget(W * f, H * f, { depthBuffer: true, minFilter: NearestFilter, magFilter: NearestFilter });
-    gl.setRenderTarget(hairTarget);
-    gl.setClearColor(0x000000, 0);
-    gl.clear(true, true, true);
-    if (this.head) {
-      this.head.material = depthOnly;
-      scene.add(this.head);
-      gl.render(scene, camera);
-      scene.remove(this.head);
-    }
-    if (hair) {
-      hair.material = shadedMaterial(lit, settings, 'hair');
-      scene.add(hair);
-      gl.render(scene, camera);
-      scene.remove(hair);
-    }
-    mark('hair', hairTarget);
-
-    // 4. Average the hair down and blend it over the head by coverage.
-    const out = new WebGLRenderTarget(W, H, { depthBuffer: false });
-    compositeMaterial.uniforms.hair.value = hairTarget.texture;
-    compositeMaterial.uniforms.head.value = headTarget.texture;
-    compositeMaterial.uniforms.factor.value = f;
-    gl.setRenderTarget(out);
-    gl.render(quadScene, quadCamera);
-    const pixels = new Uint8Array(W * H * 4);
-    gl.readRenderTargetPixels(out, 0, 0, W, H, pixels);
-    gl.setRenderTarget(null);
-    mark('filter');
-    for (const target of [headTarget, hairTarget, out]) target.dispose();
-    gl.autoClear = autoClear;
-    return { pixels: flipRows(pixels, W, H), width: W, height: H, passes };
   }
 
   private hairFor(subdivisions: number): LineSegments | null {
@@ -164,6 +197,26 @@ export class HairRenderer {
     return this.hair;
   }
 
+  /**
+   * Density is a statistic of many strands, so beyond MAP_STRANDS the maps are
+   * drawn from a regular subset with each strand's opacity scaled up to match.
+   */
+  private lightHair(): LineSegments | null {
+    if (this.mapHair || !this.hairSource) return this.mapHair;
+    const { points, offsets } = this.hairSource;
+    const n = offsets.length - 1;
+    const stride = this.mapStride = Math.max(1, Math.round(n / MAP_STRANDS));
+    const kept: number[] = [];
+    for (let i = 0; i < n; i += stride) kept.push(i);
+    const off = new Uint32Array(kept.length + 1);
+    kept.forEach((i, k) => { off[k + 1] = off[k] + offsets[i + 1] - offsets[i]; });
+    const pts = new Float32Array(off[kept.length] * 3);
+    kept.forEach((i, k) => pts.set(points.subarray(offsets[i] * 3, offsets[i + 1] * 3), off[k] * 3));
+    this.mapHair = new LineSegments(buildHairGeometry(pts, off));
+    this.mapHair.frustumCulled = false;
+    return this.mapHair;
+  }
+
   private bounds(hair: LineSegments | null): Sphere {
     const box = new Box3();
     if (this.head) box.expandByObject(this.head);
@@ -174,6 +227,7 @@ export class HairRenderer {
   dispose(): void {
     this.head?.geometry.dispose();
     this.hair?.geometry.dispose();
+    this.mapHair?.geometry.dispose();
     for (const m of this.maps) m.dispose();
   }
 }

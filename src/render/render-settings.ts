@@ -59,7 +59,7 @@ export const LIGHT_PRESETS: Record<string, RenderLight[]> = {
 };
 
 const BASE: Omit<RenderSettings, 'width' | 'height' | 'filter' | 'subdivisions' | 'shadowSize'> = {
-  hairBase: [0.1, 0.055, 0.03], hairTip: [0.2, 0.12, 0.07], specular: [0.35, 0.32, 0.3], shininess: 60,
+  hairBase: [0.045, 0.024, 0.012], hairTip: [0.1, 0.06, 0.032], specular: [0.35, 0.32, 0.3], shininess: 60,
   reflect: 1, transmit: 0.8, strandOpacity: 0.25, tipWidth: 0.35, shadows: true,
   lights: LIGHT_PRESETS.studio, background: [0.16, 0.17, 0.2],
   camera: { position: [42, 4, 78], target: [0, -3, 0], fov: 35 },
@@ -68,7 +68,7 @@ const BASE: Omit<RenderSettings, 'width' | 'height' | 'filter' | 'subdivisions' 
 /** The viewport: no supersampling, straight segments, small maps. */
 export const INTERACTIVE: RenderSettings = { ...BASE, width: 1280, height: 720, filter: 1, subdivisions: 1, shadowSize: 512 };
 /** Final images: 4x4 supersampling, spline strands, large maps. */
-export const FINAL: RenderSettings = { ...BASE, width: 512, height: 512, filter: 4, subdivisions: 2, shadowSize: 2048 };
+export const FINAL: RenderSettings = { ...BASE, width: 512, height: 512, filter: 4, subdivisions: 2, shadowSize: 1024 };
 
 export class RenderSettingsError extends Error {
   constructor(readonly field: string, reason: string) {

@@ -1,5 +1,5 @@
 /** The real app in real Chromium: first frame, hair drawn, head loading and its errors. */
-import { mkdirSync, readFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
@@ -116,6 +116,25 @@ describe('the viewer', () => {
     expect((await state(page)).nodes).toBe(s.nodes);
     await page.evaluate(() => (window as unknown as { coif: { setParams(p: object): void } }).coif.setParams({}));
     await waitForHair(page);
+  });
+
+  it('renders a final image of the view with progress, shows it and offers it to save', async () => {
+    await page.selectOption('#render-size', '256');
+    await page.selectOption('#render-filter', '2');
+    await page.click('#render');
+    await page.waitForFunction(() => !(document.querySelector('#render-dialog img') as HTMLImageElement).hidden, undefined, { timeout: 120_000 });
+    const shown = await page.evaluate(() => {
+      const img = document.querySelector('#render-dialog img') as HTMLImageElement;
+      return { w: img.naturalWidth, h: img.naturalHeight, href: (document.querySelector('#render-dialog a') as HTMLAnchorElement).href, state: document.querySelector('#render-dialog .render-state')!.textContent };
+    });
+    expect([shown.w, shown.h]).toEqual([256, 256]);
+    expect(shown.href).toMatch(/^data:image\/png;base64,/);
+    expect(shown.state).toMatch(/^256×256, 2×2 filter, \d+\.\d s$/);
+    const png = PNG.sync.read(Buffer.from(shown.href.split(',')[1], 'base64'));
+    writeFileSync(`${OUT}/viewer-render.png`, PNG.sync.write(png));
+    // Hair-coloured pixels where the view shows hair.
+    expect(hairShare(PNG.sync.write(png), 64, 40, 192, 120)).toBeGreaterThan(0.2);
+    await page.click('#render-dialog button');
   });
 
   it('refuses a broken head file with a message naming it, and keeps the head it had', async () => {

@@ -1,0 +1,48 @@
+/**
+ * The paper's Table 1, side by side: 82,571 and 144,360 hairs at 512x512 with
+ * 2x2 and 4x4 filters, shadows and back-lighting on, through the same renderer
+ * in headless Chromium (WebGL2; SwiftShader on the CPU here, the GPU where there
+ * is one: set COIF_GPU=1 to leave the GPU flags to Chromium). Then the
+ * interactive preset at 82,571 hairs, 1280x720. One JSON object per line:
+ * case, ms (median frame), per-pass medians, and the paper's seconds.
+ * Run: npm run bench:render
+ */
+import { openRenderPage } from '../src/cli/render-page-host.ts';
+import type { RenderRequest } from '../src/render/render-request.ts';
+
+const RUNS = Number(process.env.BENCH_RUNS ?? 3);
+const PAPER_S: Record<string, number> = { '82571 2': 75, '82571 4': 120, '144360 2': 95, '144360 4': 140 };
+const median = (xs: number[]) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
+const emit = (o: Record<string, unknown>) => process.stdout.write(JSON.stringify(o) + '\n');
+
+const host = await openRenderPage(process.env.CHROMIUM_PATH ?? '/usr/bin/chromium');
+try {
+  const cases: [string, RenderRequest, string | null][] = [];
+  for (const hairs of [82_571, 144_360]) {
+    for (const filter of [2, 4] as const) {
+      cases.push([`final ${hairs} hairs 512x512 filter ${filter}x${filter}`, { preset: 'final', hairs, settings: { width: 512, height: 512, filter } }, `${hairs} ${filter}`]);
+    }
+  }
+  cases.push(['interactive 82571 hairs 1280x720', { preset: 'interactive', hairs: 82_571 }, null]);
+  for (const [name, request, paper] of cases) {
+    // The first frame compiles shaders and builds geometry; it is not counted.
+    await host.render({ ...request, timePasses: true });
+    const frames: number[] = [];
+    const passes: Record<string, number[]> = {};
+    let strands = 0, segments = 0;
+    for (let r = 0; r < RUNS; r++) {
+      const t = performance.now();
+      const reply = await host.render({ ...request, timePasses: true });
+      frames.push(performance.now() - t);
+      for (const p of reply.passes) (passes[p.pass] ??= []).push(p.ms);
+      strands = reply.strands; segments = reply.segments;
+    }
+    emit({
+      case: name, ms: Math.round(median(frames)), s: Math.round(median(frames)) / 1000, runs: RUNS, strands, segments,
+      passes: Object.fromEntries(Object.entries(passes).map(([k, v]) => [k, Math.round(median(v))])),
+      ...(paper ? { paperS: PAPER_S[paper] } : {}),
+    });
+  }
+} finally {
+  await host.close();
+}

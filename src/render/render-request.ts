@@ -1,0 +1,15 @@
+/** What the render page (src/app/render-page.ts) is asked to draw, by `coif render`, the benchmark and the tests. */
+import type { RenderSettings } from './render-settings.ts';
+
+export interface RenderRequest {
+  preset?: 'final' | 'interactive';
+  lights?: string;
+  settings?: Partial<RenderSettings>;
+  /** Strands wanted (default: the default density). */
+  hairs?: number;
+  style?: { name: string; text: string };
+  /** Wait for each pass, so that pass times are their own. */
+  timePasses?: boolean;
+  /** Render the head alone. */
+  bald?: boolean;
+}
