@@ -6,10 +6,18 @@ const run = promisify(execFile);
 
 export const coif = (...args: string[]) => run(process.execPath, ['bin/coif.mjs', ...args], { maxBuffer: 1 << 24 });
 
+/** coif with extra environment variables. */
+export const coifWith = (env: Record<string, string>, ...args: string[]) =>
+  run(process.execPath, ['bin/coif.mjs', ...args], { maxBuffer: 1 << 24, env: { ...process.env, ...env } });
+
 /** The exit code and stderr of a run that must fail. */
 export async function fails(...args: string[]): Promise<{ code: number; stderr: string }> {
+  return failsWith({}, ...args);
+}
+
+export async function failsWith(env: Record<string, string>, ...args: string[]): Promise<{ code: number; stderr: string }> {
   try {
-    await coif(...args);
+    await coifWith(env, ...args);
   } catch (e) {
     const err = e as { code: number; stderr: string };
     return { code: err.code, stderr: err.stderr };
