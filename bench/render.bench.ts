@@ -3,7 +3,8 @@
  * 2x2 and 4x4 filters, shadows and back-lighting on, through the same renderer
  * in headless Chromium (WebGL2; SwiftShader on the CPU here, the GPU where there
  * is one: set COIF_GPU=1 to leave the GPU flags to Chromium). Then the
- * interactive preset at 82,571 hairs, 1280x720. One JSON object per line:
+ * interactive preset at 82,571 hairs, 1280x720, as the view orbits (light maps
+ * kept from the frame before). Final frames redraw their maps. One JSON object per line:
  * case, ms (median frame), per-pass medians, and the paper's seconds.
  * Run: npm run bench:render
  */
@@ -20,9 +21,10 @@ try {
   const cases: [string, RenderRequest, string | null][] = [];
   for (const hairs of [82_571, 144_360]) {
     for (const filter of [2, 4] as const) {
-      cases.push([`final ${hairs} hairs 512x512 filter ${filter}x${filter}`, { preset: 'final', hairs, settings: { width: 512, height: 512, filter } }, `${hairs} ${filter}`]);
+      cases.push([`final ${hairs} hairs 512x512 filter ${filter}x${filter}`, { preset: 'final', hairs, freshMaps: true, settings: { width: 512, height: 512, filter } }, `${hairs} ${filter}`]);
     }
   }
+  // An orbiting view: the light maps of the previous frame still hold.
   cases.push(['interactive 82571 hairs 1280x720', { preset: 'interactive', hairs: 82_571 }, null]);
   for (const [name, request, paper] of cases) {
     // The first frame compiles shaders and builds geometry; it is not counted.

@@ -57,6 +57,7 @@ function toBase64(bytes: Uint8Array): string {
     const m = hairFor(req);
     const modelMs = performance.now() - t;
     if (req.bald) renderer.setHair(new Float32Array(0), new Uint32Array(1));
+    if (req.freshMaps) renderer.invalidateLightMaps();
     const image = renderer.render(settings, req.timePasses ?? false);
     if (req.bald) { renderer.setHair(m.strands.positions(), m.strands.offsets()); }
     return {

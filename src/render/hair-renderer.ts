@@ -48,10 +48,13 @@ export class HairRenderer {
   private mapHair: LineSegments | null = null;
   private mapStride = 1;
   private maps: LightMaps[] = [];
+  /** Bumped when the head or the hair changes: light maps made before are stale. */
+  private sceneVersion = 0;
 
   constructor(private readonly renderer: WebGLRenderer) {}
 
   setHead(head: HeadMesh | null): void {
+    this.sceneVersion++;
     this.head?.geometry.dispose();
     this.head = null;
     if (!head) return;
@@ -65,6 +68,7 @@ export class HairRenderer {
   }
 
   setHair(points: Float32Array, offsets: Uint32Array): void {
+    this.sceneVersion++;
     this.hairSource = { points, offsets };
     this.hairSubdivisions = 0;
     this.mapHair?.geometry.dispose();
@@ -119,9 +123,13 @@ export class HairRenderer {
       shadowing.forEach((li, k) => {
         if (!hair) return;
         const m = this.maps[k];
+        // The maps depend on the hair, the head and the light, not on the camera: an orbiting view reuses them.
+        const key = `${this.sceneVersion} ${settings.lights[li].direction.join(',')} ${settings.strandOpacity}`;
+        if (m.key === key) return;
         m.aim(new Vector3(...settings.lights[li].direction), bounds);
         const seen = this.lightHair();
         if (seen) m.render(gl, this.head, seen, settings.strandOpacity * this.mapStride);
+        m.key = key;
       });
       mark('light maps', this.maps[0]?.opacity);
       yield 'light maps';
@@ -222,6 +230,11 @@ export class HairRenderer {
     if (this.head) box.expandByObject(this.head);
     if (hair) box.expandByObject(hair);
     return box.isEmpty() ? new Sphere(new Vector3(), 30) : box.getBoundingSphere(new Sphere());
+  }
+
+  /** Makes the next render redraw the light maps (benchmarks of a first frame). */
+  invalidateLightMaps(): void {
+    this.sceneVersion++;
   }
 
   dispose(): void {

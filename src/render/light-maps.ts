@@ -23,6 +23,8 @@ export class LightMaps {
   readonly matrix = new Matrix4();
   /** Layer ends in the maps' depth units (0..1 over the camera's range). */
   readonly layers = new Vector3();
+  /** What the maps were last drawn for (the renderer's cache key). */
+  key = '';
 
   constructor(readonly size: number) {
     const depthTarget = () => {

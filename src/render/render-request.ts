@@ -12,4 +12,6 @@ export interface RenderRequest {
   timePasses?: boolean;
   /** Render the head alone. */
   bald?: boolean;
+  /** Redraw the light maps even if the scene and lights are unchanged (a first frame). */
+  freshMaps?: boolean;
 }
