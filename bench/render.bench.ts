@@ -26,7 +26,8 @@ try {
   }
   // An orbiting view: the light maps of the previous frame still hold.
   cases.push(['interactive 82571 hairs 1280x720', { preset: 'interactive', hairs: 82_571 }, null]);
-  for (const [name, request, paper] of cases) {
+  // BENCH_ONLY=interactive runs the cases whose name contains it.
+  for (const [name, request, paper] of cases.filter(([n]) => n.includes(process.env.BENCH_ONLY ?? ''))) {
     // The first frame compiles shaders and builds geometry; it is not counted.
     await host.render({ ...request, timePasses: true });
     const frames: number[] = [];

@@ -44,6 +44,7 @@ export class HairRenderer {
   private hair: LineSegments | null = null;
   private hairSource: { points: Float32Array; offsets: Uint32Array } | null = null;
   private hairSubdivisions = 0;
+  private hairStride = 0;
   /** The hair as the lights see it: straight segments, every `mapStride`-th strand. */
   private mapHair: LineSegments | null = null;
   private mapStride = 1;
@@ -106,7 +107,7 @@ export class HairRenderer {
         passes.push({ pass, ms: now - t });
         t = now;
       };
-      const hair = this.hairFor(settings.subdivisions);
+      const hair = this.hairFor(settings.subdivisions, Math.max(1, Math.round(1 / settings.detail)));
       mark('geometry');
       yield 'geometry';
       const bounds = this.bounds(hair);
@@ -189,11 +190,13 @@ export class HairRenderer {
     }
   }
 
-  private hairFor(subdivisions: number): LineSegments | null {
+  /** The hair as drawn: every `stride`-th strand (level of detail), as Cardinal splines of `subdivisions` points a segment. */
+  private hairFor(subdivisions: number, stride: number): LineSegments | null {
     if (!this.hairSource) return null;
-    if (this.hair && this.hairSubdivisions === subdivisions) return this.hair;
+    if (this.hair && this.hairSubdivisions === subdivisions && this.hairStride === stride) return this.hair;
     this.hair?.geometry.dispose();
-    const { points, offsets } = subdivisions > 1 ? subdivideCardinal(this.hairSource.points, this.hairSource.offsets, subdivisions) : this.hairSource;
+    const subset = everyNth(this.hairSource.points, this.hairSource.offsets, stride);
+    const { points, offsets } = subdivisions > 1 ? subdivideCardinal(subset.points, subset.offsets, subdivisions) : subset;
     const g = buildHairGeometry(points, offsets);
     // A random number per strand, for its sub-pixel coverage.
     const seed = new Float32Array(points.length / 3);
@@ -202,6 +205,7 @@ export class HairRenderer {
     this.hair = new LineSegments(g);
     this.hair.frustumCulled = false;
     this.hairSubdivisions = subdivisions;
+    this.hairStride = stride;
     return this.hair;
   }
 
@@ -212,15 +216,9 @@ export class HairRenderer {
   private lightHair(): LineSegments | null {
     if (this.mapHair || !this.hairSource) return this.mapHair;
     const { points, offsets } = this.hairSource;
-    const n = offsets.length - 1;
-    const stride = this.mapStride = Math.max(1, Math.round(n / MAP_STRANDS));
-    const kept: number[] = [];
-    for (let i = 0; i < n; i += stride) kept.push(i);
-    const off = new Uint32Array(kept.length + 1);
-    kept.forEach((i, k) => { off[k + 1] = off[k] + offsets[i + 1] - offsets[i]; });
-    const pts = new Float32Array(off[kept.length] * 3);
-    kept.forEach((i, k) => pts.set(points.subarray(offsets[i] * 3, offsets[i + 1] * 3), off[k] * 3));
-    this.mapHair = new LineSegments(buildHairGeometry(pts, off));
+    this.mapStride = Math.max(1, Math.round((offsets.length - 1) / MAP_STRANDS));
+    const subset = everyNth(points, offsets, this.mapStride);
+    this.mapHair = new LineSegments(buildHairGeometry(subset.points, subset.offsets));
     this.mapHair.frustumCulled = false;
     return this.mapHair;
   }
@@ -243,6 +241,17 @@ export class HairRenderer {
     this.mapHair?.geometry.dispose();
     for (const m of this.maps) m.dispose();
   }
+}
+
+/** Strands 0, n, 2n, ... of a strand set (all of them for n = 1). */
+function everyNth(points: Float32Array, offsets: Uint32Array, n: number): { points: Float32Array; offsets: Uint32Array } {
+  if (n <= 1) return { points, offsets };
+  const count = Math.ceil((offsets.length - 1) / n);
+  const off = new Uint32Array(count + 1);
+  for (let k = 0; k < count; k++) off[k + 1] = off[k] + offsets[k * n + 1] - offsets[k * n];
+  const pts = new Float32Array(off[count] * 3);
+  for (let k = 0; k < count; k++) pts.set(points.subarray(offsets[k * n] * 3, offsets[k * n + 1] * 3), off[k] * 3);
+  return { points: pts, offsets: off };
 }
 
 function flipRows(p: Uint8Array, w: number, h: number): Uint8Array {

@@ -36,6 +36,8 @@ export interface RenderSettings {
   tipWidth: number;
   /** Points per segment when strands are drawn as Cardinal splines (1: straight segments). */
   subdivisions: number;
+  /** Share of the strands drawn, (0, 1]: the viewport draws fewer while the view moves. */
+  detail: number;
   shadows: boolean;
   lights: RenderLight[];
   background: Rgb;
@@ -58,17 +60,17 @@ export const LIGHT_PRESETS: Record<string, RenderLight[]> = {
   key: [{ direction: [-0.5, 0.8, 0.6], color: [1, 1, 1], intensity: 1.3, shadows: true }],
 };
 
-const BASE: Omit<RenderSettings, 'width' | 'height' | 'filter' | 'subdivisions' | 'shadowSize'> = {
+const BASE: Omit<RenderSettings, 'width' | 'height' | 'filter' | 'subdivisions' | 'shadowSize' | 'detail'> = {
   hairBase: [0.045, 0.024, 0.012], hairTip: [0.1, 0.06, 0.032], specular: [0.35, 0.32, 0.3], shininess: 60,
   reflect: 1, transmit: 0.8, strandOpacity: 0.25, tipWidth: 0.35, shadows: true,
   lights: LIGHT_PRESETS.studio, background: [0.16, 0.17, 0.2],
   camera: { position: [42, 4, 78], target: [0, -3, 0], fov: 35 },
 };
 
-/** The viewport: no supersampling, straight segments, small maps. */
-export const INTERACTIVE: RenderSettings = { ...BASE, width: 1280, height: 720, filter: 1, subdivisions: 1, shadowSize: 512 };
-/** Final images: 4x4 supersampling, spline strands, large maps. */
-export const FINAL: RenderSettings = { ...BASE, width: 512, height: 512, filter: 4, subdivisions: 2, shadowSize: 1024 };
+/** The viewport: no supersampling, straight segments, a quarter of the strands, small maps. */
+export const INTERACTIVE: RenderSettings = { ...BASE, width: 1280, height: 720, filter: 1, subdivisions: 1, shadowSize: 512, detail: 0.25 };
+/** Final images: 4x4 supersampling, spline strands, every strand, large maps. */
+export const FINAL: RenderSettings = { ...BASE, width: 512, height: 512, filter: 4, subdivisions: 2, shadowSize: 1024, detail: 1 };
 
 export class RenderSettingsError extends Error {
   constructor(readonly field: string, reason: string) {
@@ -103,6 +105,7 @@ export function resolveRenderSettings(input: Partial<RenderSettings>, base: Rend
   num(s.shadowSize, 'shadowSize', 64, 8192, true);
   num(s.tipWidth, 'tipWidth', 0.05, 1);
   num(s.subdivisions, 'subdivisions', 1, 8, true);
+  num(s.detail, 'detail', 0.01, 1);
   if (!Array.isArray(s.lights) || s.lights.length < 1 || s.lights.length > 4) throw new RenderSettingsError('lights', `must hold 1 to 4 lights (got ${Array.isArray(s.lights) ? s.lights.length : JSON.stringify(s.lights)})`);
   s.lights.forEach((l, i) => {
     const d = triple(l.direction, `lights[${i}].direction`, -1e6, 1e6);
