@@ -57,5 +57,8 @@ export class FramedPolyline {
       e1[k] = this.e1[i * 3 + k] + (this.e1[i * 3 + 3 + k] - this.e1[i * 3 + k]) * tc;
       e2[k] = this.e2[i * 3 + k] + (this.e2[i * 3 + 3 + k] - this.e2[i * 3 + k]) * tc;
     }
+    // Blended frames are shorter than unit where the path turns: a curl keeps its radius.
+    const l1 = Math.hypot(e1[0], e1[1], e1[2]) || 1, l2 = Math.hypot(e2[0], e2[1], e2[2]) || 1;
+    for (let k = 0; k < 3; k++) { e1[k] /= l1; e2[k] /= l2; }
   }
 }

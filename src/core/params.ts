@@ -83,7 +83,7 @@ export function resolveParams(input: Partial<Record<string, unknown>>, base: Rea
   const out: ModelParams = { ...base };
   for (const [name, value] of Object.entries(input)) {
     if (value === undefined) continue;
-    if (!(name in PARAM_RANGES)) throw new ParamError(name, `unknown parameter "${name}"`);
+    if (!Object.hasOwn(PARAM_RANGES, name)) throw new ParamError(name, `unknown parameter "${name}"`);
     const key = name as keyof ModelParams;
     const r = PARAM_RANGES[key];
     const v = typeof value === 'string' && value.trim() !== '' ? Number(value) : value;

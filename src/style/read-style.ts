@@ -14,7 +14,7 @@ import { normalizeSample } from '../tools/tool-sample.ts';
 import type { Operation } from './operation.ts';
 import { OPERATION_TOOLS } from './operation.ts';
 import type { HeadReference, StyleDocument } from './style-document.ts';
-import { STYLE_FORMAT, STYLE_VERSION } from './style-document.ts';
+import { operationToJson, STYLE_FORMAT, STYLE_VERSION } from './style-document.ts';
 
 export class StyleError extends Error {
   constructor(readonly path: string, readonly reason: string) {
@@ -25,7 +25,7 @@ export class StyleError extends Error {
 
 type Json = unknown;
 const isObject = (v: Json): v is Record<string, Json> => typeof v === 'object' && v !== null && !Array.isArray(v);
-const describe = (v: Json) => (v === undefined ? 'nothing' : JSON.stringify(v)?.slice(0, 40) ?? String(v));
+const describe = (v: Json) => (v === undefined ? 'nothing' : typeof v === 'number' && !Number.isFinite(v) ? String(v) : JSON.stringify(v)?.slice(0, 40) ?? String(v));
 
 function object(v: Json, path: string): Record<string, Json> {
   if (!isObject(v)) throw new StyleError(path, `must be an object (got ${describe(v)})`);
@@ -162,6 +162,21 @@ function headReference(v: Json, path: string): HeadReference {
   return out;
 }
 
+/**
+ * Checks an operation made in code (the UI, tests) exactly as one read from a
+ * document would be, and returns a fresh copy: what a session records can always
+ * be written and read back.
+ */
+export function checkOperation(op: Operation): Operation {
+  return operation(JSON.parse(JSON.stringify(operationToJson(op))), 'operation');
+}
+
+/** Checks one tool sample; returns it with a unit direction. */
+export function checkSample(s: ToolSample, path = 'sample'): ToolSample {
+  if (!isObject(s) || !Array.isArray(s.position) || !Array.isArray(s.direction)) throw new StyleError(path, `must have a position and a direction (got ${describe(s)})`);
+  return sample([...s.position, ...s.direction], path);
+}
+
 /** Migrations from each older version to the next; none yet, version 1 is the first. */
 const MIGRATIONS: Record<number, (doc: Record<string, Json>) => Record<string, Json>> = {};
 
@@ -176,8 +191,11 @@ export function readStyleDocument(json: Json): StyleDocument {
   onlyKeys(o, '', ['format', 'version', 'head', 'params', 'operations']);
   const head = headReference(o.head, 'head');
   let params;
+  const given = object(o.params ?? {}, 'params');
+  // Numbers only: the command line's conversion of strings does not apply to documents.
+  for (const [k, v] of Object.entries(given)) if (typeof v !== 'number') throw new StyleError(join('params', k), `must be a number (got ${describe(v)})`);
   try {
-    params = resolveParams(object(o.params ?? {}, 'params'));
+    params = resolveParams(given);
   } catch (e) {
     if (e instanceof ParamError) throw new StyleError(join('params', e.param), e.message);
     throw e;

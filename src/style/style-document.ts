@@ -32,11 +32,13 @@ export function headReference(head: HeadMesh, file?: string): HeadReference {
   return { name: head.name, ...(file ? { file } : {}), vertices: head.positions.length / 3, triangles: head.indices.length / 3 };
 }
 
+/** An operation as it is stored: tool samples as [x, y, z, dx, dy, dz]. */
+export function operationToJson(op: Operation): unknown {
+  return 'path' in op ? { ...op, path: op.path.map((s) => [...s.position, ...s.direction]) } : op;
+}
+
 /** The document as JSON text. */
 export function writeStyleDocument(doc: StyleDocument): string {
-  const operations = doc.operations.map((op) => {
-    if (!('path' in op)) return op;
-    return { ...op, path: op.path.map((s) => [...s.position, ...s.direction]) };
-  });
+  const operations = doc.operations.map(operationToJson);
   return JSON.stringify({ format: STYLE_FORMAT, version: STYLE_VERSION, head: doc.head, params: doc.params, operations }, null, 1) + '\n';
 }

@@ -11,12 +11,11 @@ import type { Groom } from '../tools/groom.ts';
 import { beginRecord, createGroom, endRecord, swapRecord } from '../tools/groom.ts';
 import { Stroke, type StrokeSettings } from '../tools/stroke.ts';
 import type { ToolSample } from '../tools/tool-sample.ts';
-import { normalizeSample } from '../tools/tool-sample.ts';
 import type { Operation } from './operation.ts';
 import { applyOperation } from './operation.ts';
 import { History } from './history.ts';
 import type { HeadReference, StyleDocument } from './style-document.ts';
-import { StyleError } from './read-style.ts';
+import { checkOperation, checkSample, StyleError } from './read-style.ts';
 
 /** How many steps the history keeps, and how many bytes of strand copies (see History). */
 export interface HistoryOptions {
@@ -63,14 +62,16 @@ export class StyleSession {
   get model() { return this.groom.model; }
   get operations(): readonly Operation[] { return this.ops; }
 
+  /** A copy: changing it changes nothing here. */
   document(): StyleDocument {
-    return { head: this.head, params: { ...this.params }, operations: [...this.ops] };
+    return structuredClone({ head: this.head, params: this.params, operations: this.ops });
   }
 
   /** Applies one operation, all or nothing, as one undoable step. */
   apply(operation: Operation): void {
     this.assertIdle();
-    const op = 'path' in operation ? { ...operation, path: operation.path.map(normalizeSample) } : operation;
+    // Checked as a document's would be, and copied, so the caller cannot change what was recorded.
+    const op = checkOperation(operation);
     const record = beginRecord(this.groom, this.history.strandBudget > 0);
     try {
       applyOperation(this.groom, op);
@@ -85,10 +86,13 @@ export class StyleSession {
   }
 
   /** Starts a stroke that is applied sample by sample as the user drags the tool. */
-  beginStroke(settings: StrokeSettings): LiveStroke {
+  beginStroke(strokeSettings: StrokeSettings): LiveStroke {
     this.assertIdle();
-    beginRecord(this.groom, this.history.strandBudget > 0);
+    const checked = checkOperation({ ...strokeSettings, path: [{ position: [0, 0, 0], direction: [0, 0, 1] }] } as Operation) as StrokeSettings & { path?: unknown };
+    delete checked.path;
+    const settings = checked as StrokeSettings;
     const stroke = new Stroke(this.groom, settings);
+    beginRecord(this.groom, this.history.strandBudget > 0);
     this.live = new LiveStroke(stroke, (commit) => {
       this.live = null;
       const record = endRecord(this.groom);
@@ -133,21 +137,33 @@ export class StyleSession {
   }
 }
 
-/** A stroke in progress: each sample is applied at once; end() makes it one undoable step, cancel() rolls it back. */
+/**
+ * A stroke in progress: each sample is applied at once; end() makes it one
+ * undoable step, cancel() rolls it back. A sample that fails leaves the stroke
+ * able only to be cancelled (end() then rolls it back too).
+ */
 export class LiveStroke {
   private done = false;
+  private failed = false;
 
   constructor(private readonly stroke: Stroke, private readonly finish: (commit: boolean) => void) {}
 
   /** Applies the tool at the next sample; returns how many key hairs (strands, for scissors) changed. */
   add(sample: ToolSample): number {
     if (this.done) throw new Error('LiveStroke: the stroke has ended');
-    return this.stroke.add(normalizeSample(sample));
+    if (this.failed) throw new Error('LiveStroke: a sample failed; cancel the stroke');
+    const checked = checkSample(sample);
+    try {
+      return this.stroke.add(checked);
+    } catch (e) {
+      this.failed = true;
+      throw e;
+    }
   }
 
   /** Ends the stroke as one step; a stroke with no samples leaves none. */
   end(): void {
-    if (!this.done) { this.done = true; this.finish(true); }
+    if (!this.done) { this.done = true; this.finish(!this.failed); }
   }
 
   cancel(): void {

@@ -92,7 +92,8 @@ export function braid(groom: Groom, specs: readonly SelectionSpec[], params: Too
       };
       touchWisp(groom, w);
       const out = keys.positionsForWrite();
-      walkCurve(out, ko[w], count, segment, curve, segment / 8);
+      // Steps short against the segment and the braid's period, so the walk never skips a turn.
+      walkCurve(out, ko[w], count, segment, curve, Math.min(segment / 8, params.period / 32));
       followTheLeader(out, ko[w], count, segment, buffers);
     }
   });

@@ -76,11 +76,15 @@ export function scissorsStep(s: StrokeStep, params: ToolParams<'scissors'>): num
   const segmentOf = (i: number) => model.length[i] / mp.segments;
   let cut = 0;
   for (const w of s.wisps) {
-    // Strands stay near their key hair: skip wisps whose key, widened, misses the blade's box.
+    // Strands stay near their key hair: skip wisps none of whose key segments, widened, meets the blade's box.
     const m = 2 * s.groom.wispRadius[w] + 1;
     let near = false;
-    for (let j = ko[w]; j < ko[w + 1] && !near; j++) {
-      near = kp[j * 3] > lo[0] - m && kp[j * 3] < hi[0] + m && kp[j * 3 + 1] > lo[1] - m && kp[j * 3 + 1] < hi[1] + m && kp[j * 3 + 2] > lo[2] - m && kp[j * 3 + 2] < hi[2] + m;
+    for (let j = ko[w]; j + 1 < ko[w + 1] && !near; j++) {
+      near = true;
+      for (let c = 0; c < 3 && near; c++) {
+        const a = kp[j * 3 + c], b = kp[j * 3 + 3 + c];
+        near = Math.max(a, b) > lo[c] - m && Math.min(a, b) < hi[c] + m;
+      }
     }
     if (!near) continue;
     for (let i = model.wispOffsets[w]; i < model.wispOffsets[w + 1]; i++) {

@@ -62,7 +62,6 @@ export class Stroke {
   add(sample: ToolSample): number {
     const k = this.samples.length;
     const previous = k > 0 ? this.samples[k - 1] : null;
-    this.samples.push(sample);
     const steps = this.passes.map((pass): StrokeStep => ({
       groom: this.groom, wisps: pass.wisps, step: k, once: this.once,
       sample: pass.mirrored ? mirrorSample(sample) : sample,
@@ -86,6 +85,8 @@ export class Stroke {
       default: changed = this.applyFields(steps.map((s) => fieldOf(s, this.settings)));
     }
     finishStep(this.groom);
+    // Only samples that were applied are part of the stroke.
+    this.samples.push(sample);
     return changed;
   }
 

@@ -66,6 +66,31 @@ describe('style session', () => {
     expect(replayed.model.clusters).toHaveLength(3);
   });
 
+  it('records its own copies of operations, checked as a document would be', () => {
+    const s = grow();
+    const params = { ...defaultToolParams('comb'), radius: 3 };
+    const stroke = s.beginStroke({ tool: 'comb', params, symmetry: false });
+    for (const smp of line([4, 8, -8], [6, 0, -10], 6)) stroke.add(smp);
+    stroke.end();
+    const op = { tool: 'fluff' as const, params: defaultToolParams('fluff'), path: [{ position: [0, 8, -6] as Vec3, direction: [0, 1, 0] as Vec3 }], symmetry: false };
+    s.apply(op);
+    // Changing what was passed in, or what document() gave, changes nothing recorded.
+    params.radius = 9;
+    op.path[0].position[1] = -20;
+    s.document().operations.length = 0;
+    const replayed = StyleSession.replay(mannequinPrepared(), s.document());
+    expectSameHair(snapshot(replayed.groom), snapshot(s.groom));
+    // What a document could not hold is refused before anything is applied.
+    const before = snapshot(s.groom);
+    expect(() => s.apply({ ...op, params: { ...op.params, radius: 150 } })).toThrow(/^operation\.params\.radius: must be between 0\.1 and 100 \(got 150\)$/);
+    expect(() => s.beginStroke({ tool: 'comb', params: { ...defaultToolParams('comb'), strength: 2 }, symmetry: false })).toThrow(/operation\.params\.strength/);
+    const live = s.beginStroke({ tool: 'comb', params: defaultToolParams('comb'), symmetry: false });
+    expect(() => live.add({ position: [NaN, 0, 0], direction: [0, 0, 1] })).toThrow(/^sample\[0\]: must be a number \(got NaN\)$/);
+    live.cancel();
+    expectSameHair(snapshot(s.groom), before);
+    expect(s.operations).toHaveLength(2);
+  });
+
   it('keeps 200 steps of history, each undone exactly', () => {
     const s = grow(params, { limit: 200 });
     const first = snapshot(s.groom);

@@ -90,6 +90,14 @@ describe('scissors', () => {
     expect(Array.from(g.model.cut)).toEqual(Array.from(cut));
   });
 
+  it('cuts hair of few, long segments where the blade lies between two nodes', () => {
+    for (const segments of [2, 4]) {
+      const g = straightGroom([[X, 0, 0]], { segments, perWisp: 3 });
+      new Stroke(g, { tool: 'scissors', params: { radius: 10, blade: 'plane' }, symmetry: false }).add(sample([X, -7.5, 0], [0, 1, 0]));
+      for (let i = 0; i < 3; i++) expect(g.model.strands.strandLength(i)).toBeCloseTo(7.5, 4);
+    }
+  });
+
   it('cuts real hair with a swept blade, never makes it longer, and the cut survives combing', () => {
     const g = headGroom();
     const before = Array.from({ length: g.model.strands.strandCount }, (_, i) => g.model.strands.strandLength(i));
