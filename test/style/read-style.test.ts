@@ -54,7 +54,7 @@ describe('reading style documents', () => {
       [(d) => { (d.params as Record<string, unknown>).density = -4; }, 'params.density', /density must be between 1 and 1000/],
       [(d) => { d.head = { name: 'x' } as never; }, 'head.vertices', /must be a number/],
       [(d) => { d.format = 'blender'; }, 'format', /not a Coif style document/],
-      [(d) => { (d.params as Record<string, unknown>).toString = 1; }, 'params.toString', /unknown parameter "toString"/],
+      [(d) => { Reflect.set(d.params, 'toString', 1); }, 'params.toString', /unknown parameter "toString"/],
       [(d) => { (d.params as Record<string, unknown>).length = '24'; }, 'params.length', /must be a number \(got "24"\)/],
       [(d) => { d.extra = 1; }, 'extra', /unknown field/],
     ];
