@@ -48,7 +48,7 @@ export function applyOperation(groom: Groom, op: Operation): void {
   switch (op.tool) {
     case 'braid': {
       braid(groom, op.clusters, op.params);
-      if (op.symmetry) braid(groom, op.clusters.map((c) => mirrorSelection(groom, c) ?? {}), op.params);
+      if (op.symmetry) braid(groom, op.clusters.map((c) => mirrorSelection(groom, c) ?? {}), op.params, -1);
       finishStep(groom);
       return;
     }

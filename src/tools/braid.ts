@@ -24,8 +24,11 @@ import type { ToolParams } from './tool-params.ts';
 
 const smoothstep = (t: number) => (t <= 0 ? 0 : t >= 1 ? 1 : t * t * (3 - 2 * t));
 
-/** Braids the three clusters; returns the clusters made (A, B, C). */
-export function braid(groom: Groom, specs: readonly SelectionSpec[], params: ToolParams<'braid'>): Cluster[] {
+/**
+ * Braids the three clusters; returns the clusters made (A, B, C). Handedness -1
+ * makes the mirror image (across x = 0) of the braid the same selections mirrored would give.
+ */
+export function braid(groom: Groom, specs: readonly SelectionSpec[], params: ToolParams<'braid'>, handedness: 1 | -1 = 1): Cluster[] {
   const model = groom.model, keys = model.keys, ko = keys.offsets();
   const owner = new Int8Array(model.wispOffsets.length - 1).fill(-1);
   const members: number[][] = [[], [], []];
@@ -37,7 +40,8 @@ export function braid(groom: Groom, specs: readonly SelectionSpec[], params: Too
 
   const kp = keys.positions();
   const count = ko[1] - ko[0];
-  const pathOf = (w: number) => new FramedPolyline(kp, ko[w], count, [1, 0, 0]);
+  // dir0 points to the head's left (+x), or its mirror image; then dir2 = T x dir0 flips, and depth is negated to match.
+  const pathOf = (w: number) => new FramedPolyline(kp, ko[w], count, [handedness, 0, 0]);
   const axis = pathOf(clusters[1].keyWisp);
   const leads = clusters.map((c) => pathOf(c.keyWisp));
   const { width: a, start, length, tie } = params;
@@ -62,7 +66,7 @@ export function braid(groom: Groom, specs: readonly SelectionSpec[], params: Too
     const phase = phases[k];
     const t = omega * Math.max(0, Math.min(u, start + length) - start);
     const gather = u <= start + length ? 1 : tie > 0 ? Math.max(0, 1 - (u - start - length) / tie) : 0;
-    const x = a * Math.sin(t + phase) * gather, z = b * Math.sin(2 * (t + phase)) * gather;
+    const x = a * Math.sin(t + phase) * gather, z = handedness * b * Math.sin(2 * (t + phase)) * gather;
     for (let i = 0; i < 3; i++) out[i] = p[i] + x * e1[i] + z * e2[i];
     if (u < start) {
       // Pulled over from its own path to the braid's entry.

@@ -5,7 +5,7 @@ import { defaultToolParams } from '../../src/tools/tool-params.ts';
 import { FramedPolyline } from '../../src/core/framed-polyline.ts';
 import { centralWisp, type Cluster } from '../../src/core/cluster.ts';
 import { selectedWisps } from '../../src/tools/selection.ts';
-import { headGroom, keySegments, snapshot } from './fixtures.ts';
+import { headGroom, keySegments, snapshot, straightGroom } from './fixtures.ts';
 
 const params = { ...defaultToolParams('braid'), start: 8, length: 14, width: 1.5, period: 7, tie: 1 };
 
@@ -113,5 +113,29 @@ describe('braiding', () => {
     let off = 0;
     for (let i = 0; i < g.model.strands.strandCount; i += 5) if (Math.abs(g.model.strands.strandLength(i) - g.model.length[i]) > 1e-3 * g.model.length[i]) off++;
     expect(off).toBe(0);
+  });
+});
+
+describe('symmetric braids', () => {
+  it('the mirrored braid is the mirror image of the braid', () => {
+    // Two mirrored rows of three wisps in front of the head, each row braided: A, B, C at +x, their mirrors at -x.
+    const roots: [number, number, number][] = [];
+    for (const x of [3, 4, 5]) roots.push([x, 0, 60], [-x, 0, 60]);
+    const g = straightGroom(roots, { length: 40, segments: 80 });
+    const sphere = (x: number) => ({ spheres: [{ centre: [x, 0, 60] as [number, number, number], radius: 0.2 }] });
+    const params = { ...defaultToolParams('braid'), start: 4, length: 20, width: 0.6, period: 4 };
+    braid(g, [sphere(3), sphere(4), sphere(5)], params, 1);
+    braid(g, [sphere(-3), sphere(-4), sphere(-5)], params, -1);
+    const p = g.model.keys.positions(), ko = g.model.keys.offsets();
+    let worst = 0;
+    for (let w = 0; w < 6; w += 2) {
+      for (let j = 0; j < 81; j++) {
+        const a = (ko[w] + j) * 3, b = (ko[w + 1] + j) * 3;
+        worst = Math.max(worst, Math.abs(p[a] + p[b]), Math.abs(p[a + 1] - p[b + 1]), Math.abs(p[a + 2] - p[b + 2]));
+      }
+    }
+    expect(worst).toBeLessThan(1e-4);
+    // And it is braided: the lead of A left its straight path.
+    expect(Math.abs(p[(ko[0] + 40) * 3 + 2] - 60)).toBeGreaterThan(0.05);
   });
 });
