@@ -20,7 +20,7 @@ export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--
   --hairs N         number of strands (default: the style's or the default density)
   --lights PRESET   ${Object.keys(LIGHT_PRESETS).join(', ')} (default studio)
   --json            print one JSON object at the end
-  Chromium: CHROMIUM_PATH, or /usr/bin/chromium`;
+  Chromium: CHROMIUM_PATH, or /usr/bin/chromium; WebGL2 runs on the CPU unless COIF_GPU=1`;
 
 
 function integer(v: string | undefined, name: string, min: number, max: number, fallback: number): number {

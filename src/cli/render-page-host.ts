@@ -24,7 +24,9 @@ export async function openRenderPage(chromiumPath: string) {
   const server = await createServer({ root: ROOT, configFile: resolve(ROOT, 'vite.config.ts'), logLevel: 'silent', server: { port: 0, host: '127.0.0.1', hmr: false } });
   await server.listen();
   const { chromium } = await import('playwright-core');
-  const browser = await chromium.launch({ executablePath: chromiumPath, args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'] })
+  // WebGL2 on the CPU (SwiftShader) everywhere; COIF_GPU=1 lets Chromium use the GPU where there is one.
+  const args = process.env.COIF_GPU === '1' ? ['--ignore-gpu-blocklist', '--enable-gpu'] : ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'];
+  const browser = await chromium.launch({ executablePath: chromiumPath, args })
     .catch(async (e: Error) => { await server.close(); throw new RenderError(`Chromium at ${chromiumPath} did not start: ${e.message.split('\n')[0]}`); });
   const close = async () => { await browser.close(); await server.close(); };
   try {
