@@ -28,16 +28,22 @@ function hairFor(req: RenderRequest): HairModel {
   if (model && key === loaded) return model;
   if (req.style) {
     const doc = parseStyleDocument(req.style.text, req.style.name);
-    const params = req.hairs ? resolveParams({ density: Math.min(1000, req.hairs / hairAreaCm2(mannequin, prepared.hairArea)) }, doc.params) : doc.params;
+    const params = req.hairs ? resolveParams({ density: densityFor(req.hairs) }, doc.params) : doc.params;
     if (prepared.bufferResolution !== params.collisionResolution) prepared = prepareHead(mannequin, params.collisionResolution);
     model = StyleSession.replay(prepared, { ...doc, params }, { limit: 1, strandBudget: 0 }).model;
   } else {
-    const params = resolveParams(req.hairs ? { density: Math.min(1000, req.hairs / hairAreaCm2(mannequin, prepared.hairArea)) } : {});
+    const params = resolveParams(req.hairs ? { density: densityFor(req.hairs) } : {});
+    if (prepared.bufferResolution !== params.collisionResolution) prepared = prepareHead(mannequin, params.collisionResolution);
     model = growHair(prepared, params).model;
   }
   loaded = key;
   renderer.setHair(model.strands.positions(), model.strands.offsets());
   return model;
+}
+
+/** Pores per cm² for about `hairs` strands, within the density's range. */
+function densityFor(hairs: number): number {
+  return Math.max(1, Math.min(1000, hairs / hairAreaCm2(mannequin, prepared.hairArea)));
 }
 
 function toBase64(bytes: Uint8Array): string {
@@ -58,8 +64,12 @@ function toBase64(bytes: Uint8Array): string {
     const modelMs = performance.now() - t;
     if (req.bald) renderer.setHair(new Float32Array(0), new Uint32Array(1));
     if (req.freshMaps) renderer.invalidateLightMaps();
-    const image = renderer.render(settings, req.timePasses ?? false);
-    if (req.bald) { renderer.setHair(m.strands.positions(), m.strands.offsets()); }
+    let image;
+    try {
+      image = renderer.render(settings, req.timePasses ?? false);
+    } finally {
+      if (req.bald) renderer.setHair(m.strands.positions(), m.strands.offsets());
+    }
     return {
       width: image.width, height: image.height, pixels: toBase64(image.pixels), passes: image.passes,
       strands: m.strands.strandCount, segments: m.strands.pointCount - m.strands.strandCount, modelMs,

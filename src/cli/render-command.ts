@@ -66,7 +66,8 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
     const result = await host.render(request);
     const png = new PNG({ width: result.width, height: result.height });
     png.data = Buffer.from(result.pixels, 'base64');
-    await writeFile(values.out, PNG.sync.write(png));
+    const out = values.out;
+    await writeFile(out, PNG.sync.write(png)).catch((e: NodeJS.ErrnoException) => { throw new RenderError(`${out}: cannot write it (${e.code ?? e.message})`); });
     const ms = performance.now() - t0;
     const stats = { out: values.out, width: result.width, height: result.height, filter, strands: result.strands, segments: result.segments, modelMs: Math.round(result.modelMs), passes: result.passes.map((p) => ({ pass: p.pass, ms: Math.round(p.ms) })), ms: Math.round(ms) };
     if (values.json) print(JSON.stringify(stats));

@@ -28,7 +28,9 @@ export async function openRenderPage(chromiumPath: string) {
   const args = process.env.COIF_GPU === '1' ? ['--ignore-gpu-blocklist', '--enable-gpu'] : ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'];
   const browser = await chromium.launch({ executablePath: chromiumPath, args })
     .catch(async (e: Error) => { await server.close(); throw new RenderError(`Chromium at ${chromiumPath} did not start: ${e.message.split('\n')[0]}`); });
-  const close = async () => { await browser.close(); await server.close(); };
+  const close = async () => {
+    try { await browser.close(); } finally { await server.close(); }
+  };
   try {
     const page = await browser.newPage();
     const errors: string[] = [];

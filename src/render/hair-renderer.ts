@@ -19,7 +19,7 @@ import type { HeadMesh } from '../core/head-mesh.ts';
 import { subdivideCardinal } from '../core/cardinal-spline.ts';
 import { buildHairGeometry } from './hair-lines.ts';
 import { bindLightMaps, depthOnly, LightMaps, transmittanceChunk } from './light-maps.ts';
-import type { RenderSettings } from './render-settings.ts';
+import { RenderSettingsError, type RenderSettings } from './render-settings.ts';
 
 export interface PassTime { pass: string; ms: number }
 export interface RenderResult {
@@ -85,18 +85,32 @@ export class HairRenderer {
   /** The same, letting the caller run between passes (a progress bar): `onPass(pass, done, total)`. */
   async renderAsync(settings: RenderSettings, onPass: (pass: string, done: number, total: number) => Promise<void>): Promise<RenderResult> {
     const steps = this.steps(settings, true);
-    for (let done = 1; ; done++) {
-      const r = steps.next();
-      if (r.done) return r.value;
-      await onPass(r.value, done, PASSES.length);
+    const gl = this.renderer;
+    try {
+      for (let done = 1; ; done++) {
+        const r = steps.next();
+        if (r.done) return r.value;
+        // While paused the page may draw its own view with the same renderer: give it back as it was.
+        const autoClear = gl.autoClear;
+        gl.setRenderTarget(null);
+        gl.autoClear = this.pausedAutoClear;
+        await onPass(r.value, done, PASSES.length);
+        gl.autoClear = autoClear;
+      }
+    } finally {
+      steps.return(undefined as never);
     }
   }
+
+  private pausedAutoClear = true;
 
   private *steps(settings: RenderSettings, sync: boolean): Generator<string, RenderResult> {
     const gl = this.renderer;
     // Passes share depth buffers across draws: clearing is done here, not by three.
-    const autoClear = gl.autoClear;
+    const autoClear = this.pausedAutoClear = gl.autoClear;
     gl.autoClear = false;
+    const targets: WebGLRenderTarget[] = [];
+    const target = (w: number, h: number, options: ConstructorParameters<typeof WebGLRenderTarget>[2]) => { const t = new WebGLRenderTarget(w, h, options); targets.push(t); return t; };
     try {
       const passes: PassTime[] = [];
       let t = performance.now();
@@ -112,6 +126,9 @@ export class HairRenderer {
       yield 'geometry';
       const bounds = this.bounds(hair);
       const W = settings.width, H = settings.height, f = settings.filter;
+      const ctx = gl.getContext();
+      const limit = Math.min(gl.capabilities.maxTextureSize, ctx.getParameter(ctx.MAX_RENDERBUFFER_SIZE) as number);
+      if (Math.max(W, H) * f > limit) throw new RenderSettingsError('filter', `size × filter is ${Math.max(W, H) * f} pixels, more than this GPU's ${limit}; use a smaller size or filter`);
       const camera = new PerspectiveCamera(settings.camera.fov, W / H, 1, 2000);
       camera.position.set(...settings.camera.position);
       camera.lookAt(new Vector3(...settings.camera.target));
@@ -122,14 +139,13 @@ export class HairRenderer {
       while (this.maps.length < shadowing.length) this.maps.push(new LightMaps(settings.shadowSize));
       this.maps.forEach((m, k) => { if (m.size !== settings.shadowSize) { m.dispose(); this.maps[k] = new LightMaps(settings.shadowSize); } });
       shadowing.forEach((li, k) => {
-        if (!hair) return;
         const m = this.maps[k];
         // The maps depend on the hair, the head and the light, not on the camera: an orbiting view reuses them.
         const key = `${this.sceneVersion} ${settings.lights[li].direction.join(',')} ${settings.strandOpacity}`;
         if (m.key === key) return;
         m.aim(new Vector3(...settings.lights[li].direction), bounds);
-        const seen = this.lightHair();
-        if (seen) m.render(gl, this.head, seen, settings.strandOpacity * this.mapStride);
+        // A strand crosses fewer texels of a smaller map: its opacity per texel scales with the map's size.
+        m.render(gl, this.head, this.lightHair(), settings.strandOpacity * this.mapStride * settings.shadowSize / 1024);
         m.key = key;
       });
       mark('light maps', this.maps[0]?.opacity);
@@ -137,7 +153,7 @@ export class HairRenderer {
       const lit = settings.lights.map((l, i) => ({ light: l, maps: shadowing.includes(i) ? this.maps[shadowing.indexOf(i)] : null }));
 
       // 2. The head at output size.
-      const headTarget = new WebGLRenderTarget(W, H, { depthBuffer: true });
+      const headTarget = target(W, H, { depthBuffer: true });
       const scene = new Scene();
       gl.setRenderTarget(headTarget);
       gl.setClearColor(new Color(...settings.background), 1);
@@ -152,7 +168,7 @@ export class HairRenderer {
       yield 'head';
 
       // 3. The hair at filter x output size, behind the head's depth.
-      const hairTarget = new WebGLRenderTarget(W * f, H * f, { depthBuffer: true, minFilter: NearestFilter, magFilter: NearestFilter });
+      const hairTarget = target(W * f, H * f, { depthBuffer: true, minFilter: NearestFilter, magFilter: NearestFilter });
       gl.setRenderTarget(hairTarget);
       gl.setClearColor(0x000000, 0);
       gl.clear(true, true, true);
@@ -172,7 +188,7 @@ export class HairRenderer {
       yield 'hair';
 
       // 4. Average the hair down and blend it over the head by coverage.
-      const out = new WebGLRenderTarget(W, H, { depthBuffer: false });
+      const out = target(W, H, { depthBuffer: false });
       compositeMaterial.uniforms.hair.value = hairTarget.texture;
       compositeMaterial.uniforms.head.value = headTarget.texture;
       compositeMaterial.uniforms.factor.value = f;
@@ -182,9 +198,9 @@ export class HairRenderer {
       gl.readRenderTargetPixels(out, 0, 0, W, H, pixels);
       gl.setRenderTarget(null);
       mark('filter');
-      for (const target of [headTarget, hairTarget, out]) target.dispose();
       return { pixels: flipRows(pixels, W, H), width: W, height: H, passes };
     } finally {
+      for (const t of targets) t.dispose();
       gl.autoClear = autoClear;
       gl.setRenderTarget(null);
     }

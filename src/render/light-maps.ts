@@ -55,7 +55,7 @@ export class LightMaps {
   }
 
   /** Renders the three maps: head depth, first-hair depth, layered hair opacity. */
-  render(renderer: WebGLRenderer, head: Mesh | null, hair: LineSegments, strandOpacity: number): void {
+  render(renderer: WebGLRenderer, head: Mesh | null, hair: LineSegments | null, strandOpacity: number): void {
     const scene = depthScene;
     renderer.setClearColor(0x000000, 0);
     // Head depth.
@@ -65,7 +65,7 @@ export class LightMaps {
     // First hair depth.
     renderer.setRenderTarget(this.hairDepth);
     renderer.clear(true, true, true);
-    draw(renderer, scene, hair, depthOnly, this.camera);
+    if (hair) draw(renderer, scene, hair, depthOnly, this.camera);
     // Opacity per layer.
     opacityMaterial.uniforms.firstHair.value = this.hairDepth.depthTexture;
     opacityMaterial.uniforms.layers.value.copy(this.layers);
@@ -73,7 +73,7 @@ export class LightMaps {
     opacityMaterial.uniforms.size.value = this.size;
     renderer.setRenderTarget(this.opacity);
     renderer.clear(true, false, false);
-    draw(renderer, scene, hair, opacityMaterial, this.camera);
+    if (hair) draw(renderer, scene, hair, opacityMaterial, this.camera);
     renderer.setRenderTarget(null);
   }
 

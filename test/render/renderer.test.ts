@@ -36,7 +36,8 @@ describe('the renderer', () => {
   it('writes exactly the size asked, the same image each time, with no black holes', async () => {
     const a = await render(page, 'size', { ...scene, settings: { width: 160, height: 96, filter: 2 } });
     expect([a.width, a.height, a.data.length]).toEqual([160, 96, 160 * 96 * 4]);
-    const b = await render(page, 'size-again', { ...scene, settings: { width: 160, height: 96, filter: 2 } });
+    // Again from scratch: light maps redrawn.
+    const b = await render(page, 'size-again', { ...scene, freshMaps: true, settings: { width: 160, height: 96, filter: 2 } });
     expect(b.data.equals(a.data)).toBe(true);
     let black = 0;
     for (let i = 0; i < a.width * a.height; i++) if (a.data[i * 4] + a.data[i * 4 + 1] + a.data[i * 4 + 2] < 6 || a.data[i * 4 + 3] !== 255) black++;
@@ -84,6 +85,11 @@ describe('the renderer', () => {
     expect(rim.length).toBeGreaterThan(100);
     expect(inner.length).toBeGreaterThan(1000);
     expect(mean(rim)).toBeGreaterThan(1.3 * mean(inner));
+    // The halo is light transmitted through the hair (Goldman's rho_transmit): without it the rim goes dark.
+    const opaque = await render(page, 'backlit-no-transmit', { ...view, settings: { ...view.settings, transmit: 0 } });
+    const rimOpaque: number[] = [];
+    for (let i = 0; i < w * h; i++) if (depth[i] >= 1 && depth[i] <= 2 && Math.abs(luma(back, i) - luma(bald, i)) > 3) rimOpaque.push(luma(opaque, i));
+    expect(mean(rimOpaque)).toBeLessThan(0.8 * mean(rim));
   });
 
   it('supersampling 4x4 has less edge aliasing than 1x1, against a finely sampled reference', async () => {
