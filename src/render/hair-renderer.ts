@@ -153,10 +153,11 @@ export class HairRenderer {
       const lit = settings.lights.map((l, i) => ({ light: l, maps: shadowing.includes(i) ? this.maps[shadowing.indexOf(i)] : null }));
 
       // 2. The head at output size.
-      const headTarget = target(W, H, { depthBuffer: true });
+      const headTarget = target(W, H, { depthBuffer: true, type: HalfFloatType });
       const scene = new Scene();
       gl.setRenderTarget(headTarget);
-      gl.setClearColor(new Color(...settings.background), 1);
+      // The background is a display colour: cleared as the light that display() turns into it.
+      gl.setClearColor(new Color(...settings.background.map(undisplay) as [number, number, number]), 1);
       gl.clear(true, true, true);
       if (this.head) {
         this.head.material = shadedMaterial(lit, settings, 'head');
@@ -168,7 +169,8 @@ export class HairRenderer {
       yield 'head';
 
       // 3. The hair at filter x output size, behind the head's depth.
-      const hairTarget = target(W * f, H * f, { depthBuffer: true, minFilter: NearestFilter, magFilter: NearestFilter });
+      // Linear light in half floats, so that the filter averages light, not display values.
+      const hairTarget = target(W * f, H * f, { depthBuffer: true, type: HalfFloatType, minFilter: NearestFilter, magFilter: NearestFilter });
       gl.setRenderTarget(hairTarget);
       gl.setClearColor(0x000000, 0);
       gl.clear(true, true, true);
@@ -259,6 +261,11 @@ export class HairRenderer {
   }
 }
 
+/** The inverse of DISPLAY for one channel. */
+function undisplay(c: number): number {
+  return -Math.log(1 - Math.min(0.999, c) ** 2.2) / 1.3;
+}
+
 /** Strands 0, n, 2n, ... of a strand set (all of them for n = 1). */
 function everyNth(points: Float32Array, offsets: Uint32Array, n: number): { points: Float32Array; offsets: Uint32Array } {
   if (n <= 1) return { points, offsets };
@@ -324,14 +331,13 @@ function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
         void main() { vWorld = position; vNormal = normal; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }`,
       fragmentShader: /* glsl */ `
         in vec3 vWorld; in vec3 vNormal; out vec4 color;
-        ${DISPLAY}
         ${chunks.join('\n')}
         void main() {
           vec3 N = normalize(vNormal), world = vWorld + N * 0.05;
           vec3 albedo = vec3(0.62, 0.5, 0.42);
           vec3 c = albedo * ${AMBIENT.toFixed(3)};
           ${terms.join('\n          ')}
-          color = vec4(display(c), 1.0);
+          color = vec4(c, 1.0);
         }`,
     });
   }
@@ -365,12 +371,11 @@ function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
     fragmentShader: /* glsl */ `
       in vec3 vColor; in float vAlong; in float vSeed; out vec4 color;
       uniform float tipWidth;
-      ${DISPLAY}
       void main() {
         // Thinner toward the tip: a stable share of the strand's pixels is left out.
         float width = mix(1.0, tipWidth, vAlong);
         if (fract(sin(dot(gl_FragCoord.xy, vec2(12.9898, 78.233)) + vSeed * 43.17) * 43758.5453) > width) discard;
-        color = vec4(display(vColor), 1.0);
+        color = vec4(max(vColor, vec3(0.0)), 1.0);
       }`,
   });
 }
@@ -382,6 +387,7 @@ const compositeMaterial = new ShaderMaterial({
   fragmentShader: /* glsl */ `
     uniform sampler2D hair, head;
     uniform int factor;
+    ${DISPLAY}
     out vec4 color;
     void main() {
       ivec2 p = ivec2(gl_FragCoord.xy);
@@ -391,7 +397,7 @@ const compositeMaterial = new ShaderMaterial({
       }
       sum /= float(factor * factor);
       vec3 under = texelFetch(head, p, 0).rgb;
-      color = vec4(sum.rgb + under * (1.0 - sum.a), 1.0);
+      color = vec4(display(sum.rgb + under * (1.0 - sum.a)), 1.0);
     }`,
   depthTest: false, depthWrite: false,
 });
