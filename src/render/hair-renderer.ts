@@ -371,10 +371,18 @@ function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
     fragmentShader: /* glsl */ `
       in vec3 vColor; in float vAlong; in float vSeed; out vec4 color;
       uniform float tipWidth;
+      // An integer hash (Jarzynski and Olano's pcg3d): exact on every GPU, unlike sin() of large pixel coordinates.
+      uvec3 pcg3d(uvec3 v) {
+        v = v * 1664525u + 1013904223u;
+        v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
+        v ^= v >> 16u;
+        v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
+        return v;
+      }
       void main() {
         // Thinner toward the tip: a stable share of the strand's pixels is left out.
         float width = mix(1.0, tipWidth, vAlong);
-        if (fract(sin(dot(gl_FragCoord.xy, vec2(12.9898, 78.233)) + vSeed * 43.17) * 43758.5453) > width) discard;
+        if (float(pcg3d(uvec3(uvec2(gl_FragCoord.xy), floatBitsToUint(vSeed))).x) / 4294967296.0 > width) discard;
         color = vec4(max(vColor, vec3(0.0)), 1.0);
       }`,
   });
