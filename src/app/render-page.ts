@@ -24,7 +24,7 @@ let loaded = '';
 let model: HairModel | null = null;
 
 function hairFor(req: RenderRequest): HairModel {
-  const key = JSON.stringify([req.hairs, req.style?.name, req.style?.text.length, req.style?.text]);
+  const key = JSON.stringify([req.hairs, req.style?.name, req.style?.text]);
   if (model && key === loaded) return model;
   if (req.style) {
     const doc = parseStyleDocument(req.style.text, req.style.name);

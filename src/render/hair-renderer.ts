@@ -12,13 +12,14 @@
  * Used by the app and, in headless Chromium, by `coif render`.
  */
 import {
-  BufferAttribute, BufferGeometry, Color, GLSL3, LineSegments, Mesh, PerspectiveCamera, Scene, ShaderMaterial, Sphere,
+  BufferAttribute, Color, type Material, GLSL3, LineSegments, Mesh, PerspectiveCamera, Scene, ShaderMaterial, Sphere,
   Vector3, WebGLRenderTarget, type WebGLRenderer, Box3, HalfFloatType, NearestFilter, PlaneGeometry, OrthographicCamera,
 } from 'three';
 import type { HeadMesh } from '../core/head-mesh.ts';
 import { subdivideCardinal } from '../core/cardinal-spline.ts';
 import { buildHairGeometry } from './hair-lines.ts';
-import { bindLightMaps, depthOnly, LightMaps, transmittanceChunk } from './light-maps.ts';
+import { createHeadObject } from './head-view.ts';
+import { bindLightMaps, depthOnly, draw, LightMaps, transmittanceChunk } from './light-maps.ts';
 import { RenderSettingsError, type RenderSettings } from './render-settings.ts';
 
 export interface PassTime { pass: string; ms: number }
@@ -59,12 +60,9 @@ export class HairRenderer {
     this.head?.geometry.dispose();
     this.head = null;
     if (!head) return;
-    const g = new BufferGeometry();
-    g.setAttribute('position', new BufferAttribute(head.positions, 3));
-    g.setAttribute('normal', new BufferAttribute(head.normals, 3));
-    g.setIndex(new BufferAttribute(head.indices, 1));
-    g.computeBoundingSphere();
-    this.head = new Mesh(g);
+    // The viewport's head object; each pass puts its own material on it.
+    this.head = createHeadObject(head);
+    (this.head.material as Material).dispose();
     this.head.frustumCulled = false;
   }
 
@@ -160,10 +158,7 @@ export class HairRenderer {
       gl.setClearColor(new Color(...settings.background.map(undisplay) as [number, number, number]), 1);
       gl.clear(true, true, true);
       if (this.head) {
-        this.head.material = shadedMaterial(lit, settings, 'head');
-        scene.add(this.head);
-        gl.render(scene, camera);
-        scene.remove(this.head);
+        draw(gl, scene, this.head, shadedMaterial(lit, settings, 'head'), camera);
       }
       mark('head', headTarget);
       yield 'head';
@@ -175,16 +170,10 @@ export class HairRenderer {
       gl.setClearColor(0x000000, 0);
       gl.clear(true, true, true);
       if (this.head) {
-        this.head.material = depthOnly;
-        scene.add(this.head);
-        gl.render(scene, camera);
-        scene.remove(this.head);
+        draw(gl, scene, this.head, depthOnly, camera);
       }
       if (hair) {
-        hair.material = shadedMaterial(lit, settings, 'hair');
-        scene.add(hair);
-        gl.render(scene, camera);
-        scene.remove(hair);
+        draw(gl, scene, hair, shadedMaterial(lit, settings, 'hair'), camera);
       }
       mark('hair', hairTarget);
       yield 'hair';

@@ -8,7 +8,7 @@
  */
 import {
   AddEquation, CustomBlending, DepthTexture, FloatType, HalfFloatType, Matrix4, NearestFilter, OneFactor, OrthographicCamera,
-  RGBAFormat, Scene, ShaderMaterial, Vector3, WebGLRenderTarget, type LineSegments, type Mesh, type Sphere, type WebGLRenderer,
+  RGBAFormat, Scene, ShaderMaterial, Vector3, WebGLRenderTarget, type Camera, type LineSegments, type Mesh, type Sphere, type WebGLRenderer,
 } from 'three';
 
 /** Layer ends behind the first hair, cm: the deep opacity map's three layers. */
@@ -84,8 +84,8 @@ export class LightMaps {
 
 const depthScene = new Scene();
 
-/** Draws one object alone with a material in place of its own. */
-function draw(renderer: WebGLRenderer, scene: Scene, object: Mesh | LineSegments, material: ShaderMaterial, camera: OrthographicCamera): void {
+/** Draws one object alone, into the bound target, with a material in place of its own. */
+export function draw(renderer: WebGLRenderer, scene: Scene, object: Mesh | LineSegments, material: ShaderMaterial, camera: Camera): void {
   const own = object.material, parent = object.parent;
   object.material = material;
   scene.add(object);

@@ -29,6 +29,14 @@ export class SelectionError extends Error {
   }
 }
 
+/** The saved set `name`, refused when missing or when it refers back to a set being resolved (`seen`). */
+function savedSet(groom: Groom, name: string, seen: string[]): SelectionSpec {
+  const saved = groom.sets.get(name);
+  if (!saved) throw new SelectionError(`no selection set named "${name}"`);
+  if (seen.includes(name)) throw new SelectionError(`selection set "${name}" refers to itself`);
+  return saved;
+}
+
 /** 1 per wisp the spec selects, ignoring locks. An empty spec selects all hair. */
 export function selectionMask(groom: Groom, spec: SelectionSpec | undefined, seen: string[] = []): Uint8Array {
   const model = groom.model;
@@ -50,10 +58,7 @@ export function selectionMask(groom: Groom, spec: SelectionSpec | undefined, see
     }
   }
   if (spec?.set !== undefined) {
-    const saved = groom.sets.get(spec.set);
-    if (!saved) throw new SelectionError(`no selection set named "${spec.set}"`);
-    if (seen.includes(spec.set)) throw new SelectionError(`selection set "${spec.set}" refers to itself`);
-    const inner = selectionMask(groom, saved, [...seen, spec.set]);
+    const inner = selectionMask(groom, savedSet(groom, spec.set, seen), [...seen, spec.set]);
     for (let w = 0; w < wisps; w++) mask[w] |= inner[w];
   }
   if (spec?.invert) for (let w = 0; w < wisps; w++) mask[w] ^= 1;
@@ -78,10 +83,7 @@ export function mirrorSelection(groom: Groom, spec: SelectionSpec | undefined, s
   if (spec.regions) out.regions = spec.regions.map(MIRRORED_REGION);
   if (spec.spheres) out.spheres = spec.spheres.map((s) => ({ centre: [-s.centre[0], s.centre[1], s.centre[2]], radius: s.radius }));
   if (spec.set !== undefined) {
-    const saved = groom.sets.get(spec.set);
-    if (!saved) throw new SelectionError(`no selection set named "${spec.set}"`);
-    if (seen.includes(spec.set)) throw new SelectionError(`selection set "${spec.set}" refers to itself`);
-    const inner = mirrorSelection(groom, saved, [...seen, spec.set]) ?? {};
+    const inner = mirrorSelection(groom, savedSet(groom, spec.set, seen), [...seen, spec.set]) ?? {};
     if (inner.invert) throw new SelectionError(`selection set "${spec.set}" is inverted and cannot be mirrored inside another selection`);
     // A set of all hair makes the union all hair.
     if (!inner.regions && !inner.spheres) return spec.invert ? { invert: true } : {};
