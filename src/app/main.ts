@@ -1,204 +1,377 @@
 /**
- * The viewer: the mannequin (or a loaded head) with its hair in an orbit view,
- * a panel that regrows the hair when a parameter changes, and a status line.
+ * The styling app: menus, toolbar, viewport, tool and hair panels, history and
+ * status bar around the editor worker, which holds the hair. The work autosaves
+ * after every operation and comes back after a reload or a crash.
  */
-import { AmbientLight, Color, DirectionalLight, HemisphereLight, type LineSegments, type Mesh, PerspectiveCamera, Scene, WebGLRenderer } from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import './ui-kit.ts';
+import type { SlAlert, SlMenuItem } from '@shoelace-style/shoelace';
+import { MOUSE, Vector3 } from 'three';
 import { DEFAULT_PARAMS, type ModelParams } from '../core/params.ts';
-import { createHairLines, createHairMaterial } from '../render/hair-lines.ts';
-import { createHeadObject } from '../render/head-view.ts';
-import { createParamPanel } from './param-panel.ts';
-import { createRenderPanel } from './render-panel.ts';
-import { HairRenderer } from '../render/hair-renderer.ts';
-import { FINAL, LIGHT_PRESETS, resolveRenderSettings } from '../render/render-settings.ts';
-import type { FromWorker, ToWorker } from './worker-protocol.ts';
+import { defaultToolParams, TOOL_NAMES, TOOL_PARAMS, type ParamSpec, type ToolName } from '../tools/tool-params.ts';
+import type { StrokeSettings, StrokeTool } from '../tools/stroke.ts';
+import type { ToolSample } from '../tools/tool-sample.ts';
+import type { Operation } from '../style/operation.ts';
+import { FINAL, INTERACTIVE, LIGHT_PRESETS, resolveRenderSettings } from '../render/render-settings.ts';
+import { Viewport } from './viewport.ts';
+import { attachGestures } from './tool-gestures.ts';
+import { createToolPanel, selectionOf, type EditorTools } from './tool-panel.ts';
+import { createParamPanel, type HairColour } from './param-panel.ts';
+import { createHistoryPanel } from './history-panel.ts';
+import { createRenderDialog } from './render-dialog.ts';
+import { TOOLBAR, type AppTool } from './toolbar-tools.ts';
+import { loadWork, saveWork, type SavedWork } from './autosave.ts';
+import { attachShortcuts } from './shortcuts.ts';
+import { el } from './ui-kit.ts';
+import type { FromWorker, HairMessage, HistoryState, ToWorker } from './editor-protocol.ts';
 
-const viewport = document.getElementById('viewport')!;
-const status = document.getElementById('status')!;
-const message = document.getElementById('message')!;
+const $ = (id: string) => document.getElementById(id)!;
+const viewport = new Viewport($('viewport'));
 
-const renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
-viewport.appendChild(renderer.domElement);
-const scene = new Scene();
-scene.background = new Color(0x2a2d33);
-const camera = new PerspectiveCamera(35, 1, 1, 1000);
-camera.position.set(42, 10, 78);
-const controls = new OrbitControls(camera, renderer.domElement);
-controls.target.set(0, -3, 0);
-controls.enableDamping = true;
-controls.update();
-scene.add(new HemisphereLight(0xf2f0ff, 0x302820, 1.1));
-scene.add(new AmbientLight(0xffffff, 0.15));
-const key = new DirectionalLight(0xffffff, 2.2);
-key.position.set(-30, 50, 40);
-scene.add(key);
-const rim = new DirectionalLight(0xffe8d0, 0.8);
-rim.position.set(30, 20, -40);
-scene.add(rim);
-
-const hairMaterial = createHairMaterial();
-let headObject: Mesh | null = null;
-let hairObject: LineSegments | null = null;
-let headName = 'mannequin';
-let strandCount = 0, nodeCount = 0, keyHairs = 0, modelMs = 0;
-let frames = 0, hairFrames = 0, busy = true, lastError = '';
-let hairOffsets: Uint32Array = new Uint32Array(1);
-
-function resize(): void {
-  const w = viewport.clientWidth, h = viewport.clientHeight;
-  renderer.setSize(w, h, false);
-  camera.aspect = w / h;
-  // Centre the head in the part of the view the panel leaves free.
-  const panel = document.getElementById('panel')!;
-  const shift = w > 2 * panel.offsetWidth ? (panel.offsetWidth + 12) / 2 : 0;
-  camera.setViewOffset(w, h, shift, 0, w, h);
-  camera.updateProjectionMatrix();
-}
-window.addEventListener('resize', resize);
-resize();
-
-function showStatus(): void {
-  status.textContent = busy
-    ? `${headName} · growing hair…`
-    : `${headName} · ${strandCount.toLocaleString('en')} strands · ${keyHairs.toLocaleString('en')} key hairs · ${nodeCount.toLocaleString('en')} nodes · model ${modelMs.toFixed(0)} ms`;
-}
-
-// One growth at a time; while one runs, only the newest request waits.
-const worker = new Worker(new URL('./model-worker.ts', import.meta.url), { type: 'module' });
+// ---- state
 const params: ModelParams = { ...DEFAULT_PARAMS };
-let running = 0, queued: ModelParams | null = null, nextId = 1;
-function post(msg: ToWorker, transfer: Transferable[] = []): void { worker.postMessage(msg, transfer); }
-function requestGrowth(p: ModelParams): void {
-  if (running) { queued = p; return; }
-  running = nextId++;
-  busy = true;
+const colour: HairColour = { base: [...INTERACTIVE.hairBase], tip: [...INTERACTIVE.hairTip] };
+const tools: EditorTools = {
+  tool: 'comb',
+  params: Object.fromEntries(TOOL_NAMES.map((t) => [t, defaultToolParams(t)])) as EditorTools['params'],
+  symmetry: false, regions: [], spots: [], invert: false, selectRadius: 2, isolate: null,
+  braidParts: [['back left', 'top left'], ['nape', 'crown'], ['back right', 'top right']],
+};
+let headName = 'mannequin';
+/** The loaded head file (kept for autosave); undefined for the mannequin. */
+let headFile: SavedWork['head'];
+let pendingHead: SavedWork['head'];
+let hair: HairMessage | null = null;
+let history: HistoryState = { done: [], undone: [], fixed: 0 };
+let lastOp = '';
+let lastError = '';
+let sent = 0, done = 0;
+let restoring = false;
+
+// ---- the worker
+const worker = new Worker(new URL('./editor-worker.ts', import.meta.url), { type: 'module' });
+function post(msg: ToWorker, transfer: Transferable[] = []): void {
+  sent++;
+  worker.postMessage(msg, transfer);
   showStatus();
-  post({ type: 'grow', id: running, params: p });
 }
-function settle(): void {
-  running = 0;
-  if (queued) { const p = queued; queued = null; requestGrowth(p); }
-}
+const busy = () => sent !== done;
 
 worker.onmessage = (e: MessageEvent<FromWorker>) => {
   const msg = e.data;
   switch (msg.type) {
-    case 'head': {
-      if (headObject) { scene.remove(headObject); headObject.geometry.dispose(); }
-      headObject = createHeadObject({ name: msg.name, positions: msg.positions, normals: msg.normals, indices: msg.indices });
-      finalRenderer?.setHead({ name: msg.name, positions: msg.positions, normals: msg.normals, indices: msg.indices });
-      scene.add(headObject);
-      invalidate();
+    case 'head':
+      viewport.setHead(msg);
       headName = msg.name;
-      message.textContent = '';
+      headFile = pendingHead;
       break;
-    }
-    case 'hair': {
-      if (hairObject) { scene.remove(hairObject); hairObject.geometry.dispose(); }
-      hairObject = createHairLines(msg.points, msg.offsets, hairMaterial);
-      finalRenderer?.setHair(msg.points, msg.offsets);
-      hairObject.visible = hairVisible;
-      scene.add(hairObject);
-      invalidate();
-      strandCount = msg.offsets.length - 1;
-      hairOffsets = msg.offsets;
-      nodeCount = msg.points.length / 3;
-      keyHairs = msg.keyHairs;
-      modelMs = msg.ms;
-      busy = false;
-      hairFrames = 0;
-      showStatus();
-      settle();
+    case 'hair':
+      hair = msg;
+      viewport.setHair(msg);
+      history = msg.history;
+      historyPanel.show(history);
+      paramPanel.show(msg.params);
+      Object.assign(params, msg.params);
+      if (msg.cause !== 'stroke sample') {
+        const label = ['grow', 'new', 'restore', 'open', 'params', 'undo', 'redo', 'history', 'cancel'].includes(msg.cause) ? msg.cause : msg.history.done.at(-1) ?? msg.cause;
+        lastOp = `${label} ${msg.ms.toFixed(0)} ms${msg.cause === 'stroke' ? '/sample' : ''}`;
+        lastError = '';
+        $('message').textContent = '';
+      }
+      if (msg.document) autosave(msg.document, msg.history.done.length);
       break;
-    }
+    case 'flags':
+      viewport.setFlags(msg.flags);
+      break;
     case 'error':
-      lastError = msg.message;
-      message.textContent = msg.message;
-      busy = false;
-      showStatus();
-      settle();
+      failed(msg.during, msg.message);
+      break;
+    case 'done':
+      done++;
       break;
   }
+  showStatus();
 };
-worker.onerror = (e) => { message.textContent = `modeling worker failed: ${e.message}`; };
-running = -1;
-post({ type: 'init', params: { ...params } });
+worker.onerror = (e) => failed('init', `the editor worker failed: ${e.message}`);
 
-createParamPanel(document.getElementById('params')!, params, (p) => requestGrowth(p));
-
-// Final images of what the view shows, with the renderer `coif render` uses.
-let finalRenderer: HairRenderer | null = null;
-createRenderPanel(document.getElementById('render-settings')!, async (choice, progress) => {
-  if (!headObject || !hairObject) throw new Error('the hair is still growing');
-  if (!finalRenderer) {
-    finalRenderer = new HairRenderer(renderer);
-    const g = headObject.geometry;
-    finalRenderer.setHead({ name: headName, positions: g.getAttribute('position').array as Float32Array, normals: g.getAttribute('normal').array as Float32Array, indices: g.getIndex()!.array as Uint32Array });
-    const h = hairObject.geometry;
-    finalRenderer.setHair(h.getAttribute('position').array as Float32Array, hairOffsets);
+function failed(during: ToWorker['type'], message: string): void {
+  lastError = message;
+  $('message').textContent = message;
+  if (restoring && (during === 'init' || during === 'loadHead')) {
+    // The saved work cannot be replayed (made by another version?): start fresh, and say so.
+    restoring = false;
+    notify('warning', 'Your saved work could not be restored', message);
+    post({ type: 'init', params: { ...params } });
+    return;
   }
-  const settings = resolveRenderSettings({
-    width: choice.size, height: choice.size, filter: choice.filter, lights: LIGHT_PRESETS[choice.lights],
-    camera: { position: camera.position.toArray(), target: controls.target.toArray(), fov: camera.fov },
-  }, FINAL);
-  try {
-    return await finalRenderer.renderAsync(settings, (pass, done) => progress(pass, done));
-  } finally {
-    invalidate();
-  }
-});
-
-const fileInput = document.getElementById('head-file') as HTMLInputElement;
-fileInput.addEventListener('change', async () => {
-  const file = fileInput.files?.[0];
-  fileInput.value = '';
-  if (!file) return;
-  await loadHead(file.name, await file.arrayBuffer());
-});
-document.getElementById('mannequin')!.addEventListener('click', () => {
-  running = -1;
-  busy = true;
-  showStatus();
-  post({ type: 'init', params: { ...params } });
-});
-
-async function loadHead(name: string, bytes: ArrayBuffer): Promise<void> {
-  running = -1;
-  busy = true;
-  lastError = '';
-  showStatus();
-  post({ type: 'loadHead', name, bytes, params: { ...params } }, [bytes]);
+  const what: Partial<Record<ToWorker['type'], string>> = {
+    open: 'The style could not be opened', loadHead: 'The head could not be loaded', strokeSample: 'The stroke was undone',
+    apply: 'The operation failed', applyToSelection: 'The operation failed', params: 'The hair could not be regrown',
+  };
+  notify('danger', what[during] ?? 'Something went wrong', `${message}. Your work is unchanged.`);
 }
 
-let hairVisible = true;
-// Draw only when something changed: a frame of 80,000 strands is costly on a laptop or a software GPU.
-let dirty = true;
-const invalidate = () => { dirty = true; };
-controls.addEventListener('change', invalidate);
-window.addEventListener('resize', invalidate);
-renderer.setAnimationLoop(() => {
-  controls.update();
-  if (!dirty) return;
-  dirty = false;
-  renderer.render(scene, camera);
-  frames++;
-  if (hairObject && !busy) hairFrames++;
+/** A toast in the corner. */
+function notify(variant: 'primary' | 'success' | 'warning' | 'danger', title: string, text: string): void {
+  const icon = variant === 'danger' || variant === 'warning' ? 'exclamation-triangle' : 'info-circle';
+  const alert = el('sl-alert', { variant, closable: true, duration: variant === 'danger' ? 12000 : 6000 },
+    el('sl-icon', { slot: 'icon', name: icon }), el('strong', {}, title), el('br'), text) as SlAlert;
+  alert.classList.add('notice');
+  document.body.append(alert);
+  void alert.toast();
+}
+
+// ---- autosave
+let saveFailed = false;
+function autosave(style: string, operations: number): void {
+  saveWork({ style, head: headFile, savedAt: Date.now(), operations }).catch((e: Error) => {
+    if (!saveFailed) notify('warning', 'Autosave is off', `The browser refused to store your work (${e.message}). Save your style with Ctrl+S.`);
+    saveFailed = true;
+  });
+}
+
+async function start(): Promise<void> {
+  const saved = await loadWork();
+  if (!saved) { post({ type: 'init', params: { ...params } }); return; }
+  restoring = true;
+  const style = { name: 'autosave', text: saved.style };
+  if (saved.head) {
+    pendingHead = saved.head;
+    post({ type: 'loadHead', name: saved.head.name, bytes: saved.head.bytes.slice(0), params: { ...params }, style });
+  } else {
+    post({ type: 'init', params: { ...params }, style });
+  }
+  const when = new Date(saved.savedAt).toLocaleString();
+  notify('primary', 'Your work is back', `Restored the style saved ${when} (${saved.operations} operations${saved.head ? `, head ${saved.head.name}` : ''}). File → New starts over.`);
+}
+
+// ---- status bar
+function showStatus(): void {
+  const text = $('status-text');
+  if (!hair) { text.textContent = `${headName} · growing hair…`; return; }
+  const strands = hair.offsets.length - 1, nodes = hair.points.length / 3, keys = hair.keyOffsets.length - 1;
+  text.textContent = `${headName} · ${strands.toLocaleString('en')} strands · ${keys.toLocaleString('en')} key hairs · ${nodes.toLocaleString('en')} nodes · frame ${viewport.frameMs.toFixed(0)} ms${lastOp ? ` · ${lastOp}` : ''}${busy() ? ' · working…' : ''}`;
+}
+setInterval(showStatus, 500);
+
+// ---- toolbar and panels
+const toolbar = $('toolbar');
+for (const t of TOOLBAR) {
+  const button = el('sl-icon-button', { id: `tool-${t.id}-button`, name: t.icon, label: t.label, 'data-tool': t.id });
+  button.addEventListener('click', () => setTool(t.id));
+  toolbar.append(el('sl-tooltip', { content: `${t.label} (${t.key}): ${t.help}`, placement: 'right' }, button));
+}
+function setTool(t: AppTool): void {
+  tools.tool = t;
+  for (const b of toolbar.querySelectorAll('sl-icon-button')) b.classList.toggle('active', b.getAttribute('data-tool') === t);
+  // The camera tool orbits with the left button; the others leave it to the stroke.
+  viewport.controls.mouseButtons.LEFT = t === 'camera' ? MOUSE.ROTATE : null;
+  toolPanel.refresh();
+  viewport.showCursor(null, 0);
+}
+
+const sendSelection = () => post({ type: 'select', selection: selectionOf(tools), isolate: tools.isolate });
+const toolPanel = createToolPanel($('tool-panel'), tools, {
+  onSelection: sendSelection,
+  lock: (locked) => apply({ tool: 'lock', selection: selectionOf(tools), locked, symmetry: tools.symmetry }),
+  braid: () => apply({
+    tool: 'braid', params: { ...tools.params.braid } as never, symmetry: tools.symmetry,
+    clusters: tools.braidParts.map((p) => (p.length ? { regions: [...p] } : {})) as never,
+  }),
+  applyToSelection: () => {
+    const tool = tools.tool as 'curler' | 'fluff';
+    post({ type: 'applyToSelection', settings: strokeSettings(tool) as StrokeSettings & { tool: 'curler' | 'fluff' } });
+  },
+});
+const paramPanel = createParamPanel($('params'), params, (p) => post({ type: 'params', params: p }), colour, (c) => {
+  viewport.setHairColour(c.base, c.tip);
+});
+const historyPanel = createHistoryPanel($('history-panel'), (n) => post({ type: 'goto', done: n }));
+setTool('comb');
+
+function strokeSettings(tool: StrokeTool): StrokeSettings {
+  return { tool, params: { ...tools.params[tool] }, selection: selectionOf(tools), symmetry: tools.symmetry } as StrokeSettings;
+}
+function apply(operation: Operation): void {
+  post({ type: 'apply', operation });
+}
+
+// ---- gestures
+const gestures = attachGestures(viewport, {
+  tool: () => tools.tool,
+  reach: () => (tools.tool === 'select' ? tools.selectRadius : tools.tool === 'camera' ? 0 : Number(tools.params[tools.tool as ToolName].radius ?? tools.params.braid.width)),
+  beginStroke: (tool) => post({ type: 'strokeBegin', settings: strokeSettings(tool) }),
+  sample: (s: ToolSample) => post({ type: 'strokeSample', sample: s }),
+  endStroke: (commit) => post({ type: 'strokeEnd', commit }),
+  paintSpot: (c: Vector3) => {
+    const last = tools.spots.at(-1);
+    if (last && c.distanceTo(new Vector3(...last.centre)) < tools.selectRadius / 2) return;
+    tools.spots.push({ centre: [c.x, c.y, c.z], radius: tools.selectRadius });
+    $('select-spots').textContent = `${tools.spots.length} painted spots`;
+    sendSelection();
+  },
 });
 
-/** Hooks for tests and scripting: the same engine the panel drives. */
-(window as unknown as { coif: unknown }).coif = {
-  state: () => ({ frames, hairFrames, busy, strands: strandCount, nodes: nodeCount, head: headName, error: lastError, params: { ...params } }),
-  setHairVisible(v: boolean) { hairVisible = v; if (hairObject) hairObject.visible = v; hairFrames = 0; invalidate(); },
-  loadHead,
-  setCamera(x: number, y: number, z: number) { camera.position.set(x, y, z); controls.update(); invalidate(); },
-  setParams(p: Partial<ModelParams>) { Object.assign(params, p); requestGrowth({ ...params }); },
-  /** Shows the hair of a style document (`*.coif.json` text) on the current head. */
-  loadStyle(name: string, text: string) {
-    running = nextId++;
-    busy = true;
-    lastError = '';
-    showStatus();
-    post({ type: 'style', id: running, name, text });
+// ---- files
+function openStyle(name: string, text: string): void {
+  post({ type: 'open', style: { name, text } });
+}
+function loadHead(name: string, bytes: ArrayBuffer): void {
+  pendingHead = { name, bytes: bytes.slice(0) };
+  post({ type: 'loadHead', name, bytes, params: { ...params } }, [bytes]);
+}
+function saveStyle(): void {
+  if (!hair?.document) { notify('warning', 'Nothing to save yet', 'The hair is still growing.'); return; }
+  const a = el('a', { href: URL.createObjectURL(new Blob([hair.document], { type: 'application/json' })), download: 'style.coif.json' }) as HTMLAnchorElement;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+}
+async function openFile(file: File): Promise<void> {
+  if (/\.(glb|gltf|obj)$/i.test(file.name)) loadHead(file.name, await file.arrayBuffer());
+  else openStyle(file.name, await file.text());
+}
+const openInput = $('open-file') as HTMLInputElement, headInput = $('head-file') as HTMLInputElement;
+for (const input of [openInput, headInput]) {
+  input.addEventListener('change', async () => {
+    const file = input.files?.[0];
+    input.value = '';
+    if (file) await openFile(file);
+  });
+}
+const dropHint = $('drop-hint');
+window.addEventListener('dragover', (e) => { e.preventDefault(); dropHint.hidden = false; });
+window.addEventListener('dragleave', (e) => { if (!e.relatedTarget) dropHint.hidden = true; });
+window.addEventListener('drop', async (e) => {
+  e.preventDefault();
+  dropHint.hidden = true;
+  const file = e.dataTransfer?.files[0];
+  if (file) await openFile(file);
+});
+
+// ---- render
+const renderDialog = createRenderDialog(async (choice, progress) => {
+  if (!hair) throw new Error('the hair is still growing');
+  const settings = resolveRenderSettings({
+    width: choice.size, height: choice.size, filter: choice.filter, lights: LIGHT_PRESETS[choice.lights],
+    hairBase: colour.base, hairTip: colour.tip, camera: viewport.cameraSettings(),
+  }, FINAL);
+  try {
+    return await viewport.hairRenderer.renderAsync(settings, (pass, n) => progress(pass, n));
+  } finally {
+    viewport.invalidate();
+  }
+});
+
+// ---- menus and shortcuts
+const actions = {
+  new: () => post({ type: 'new', params: { ...params } }),
+  open: () => openInput.click(),
+  save: saveStyle,
+  'load-head': () => headInput.click(),
+  mannequin: () => { pendingHead = undefined; post({ type: 'init', params: { ...params } }); },
+  render: () => renderDialog.open(),
+  undo: () => post({ type: 'undo' }),
+  redo: () => post({ type: 'redo' }),
+  rendered: () => setShading(viewport.shading === 'quick'),
+  keys: () => setKeyHairs(!viewport.keyHairsVisible),
+  hair: () => setHairVisible(!viewport.hairVisible),
+  front: () => viewFrom(0, 0, 1), back: () => viewFrom(0, 0, -1), side: () => viewFrom(1, 0, 0), top: () => viewFrom(0, 1, 0.001),
+  home: () => { viewport.camera.position.set(42, 10, 78); viewport.controls.target.set(0, -3, 0); viewport.controls.update(); },
+};
+for (const id of ['file-menu', 'edit-menu', 'view-menu']) {
+  $(id).addEventListener('sl-select', (e) => {
+    const item = (e as CustomEvent<{ item: SlMenuItem }>).detail.item;
+    (actions as Record<string, () => void>)[item.value]?.();
+  });
+}
+$('undo').addEventListener('click', actions.undo);
+$('redo').addEventListener('click', actions.redo);
+$('render-open').addEventListener('click', actions.render);
+
+function menuItem(value: string): SlMenuItem { return document.querySelector(`#view-menu sl-menu-item[value="${value}"]`) as SlMenuItem; }
+function setShading(rendered: boolean): void { viewport.setShading(rendered ? 'rendered' : 'quick'); menuItem('rendered').checked = rendered; }
+function setKeyHairs(v: boolean): void { viewport.setKeyHairsVisible(v); menuItem('keys').checked = v; }
+function setHairVisible(v: boolean): void { viewport.setHairVisible(v); menuItem('hair').checked = v; }
+function viewFrom(x: number, y: number, z: number): void {
+  const c = viewport.controls, d = viewport.camera.position.distanceTo(c.target);
+  viewport.camera.position.copy(c.target).addScaledVector(new Vector3(x, y, z).normalize(), d);
+  c.update();
+}
+
+attachShortcuts({
+  ...actions,
+  escape: () => gestures.cancel(),
+  tool: (key) => { const t = TOOLBAR.find((i) => i.key === key); if (t) setTool(t.id); },
+  radius: (factor) => {
+    if (tools.tool === 'select') tools.selectRadius = Math.min(10, Math.max(0.5, tools.selectRadius * factor));
+    else if (tools.tool !== 'camera' && 'radius' in TOOL_PARAMS[tools.tool as ToolName]) {
+      const p = tools.params[tools.tool as ToolName], spec = (TOOL_PARAMS[tools.tool as ToolName] as Record<string, ParamSpec>).radius as ParamSpec & { kind: 'number' };
+      p.radius = Math.min(spec.max, Math.max(spec.min, Number(p.radius) * factor));
+    } else return;
+    toolPanel.refresh();
   },
+  symmetry: () => { tools.symmetry = !tools.symmetry; toolPanel.refresh(); sendSelection(); },
+  orbit: (dx, dy) => {
+    const c = viewport.controls, offset = viewport.camera.position.clone().sub(c.target);
+    offset.applyAxisAngle(new Vector3(0, 1, 0), dx);
+    const right = new Vector3().crossVectors(new Vector3(0, 1, 0), offset).normalize();
+    offset.applyAxisAngle(right, dy);
+    viewport.camera.position.copy(c.target).add(offset);
+    c.update();
+  },
+});
+
+void start();
+
+/** Hooks for tests and scripting: the same engine the UI drives. */
+(window as unknown as { coif: unknown }).coif = {
+  state: () => ({
+    frames: viewport.frames, hairFrames: viewport.hairFrames, busy: busy() || !hair, strands: hair ? hair.offsets.length - 1 : 0,
+    nodes: hair ? hair.points.length / 3 : 0, head: headName, error: lastError, params: { ...params }, history, tool: tools.tool,
+    symmetry: tools.symmetry, shading: viewport.shading, radius: tools.tool === 'camera' || tools.tool === 'braid' || tools.tool === 'select' ? tools.selectRadius : Number(tools.params[tools.tool].radius),
+  }),
+  /** Per strand: tip position (x, y, z) and polyline length, flattened; and strands selected and locked. */
+  strandStats(): { tips: number[]; lengths: number[]; selected: number; locked: number } {
+    if (!hair) return { tips: [], lengths: [], selected: 0, locked: 0 };
+    const { points: p, offsets: o } = hair, tips: number[] = [], lengths: number[] = [];
+    for (let i = 0; i + 1 < o.length; i++) {
+      let len = 0;
+      for (let k = o[i] + 1; k < o[i + 1]; k++) len += Math.hypot(p[k * 3] - p[k * 3 - 3], p[k * 3 + 1] - p[k * 3 - 2], p[k * 3 + 2] - p[k * 3 - 1]);
+      const t = (o[i + 1] - 1) * 3;
+      tips.push(p[t], p[t + 1], p[t + 2]);
+      lengths.push(len);
+    }
+    let selected = 0, locked = 0;
+    for (const f of viewport.strandFlags ?? []) { if (f & 1) selected++; if (f & 2) locked++; }
+    return { tips, lengths, selected, locked };
+  },
+  /** Per strand, the flags shown (bits: 1 selected, 2 locked, 4 hidden). */
+  viewportFlags: () => Array.from(viewport.strandFlags ?? []),
+  /** Points of strand i, as [x, y, z] triples. */
+  strand(i: number): number[][] {
+    if (!hair) return [];
+    const out: number[][] = [];
+    for (let k = hair.offsets[i]; k < hair.offsets[i + 1]; k++) out.push([hair.points[k * 3], hair.points[k * 3 + 1], hair.points[k * 3 + 2]]);
+    return out;
+  },
+  /** The hair node nearest a head-frame point (the outermost hair there, for aiming a test's pointer). */
+  nearestNode(x: number, y: number, z: number): number[] {
+    if (!hair) return [];
+    const p = hair.points;
+    let best = Infinity, at = 0;
+    for (let i = 0; i < p.length; i += 3) {
+      const d = (p[i] - x) ** 2 + (p[i + 1] - y) ** 2 + (p[i + 2] - z) ** 2;
+      if (d < best) { best = d; at = i; }
+    }
+    return [p[at], p[at + 1], p[at + 2]];
+  },
+  /** Where a head-frame point appears on the page (client pixels). */
+  project(x: number, y: number, z: number): [number, number] {
+    const p = new Vector3(x, y, z).project(viewport.camera), r = viewport.renderer.domElement.getBoundingClientRect();
+    return [r.left + ((p.x + 1) / 2) * r.width, r.top + ((1 - p.y) / 2) * r.height];
+  },
+  setHairVisible,
+  loadHead,
+  loadStyle: openStyle,
+  setCamera(x: number, y: number, z: number) { viewport.camera.position.set(x, y, z); viewport.controls.update(); viewport.invalidate(); },
+  setParams(p: Partial<ModelParams>) { Object.assign(params, p); post({ type: 'params', params: { ...params } }); },
 };

@@ -1,50 +1,71 @@
 /**
- * The parameter sliders. Ranges are the useful part of each parameter's full
- * range (PARAM_RANGES); stiffness is logarithmic since it spans decades.
+ * The hair panel: the modeling parameters (regrowing the hair, with the style
+ * replayed on it, when one is released) and the hair colour. Slider ranges are
+ * the useful part of each parameter's full range (PARAM_RANGES); stiffness is
+ * logarithmic since it spans decades.
  */
+import type { SlColorPicker } from '@shoelace-style/shoelace';
 import { PARAM_RANGES, type ModelParams } from '../core/params.ts';
+import type { Rgb } from '../render/render-settings.ts';
+import { numberField } from './param-field.ts';
+import { coalesced, el } from './ui-kit.ts';
 
-interface Slider { key: keyof ModelParams; min: number; max: number; step: number; log?: boolean; digits: number }
+interface Slider { key: keyof ModelParams; min: number; max: number; log?: boolean; help: string }
 
 const SLIDERS: Slider[] = [
-  { key: 'density', min: 10, max: 400, step: 1, digits: 0 },
-  { key: 'wispSize', min: 1, max: 200, step: 1, digits: 0 },
-  { key: 'clumpDegree', min: -1, max: 1, step: 0.01, digits: 2 },
-  { key: 'clumpRate', min: 0, max: 1, step: 0.01, digits: 2 },
-  { key: 'length', min: 1, max: 60, step: 0.5, digits: 1 },
-  { key: 'stiffness', min: 200, max: 100000, step: 0.001, log: true, digits: 0 },
-  { key: 'gravity', min: 0, max: 30, step: 0.01, digits: 2 },
+  { key: 'density', min: 10, max: 400, help: 'Hairs per cm² of scalp: more is thicker hair (and slower)' },
+  { key: 'wispSize', min: 1, max: 200, help: 'Strands that follow one key hair' },
+  { key: 'clumpDegree', min: -1, max: 1, help: 'How much the strands of a wisp gather at its tip (negative: they spread)' },
+  { key: 'clumpRate', min: 0, max: 1, help: 'Where along the hair the clumping starts' },
+  { key: 'length', min: 1, max: 60, help: 'Length of the hair as grown' },
+  { key: 'stiffness', min: 200, max: 100000, log: true, help: 'Bending stiffness: stiff hair stands off the head, soft hair falls' },
+  { key: 'gravity', min: 0, max: 30, help: 'Pull of gravity on the hair' },
 ];
 
-/** Builds the sliders into `root`; `onChange` gets the whole parameter set after each move. */
-export function createParamPanel(root: HTMLElement, params: ModelParams, onChange: (p: ModelParams) => void): void {
-  for (const s of SLIDERS) {
-    const range = PARAM_RANGES[s.key];
-    const row = document.createElement('div');
-    row.className = 'param';
-    const id = `param-${s.key}`;
-    row.innerHTML = `<label for="${id}">${range.label}</label><output for="${id}"></output>`;
-    const input = document.createElement('input');
-    input.type = 'range';
-    input.id = id;
-    input.name = s.key;
-    const toSlider = (v: number) => (s.log ? Math.log(v) : v);
-    const fromSlider = (v: number) => (s.log ? Math.exp(v) : v);
-    input.min = String(toSlider(s.min));
-    input.max = String(toSlider(s.max));
-    input.step = String(s.step);
-    input.value = String(toSlider(params[s.key]));
-    const output = row.querySelector('output')!;
-    const show = () => { output.textContent = `${params[s.key].toFixed(s.digits)}${range.unit ? ' ' + range.unit : ''}`; };
-    show();
-    input.addEventListener('input', () => {
-      let v = fromSlider(Number(input.value));
-      if (range.integer || s.digits === 0) v = Math.round(v);
-      params[s.key] = v;
-      show();
-      onChange({ ...params });
-    });
-    row.appendChild(input);
-    root.appendChild(row);
-  }
+export interface HairColour { base: Rgb; tip: Rgb }
+
+export interface ParamPanel {
+  /** Shows these values (after an undo, an open or a restore). */
+  show(p: ModelParams): void;
+}
+
+export function createParamPanel(root: HTMLElement, params: ModelParams, onChange: (p: ModelParams) => void, colour: HairColour, onColour: (c: HairColour) => void): ParamPanel {
+  const fields = new Map<keyof ModelParams, HTMLElement>();
+  const build = coalesced(() => {
+    root.replaceChildren();
+    for (const s of SLIDERS) {
+      const range = PARAM_RANGES[s.key];
+      const f = numberField({
+        id: `param-${s.key}`, label: range.label, help: s.help, min: s.min, max: s.max, unit: range.unit, value: params[s.key],
+        integer: range.integer || s.key === 'density', log: s.log,
+        onChange: (v) => { params[s.key] = v; onChange({ ...params }); },
+      });
+      fields.set(s.key, f);
+      root.append(f);
+    }
+    const picker = (id: string, label: string, which: keyof HairColour) => {
+      const p = el('sl-color-picker', { id, label, size: 'small', hoist: true, value: toHex(colour[which]), title: `${label} of the hair` }) as SlColorPicker;
+      p.addEventListener('sl-change', () => { colour[which] = fromHex(p.value); onColour({ ...colour }); });
+      return el('div', { class: 'colour' }, p, el('span', {}, label));
+    };
+    root.append(el('div', { class: 'colours' }, picker('hair-base', 'Root colour', 'base'), picker('hair-tip', 'Tip colour', 'tip')));
+  });
+  build();
+  return {
+    show(p) {
+      if (SLIDERS.every((s) => p[s.key] === params[s.key])) return;
+      Object.assign(params, p);
+      build();
+    },
+  };
+}
+
+/** Render colours are linear light; the picker shows display (sRGB) colours. */
+function toHex(c: Rgb): string {
+  return '#' + c.map((v) => Math.round(Math.min(1, Math.max(0, v)) ** (1 / 2.2) * 255).toString(16).padStart(2, '0')).join('');
+}
+
+function fromHex(hex: string): Rgb {
+  const n = parseInt(hex.replace('#', '').slice(0, 6), 16);
+  return [(n >> 16) & 255, (n >> 8) & 255, n & 255].map((v) => (v / 255) ** 2.2) as Rgb;
 }

@@ -1,7 +1,8 @@
 /**
  * Strands drawn as shaded line segments: Kajiya-Kay diffuse and specular from the
- * strand tangent (REFERENCE "Shading"), darker toward the root for depth. The
- * full renderer (shadows, back-lighting, supersampling) builds on this later.
+ * strand tangent (REFERENCE "Shading"), darker toward the root for depth: the
+ * viewport's quick look while the hair or the view moves. Selected hair is tinted
+ * with the accent colour and locked hair with a cool grey.
  */
 import { BufferAttribute, BufferGeometry, Color, LineSegments, ShaderMaterial, Vector3 } from 'three';
 
@@ -16,7 +17,9 @@ export const DEFAULT_LOOK: HairLook = { color: new Color(0x5a3a22), specular: 0.
 const vertexShader = /* glsl */ `
   attribute vec3 tangent;
   attribute float along;
+  attribute float flag;
   varying vec3 vTangent;
+  varying float vFlag;
   varying vec3 vView;
   varying float vAlong;
   void main() {
@@ -24,6 +27,7 @@ const vertexShader = /* glsl */ `
     vTangent = normalize(mat3(modelViewMatrix) * tangent);
     vView = -viewPos.xyz;
     vAlong = along;
+    vFlag = flag;
     gl_Position = projectionMatrix * viewPos;
   }
 `;
@@ -34,7 +38,9 @@ const fragmentShader = /* glsl */ `
   uniform vec3 fillDir;
   uniform float specular;
   uniform float shininess;
+  uniform float showSelection;
   varying vec3 vTangent;
+  varying float vFlag;
   varying vec3 vView;
   varying float vAlong;
   float kajiyaKay(vec3 T, vec3 L, vec3 E, out float spec) {
@@ -52,38 +58,88 @@ const fragmentShader = /* glsl */ `
     // Roots sit in the shade of the hair above them.
     float depth = mix(0.45, 1.0, smoothstep(0.0, 0.35, vAlong));
     vec3 c = color * (0.25 + 0.75 * d1 + 0.3 * d2) * depth + vec3(specular * (s1 + 0.3 * s2)) * depth;
+    // flag bits: 1 selected, 2 locked, 4 hidden (another region is isolated).
+    if (vFlag > 3.5) discard;
+    float selected = showSelection * mod(vFlag, 2.0), locked = step(1.5, vFlag);
+    c = mix(c, vec3(0.33, 0.38, 0.46) * (0.5 + d1), 0.7 * locked);
+    c = mix(c, vec3(1.0, 0.62, 0.25) * (0.35 + 0.65 * d1), 0.55 * selected);
     gl_FragColor = vec4(c, 1.0);
   }
 `;
 
-/** Geometry for strands (flat points + offsets): positions, per-point tangents and arc fraction. */
-export function buildHairGeometry(points: Float32Array, offsets: Uint32Array): BufferGeometry {
-  const n = points.length / 3;
-  const tangent = new Float32Array(n * 3);
-  const along = new Float32Array(n);
-  let segments = 0;
-  for (let s = 0; s + 1 < offsets.length; s++) segments += Math.max(0, offsets[s + 1] - offsets[s] - 1);
-  const index = new Uint32Array(segments * 2);
-  let k = 0;
+/** Per-point unit tangents (central differences inside, one-sided at the ends) and arc fraction. */
+function strandFrames(points: Float32Array, offsets: Uint32Array, tangent: Float32Array, along: Float32Array): void {
   for (let s = 0; s + 1 < offsets.length; s++) {
     const first = offsets[s], last = offsets[s + 1] - 1;
     for (let i = first; i <= last; i++) {
-      // Central differences inside, one-sided at the ends.
       const a = Math.max(first, i - 1) * 3, b = Math.min(last, i + 1) * 3;
       const tx = points[b] - points[a], ty = points[b + 1] - points[a + 1], tz = points[b + 2] - points[a + 2];
       const l = Math.sqrt(tx * tx + ty * ty + tz * tz) || 1;
       tangent[i * 3] = tx / l; tangent[i * 3 + 1] = ty / l; tangent[i * 3 + 2] = tz / l;
       along[i] = last > first ? (i - first) / (last - first) : 0;
-      if (i < last) { index[k++] = i; index[k++] = i + 1; }
     }
   }
+}
+
+/** Levels of detail: every LOD_STRIDES[k]-th strand. */
+export const LOD_STRIDES = [16, 8, 4, 2, 1] as const;
+
+/**
+ * Geometry for strands (flat points + offsets): positions, per-point tangents and
+ * arc fraction. The segments are indexed coarse level first (strands 0, 16, 32...,
+ * then the other multiples of 8, and so on), so that the first
+ * `userData.lodCount[stride]` indices draw every stride-th strand: a level of
+ * detail is a draw range, with no buffers of its own.
+ */
+export function buildHairGeometry(points: Float32Array, offsets: Uint32Array): BufferGeometry {
+  const n = points.length / 3;
+  const tangent = new Float32Array(n * 3);
+  const along = new Float32Array(n);
+  strandFrames(points, offsets, tangent, along);
+  let segments = 0;
+  for (let s = 0; s + 1 < offsets.length; s++) segments += Math.max(0, offsets[s + 1] - offsets[s] - 1);
+  const index = new Uint32Array(segments * 2);
+  const lodCount: Record<number, number> = {};
+  let k = 0;
+  LOD_STRIDES.forEach((stride, level) => {
+    const coarser = level > 0 ? LOD_STRIDES[level - 1] : 0;
+    for (let s = 0; s + 1 < offsets.length; s += stride) {
+      if (coarser && s % coarser === 0) continue;
+      for (let i = offsets[s]; i + 1 < offsets[s + 1]; i++) { index[k++] = i; index[k++] = i + 1; }
+    }
+    lodCount[stride] = k;
+  });
   const g = new BufferGeometry();
+  g.userData.lodCount = lodCount;
   g.setAttribute('position', new BufferAttribute(points, 3));
   g.setAttribute('tangent', new BufferAttribute(tangent, 3));
   g.setAttribute('along', new BufferAttribute(along, 1));
   g.setIndex(new BufferAttribute(index, 1));
   g.computeBoundingSphere();
   return g;
+}
+
+/** New positions for the same strand layout (a tool moved the hair): no new buffers. */
+export function moveHairGeometry(g: BufferGeometry, points: Float32Array, offsets: Uint32Array): void {
+  const position = g.getAttribute('position') as BufferAttribute, tangent = g.getAttribute('tangent') as BufferAttribute;
+  (position.array as Float32Array).set(points);
+  strandFrames(points, offsets, tangent.array as Float32Array, g.getAttribute('along').array as Float32Array);
+  position.needsUpdate = true;
+  tangent.needsUpdate = true;
+}
+
+/**
+ * Per-strand flags (bits: 1 selected, 2 locked, 4 hidden) onto every point of the strand.
+ * Floats, not bytes: a 1-byte vertex attribute is unaligned for ANGLE, which then
+ * converts the whole buffer on the CPU at every draw (seconds for 2M points on SwiftShader).
+ */
+export function setStrandFlags(g: BufferGeometry, offsets: Uint32Array, flags: Uint8Array): void {
+  let attr = g.getAttribute('flag') as BufferAttribute | undefined;
+  const n = offsets[offsets.length - 1];
+  if (!attr || attr.count !== n) { attr = new BufferAttribute(new Float32Array(n), 1); g.setAttribute('flag', attr); }
+  const out = attr.array as Float32Array;
+  for (let s = 0; s + 1 < offsets.length; s++) out.fill(flags[s], offsets[s], offsets[s + 1]);
+  attr.needsUpdate = true;
 }
 
 export function createHairMaterial(look: HairLook = DEFAULT_LOOK): ShaderMaterial {
@@ -96,13 +152,16 @@ export function createHairMaterial(look: HairLook = DEFAULT_LOOK): ShaderMateria
       fillDir: { value: new Vector3(0.8, 0.1, 0.3).normalize() },
       specular: { value: look.specular },
       shininess: { value: look.shininess },
+      showSelection: { value: 1 },
     },
   });
 }
 
 /** A drawable for strands; dispose its geometry when replacing it. */
 export function createHairLines(points: Float32Array, offsets: Uint32Array, material: ShaderMaterial): LineSegments {
-  const lines = new LineSegments(buildHairGeometry(points, offsets), material);
+  const g = buildHairGeometry(points, offsets);
+  setStrandFlags(g, offsets, new Uint8Array(offsets.length - 1));
+  const lines = new LineSegments(g, material);
   lines.frustumCulled = false;
   return lines;
 }

@@ -80,6 +80,12 @@ export class HairRenderer {
     for (;;) { const r = steps.next(); if (r.done) return r.value; }
   }
 
+  /** Renders into the canvas (the viewport's rendered shading), whose drawing buffer must be settings' size; no pixels come back. */
+  present(settings: RenderSettings): PassTime[] {
+    const steps = this.steps(settings, false, true);
+    for (;;) { const r = steps.next(); if (r.done) return r.value.passes; }
+  }
+
   /** The same, letting the caller run between passes (a progress bar): `onPass(pass, done, total)`. */
   async renderAsync(settings: RenderSettings, onPass: (pass: string, done: number, total: number) => Promise<void>): Promise<RenderResult> {
     const steps = this.steps(settings, true);
@@ -102,7 +108,7 @@ export class HairRenderer {
 
   private pausedAutoClear = true;
 
-  private *steps(settings: RenderSettings, sync: boolean): Generator<string, RenderResult> {
+  private *steps(settings: RenderSettings, sync: boolean, toScreen = false): Generator<string, RenderResult> {
     const gl = this.renderer;
     // Passes share depth buffers across draws: clearing is done here, not by three.
     const autoClear = this.pausedAutoClear = gl.autoClear;
@@ -179,10 +185,16 @@ export class HairRenderer {
       yield 'hair';
 
       // 4. Average the hair down and blend it over the head by coverage.
-      const out = target(W, H, { depthBuffer: false });
       compositeMaterial.uniforms.hair.value = hairTarget.texture;
       compositeMaterial.uniforms.head.value = headTarget.texture;
       compositeMaterial.uniforms.factor.value = f;
+      if (toScreen) {
+        gl.setRenderTarget(null);
+        gl.render(quadScene, quadCamera);
+        mark('filter');
+        return { pixels: new Uint8Array(0), width: W, height: H, passes };
+      }
+      const out = target(W, H, { depthBuffer: false });
       gl.setRenderTarget(out);
       gl.render(quadScene, quadCamera);
       const pixels = new Uint8Array(W * H * 4);

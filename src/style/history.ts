@@ -49,6 +49,11 @@ export class History {
     return s;
   }
 
+  /** The operations redo would bring back, the next one first. */
+  redoOperations(): Operation[] {
+    return this.redoStack.map((s) => s.operation).reverse();
+  }
+
   get undoCount(): number { return this.undoStack.length; }
   get redoCount(): number { return this.redoStack.length; }
 

@@ -7,7 +7,7 @@ import { startApp, waitForHair, type AppHarness } from './app-harness.ts';
 import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
 
 const OUT = 'test-output';
-type CoifState = { strands: number; nodes: number; head: string; error: string; busy: boolean };
+type CoifState = { strands: number; nodes: number; head: string; error: string; busy: boolean; params: { density: number } };
 const state = (page: Page) => page.evaluate(() => (window as unknown as { coif: { state(): CoifState } }).coif.state());
 
 /** Pixels that differ by more than `threshold` in any channel, inside the canvas. */
@@ -65,7 +65,7 @@ describe('the viewer', () => {
     expect(s.strands).toBeLessThan(90_000);
     const status = await page.textContent('#status');
     expect(status).toContain(s.strands.toLocaleString('en'));
-    expect(status).toMatch(/model \d+ ms/);
+    expect(status).toMatch(/grow \d+ ms/);
   });
 
   it('draws hair pixels that the bald head does not have', async () => {
@@ -84,14 +84,18 @@ describe('the viewer', () => {
 
   it('regrows the hair when a slider moves', async () => {
     const before = await state(page);
-    await page.locator('#param-density').fill('60');
+    // A click at the left end of the density slider takes it to its lowest value.
+    const box = (await page.locator('#param-density').boundingBox())!;
+    await page.mouse.click(box.x + 2, box.y + box.height / 2);
     await page.waitForFunction((n) => {
       const s = (window as unknown as { coif: { state(): CoifState } }).coif.state();
       return !s.busy && s.strands !== n;
     }, before.strands, { timeout: 60_000 });
     const after = await state(page);
-    expect(after.strands).toBeLessThan(before.strands * 0.6);
-    await page.locator('#param-density').fill(String(136));
+    expect(after.strands).toBeLessThan(before.strands * 0.2);
+    expect(after.params.density).toBe(10);
+    await page.evaluate(() => (window as unknown as { coif: { setParams(p: object): void } }).coif.setParams({ density: 136 }));
+    await page.waitForFunction((n) => (window as unknown as { coif: { state(): CoifState } }).coif.state().strands === n, before.strands, { timeout: 60_000 });
     await waitForHair(page);
   });
 
@@ -119,8 +123,11 @@ describe('the viewer', () => {
   });
 
   it('renders a final image of the view with progress, shows it and offers it to save', async () => {
-    await page.selectOption('#render-size', '256');
-    await page.selectOption('#render-filter', '2');
+    await page.click('#render-open');
+    await page.click('#render-size');
+    await page.click('#render-size sl-option[value="256"]');
+    await page.click('#render-filter');
+    await page.click('#render-filter sl-option[value="2"]');
     await page.click('#render');
     await page.waitForFunction(() => !(document.querySelector('#render-dialog img') as HTMLImageElement).hidden, undefined, { timeout: 120_000 });
     const shown = await page.evaluate(() => {
@@ -134,7 +141,8 @@ describe('the viewer', () => {
     writeFileSync(`${OUT}/viewer-render.png`, PNG.sync.write(png));
     // Hair-coloured pixels where the view shows hair.
     expect(hairShare(PNG.sync.write(png), 64, 40, 192, 120)).toBeGreaterThan(0.2);
-    await page.click('#render-dialog button');
+    await page.locator('#render-dialog [part="panel"]').screenshot({ path: `${OUT}/viewer-render-dialog.png` });
+    await page.click('#render-dialog .close');
   });
 
   it('refuses a broken head file with a message naming it, and keeps the head it had', async () => {

@@ -1,0 +1,83 @@
+/**
+ * Messages between the app and its editor worker, which holds the head and the
+ * style session (hair, tools, history) so that regrowing strands never stalls the UI.
+ */
+import type { ModelParams } from '../core/params.ts';
+import type { Operation } from '../style/operation.ts';
+import type { StrokeSettings } from '../tools/stroke.ts';
+import type { ToolSample } from '../tools/tool-sample.ts';
+import type { RegionName, SelectionSpec } from '../tools/selection.ts';
+
+export type ToWorker =
+  /** The mannequin with fresh hair, or with the hair of `style` (a restored autosave). */
+  | { type: 'init'; params: ModelParams; style?: StyleText }
+  | { type: 'loadHead'; name: string; bytes: ArrayBuffer; params: ModelParams; style?: StyleText }
+  /** Fresh hair on the current head. */
+  | { type: 'new'; params: ModelParams }
+  | { type: 'open'; style: StyleText }
+  /** The same operations on hair grown with other parameters. */
+  | { type: 'params'; params: ModelParams }
+  | { type: 'strokeBegin'; settings: StrokeSettings }
+  | { type: 'strokeSample'; sample: ToolSample }
+  | { type: 'strokeEnd'; commit: boolean }
+  | { type: 'apply'; operation: Operation }
+  /** Curl or fluff the whole selection at once (see selectionStroke). */
+  | { type: 'applyToSelection'; settings: StrokeSettings & { tool: 'curler' | 'fluff' } }
+  | { type: 'undo' }
+  | { type: 'redo' }
+  /** Undo or redo until `done` operations are applied. */
+  | { type: 'goto'; done: number }
+  /** The selection to highlight and the region shown alone, if any (strand flags). */
+  | { type: 'select'; selection: SelectionSpec | undefined; isolate: RegionName | null };
+
+export interface StyleText { name: string; text: string }
+
+export interface HeadMessage {
+  type: 'head';
+  name: string;
+  positions: Float32Array;
+  normals: Float32Array;
+  indices: Uint32Array;
+  hairAreaCm2: number;
+}
+
+/** What the history panel shows. */
+export interface HistoryState {
+  done: string[];
+  /** Redoable, the next one first. */
+  undone: string[];
+  /** Operations at the start that can no longer be undone (beyond the history's limit). */
+  fixed: number;
+}
+
+export interface HairMessage {
+  type: 'hair';
+  points: Float32Array;
+  offsets: Uint32Array;
+  keyPoints: Float32Array;
+  keyOffsets: Uint32Array;
+  /** Per strand, bits: 1 selected, 2 locked, 4 hidden (another region is isolated). */
+  flags: Uint8Array;
+  params: ModelParams;
+  history: HistoryState;
+  /** The style document, for autosave; absent while a stroke is still going. */
+  document?: string;
+  /** What made this hair ('grow', 'stroke', 'undo', ...) and how long it took, ms (a stroke: per sample, on average). */
+  cause: string;
+  ms: number;
+}
+
+/** Only the strand flags changed (a new selection). */
+export interface FlagsMessage { type: 'flags'; flags: Uint8Array }
+
+export interface ErrorMessage {
+  type: 'error';
+  /** What was asked when it failed ('open', 'loadHead', 'stroke', ...). */
+  during: ToWorker['type'];
+  message: string;
+}
+
+/** One request handled (or failed): the app is busy while requests are outstanding. */
+export interface DoneMessage { type: 'done' }
+
+export type FromWorker = HeadMessage | HairMessage | FlagsMessage | ErrorMessage | DoneMessage;

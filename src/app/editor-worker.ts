@@ -1,0 +1,225 @@
+/**
+ * The editor's engine, off the main thread: the current head and the style
+ * session on it. Every request either completes or leaves the session as it was
+ * (a bad file, a head that fails to load, a failing stroke), and every change
+ * is answered with the new hair, the history and, once the change is whole, the
+ * style document for autosave.
+ */
+import { createMannequin } from '../core/mannequin.ts';
+import { measureLandmarks } from '../core/head-frame.ts';
+import { hairAreaCm2 } from '../core/hair-area.ts';
+import { prepareHead, type PreparedHead } from '../core/hair-model.ts';
+import { resolveParams, type ModelParams } from '../core/params.ts';
+import { HeadFileError, parseHeadFile } from '../io/head-file.ts';
+import { parseStyleDocument } from '../style/read-style.ts';
+import { headReference, writeStyleDocument } from '../style/style-document.ts';
+import { StyleSession, type LiveStroke } from '../style/style-session.ts';
+import { operationLabel } from '../style/operation-label.ts';
+import { selectionMask, type RegionName, type SelectionSpec } from '../tools/selection.ts';
+import { REGION_NAMES } from '../core/hair-area.ts';
+import { selectionStroke } from '../tools/selection-stroke.ts';
+import type { FromWorker, StyleText, ToWorker } from './editor-protocol.ts';
+
+const scope = self as unknown as { postMessage(m: FromWorker, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToWorker>) => void) | null };
+const mannequin = createMannequin();
+const reference = measureLandmarks(mannequin.positions);
+let prepared: PreparedHead | null = null;
+let headFile: string | undefined;
+let session: StyleSession | null = null;
+let stroke: LiveStroke | null = null;
+let selection: SelectionSpec | undefined;
+let isolate: RegionName | null = null;
+/** A stroke's samples are answered once the samples queued behind them are applied. */
+let pendingSend: ReturnType<typeof setTimeout> | null = null;
+/** Time spent applying the stroke's samples, and how many. */
+let strokeMs = 0, strokeSamples = 0;
+
+function sendHead(p: PreparedHead): void {
+  const { head } = p;
+  // Copies travel, so the worker keeps its own head.
+  scope.postMessage({ type: 'head', name: head.name, positions: head.positions.slice(), normals: head.normals.slice(), indices: head.indices.slice(), hairAreaCm2: hairAreaCm2(head, p.hairArea) });
+}
+
+function prepare(p: PreparedHead, params: ModelParams): PreparedHead {
+  return p.bufferResolution === params.collisionResolution ? p : prepareHead(p.head, params.collisionResolution, p.hairArea, p.directions);
+}
+
+/** A session on `p` with fresh hair or the hair of a style document; throws before anything changes. */
+function startSession(p: PreparedHead, file: string | undefined, params: ModelParams, style?: StyleText): { prepared: PreparedHead; session: StyleSession } {
+  if (style) {
+    const doc = parseStyleDocument(style.text, style.name);
+    const ready = prepare(p, doc.params);
+    return { prepared: ready, session: StyleSession.replay(ready, doc) };
+  }
+  const checked = resolveParams(params as unknown as Record<string, unknown>);
+  const ready = prepare(p, checked);
+  return { prepared: ready, session: StyleSession.grow(ready, checked, headReference(ready.head, file)) };
+}
+
+function strandFlags(s: StyleSession): Uint8Array {
+  const { model } = s, wo = model.wispOffsets;
+  const flags = new Uint8Array(model.strands.strandCount);
+  let mask: Uint8Array | null;
+  try {
+    mask = selection ? selectionMask(s.groom, selection) : null;
+  } catch {
+    // A selection naming a set that an undo removed selects nothing.
+    mask = new Uint8Array(wo.length - 1);
+  }
+  const shown = isolate === null ? -1 : REGION_NAMES.indexOf(isolate);
+  for (let w = 0; w + 1 < wo.length; w++) {
+    const hidden = shown >= 0 && model.region[wo[w]] !== shown;
+    const f = (mask && mask[w] ? 1 : 0) | (s.groom.locked[w] ? 2 : 0) | (hidden ? 4 : 0);
+    if (f) flags.fill(f, wo[w], wo[w + 1]);
+  }
+  return flags;
+}
+
+/** The hair to the app; `ms`: what the change took. */
+function sendHair(cause: string, ms: number, whole = true): void {
+  if (!session) return;
+  const s = session, model = s.model;
+  const points = model.strands.positions().slice(), offsets = model.strands.offsets().slice();
+  const keyPoints = model.keys.positions().slice(), keyOffsets = model.keys.offsets().slice();
+  const flags = strandFlags(s);
+  const undoable = s.history.undoCount;
+  const done = s.operations.map(operationLabel);
+  scope.postMessage({
+    type: 'hair', points, offsets, keyPoints, keyOffsets, flags, params: { ...s.params },
+    history: { done, undone: s.history.redoOperations().map(operationLabel), fixed: done.length - undoable },
+    ...(whole ? { document: writeStyleDocument(s.document()) } : {}),
+    cause, ms,
+  }, [points.buffer, offsets.buffer, keyPoints.buffer, keyOffsets.buffer, flags.buffer]);
+}
+
+function requireSession(): StyleSession {
+  if (!session) throw new Error('no hair yet');
+  return session;
+}
+
+function endStroke(commit: boolean): void {
+  if (pendingSend) { clearTimeout(pendingSend); pendingSend = null; }
+  const live = stroke;
+  stroke = null;
+  if (!live) return;
+  if (commit) live.end(); else live.cancel();
+  sendHair(commit ? 'stroke' : 'cancel', strokeMs / Math.max(1, strokeSamples));
+}
+
+async function handle(msg: ToWorker): Promise<void> {
+  const t = performance.now();
+  switch (msg.type) {
+    case 'init': {
+      const next = startSession(prepareHead(mannequin, msg.params.collisionResolution), undefined, msg.params, msg.style);
+      endStroke(false);
+      ({ prepared, session } = next);
+      headFile = undefined;
+      sendHead(next.prepared);
+      sendHair(msg.style ? 'restore' : 'grow', performance.now() - t);
+      return;
+    }
+    case 'loadHead': {
+      const head = await parseHeadFile(msg.name, msg.bytes, reference);
+      let next;
+      try {
+        next = startSession(prepareHead(head, msg.params.collisionResolution), msg.name, msg.params, msg.style);
+      } catch (err) {
+        throw msg.style ? err : new HeadFileError(msg.name, (err as Error).message);
+      }
+      endStroke(false);
+      ({ prepared, session } = next);
+      headFile = msg.name;
+      sendHead(next.prepared);
+      sendHair(msg.style ? 'restore' : 'grow', performance.now() - t);
+      return;
+    }
+    case 'new': {
+      if (!prepared) throw new Error('no head loaded yet');
+      const next = startSession(prepared, headFile, msg.params);
+      endStroke(false);
+      ({ prepared, session } = next);
+      sendHair('new', performance.now() - t);
+      return;
+    }
+    case 'open': {
+      if (!prepared) throw new Error('no head loaded yet');
+      const next = startSession(prepared, headFile, requireSession().params, msg.style);
+      endStroke(false);
+      ({ prepared, session } = next);
+      sendHair('open', performance.now() - t);
+      return;
+    }
+    case 'params': {
+      const checked = resolveParams(msg.params as unknown as Record<string, unknown>);
+      endStroke(true);
+      const s = requireSession();
+      prepared = prepare(s.prepared, checked);
+      session = prepared === s.prepared ? s.withParams(checked) : StyleSession.replay(prepared, { ...s.document(), params: checked });
+      sendHair('params', performance.now() - t);
+      return;
+    }
+    case 'strokeBegin':
+      endStroke(true);
+      stroke = requireSession().beginStroke(msg.settings);
+      strokeMs = 0;
+      strokeSamples = 0;
+      return;
+    case 'strokeSample':
+      if (!stroke) return;
+      stroke.add(msg.sample);
+      strokeMs += performance.now() - t;
+      strokeSamples++;
+      pendingSend ??= setTimeout(() => { pendingSend = null; sendHair('stroke sample', strokeMs / strokeSamples, false); }, 0);
+      return;
+    case 'strokeEnd':
+      endStroke(msg.commit);
+      return;
+    case 'apply':
+      endStroke(true);
+      requireSession().apply(msg.operation);
+      sendHair(msg.operation.tool, performance.now() - t);
+      return;
+    case 'applyToSelection': {
+      endStroke(true);
+      const s = requireSession();
+      s.apply(selectionStroke(s.groom, msg.settings));
+      sendHair(msg.settings.tool, performance.now() - t);
+      return;
+    }
+    case 'undo':
+    case 'redo': {
+      endStroke(true);
+      const s = requireSession();
+      if (msg.type === 'undo' ? s.undo() : s.redo()) sendHair(msg.type, performance.now() - t);
+      return;
+    }
+    case 'goto': {
+      endStroke(true);
+      const s = requireSession();
+      let moved = false;
+      while (s.operations.length > msg.done && s.undo()) moved = true;
+      while (s.operations.length < msg.done && s.redo()) moved = true;
+      if (moved) sendHair('history', performance.now() - t);
+      return;
+    }
+    case 'select': {
+      selection = msg.selection;
+      isolate = msg.isolate;
+      if (!session) return;
+      const flags = strandFlags(session);
+      scope.postMessage({ type: 'flags', flags }, [flags.buffer]);
+      return;
+    }
+  }
+}
+
+// One request at a time, in order: a head still loading holds the strokes behind it.
+let queue = Promise.resolve();
+scope.onmessage = (e) => {
+  const msg = e.data;
+  queue = queue.then(() => handle(msg)).catch((err: unknown) => {
+    // A failed sample rolls its whole stroke back.
+    if (msg.type === 'strokeSample') endStroke(false);
+    scope.postMessage({ type: 'error', during: msg.type, message: (err as Error).message ?? String(err) });
+  }).then(() => scope.postMessage({ type: 'done' }));
+};

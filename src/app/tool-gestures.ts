@@ -1,0 +1,129 @@
+/**
+ * Pointer gestures to tool samples, in the head frame. A stroke follows the
+ * hair (or the scalp) under the pointer and keeps its last depth where the
+ * pointer leaves them. Per tool:
+ *  - comb, fluffing, curler: the tool sits where the pointer meets the hair;
+ *    the curler winds toward the viewer;
+ *  - scissors: the blade runs along the view ray, so the drawn line cuts
+ *    through every layer of hair behind it (the blade plane through the view);
+ *  - dryer: the nozzle stands off the hair toward the viewer and blows along the ray;
+ *  - circular brush: the barrel lies across the drag, in the view plane;
+ *  - select: paints spots on the scalp.
+ * A click without a drag applies the tool once (a puff, a curl, a spot).
+ */
+import { Vector3 } from 'three';
+import type { ToolSample } from '../tools/tool-sample.ts';
+import type { StrokeTool } from '../tools/stroke.ts';
+import type { Pick, Viewport } from './viewport.ts';
+import type { AppTool } from './toolbar-tools.ts';
+
+/** The dryer's nozzle, cm in front of the hair it aims at. */
+const DRYER_STANDOFF = 10;
+/** Pixels the pointer moves before a press becomes a drag, and between samples. */
+const DRAG_PX = 3;
+
+export interface GestureHost {
+  tool(): AppTool;
+  /** The reach of the active tool, cm (the cursor's radius). */
+  reach(): number;
+  beginStroke(tool: StrokeTool): void;
+  sample(s: ToolSample): void;
+  endStroke(commit: boolean): void;
+  paintSpot(centre: Vector3): void;
+}
+
+export function sampleFor(tool: StrokeTool, pick: Pick, drag: Vector3 | null, viewport: Viewport): ToolSample {
+  const p = pick.point, ray = pick.ray;
+  const v = (x: Vector3): [number, number, number] => [x.x, x.y, x.z];
+  switch (tool) {
+    case 'dryer': return { position: v(p.clone().addScaledVector(ray, -DRYER_STANDOFF)), direction: v(ray) };
+    case 'curler': return { position: v(p), direction: v(ray.clone().negate()) };
+    case 'brush': {
+      // The barrel across the drag; before any drag, across the screen's vertical.
+      const along = drag && drag.lengthSq() > 1e-8 ? drag.clone() : new Vector3(0, 1, 0).applyQuaternion(viewport.camera.quaternion);
+      const axis = new Vector3().crossVectors(ray, along);
+      if (axis.lengthSq() < 1e-10) axis.set(1, 0, 0).applyQuaternion(viewport.camera.quaternion);
+      return { position: v(p), direction: v(axis.normalize()) };
+    }
+    default: return { position: v(p), direction: v(ray) };
+  }
+}
+
+export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(): void } {
+  const canvas = viewport.renderer.domElement;
+  let down: { x: number; y: number; pick: Pick; id: number } | null = null;
+  let stroking: StrokeTool | null = null;
+  let last: { x: number; y: number; point: Vector3; depth: number } | null = null;
+
+  const strokeTool = (): StrokeTool | null => {
+    const t = host.tool();
+    return t === 'select' || t === 'camera' || t === 'braid' ? null : t;
+  };
+  const depthOf = (pick: Pick) => pick.point.distanceTo(viewport.camera.position);
+  const emit = (tool: StrokeTool, pick: Pick) => {
+    const drag = last ? pick.point.clone().sub(last.point) : null;
+    host.sample(sampleFor(tool, pick, drag, viewport));
+  };
+
+  canvas.addEventListener('pointerdown', (e) => {
+    if (e.button !== 0 || e.altKey || host.tool() === 'camera' || down) return;
+    const pick = viewport.pick(e.clientX, e.clientY);
+    if (host.tool() === 'select') {
+      if (pick.on === 'air') return;
+      host.paintSpot(pick.point);
+    } else if (!strokeTool() || pick.on === 'air') {
+      return;
+    }
+    down = { x: e.clientX, y: e.clientY, pick, id: e.pointerId };
+    last = { x: e.clientX, y: e.clientY, point: pick.point, depth: depthOf(pick) };
+    canvas.setPointerCapture(e.pointerId);
+  });
+
+  canvas.addEventListener('pointermove', (e) => {
+    const pick = viewport.pick(e.clientX, e.clientY, last?.depth);
+    viewport.showCursor(host.tool() === 'camera' ? null : pick, host.reach());
+    if (!down || e.pointerId !== down.id || !last) return;
+    if (Math.hypot(e.clientX - last.x, e.clientY - last.y) < DRAG_PX) return;
+    if (host.tool() === 'select') {
+      if (pick.on !== 'air') host.paintSpot(pick.point);
+    } else {
+      const tool = strokeTool();
+      if (!tool) return;
+      if (!stroking) {
+        stroking = tool;
+        host.beginStroke(tool);
+        emit(tool, down.pick);
+      }
+      emit(tool, pick);
+    }
+    last = { x: e.clientX, y: e.clientY, point: pick.point, depth: pick.on === 'air' ? last.depth : depthOf(pick) };
+  });
+
+  const finish = (e: PointerEvent, commit: boolean) => {
+    if (!down || e.pointerId !== down.id) return;
+    const tool = strokeTool();
+    if (!stroking && commit && tool && tool !== 'comb' && tool !== 'brush' && tool !== 'scissors') {
+      // A click: one puff, curl or tuft.
+      host.beginStroke(tool);
+      emit(tool, down.pick);
+      stroking = tool;
+    }
+    if (stroking) host.endStroke(commit);
+    stroking = null;
+    down = null;
+    last = null;
+  };
+  canvas.addEventListener('pointerup', (e) => finish(e, true));
+  canvas.addEventListener('pointercancel', (e) => finish(e, false));
+  canvas.addEventListener('pointerleave', () => { if (!down) viewport.showCursor(null, 0); });
+
+  return {
+    /** Escape: the stroke in progress is rolled back. */
+    cancel() {
+      if (stroking) host.endStroke(false);
+      stroking = null;
+      down = null;
+      last = null;
+    },
+  };
+}

@@ -1,0 +1,47 @@
+/** The toolbar's tools: name, icon, shortcut key and what each does, for the buttons, tooltips and keys. */
+import type { ToolName } from '../tools/tool-params.ts';
+
+export type AppTool = ToolName | 'select' | 'camera';
+
+export interface ToolInfo {
+  id: AppTool;
+  label: string;
+  icon: string;
+  /** The number key that picks it. */
+  key: string;
+  help: string;
+}
+
+export const TOOLBAR: ToolInfo[] = [
+  { id: 'select', label: 'Select', icon: 'cursor', key: '1', help: 'Paint the scalp to choose which hair the tools may change' },
+  { id: 'comb', label: 'Comb', icon: 'distribute-vertical', key: '2', help: 'Drag across the hair: it follows the comb' },
+  { id: 'scissors', label: 'Scissors', icon: 'scissors', key: '3', help: 'Draw the cut line across the hair; the blade runs through the view' },
+  { id: 'curler', label: 'Curler', icon: 'tornado', key: '4', help: 'Click or drag over hair to curl it from there to the tips' },
+  { id: 'dryer', label: 'Dryer', icon: 'wind', key: '5', help: 'Drag: blows the hair away from you, strongest close to the nozzle' },
+  { id: 'brush', label: 'Round brush', icon: 'brush', key: '6', help: 'Drag: the hair turns about the brush barrel' },
+  { id: 'fluff', label: 'Fluff', icon: 'hurricane', key: '7', help: 'Click or drag to add volume and disorder' },
+  { id: 'braid', label: 'Braid', icon: 'link-45deg', key: '8', help: 'Choose three parts of the hair, then weave them' },
+  { id: 'camera', label: 'Camera', icon: 'camera', key: '9', help: 'Drag to orbit, right-drag to pan, wheel to zoom (any tool: right- or middle-drag orbits)' },
+];
+
+/** Tooltips for the tools' parameters (TOOL_PARAMS holds their ranges). */
+export const PARAM_HELP: Record<string, string> = {
+  radius: 'Reach of the tool',
+  strength: 'How strongly the hair follows the tool',
+  falloff: 'How the effect fades toward the edge of the reach',
+  blade: 'Sweep: a blade swept along the line; plane: a cutting disc',
+  curlRadius: 'Radius of the curl',
+  angle: 'Turn per hair node: smaller is a looser curl',
+  shape: 'Helix (spiral), wave (flat) or ringlet (narrowing spiral)',
+  cone: 'Half-angle of the air stream',
+  core: 'Radius of the brush barrel',
+  min: 'Smallest random displacement',
+  max: 'Largest random displacement',
+  seed: 'Random seed: the same seed gives the same fluff',
+  width: 'Half-width of the braid',
+  period: 'Braid length for one full turn',
+  start: 'Where the braid starts, along the middle part from its root',
+  length: 'Length of the woven part',
+  tightness: 'How tightly the three parts are bundled',
+  tie: 'Length of the tie that closes the braid',
+};

@@ -1,0 +1,307 @@
+/**
+ * The 3D view: head, hair, key hairs and the brush cursor, an orbit camera, and
+ * two shadings. 'quick' draws shaded lines; 'rendered' draws the renderer's
+ * interactive preset (shadows, density maps, back-light). Where the GPU is too
+ * slow to draw every strand at pointer speed (a software GPU), the view draws a
+ * share of the strands while it moves or the hair is being styled, and all of
+ * them, in the chosen shading, once it rests.
+ */
+import {
+  AmbientLight, BufferGeometry, Color, DirectionalLight, Float32BufferAttribute, HemisphereLight, Line, LineBasicMaterial, LineSegments,
+  type Mesh, PerspectiveCamera, Raycaster, Scene, Vector2, Vector3, WebGLRenderer, BufferAttribute, Group,
+} from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { acceleratedRaycast, computeBoundsTree } from 'three-mesh-bvh';
+import { createHairLines, createHairMaterial, LOD_STRIDES, moveHairGeometry, setStrandFlags } from '../render/hair-lines.ts';
+import { createHeadObject } from '../render/head-view.ts';
+import { HairRenderer } from '../render/hair-renderer.ts';
+import { INTERACTIVE, resolveRenderSettings, type RenderSettings } from '../render/render-settings.ts';
+import type { HairMessage, HeadMessage } from './editor-protocol.ts';
+
+export type Shading = 'quick' | 'rendered';
+
+/** What lies under the pointer. */
+export interface Pick {
+  point: Vector3;
+  /** The view ray, unit. */
+  ray: Vector3;
+  on: 'hair' | 'head' | 'air';
+}
+
+/** A full frame slower than this is replaced by fewer strands while the view moves. */
+const FLUID_MS = 50;
+/** The view rests this long after the last change before a full frame is drawn. */
+const REST_MS = 300;
+/** How close to the view ray a key-hair node must pass to be picked, cm. */
+const PICK_WIDTH = 0.8;
+
+export class Viewport {
+  readonly renderer = new WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  readonly camera = new PerspectiveCamera(35, 1, 1, 1000);
+  readonly controls: OrbitControls;
+  private readonly scene = new Scene();
+  private readonly hairMaterial = createHairMaterial();
+  private head: Mesh | null = null;
+  private hair: LineSegments | null = null;
+  /** While the view moves, every lodStride-th strand is drawn (see LOD_STRIDES). */
+  private lodStride = 1;
+  /** GPU time of the last full frame, ms. */
+  private fullMs = 0;
+  /** A reduced frame is showing: a full one is due once the view rests. */
+  private reduced = false;
+  private keys: LineSegments | null = null;
+  private keyPoints: Float32Array = new Float32Array(0);
+  private offsets: Uint32Array = new Uint32Array(1);
+  private readonly cursor: Group;
+  private readonly finalRenderer: HairRenderer;
+  private dirty = true;
+  private lastChange = 0;
+  /** Frames drawn, frames drawn with hair, time of the last frame (ms). */
+  frames = 0;
+  hairFrames = 0;
+  frameMs = 0;
+  shading: Shading = 'quick';
+  hairVisible = true;
+  keyHairsVisible = false;
+  settings: RenderSettings = INTERACTIVE;
+
+  constructor(private readonly host: HTMLElement) {
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    host.appendChild(this.renderer.domElement);
+    this.scene.background = new Color(0x2a2d33);
+    this.camera.position.set(42, 10, 78);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.target.set(0, -3, 0);
+    this.controls.enableDamping = true;
+    this.controls.update();
+    this.scene.add(new HemisphereLight(0xf2f0ff, 0x302820, 1.1), new AmbientLight(0xffffff, 0.15));
+    const key = new DirectionalLight(0xffffff, 2.2);
+    key.position.set(-30, 50, 40);
+    const rim = new DirectionalLight(0xffe8d0, 0.8);
+    rim.position.set(30, 20, -40);
+    this.scene.add(key, rim);
+    this.cursor = createCursor();
+    this.scene.add(this.cursor);
+    this.finalRenderer = new HairRenderer(this.renderer);
+    this.controls.addEventListener('change', () => this.invalidate());
+    new ResizeObserver(() => this.resize()).observe(host);
+    this.resize();
+    this.renderer.setAnimationLoop(() => this.frame());
+  }
+
+  invalidate(): void {
+    this.dirty = true;
+    this.lastChange = performance.now();
+  }
+
+  setHead(msg: HeadMessage): void {
+    if (this.head) { this.scene.remove(this.head); this.head.geometry.dispose(); }
+    const head = { name: msg.name, positions: msg.positions, normals: msg.normals, indices: msg.indices };
+    this.head = createHeadObject(head);
+    this.head.geometry.computeBoundsTree = computeBoundsTree;
+    this.head.geometry.computeBoundsTree();
+    this.head.raycast = acceleratedRaycast;
+    this.scene.add(this.head);
+    this.finalRenderer.setHead(head);
+    this.invalidate();
+  }
+
+  setHair(msg: HairMessage): void {
+    const sameLayout = this.hair && sameArray(this.offsets, msg.offsets);
+    this.strandFlags = msg.flags;
+    if (sameLayout) {
+      moveHairGeometry(this.hair!.geometry, msg.points, msg.offsets);
+      setStrandFlags(this.hair!.geometry, msg.offsets, msg.flags);
+    } else {
+      if (this.hair) { this.scene.remove(this.hair); this.hair.geometry.dispose(); }
+      this.hair = createHairLines(msg.points, msg.offsets, this.hairMaterial);
+      this.hair.visible = this.hairVisible;
+      this.scene.add(this.hair);
+      this.offsets = msg.offsets;
+      setStrandFlags(this.hair.geometry, msg.offsets, msg.flags);
+    }
+    this.setKeyHairs(msg.keyPoints, msg.keyOffsets);
+    // The rendered shading draws from positions it keeps: give it its own copy.
+    this.finalRenderer.setHair(msg.points.slice(), msg.offsets);
+    this.hairFrames = 0;
+    this.invalidate();
+  }
+
+  /** The strand flags shown (bits: 1 selected, 2 locked, 4 hidden). */
+  strandFlags: Uint8Array | null = null;
+
+  setFlags(flags: Uint8Array): void {
+    this.strandFlags = flags;
+    if (!this.hair) return;
+    setStrandFlags(this.hair.geometry, this.offsets, flags);
+    this.invalidate();
+  }
+
+  setHairVisible(v: boolean): void {
+    this.hairVisible = v;
+    this.hairFrames = 0;
+    this.invalidate();
+  }
+
+  setKeyHairsVisible(v: boolean): void {
+    this.keyHairsVisible = v;
+    if (this.keys) this.keys.visible = v;
+    this.invalidate();
+  }
+
+  /** Root and tip colours (linear light): the rendered shading uses them as they are, the quick lines their display average. */
+  setHairColour(base: RenderSettings['hairBase'], tip: RenderSettings['hairTip']): void {
+    this.settings = { ...this.settings, hairBase: base, hairTip: tip };
+    const mid = base.map((b, i) => ((b + tip[i]) / 2) ** (1 / 2.2) * 1.6) as [number, number, number];
+    (this.hairMaterial.uniforms.color.value as Color).setRGB(...mid);
+    this.invalidate();
+  }
+
+  setShading(s: Shading): void {
+    this.shading = s;
+    this.invalidate();
+  }
+
+  /** The final renderer on this view's canvas (a Render dialog). */
+  get hairRenderer(): HairRenderer { return this.finalRenderer; }
+
+  /** The brush cursor: a ring of `radius` at the pick, facing the view, or hidden. */
+  showCursor(pick: Pick | null, radius: number): void {
+    this.cursor.visible = !!pick && pick.on !== 'air';
+    if (pick) {
+      this.cursor.position.copy(pick.point);
+      this.cursor.scale.setScalar(radius);
+      this.cursor.lookAt(this.camera.position);
+    }
+    this.dirty = true;
+  }
+
+  /** The hair (a key hair near the ray) or head under the pointer, nearest first; else the point at `fallbackDepth` along the ray. */
+  pick(clientX: number, clientY: number, fallbackDepth?: number): Pick {
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    const ndc = new Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
+    const caster = new Raycaster();
+    caster.setFromCamera(ndc, this.camera);
+    const { origin, direction } = caster.ray;
+    let best = Infinity;
+    let on: Pick['on'] = 'air';
+    if (this.head) {
+      const hit = caster.intersectObject(this.head, false)[0];
+      if (hit) { best = hit.distance; on = 'head'; }
+    }
+    if (this.hairVisible) {
+      const kp = this.keyPoints, w2 = PICK_WIDTH * PICK_WIDTH;
+      for (let i = 0; i < kp.length; i += 3) {
+        const dx = kp[i] - origin.x, dy = kp[i + 1] - origin.y, dz = kp[i + 2] - origin.z;
+        const t = dx * direction.x + dy * direction.y + dz * direction.z;
+        if (t <= 0 || t >= best) continue;
+        if (dx * dx + dy * dy + dz * dz - t * t <= w2) { best = t; on = 'hair'; }
+      }
+    }
+    const depth = on === 'air' ? fallbackDepth ?? this.camera.position.distanceTo(this.controls.target) : best;
+    return { point: origin.clone().addScaledVector(direction, depth), ray: direction.clone(), on };
+  }
+
+  /** The view's camera as the renderer's settings name it. */
+  cameraSettings(): RenderSettings['camera'] {
+    return { position: this.camera.position.toArray(), target: this.controls.target.toArray(), fov: this.camera.fov };
+  }
+
+  private setKeyHairs(points: Float32Array, offsets: Uint32Array): void {
+    this.keyPoints = points;
+    if (this.keys) { this.scene.remove(this.keys); this.keys.geometry.dispose(); }
+    const g = new BufferGeometry();
+    g.setAttribute('position', new BufferAttribute(points, 3));
+    const index: number[] = [];
+    for (let s = 0; s + 1 < offsets.length; s++) for (let i = offsets[s]; i + 1 < offsets[s + 1]; i++) index.push(i, i + 1);
+    g.setIndex(index);
+    this.keys = new LineSegments(g, new LineBasicMaterial({ color: 0x7fd4ff, depthTest: false, transparent: true, opacity: 0.85 }));
+    this.keys.renderOrder = 2;
+    this.keys.frustumCulled = false;
+    this.keys.visible = this.keyHairsVisible;
+    this.scene.add(this.keys);
+  }
+
+  private resize(): void {
+    const w = Math.max(1, this.host.clientWidth), h = Math.max(1, this.host.clientHeight);
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.invalidate();
+  }
+
+  private frame(): void {
+    this.controls.update();
+    const now = performance.now();
+    const moving = now - this.lastChange < REST_MS;
+    if (!this.dirty && !(this.reduced && !moving)) return;
+    this.dirty = false;
+    const hairShown = !!this.hair && this.hairVisible;
+    const reduce = hairShown && moving && this.lodStride > 1;
+    const t = performance.now();
+    if (this.hair) {
+      this.hair.visible = hairShown;
+      const counts = this.hair.geometry.userData.lodCount as Record<number, number>;
+      this.hair.geometry.setDrawRange(0, reduce ? counts[this.lodStride] : Infinity);
+    }
+    if (this.shading === 'rendered' && hairShown && !reduce) this.presentRendered();
+    else this.renderer.render(this.scene, this.camera);
+    if (hairShown && !reduce) {
+      // A full frame at rest: wait for the GPU (one pixel read back) to learn what it costs.
+      const gl = this.renderer.getContext();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+      this.fullMs = performance.now() - t;
+      this.adaptLod();
+    }
+    this.frameMs = performance.now() - t;
+    this.reduced = reduce;
+    this.frames++;
+    if (hairShown && !reduce) this.hairFrames++;
+  }
+
+  /** A moving view draws what a fluid frame allows of the strands. */
+  private adaptLod(): void {
+    const want = this.fullMs / FLUID_MS;
+    this.lodStride = want <= 1 ? 1 : LOD_STRIDES.find((s, k) => s >= want && (LOD_STRIDES[k + 1] ?? 0) < want) ?? LOD_STRIDES[0];
+  }
+
+  private presentRendered(): void {
+    const size = this.renderer.getDrawingBufferSize(new Vector2());
+    const settings = resolveRenderSettings({ ...this.settings, width: size.x, height: size.y, camera: this.cameraSettings() }, INTERACTIVE);
+    this.finalRenderer.present(settings);
+    // The overlays go on top of the rendered image.
+    const autoClear = this.renderer.autoClear;
+    this.renderer.autoClear = false;
+    const shown = this.scene.children.filter((c) => c.visible);
+    for (const c of shown) c.visible = c === this.cursor || c === this.keys || c instanceof DirectionalLight;
+    const background = this.scene.background;
+    this.scene.background = null;
+    this.renderer.render(this.scene, this.camera);
+    this.scene.background = background;
+    for (const c of shown) c.visible = true;
+    this.renderer.autoClear = autoClear;
+  }
+}
+
+function sameArray(a: Uint32Array, b: Uint32Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
+/** A unit ring with a centre dot, scaled to the tool's reach. */
+function createCursor(): Group {
+  const ring: number[] = [];
+  for (let k = 0; k <= 64; k++) { const a = (k / 64) * Math.PI * 2; ring.push(Math.cos(a), Math.sin(a), 0); }
+  const g = new BufferGeometry();
+  g.setAttribute('position', new Float32BufferAttribute(ring, 3));
+  const material = new LineBasicMaterial({ color: 0xffb35c, depthTest: false, transparent: true });
+  const group = new Group();
+  group.add(new Line(g, material));
+  const dot = new BufferGeometry();
+  dot.setAttribute('position', new Float32BufferAttribute([-0.08, 0, 0, 0.08, 0, 0, 0, -0.08, 0, 0, 0.08, 0], 3));
+  group.add(new LineSegments(dot, material));
+  group.renderOrder = 3;
+  group.visible = false;
+  return group;
+}

@@ -1,0 +1,249 @@
+/**
+ * A scripted styling session in the real app, in real Chromium, driven through
+ * the pointer and the keyboard as a user would: comb, cut, undo, curl, lock,
+ * braid, save, reload (autosave), open the saved file, a broken file, the
+ * keyboard shortcuts, the rendered shading. Each step saves a screenshot in test-output/.
+ */
+import { mkdirSync, readFileSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { startApp, waitForHair, type AppHarness } from './app-harness.ts';
+
+const OUT = 'test-output';
+type Vec = [number, number, number];
+interface Stats { tips: number[]; lengths: number[]; selected: number; locked: number }
+interface State { busy: boolean; strands: number; nodes: number; error: string; tool: string; symmetry: boolean; shading: string; radius: number; history: { done: string[]; undone: string[] } }
+type Coif = { state(): State; strandStats(): Stats; nearestNode(x: number, y: number, z: number): Vec; project(x: number, y: number, z: number): [number, number] };
+
+const state = (page: Page) => page.evaluate(() => (window as unknown as { coif: Coif }).coif.state());
+const stats = (page: Page) => page.evaluate(() => (window as unknown as { coif: Coif }).coif.strandStats());
+const shot = (page: Page, name: string) => page.screenshot({ path: `${OUT}/editor-${name}.png` });
+
+/** Waits until the editor has answered everything and drawn the hair. */
+async function settle(page: Page): Promise<void> {
+  await page.waitForFunction(() => !(window as unknown as { coif: Coif }).coif.state().busy, undefined, { timeout: 120_000, polling: 100 });
+  await waitForHair(page);
+}
+
+/** Where on the page the outermost hair nearest a head-frame point shows. */
+function screenOf(page: Page, p: Vec): Promise<[number, number]> {
+  return page.evaluate(([x, y, z]) => {
+    const c = (window as unknown as { coif: Coif }).coif;
+    const n = c.nearestNode(x, y, z);
+    return c.project(n[0], n[1], n[2]);
+  }, p);
+}
+
+/** Presses on the hair near `from`, drags to the hair near `to` in `steps` moves, releases. */
+async function drag(page: Page, from: Vec, to: Vec, steps = 8): Promise<void> {
+  const a = await screenOf(page, from), b = await screenOf(page, to);
+  await page.mouse.move(a[0], a[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= steps; k++) await page.mouse.move(a[0] + ((b[0] - a[0]) * k) / steps, a[1] + ((b[1] - a[1]) * k) / steps);
+  await page.mouse.up();
+  await settle(page);
+}
+
+/** Strands whose tip moved more than `cm`. */
+function moved(a: Stats, b: Stats, cm: number): number {
+  let n = 0;
+  for (let i = 0; i < a.tips.length; i += 3) {
+    if (Math.hypot(a.tips[i] - b.tips[i], a.tips[i + 1] - b.tips[i + 1], a.tips[i + 2] - b.tips[i + 2]) > cm) n++;
+  }
+  return n;
+}
+const totalLength = (s: Stats) => s.lengths.reduce((x, y) => x + y, 0);
+
+describe('a styling session', () => {
+  let app: AppHarness;
+  let page: Page;
+  let grown: Stats;
+  let saved = '';
+  beforeAll(async () => {
+    mkdirSync(OUT, { recursive: true });
+    app = await startApp();
+    page = await app.open();
+    await settle(page);
+    grown = await stats(page);
+  });
+  afterAll(async () => { await app?.close(); });
+
+  it('opens with the mannequin, the comb, an empty history and no errors', async () => {
+    await shot(page, '0-open');
+    const s = await state(page);
+    expect(s.tool).toBe('comb');
+    expect(s.history.done).toEqual([]);
+    expect(s.strands).toBeGreaterThan(70_000);
+    expect(await page.locator('#history li').allTextContents()).toEqual(['Grown hair']);
+    expect((page as Page & { errors: string[] }).errors).toEqual([]);
+  });
+
+  it('combs across the hair: the strands under the comb move, their lengths kept', async () => {
+    await drag(page, [-6, 16, 8], [8, 10, -6]);
+    await shot(page, '1-comb');
+    const after = await stats(page);
+    expect(moved(grown, after, 0.5)).toBeGreaterThan(500);
+    // Far from the stroke (the nape, under the head) nothing moved.
+    expect(moved(grown, after, 0.5)).toBeLessThan(after.tips.length / 3 * 0.6);
+    for (let i = 0; i < after.lengths.length; i += 97) expect(after.lengths[i]).toBeCloseTo(grown.lengths[i], 1);
+    expect((await state(page)).history.done).toEqual(['Comb']);
+  });
+
+  it('cuts along a line drawn across the hair: strands get shorter, none longer', async () => {
+    const before = await stats(page);
+    await page.keyboard.press('3');
+    expect((await state(page)).tool).toBe('scissors');
+    await drag(page, [-16, -6, 8], [14, -6, 8], 12);
+    await shot(page, '2-cut');
+    const after = await stats(page);
+    let shorter = 0;
+    for (let i = 0; i < after.lengths.length; i++) {
+      expect(after.lengths[i]).toBeLessThanOrEqual(before.lengths[i] + 1e-3);
+      if (after.lengths[i] < before.lengths[i] - 1) shorter++;
+    }
+    expect(shorter).toBeGreaterThan(1000);
+    expect(totalLength(after)).toBeLessThan(totalLength(before) * 0.97);
+    expect((await state(page)).history.done).toEqual(['Comb', 'Cut']);
+  });
+
+  it('undoes the cut with Ctrl+Z and redoes it with Ctrl+Shift+Z', async () => {
+    const cut = await stats(page);
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    await shot(page, '3-undo');
+    const undone = await stats(page);
+    expect(totalLength(undone)).toBeGreaterThan(totalLength(cut));
+    expect((await state(page)).history).toEqual({ done: ['Comb'], undone: ['Cut'], fixed: 0 });
+    // Back to the combed hair, exactly.
+    await page.keyboard.press('Control+Shift+z');
+    await settle(page);
+    expect((await stats(page)).lengths).toEqual(cut.lengths);
+    // The history panel steps back too: click "Comb".
+    await page.locator('#history li', { hasText: 'Comb' }).click();
+    await settle(page);
+    expect((await stats(page)).lengths).toEqual(undone.lengths);
+    await page.keyboard.press('Control+Shift+z');
+    await settle(page);
+  });
+
+  it('curls the hair it is clicked on, keeping every strand its length', async () => {
+    const before = await stats(page);
+    await page.keyboard.press('4');
+    const at = await screenOf(page, [-13, -2, 4]);
+    await page.mouse.click(at[0], at[1]);
+    await settle(page);
+    await shot(page, '4-curl');
+    const after = await stats(page);
+    expect(moved(before, after, 1)).toBeGreaterThan(200);
+    for (let i = 0; i < after.lengths.length; i++) expect(Math.abs(after.lengths[i] - before.lengths[i])).toBeLessThan(0.02 * before.lengths[i] + 0.05);
+    expect((await state(page)).history.done.at(-1)).toBe('Curl (helix)');
+  });
+
+  it('paints a selection, locks it, and a comb over it leaves it alone', async () => {
+    await page.keyboard.press('1');
+    expect((await state(page)).tool).toBe('select');
+    await drag(page, [6, 12, 10], [12, 4, 6], 6);
+    const painted = await stats(page);
+    expect(painted.selected).toBeGreaterThan(100);
+    await page.click('#lock');
+    await settle(page);
+    const locked = await stats(page);
+    expect(locked.locked).toBe(painted.selected);
+    await shot(page, '5-locked');
+    await page.click('#select-clear');
+    await page.keyboard.press('2');
+    await drag(page, [6, 12, 10], [12, 2, 14], 6);
+    const combed = await stats(page);
+    // Locked strands kept their tips, bit for bit; others under the comb moved.
+    const flags = await page.evaluate(() => (window as unknown as { coif: { viewportFlags(): number[] } }).coif.viewportFlags());
+    let lockedMoved = 0, lockedCount = 0;
+    for (let s = 0; s < flags.length; s++) {
+      if (!(flags[s] & 2)) continue;
+      lockedCount++;
+      if ([0, 1, 2].some((k) => combed.tips[s * 3 + k] !== locked.tips[s * 3 + k])) lockedMoved++;
+    }
+    expect(lockedCount).toBe(locked.locked);
+    expect(lockedMoved).toBe(0);
+    expect(moved(locked, combed, 0.5)).toBeGreaterThan(100);
+    // Unlock with nothing selected: all hair.
+    await page.click('#unlock');
+    await settle(page);
+    expect((await stats(page)).locked).toBe(0);
+  });
+
+  it('braids three parts picked in the braid panel', async () => {
+    const before = await stats(page);
+    await page.keyboard.press('8');
+    await page.click('#braid-apply');
+    await settle(page);
+    await page.evaluate(() => (window as unknown as { coif: { setCamera(x: number, y: number, z: number): void } }).coif.setCamera(-20, 10, -80));
+    await settle(page);
+    await shot(page, '6-braid');
+    expect((await state(page)).history.done.at(-1)).toMatch(/^Braid/);
+    expect(moved(before, await stats(page), 1)).toBeGreaterThan(1000);
+    await page.keyboard.press('Home');
+  });
+
+  it('saves the style with Ctrl+S; a reload restores the same hair with a notice', async () => {
+    const before = await stats(page);
+    const download = page.waitForEvent('download');
+    await page.keyboard.press('Control+s');
+    saved = readFileSync(await (await download).path(), 'utf8');
+    const doc = JSON.parse(saved);
+    expect(doc.format).toBe('coif-style');
+    expect(doc.operations.map((o: { tool: string }) => o.tool)).toEqual(['comb', 'scissors', 'curler', 'lock', 'comb', 'lock', 'braid']);
+    await page.reload();
+    await settle(page);
+    await shot(page, '7-restored');
+    await expect.poll(() => page.locator('sl-alert[variant="primary"]').first().textContent()).toContain('Your work is back');
+    const after = await stats(page);
+    expect(after.tips).toEqual(before.tips);
+    expect((await state(page)).history.done).toHaveLength(7);
+  });
+
+  it('opens the saved file in a fresh app and gets the same hair', async () => {
+    const fresh = await app.open();
+    await settle(fresh);
+    await fresh.setInputFiles('#open-file', { name: 'style.coif.json', mimeType: 'application/json', buffer: Buffer.from(saved) });
+    await fresh.waitForFunction(() => (window as unknown as { coif: Coif }).coif.state().history.done.length === 7, undefined, { timeout: 120_000 });
+    await settle(fresh);
+    expect((await stats(fresh)).tips).toEqual((await stats(page)).tips);
+    await fresh.close();
+  });
+
+  it('refuses a broken style file with the error shown, and keeps the work', async () => {
+    const before = await stats(page);
+    await page.setInputFiles('#open-file', { name: 'broken.coif.json', mimeType: 'application/json', buffer: Buffer.from('{"format": "coif-style", "version": 1, "operations": [') });
+    await page.waitForFunction(() => document.getElementById('message')!.textContent !== '', undefined, { timeout: 30_000 });
+    await settle(page);
+    await shot(page, '8-broken-file');
+    expect(await page.textContent('#message')).toMatch(/broken\.coif\.json/);
+    await expect.poll(() => page.locator('sl-alert[variant="danger"]').first().textContent()).toContain('Your work is unchanged');
+    expect((await stats(page)).tips).toEqual(before.tips);
+    expect((await state(page)).history.done).toHaveLength(7);
+  });
+
+  it('answers the keyboard: tools, brush size, symmetry, rendered shading', async () => {
+    await page.keyboard.press('2');
+    const r = (await state(page)).radius;
+    await page.keyboard.press(']');
+    expect((await state(page)).radius).toBeCloseTo(r * 1.15, 5);
+    await page.keyboard.press('[');
+    expect((await state(page)).radius).toBeCloseTo(r, 5);
+    expect((await state(page)).symmetry).toBe(false);
+    await page.keyboard.press('x');
+    expect((await state(page)).symmetry).toBe(true);
+    expect(await page.locator('#symmetry').evaluate((e) => (e as HTMLInputElement).checked)).toBe(true);
+    await page.keyboard.press('x');
+    const quick = await page.locator('#viewport canvas').screenshot();
+    await page.keyboard.press('z');
+    expect((await state(page)).shading).toBe('rendered');
+    await page.waitForTimeout(500);
+    await settle(page);
+    const rendered = await page.locator('#viewport canvas').screenshot({ path: `${OUT}/editor-9-rendered.png` });
+    expect(rendered.equals(quick)).toBe(false);
+    await page.keyboard.press('z');
+    expect((await state(page)).shading).toBe('quick');
+    expect((page as Page & { errors: string[] }).errors).toEqual([]);
+  });
+});
