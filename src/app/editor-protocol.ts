@@ -3,6 +3,7 @@
  * style session (hair, tools, history) so that regrowing strands never stalls the UI.
  */
 import type { ModelParams } from '../core/params.ts';
+import type { GrowthDirections, Vec3 } from '../core/growth-direction.ts';
 import type { Operation } from '../style/operation.ts';
 import type { StrokeSettings } from '../tools/stroke.ts';
 import type { ToolSample } from '../tools/tool-sample.ts';
@@ -27,6 +28,12 @@ export type ToWorker =
   | { type: 'redo' }
   /** Undo or redo until `done` operations are applied. */
   | { type: 'goto'; done: number }
+  /** A dab of the scalp brush: hair grows there, or not, or in another region; the hair regrows. */
+  | { type: 'scalpPaint'; mode: 'add' | 'remove' | 'region'; centre: Vec3; radius: number; region?: number }
+  /** A region's hair leans toward `dir` (head frame), and regrows. */
+  | { type: 'scalpGrowth'; region: number; dir: Vec3 }
+  /** Back to the hair area and growth Coif proposes for this head. */
+  | { type: 'scalpReset' }
   /** The selection to highlight and the region shown alone, if any (strand flags). */
   | { type: 'select'; selection: SelectionSpec | undefined; isolate: RegionName | null };
 
@@ -67,6 +74,9 @@ export interface HairMessage {
   ms: number;
 }
 
+/** The hair area (triangles of the head, ascending, with their regions) and growth directions the hair grows from. */
+export interface ScalpMessage { type: 'scalp'; triangles: Uint32Array; regions: Uint8Array; growth: GrowthDirections }
+
 /** Only the strand flags changed (a new selection). */
 export interface FlagsMessage { type: 'flags'; flags: Uint8Array }
 
@@ -80,4 +90,4 @@ export interface ErrorMessage {
 /** One request handled (or failed): the app is busy while requests are outstanding. */
 export interface DoneMessage { type: 'done' }
 
-export type FromWorker = HeadMessage | HairMessage | FlagsMessage | ErrorMessage | DoneMessage;
+export type FromWorker = HeadMessage | HairMessage | ScalpMessage | FlagsMessage | ErrorMessage | DoneMessage;

@@ -18,6 +18,8 @@ import { operationLabel } from '../style/operation-label.ts';
 import { selectionMask, type RegionName, type SelectionSpec } from '../tools/selection.ts';
 import { REGION_NAMES } from '../core/hair-area.ts';
 import { selectionStroke } from '../tools/selection-stroke.ts';
+import { hairAreaOf, paintScalp, regionPerTriangle } from '../tools/scalp-paint.ts';
+import { validateGrowthDirections, type GrowthDirections } from '../core/growth-direction.ts';
 import type { FromWorker, StyleText, ToWorker } from './editor-protocol.ts';
 
 const scope = self as unknown as { postMessage(m: FromWorker, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToWorker>) => void) | null };
@@ -33,6 +35,45 @@ let isolate: RegionName | null = null;
 let pendingSend: ReturnType<typeof setTimeout> | null = null;
 /** Time spent applying the stroke's samples, and how many. */
 let strokeMs = 0, strokeSamples = 0;
+
+/** The scalp being edited, per head triangle (see paintScalp); null until the first dab after a new session. */
+let draftArea: Int8Array | null = null;
+let draftGrowth: GrowthDirections | null = null;
+/** Settles once the scheduled regrowth from the edited scalp is done (requests are answered after it). */
+let scalpRegrown: Promise<void> | null = null;
+
+function sendScalp(s: StyleSession): void {
+  const area = draftArea ? hairAreaOf(draftArea) : s.prepared.hairArea;
+  const triangles = area.triangles.slice(), regions = area.regions.slice();
+  scope.postMessage({ type: 'scalp', triangles, regions, growth: structuredClone(draftGrowth ?? s.prepared.directions) }, [triangles.buffer, regions.buffer]);
+}
+
+/** A new session: its scalp is what the next edit starts from. */
+function setSession(next: { prepared: PreparedHead; session: StyleSession }): void {
+  endStroke(false);
+  ({ prepared, session } = next);
+  draftArea = null;
+  draftGrowth = null;
+  sendScalp(next.session);
+}
+
+/** Regrows from the edited scalp once the dabs queued behind this one are painted too. */
+function regrowScalpSoon(): void {
+  scalpRegrown ??= new Promise<void>((resolve) => setTimeout(() => {
+    scalpRegrown = null;
+    try {
+      const s = requireSession(), t = performance.now();
+      const area = hairAreaOf(draftArea ?? regionPerTriangle(s.prepared.head, s.prepared.hairArea));
+      if (!area.triangles.length) throw new Error('the hair area is empty: paint some scalp in');
+      session = s.withScalp({ area: { triangles: Array.from(area.triangles), regions: Array.from(area.regions) }, growth: draftGrowth ?? s.prepared.directions });
+      sendHair('scalp', performance.now() - t);
+    } catch (err) {
+      scope.postMessage({ type: 'error', during: 'scalpPaint', message: (err as Error).message });
+    } finally {
+      resolve();
+    }
+  }, 0));
+}
 
 function sendHead(p: PreparedHead): void {
   const { head } = p;
@@ -92,6 +133,11 @@ function sendHair(cause: string, ms: number, whole = true): void {
   }, [points.buffer, offsets.buffer, keyPoints.buffer, keyOffsets.buffer, flags.buffer]);
 }
 
+function requirePrepared(): PreparedHead {
+  if (!prepared) throw new Error('no head loaded yet');
+  return prepared;
+}
+
 function requireSession(): StyleSession {
   if (!session) throw new Error('no hair yet');
   return session;
@@ -111,10 +157,9 @@ async function handle(msg: ToWorker): Promise<void> {
   switch (msg.type) {
     case 'init': {
       const next = startSession(prepareHead(mannequin, msg.params.collisionResolution), undefined, msg.params, msg.style);
-      endStroke(false);
-      ({ prepared, session } = next);
       headFile = undefined;
       sendHead(next.prepared);
+      setSession(next);
       sendHair(msg.style ? 'restore' : 'grow', performance.now() - t);
       return;
     }
@@ -126,26 +171,21 @@ async function handle(msg: ToWorker): Promise<void> {
       } catch (err) {
         throw msg.style ? err : new HeadFileError(msg.name, (err as Error).message);
       }
-      endStroke(false);
-      ({ prepared, session } = next);
       headFile = msg.name;
       sendHead(next.prepared);
+      setSession(next);
       sendHair(msg.style ? 'restore' : 'grow', performance.now() - t);
       return;
     }
     case 'new': {
       if (!prepared) throw new Error('no head loaded yet');
-      const next = startSession(prepared, headFile, msg.params);
-      endStroke(false);
-      ({ prepared, session } = next);
+      setSession(startSession(prepared, headFile, msg.params));
       sendHair('new', performance.now() - t);
       return;
     }
     case 'open': {
       if (!prepared) throw new Error('no head loaded yet');
-      const next = startSession(prepared, headFile, requireSession().params, msg.style);
-      endStroke(false);
-      ({ prepared, session } = next);
+      setSession(startSession(prepared, headFile, requireSession().params, msg.style));
       sendHair('open', performance.now() - t);
       return;
     }
@@ -153,8 +193,10 @@ async function handle(msg: ToWorker): Promise<void> {
       const checked = resolveParams(msg.params as unknown as Record<string, unknown>);
       endStroke(true);
       const s = requireSession();
-      prepared = prepare(s.prepared, checked);
-      session = prepared === s.prepared ? s.withParams(checked) : StyleSession.replay(prepared, { ...s.document(), params: checked });
+      // `prepared` is the head as proposed; the session's own scalp edit is in its document.
+      const ready = prepare(requirePrepared(), checked);
+      session = StyleSession.replay(ready, { ...s.document(), params: checked });
+      prepared = ready;
       sendHair('params', performance.now() - t);
       return;
     }
@@ -202,6 +244,38 @@ async function handle(msg: ToWorker): Promise<void> {
       if (moved) sendHair('history', performance.now() - t);
       return;
     }
+    case 'scalpPaint': {
+      endStroke(true);
+      const s = requireSession();
+      draftArea ??= regionPerTriangle(s.prepared.head, s.prepared.hairArea);
+      if (paintScalp(s.prepared.head, draftArea, msg.mode, msg.centre, msg.radius, msg.region)) {
+        sendScalp(s);
+        regrowScalpSoon();
+      }
+      return;
+    }
+    case 'scalpGrowth': {
+      endStroke(true);
+      const s = requireSession();
+      if (!(msg.region >= 0 && msg.region < REGION_NAMES.length)) throw new Error(`no region ${msg.region}`);
+      draftGrowth ??= structuredClone(s.prepared.directions);
+      draftGrowth.regions[msg.region] = { dir: msg.dir, weight: 0.9 };
+      validateGrowthDirections(draftGrowth);
+      sendScalp(s);
+      regrowScalpSoon();
+      return;
+    }
+    case 'scalpReset': {
+      endStroke(true);
+      const s = requireSession();
+      const p = requirePrepared();
+      draftArea = regionPerTriangle(p.head, p.hairArea);
+      draftGrowth = structuredClone(p.directions);
+      sendScalp(s);
+      session = StyleSession.replay(p, { ...s.document(), scalp: undefined });
+      sendHair('scalp', performance.now() - t);
+      return;
+    }
     case 'select': {
       selection = msg.selection;
       isolate = msg.isolate;
@@ -214,6 +288,8 @@ async function handle(msg: ToWorker): Promise<void> {
 }
 
 // One request at a time, in order: a head still loading holds the strokes behind it.
+// A request is answered done once its effect is whole: a scalp dab after the regrowth
+// it led to, which the dabs queued meanwhile join.
 let queue = Promise.resolve();
 scope.onmessage = (e) => {
   const msg = e.data;
@@ -221,5 +297,6 @@ scope.onmessage = (e) => {
     // A failed sample rolls its whole stroke back.
     if (msg.type === 'strokeSample') endStroke(false);
     scope.postMessage({ type: 'error', during: msg.type, message: (err as Error).message ?? String(err) });
-  }).then(() => scope.postMessage({ type: 'done' }));
+  });
+  void queue.then(() => scalpRegrown ?? undefined).then(() => scope.postMessage({ type: 'done' }));
 };

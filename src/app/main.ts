@@ -7,7 +7,7 @@ import './ui-kit.ts';
 import type { SlAlert, SlMenuItem } from '@shoelace-style/shoelace';
 import { MOUSE, Vector3 } from 'three';
 import { DEFAULT_PARAMS, type ModelParams } from '../core/params.ts';
-import { defaultToolParams, TOOL_NAMES, TOOL_PARAMS, type ParamSpec, type ToolName } from '../tools/tool-params.ts';
+import { defaultToolParams, TOOL_NAMES, TOOL_PARAMS, type ParamSpec } from '../tools/tool-params.ts';
 import type { StrokeSettings, StrokeTool } from '../tools/stroke.ts';
 import type { ToolSample } from '../tools/tool-sample.ts';
 import type { Operation } from '../style/operation.ts';
@@ -18,11 +18,12 @@ import { createToolPanel, selectionOf, type EditorTools } from './tool-panel.ts'
 import { createParamPanel, type HairColour } from './param-panel.ts';
 import { createHistoryPanel } from './history-panel.ts';
 import { createRenderDialog } from './render-dialog.ts';
-import { TOOLBAR, type AppTool } from './toolbar-tools.ts';
+import { isHairTool, TOOLBAR, type AppTool } from './toolbar-tools.ts';
 import { loadWork, saveWork, type SavedWork } from './autosave.ts';
 import { attachShortcuts } from './shortcuts.ts';
 import { el } from './ui-kit.ts';
-import type { FromWorker, HairMessage, HistoryState, ToWorker } from './editor-protocol.ts';
+import type { FromWorker, HairMessage, HistoryState, ScalpMessage, ToWorker } from './editor-protocol.ts';
+import { REGION_NAMES } from '../core/hair-area.ts';
 
 const $ = (id: string) => document.getElementById(id)!;
 const viewport = new Viewport($('viewport'));
@@ -35,6 +36,7 @@ const tools: EditorTools = {
   params: Object.fromEntries(TOOL_NAMES.map((t) => [t, defaultToolParams(t)])) as EditorTools['params'],
   symmetry: false, regions: [], spots: [], invert: false, selectRadius: 2, isolate: null,
   braidParts: [['back left', 'top left'], ['nape', 'crown'], ['back right', 'top right']],
+  scalp: { mode: 'add', region: 'crown', radius: 1.5 },
 };
 let headName = 'mannequin';
 /** The loaded head file (kept for autosave); undefined for the mannequin. */
@@ -46,6 +48,20 @@ let lastOp = '';
 let lastError = '';
 let sent = 0, done = 0;
 let restoring = false;
+let scalp: ScalpMessage | null = null;
+
+/** The region of a head triangle, or -1 where no hair grows. */
+function regionAt(face: number | undefined): number {
+  if (!scalp || face === undefined) return -1;
+  const t = scalp.triangles;
+  let lo = 0, hi = t.length - 1;
+  while (lo <= hi) {
+    const mid = (lo + hi) >> 1;
+    if (t[mid] === face) return scalp.regions[mid];
+    if (t[mid] < face) lo = mid + 1; else hi = mid - 1;
+  }
+  return -1;
+}
 
 // ---- the worker
 const worker = new Worker(new URL('./editor-worker.ts', import.meta.url), { type: 'module' });
@@ -72,7 +88,7 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
       paramPanel.show(msg.params);
       Object.assign(params, msg.params);
       if (msg.cause !== 'stroke sample') {
-        const label = ['grow', 'new', 'restore', 'open', 'params', 'undo', 'redo', 'history', 'cancel'].includes(msg.cause) ? msg.cause : msg.history.done.at(-1) ?? msg.cause;
+        const label = ['grow', 'new', 'restore', 'open', 'params', 'scalp', 'undo', 'redo', 'history', 'cancel'].includes(msg.cause) ? msg.cause : msg.history.done.at(-1) ?? msg.cause;
         lastOp = `${label} ${msg.ms.toFixed(0)} ms${msg.cause === 'stroke' ? '/sample' : ''}`;
         lastError = '';
         $('message').textContent = '';
@@ -81,6 +97,10 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
       break;
     case 'flags':
       viewport.setFlags(msg.flags);
+      break;
+    case 'scalp':
+      scalp = msg;
+      viewport.setScalp(msg.triangles, msg.regions);
       break;
     case 'error':
       failed(msg.during, msg.message);
@@ -165,6 +185,11 @@ function setTool(t: AppTool): void {
   for (const b of toolbar.querySelectorAll('sl-icon-button')) b.classList.toggle('active', b.getAttribute('data-tool') === t);
   // The camera tool orbits with the left button; the others leave it to the stroke.
   viewport.controls.mouseButtons.LEFT = t === 'camera' ? MOUSE.ROTATE : null;
+  // The scalp is edited on the bare head; the hair comes back with the other tools.
+  if ((t === 'scalp') !== viewport.scalpVisible) {
+    viewport.setScalpVisible(t === 'scalp');
+    setHairVisible(t !== 'scalp');
+  }
   toolPanel.refresh();
   viewport.showCursor(null, 0);
 }
@@ -177,6 +202,7 @@ const toolPanel = createToolPanel($('tool-panel'), tools, {
     tool: 'braid', params: { ...tools.params.braid } as never, symmetry: tools.symmetry,
     clusters: tools.braidParts.map((p) => (p.length ? { regions: [...p] } : {})) as never,
   }),
+  resetScalp: () => post({ type: 'scalpReset' }),
   applyToSelection: () => {
     const tool = tools.tool as 'curler' | 'fluff';
     post({ type: 'applyToSelection', settings: strokeSettings(tool) as StrokeSettings & { tool: 'curler' | 'fluff' } });
@@ -196,13 +222,34 @@ function apply(operation: Operation): void {
 }
 
 // ---- gestures
+/** The active tool's reach, cm: the brush cursor's radius. */
+function reach(): number {
+  if (tools.tool === 'select') return tools.selectRadius;
+  if (tools.tool === 'scalp') return tools.scalp.radius;
+  if (tools.tool === 'braid') return tools.params.braid.width as number;
+  return isHairTool(tools.tool) ? Number(tools.params[tools.tool].radius) : 0;
+}
 const gestures = attachGestures(viewport, {
   tool: () => tools.tool,
-  reach: () => (tools.tool === 'select' ? tools.selectRadius : tools.tool === 'camera' ? 0 : Number(tools.params[tools.tool as ToolName].radius ?? tools.params.braid.width)),
+  reach,
   beginStroke: (tool) => post({ type: 'strokeBegin', settings: strokeSettings(tool) }),
   sample: (s: ToolSample) => post({ type: 'strokeSample', sample: s }),
   endStroke: (commit) => post({ type: 'strokeEnd', commit }),
-  paintSpot: (c: Vector3) => {
+  dragsGrowth: () => tools.scalp.mode === 'growth',
+  growthDrag: (from, to) => {
+    const region = regionAt(from.face);
+    const dir = to.clone().sub(from.point);
+    if (region < 0 || dir.length() < 0.3) return;
+    post({ type: 'scalpGrowth', region, dir: [dir.x, dir.y, dir.z] });
+  },
+  paint: (at) => {
+    if (tools.tool === 'scalp') {
+      const { mode, region, radius } = tools.scalp;
+      if (mode === 'growth') return;
+      post({ type: 'scalpPaint', mode, centre: [at.point.x, at.point.y, at.point.z], radius, region: REGION_NAMES.indexOf(region) });
+      return;
+    }
+    const c = at.point;
     const last = tools.spots.at(-1);
     if (last && c.distanceTo(new Vector3(...last.centre)) < tools.selectRadius / 2) return;
     tools.spots.push({ centre: [c.x, c.y, c.z], radius: tools.selectRadius });
@@ -303,8 +350,9 @@ attachShortcuts({
   tool: (key) => { const t = TOOLBAR.find((i) => i.key === key); if (t) setTool(t.id); },
   radius: (factor) => {
     if (tools.tool === 'select') tools.selectRadius = Math.min(10, Math.max(0.5, tools.selectRadius * factor));
-    else if (tools.tool !== 'camera' && 'radius' in TOOL_PARAMS[tools.tool as ToolName]) {
-      const p = tools.params[tools.tool as ToolName], spec = (TOOL_PARAMS[tools.tool as ToolName] as Record<string, ParamSpec>).radius as ParamSpec & { kind: 'number' };
+    else if (tools.tool === 'scalp') tools.scalp.radius = Math.min(8, Math.max(0.3, tools.scalp.radius * factor));
+    else if (isHairTool(tools.tool) && 'radius' in TOOL_PARAMS[tools.tool]) {
+      const p = tools.params[tools.tool], spec = (TOOL_PARAMS[tools.tool] as Record<string, ParamSpec>).radius as ParamSpec & { kind: 'number' };
       p.radius = Math.min(spec.max, Math.max(spec.min, Number(p.radius) * factor));
     } else return;
     toolPanel.refresh();
@@ -327,7 +375,7 @@ void start();
   state: () => ({
     frames: viewport.frames, hairFrames: viewport.hairFrames, busy: busy() || !hair, strands: hair ? hair.offsets.length - 1 : 0,
     nodes: hair ? hair.points.length / 3 : 0, head: headName, error: lastError, params: { ...params }, history, tool: tools.tool,
-    symmetry: tools.symmetry, shading: viewport.shading, radius: tools.tool === 'camera' || tools.tool === 'braid' || tools.tool === 'select' ? tools.selectRadius : Number(tools.params[tools.tool].radius),
+    symmetry: tools.symmetry, shading: viewport.shading, radius: reach(),
   }),
   /** Per strand: tip position (x, y, z) and polyline length, flattened; and strands selected and locked. */
   strandStats(): { tips: number[]; lengths: number[]; selected: number; locked: number } {

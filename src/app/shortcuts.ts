@@ -35,7 +35,7 @@ export function attachShortcuts(a: ShortcutActions): void {
     if (e.code === 'Numpad3') return run(a.side);
     if (e.code === 'Numpad7') return run(a.top);
     if (ctrl || e.altKey) return;
-    if (/^Digit[1-9]$/.test(e.code)) return run(() => a.tool(e.code.slice(5)));
+    if (/^Digit[0-9]$/.test(e.code)) return run(() => a.tool(e.code.slice(5)));
     switch (e.key) {
       case '[': return run(() => a.radius(1 / 1.15));
       case ']': return run(() => a.radius(1.15));

@@ -8,14 +8,16 @@
  *    through every layer of hair behind it (the blade plane through the view);
  *  - dryer: the nozzle stands off the hair toward the viewer and blows along the ray;
  *  - circular brush: the barrel lies across the drag, in the view plane;
- *  - select: paints spots on the scalp.
+ *  - select: paints spots on the scalp;
+ *  - scalp: paints the hair area on the head (the hair is looked through), or,
+ *    as a growth drag, gives the region pressed on the direction of the drag.
  * A click without a drag applies the tool once (a puff, a curl, a spot).
  */
 import { Vector3 } from 'three';
 import type { ToolSample } from '../tools/tool-sample.ts';
 import type { StrokeTool } from '../tools/stroke.ts';
 import type { Pick, Viewport } from './viewport.ts';
-import type { AppTool } from './toolbar-tools.ts';
+import { isHairTool, type AppTool } from './toolbar-tools.ts';
 
 /** The dryer's nozzle, cm in front of the hair it aims at. */
 const DRYER_STANDOFF = 10;
@@ -29,7 +31,11 @@ export interface GestureHost {
   beginStroke(tool: StrokeTool): void;
   sample(s: ToolSample): void;
   endStroke(commit: boolean): void;
-  paintSpot(centre: Vector3): void;
+  /** A dab of the select or scalp brush, on the head. */
+  paint(at: Pick): void;
+  /** The scalp tool drags growth directions rather than painting. */
+  dragsGrowth(): boolean;
+  growthDrag(from: Pick, to: Vector3): void;
 }
 
 export function sampleFor(tool: StrokeTool, pick: Pick, drag: Vector3 | null, viewport: Viewport): ToolSample {
@@ -57,7 +63,7 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
 
   const strokeTool = (): StrokeTool | null => {
     const t = host.tool();
-    return t === 'select' || t === 'camera' || t === 'braid' ? null : t;
+    return isHairTool(t) && t !== 'braid' ? t : null;
   };
   const depthOf = (pick: Pick) => pick.point.distanceTo(viewport.camera.position);
   const emit = (tool: StrokeTool, pick: Pick) => {
@@ -65,12 +71,15 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
     host.sample(sampleFor(tool, pick, drag, viewport));
   };
 
+  const painting = () => host.tool() === 'select' || host.tool() === 'scalp';
+  const pickFor = (x: number, y: number, depth?: number) => viewport.pick(x, y, depth, host.tool() === 'scalp');
+
   canvas.addEventListener('pointerdown', (e) => {
     if (e.button !== 0 || e.altKey || host.tool() === 'camera' || down) return;
-    const pick = viewport.pick(e.clientX, e.clientY);
-    if (host.tool() === 'select') {
+    const pick = pickFor(e.clientX, e.clientY);
+    if (painting()) {
       if (pick.on === 'air') return;
-      host.paintSpot(pick.point);
+      if (!host.dragsGrowth()) host.paint(pick);
     } else if (!strokeTool() || pick.on === 'air') {
       return;
     }
@@ -80,12 +89,12 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
   });
 
   canvas.addEventListener('pointermove', (e) => {
-    const pick = viewport.pick(e.clientX, e.clientY, last?.depth);
+    const pick = pickFor(e.clientX, e.clientY, last?.depth);
     viewport.showCursor(host.tool() === 'camera' ? null : pick, host.reach());
     if (!down || e.pointerId !== down.id || !last) return;
     if (Math.hypot(e.clientX - last.x, e.clientY - last.y) < DRAG_PX) return;
-    if (host.tool() === 'select') {
-      if (pick.on !== 'air') host.paintSpot(pick.point);
+    if (painting()) {
+      if (pick.on !== 'air' && !host.dragsGrowth()) host.paint(pick);
     } else {
       const tool = strokeTool();
       if (!tool) return;
@@ -101,6 +110,7 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
 
   const finish = (e: PointerEvent, commit: boolean) => {
     if (!down || e.pointerId !== down.id) return;
+    if (commit && host.tool() === 'scalp' && host.dragsGrowth() && last) host.growthDrag(down.pick, last.point);
     const tool = strokeTool();
     if (!stroking && commit && tool && tool !== 'comb' && tool !== 'brush' && tool !== 'scissors') {
       // A click: one puff, curl or tuft.

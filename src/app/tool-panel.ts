@@ -3,12 +3,13 @@
  * and what every tool shares: the selection it may touch (regions, brushed
  * spots, invert), symmetry, locking, isolating a region, and the braid's parts.
  */
-import type { SlSelect, SlSwitch } from '@shoelace-style/shoelace';
+import type { SlRadioGroup, SlSelect, SlSwitch } from '@shoelace-style/shoelace';
+import { REGION_COLOURS } from './viewport.ts';
 import { REGION_NAMES } from '../core/hair-area.ts';
 import type { RegionName, SelectionSpec } from '../tools/selection.ts';
 import { TOOL_PARAMS, type ParamSpec, type ToolName } from '../tools/tool-params.ts';
 import { choiceField, labelOf, numberField } from './param-field.ts';
-import { PARAM_HELP, TOOLBAR, type AppTool } from './toolbar-tools.ts';
+import { isHairTool, PARAM_HELP, TOOLBAR, type AppTool } from './toolbar-tools.ts';
 import { coalesced, el } from './ui-kit.ts';
 
 /** Useful slider ends where a parameter's full range is far wider. */
@@ -25,7 +26,11 @@ export interface EditorTools {
   selectRadius: number;
   isolate: RegionName | null;
   braidParts: [RegionName[], RegionName[], RegionName[]];
+  scalp: { mode: ScalpMode; region: RegionName; radius: number };
 }
+
+/** What a drag with the scalp tool does. */
+export type ScalpMode = 'add' | 'remove' | 'region' | 'growth';
 
 /** The selection as an operation names it, or undefined for all hair. */
 export function selectionOf(t: EditorTools): SelectionSpec | undefined {
@@ -44,6 +49,7 @@ export interface ToolPanelActions {
   braid(): void;
   /** Curl or fluff all of the selection at once. */
   applyToSelection(): void;
+  resetScalp(): void;
 }
 
 export function createToolPanel(root: HTMLElement, t: EditorTools, actions: ToolPanelActions): { refresh(): void } {
@@ -69,7 +75,23 @@ export function createToolPanel(root: HTMLElement, t: EditorTools, actions: Tool
     root.replaceChildren();
     const info = TOOLBAR.find((i) => i.id === t.tool)!;
     root.append(el('h2', {}, info.label), el('p', { class: 'hint' }, info.help));
-    if (t.tool !== 'select' && t.tool !== 'camera') {
+    if (t.tool === 'scalp') {
+      const modes: [ScalpMode, string, string][] = [
+        ['add', 'Grow', 'Paint hair in: hair grows where you paint'], ['remove', 'Bare', 'Paint hair out: bare skin where you paint'],
+        ['region', 'Region', 'Assign region: painted hair belongs to the region chosen below'], ['growth', 'Direction', 'Growth direction: drag on the scalp, and that region’s hair leans the way you drag'],
+      ];
+      const group = el('sl-radio-group', { id: 'scalp-mode', label: 'Brush', value: t.scalp.mode, size: 'small' }) as SlRadioGroup;
+      for (const [v, label, help] of modes) group.append(el('sl-radio-button', { value: v, title: help }, label));
+      group.addEventListener('sl-change', () => { t.scalp.mode = group.value as ScalpMode; });
+      const region = el('sl-select', { id: 'scalp-region', label: 'Region', value: t.scalp.region.replace(' ', '-'), size: 'small', hoist: true, title: 'The region painted hair is given (Paint hair in, Assign region)' }) as SlSelect;
+      REGION_NAMES.forEach((r, i) => region.append(el('sl-option', { value: r.replace(' ', '-') }, el('span', { class: 'swatch', slot: 'prefix', style: `background:#${REGION_COLOURS[i].toString(16).padStart(6, '0')}` }), r)));
+      region.addEventListener('sl-change', () => { t.scalp.region = String(region.value).replace('-', ' ') as RegionName; });
+      root.append(group, numberField({ id: 'scalp-radius', label: 'Brush radius', help: 'Radius of the scalp brush', min: 0.3, max: 8, unit: 'cm', value: t.scalp.radius, live: true, onChange: (v) => { t.scalp.radius = v; } }),
+        region, el('p', { class: 'hint' }, 'The hair regrows after each change (this starts a new undo history, as a parameter change does). H shows or hides the hair.'),
+        button('scalp-reset', 'Reset scalp', 'Back to the hair area and growth Coif proposes for this head', actions.resetScalp));
+      return;
+    }
+    if (isHairTool(t.tool)) {
       const tool = t.tool;
       for (const [key, spec] of Object.entries(TOOL_PARAMS[tool] as Record<string, ParamSpec>)) {
         const id = `tool-${key}`, help = PARAM_HELP[key] ?? labelOf(key);

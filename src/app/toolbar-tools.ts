@@ -1,7 +1,7 @@
 /** The toolbar's tools: name, icon, shortcut key and what each does, for the buttons, tooltips and keys. */
 import type { ToolName } from '../tools/tool-params.ts';
 
-export type AppTool = ToolName | 'select' | 'camera';
+export type AppTool = ToolName | 'select' | 'camera' | 'scalp';
 
 export interface ToolInfo {
   id: AppTool;
@@ -21,6 +21,7 @@ export const TOOLBAR: ToolInfo[] = [
   { id: 'brush', label: 'Round brush', icon: 'brush', key: '6', help: 'Drag: the hair turns about the brush barrel' },
   { id: 'fluff', label: 'Fluff', icon: 'hurricane', key: '7', help: 'Click or drag to add volume and disorder' },
   { id: 'braid', label: 'Braid', icon: 'link-45deg', key: '8', help: 'Choose three parts of the hair, then weave them' },
+  { id: 'scalp', label: 'Scalp', icon: 'palette2', key: '0', help: 'Paint where hair grows and its regions, or drag to set a region’s growth direction; the hair regrows' },
   { id: 'camera', label: 'Camera', icon: 'camera', key: '9', help: 'Drag to orbit, right-drag to pan, wheel to zoom (any tool: right- or middle-drag orbits)' },
 ];
 
@@ -45,3 +46,8 @@ export const PARAM_HELP: Record<string, string> = {
   tightness: 'How tightly the three parts are bundled',
   tie: 'Length of the tie that closes the braid',
 };
+
+/** The tools with parameters in TOOL_PARAMS (the styling tools and the braid). */
+export function isHairTool(t: AppTool): t is ToolName {
+  return t !== 'select' && t !== 'camera' && t !== 'scalp';
+}

@@ -8,7 +8,7 @@
  */
 import {
   AmbientLight, BufferGeometry, Color, DirectionalLight, Float32BufferAttribute, HemisphereLight, Line, LineBasicMaterial, LineSegments,
-  type Mesh, PerspectiveCamera, Raycaster, Scene, Vector2, Vector3, WebGLRenderer, BufferAttribute, Group,
+  Mesh, MeshBasicMaterial, PerspectiveCamera, Raycaster, Scene, Vector2, Vector3, WebGLRenderer, BufferAttribute, Group,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { acceleratedRaycast, computeBoundsTree } from 'three-mesh-bvh';
@@ -26,7 +26,12 @@ export interface Pick {
   /** The view ray, unit. */
   ray: Vector3;
   on: 'hair' | 'head' | 'air';
+  /** The head triangle hit, when on the head. */
+  face?: number;
 }
+
+/** One colour per region (REGION_NAMES order), for the scalp overlay and its legend. */
+export const REGION_COLOURS = [0xe6194b, 0xf58231, 0xffe119, 0xbfef45, 0x3cb44b, 0x42d4f4, 0x4363d8, 0x911eb4, 0xf032e6, 0xa9a9a9];
 
 /** A full frame slower than this is replaced by fewer strands while the view moves. */
 const FLUID_MS = 50;
@@ -53,6 +58,10 @@ export class Viewport {
   private keyPoints: Float32Array = new Float32Array(0);
   private offsets: Uint32Array = new Uint32Array(1);
   private readonly cursor: Group;
+  private scalp: Mesh | null = null;
+  private headPositions: Float32Array = new Float32Array(0);
+  private headIndices: Uint32Array = new Uint32Array(0);
+  scalpVisible = false;
   private readonly finalRenderer: HairRenderer;
   private dirty = true;
   private lastChange = 0;
@@ -99,9 +108,12 @@ export class Viewport {
     const head = { name: msg.name, positions: msg.positions, normals: msg.normals, indices: msg.indices };
     this.head = createHeadObject(head);
     this.head.geometry.computeBoundsTree = computeBoundsTree;
-    this.head.geometry.computeBoundsTree();
+    // Indirect: the index stays in the head's order, so a hit's faceIndex is the head's triangle.
+    this.head.geometry.computeBoundsTree({ indirect: true });
     this.head.raycast = acceleratedRaycast;
     this.scene.add(this.head);
+    this.headPositions = msg.positions;
+    this.headIndices = msg.indices;
     this.finalRenderer.setHead(head);
     this.invalidate();
   }
@@ -134,6 +146,37 @@ export class Viewport {
     this.strandFlags = flags;
     if (!this.hair) return;
     setStrandFlags(this.hair.geometry, this.offsets, flags);
+    this.invalidate();
+  }
+
+  /** The hair area as an overlay on the head, each triangle in its region's colour. */
+  setScalp(triangles: Uint32Array, regions: Uint8Array): void {
+    if (this.scalp) { this.scene.remove(this.scalp); this.scalp.geometry.dispose(); }
+    const p = this.headPositions, idx = this.headIndices;
+    const pos = new Float32Array(triangles.length * 9), col = new Float32Array(triangles.length * 9);
+    const c = new Color();
+    triangles.forEach((t, i) => {
+      c.setHex(REGION_COLOURS[regions[i]]);
+      for (let k = 0; k < 3; k++) {
+        const v = idx[t * 3 + k] * 3;
+        pos.set([p[v], p[v + 1], p[v + 2]], i * 9 + k * 3);
+        col.set([c.r, c.g, c.b], i * 9 + k * 3);
+      }
+    });
+    const g = new BufferGeometry();
+    g.setAttribute('position', new BufferAttribute(pos, 3));
+    g.setAttribute('color', new BufferAttribute(col, 3));
+    // Drawn just in front of the skin it covers.
+    this.scalp = new Mesh(g, new MeshBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.55, polygonOffset: true, polygonOffsetFactor: -2, polygonOffsetUnits: -2, depthWrite: false }));
+    this.scalp.visible = this.scalpVisible;
+    this.scalp.renderOrder = 1;
+    this.scene.add(this.scalp);
+    this.invalidate();
+  }
+
+  setScalpVisible(v: boolean): void {
+    this.scalpVisible = v;
+    if (this.scalp) this.scalp.visible = v;
     this.invalidate();
   }
 
@@ -177,7 +220,7 @@ export class Viewport {
   }
 
   /** The hair (a key hair near the ray) or head under the pointer, nearest first; else the point at `fallbackDepth` along the ray. */
-  pick(clientX: number, clientY: number, fallbackDepth?: number): Pick {
+  pick(clientX: number, clientY: number, fallbackDepth?: number, headOnly = false): Pick {
     const rect = this.renderer.domElement.getBoundingClientRect();
     const ndc = new Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
     const caster = new Raycaster();
@@ -185,11 +228,12 @@ export class Viewport {
     const { origin, direction } = caster.ray;
     let best = Infinity;
     let on: Pick['on'] = 'air';
+    let face: number | undefined;
     if (this.head) {
       const hit = caster.intersectObject(this.head, false)[0];
-      if (hit) { best = hit.distance; on = 'head'; }
+      if (hit) { best = hit.distance; on = 'head'; face = hit.faceIndex ?? undefined; }
     }
-    if (this.hairVisible) {
+    if (this.hairVisible && !headOnly) {
       const kp = this.keyPoints, w2 = PICK_WIDTH * PICK_WIDTH;
       for (let i = 0; i < kp.length; i += 3) {
         const dx = kp[i] - origin.x, dy = kp[i + 1] - origin.y, dz = kp[i + 2] - origin.z;
@@ -199,7 +243,7 @@ export class Viewport {
       }
     }
     const depth = on === 'air' ? fallbackDepth ?? this.camera.position.distanceTo(this.controls.target) : best;
-    return { point: origin.clone().addScaledVector(direction, depth), ray: direction.clone(), on };
+    return { point: origin.clone().addScaledVector(direction, depth), ray: direction.clone(), on, ...(on === 'head' ? { face } : {}) };
   }
 
   /** The view's camera as the renderer's settings name it. */
@@ -273,7 +317,7 @@ export class Viewport {
     const autoClear = this.renderer.autoClear;
     this.renderer.autoClear = false;
     const shown = this.scene.children.filter((c) => c.visible);
-    for (const c of shown) c.visible = c === this.cursor || c === this.keys || c instanceof DirectionalLight;
+    for (const c of shown) c.visible = c === this.cursor || c === this.keys || c === this.scalp || c instanceof DirectionalLight;
     const background = this.scene.background;
     this.scene.background = null;
     this.renderer.render(this.scene, this.camera);

@@ -13,7 +13,7 @@ import type { ToolSample } from '../tools/tool-sample.ts';
 import { normalizeSample } from '../tools/tool-sample.ts';
 import type { Operation } from './operation.ts';
 import { OPERATION_TOOLS } from './operation.ts';
-import type { HeadReference, StyleDocument } from './style-document.ts';
+import type { HeadReference, ScalpEdit, StyleDocument } from './style-document.ts';
 import { operationToJson, STYLE_FORMAT, STYLE_VERSION } from './style-document.ts';
 
 export class StyleError extends Error {
@@ -162,6 +162,46 @@ function headReference(v: Json, path: string): HeadReference {
   return out;
 }
 
+function integer(v: Json, path: string, min: number, max: number): number {
+  const n = finite(v, path, min, max);
+  if (!Number.isInteger(n)) throw new StyleError(path, `must be a whole number (got ${n})`);
+  return n;
+}
+
+/** The edited scalp: triangles of the named head, ascending, each with a region; growth directions whole. */
+function scalpEdit(v: Json, path: string, head: HeadReference): ScalpEdit {
+  const o = object(v, path);
+  onlyKeys(o, path, ['area', 'growth']);
+  const out: ScalpEdit = {};
+  if (o.area !== undefined) {
+    const a = object(o.area, join(path, 'area'));
+    onlyKeys(a, join(path, 'area'), ['triangles', 'regions']);
+    const tp = join(join(path, 'area'), 'triangles'), rp = join(join(path, 'area'), 'regions');
+    const triangles = array(a.triangles, tp, 1, head.triangles).map((t, i) => integer(t, join(tp, i), 0, head.triangles - 1));
+    const regions = array(a.regions, rp, triangles.length, triangles.length).map((r, i) => integer(r, join(rp, i), 0, REGION_NAMES.length - 1));
+    for (let i = 1; i < triangles.length; i++) if (triangles[i] <= triangles[i - 1]) throw new StyleError(join(tp, i), 'triangles must be listed in ascending order, each once');
+    out.area = { triangles, regions };
+  }
+  if (o.growth !== undefined) {
+    const g = object(o.growth, join(path, 'growth'));
+    onlyKeys(g, join(path, 'growth'), ['whorl', 'twist', 'parting', 'regions']);
+    const gp = join(path, 'growth');
+    const parting = object(g.parting, join(gp, 'parting'));
+    onlyKeys(parting, join(gp, 'parting'), ['enabled', 'x']);
+    out.growth = {
+      whorl: vec3(g.whorl, join(gp, 'whorl')),
+      twist: finite(g.twist, join(gp, 'twist'), -20, 20),
+      parting: { enabled: boolean(parting.enabled, join(join(gp, 'parting'), 'enabled'), false), x: finite(parting.x, join(join(gp, 'parting'), 'x'), -REACH, REACH) },
+      regions: array(g.regions, join(gp, 'regions'), REGION_NAMES.length, REGION_NAMES.length).map((r, i) => {
+        const rp = join(join(gp, 'regions'), i), ro = object(r, rp);
+        onlyKeys(ro, rp, ['dir', 'weight']);
+        return { dir: vec3(ro.dir, join(rp, 'dir')), weight: finite(ro.weight, join(rp, 'weight'), 0, 1) };
+      }),
+    };
+  }
+  return out;
+}
+
 /**
  * Checks an operation made in code (the UI, tests) exactly as one read from a
  * document would be, and returns a fresh copy: what a session records can always
@@ -188,7 +228,7 @@ export function readStyleDocument(json: Json): StyleDocument {
   if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) throw new StyleError('version', `must be a whole number from 1 (got ${describe(version)})`);
   if (version > STYLE_VERSION) throw new StyleError('version', `this document is version ${version}, newer than this Coif reads (up to ${STYLE_VERSION}); update Coif to open it`);
   for (let v = version; v < STYLE_VERSION; v++) o = MIGRATIONS[v](o);
-  onlyKeys(o, '', ['format', 'version', 'head', 'params', 'operations']);
+  onlyKeys(o, '', ['format', 'version', 'head', 'params', 'scalp', 'operations']);
   const head = headReference(o.head, 'head');
   let params;
   const given = object(o.params ?? {}, 'params');
@@ -200,8 +240,9 @@ export function readStyleDocument(json: Json): StyleDocument {
     if (e instanceof ParamError) throw new StyleError(join('params', e.param), e.message);
     throw e;
   }
+  const scalp = o.scalp === undefined ? undefined : scalpEdit(o.scalp, 'scalp', head);
   const operations = array(o.operations ?? [], 'operations', 0, 1_000_000).map((op, i) => operation(op, join('operations', i)));
-  return { head, params, operations };
+  return { head, params, ...(scalp ? { scalp } : {}), operations };
 }
 
 /** Parses and checks document text; `file` names it in the error. */

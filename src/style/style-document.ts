@@ -7,6 +7,7 @@
 import type { ModelParams } from '../core/params.ts';
 import type { HeadMesh } from '../core/head-mesh.ts';
 import type { Operation } from './operation.ts';
+import type { GrowthDirections } from '../core/growth-direction.ts';
 
 export const STYLE_FORMAT = 'coif-style';
 /** The version this build writes and the newest it reads. */
@@ -22,9 +23,20 @@ export interface HeadReference {
   triangles: number;
 }
 
+/**
+ * The scalp as the user edited it, where it differs from what Coif proposes for
+ * the head (detectHairArea, defaultGrowthDirections): the hair triangles with
+ * their regions, and the growth directions. Hair is grown from it before any operation.
+ */
+export interface ScalpEdit {
+  area?: { triangles: number[]; regions: number[] };
+  growth?: GrowthDirections;
+}
+
 export interface StyleDocument {
   head: HeadReference;
   params: ModelParams;
+  scalp?: ScalpEdit;
   operations: Operation[];
 }
 
@@ -40,5 +52,6 @@ export function operationToJson(op: Operation): unknown {
 /** The document as JSON text. */
 export function writeStyleDocument(doc: StyleDocument): string {
   const operations = doc.operations.map(operationToJson);
-  return JSON.stringify({ format: STYLE_FORMAT, version: STYLE_VERSION, head: doc.head, params: doc.params, operations }, null, 1) + '\n';
+  const scalp = doc.scalp && (doc.scalp.area || doc.scalp.growth) ? { scalp: doc.scalp } : {};
+  return JSON.stringify({ format: STYLE_FORMAT, version: STYLE_VERSION, head: doc.head, params: doc.params, ...scalp, operations }, null, 1) + '\n';
 }

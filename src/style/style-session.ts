@@ -14,7 +14,9 @@ import type { ToolSample } from '../tools/tool-sample.ts';
 import type { Operation } from './operation.ts';
 import { applyOperation } from './operation.ts';
 import { History } from './history.ts';
-import type { HeadReference, StyleDocument } from './style-document.ts';
+import type { HeadReference, ScalpEdit, StyleDocument } from './style-document.ts';
+import { prepareHead } from '../core/hair-model.ts';
+import { validateHairArea } from '../core/hair-area.ts';
 import { checkOperation, checkSample, StyleError } from './read-style.ts';
 
 /** How many steps the history keeps, and how many bytes of strand copies (see History). */
@@ -28,17 +30,22 @@ export class StyleSession {
   private readonly ops: Operation[] = [];
   private live: LiveStroke | null = null;
 
-  private constructor(readonly prepared: PreparedHead, readonly head: HeadReference, readonly groom: Groom, history: HistoryOptions) {
+  private constructor(readonly prepared: PreparedHead, readonly head: HeadReference, readonly groom: Groom, history: HistoryOptions, readonly scalp?: ScalpEdit) {
     this.history = new History(history.limit, history.strandBudget);
   }
 
-  /** Grows fresh hair with `params` on the prepared head. */
-  static grow(prepared: PreparedHead, params: ModelParams, head: HeadReference, history: HistoryOptions = {}): StyleSession {
+  /**
+   * Grows fresh hair with `params` on the prepared head, or on its scalp as
+   * edited by `scalp` (the head is then prepared again with it).
+   */
+  static grow(prepared: PreparedHead, params: ModelParams, head: HeadReference, history: HistoryOptions = {}, scalp?: ScalpEdit): StyleSession {
     if (prepared.bufferResolution !== params.collisionResolution) {
       throw new Error(`StyleSession: the head was prepared at collision resolution ${prepared.bufferResolution}, the parameters ask for ${params.collisionResolution}`);
     }
-    const { model } = growHair(prepared, params);
-    return new StyleSession(prepared, head, createGroom(prepared, params, model), history);
+    const edited = scalp?.area || scalp?.growth ? scalp : undefined;
+    const base = edited ? prepareScalp(prepared, edited) : prepared;
+    const { model } = growHair(base, params);
+    return new StyleSession(base, head, createGroom(base, params, model), history, edited);
   }
 
   /** Grows the document's hair and applies its operations; the head must be the one it names. */
@@ -47,7 +54,7 @@ export class StyleSession {
     if (doc.head.vertices !== vertices || doc.head.triangles !== triangles) {
       throw new StyleError('head', `the style was made on head "${doc.head.name}" (${doc.head.vertices} vertices, ${doc.head.triangles} triangles); this head "${h.name}" has ${vertices} vertices and ${triangles} triangles`);
     }
-    const session = StyleSession.grow(prepared, doc.params, doc.head, history);
+    const session = StyleSession.grow(prepared, doc.params, doc.head, history, doc.scalp);
     doc.operations.forEach((op, i) => {
       try {
         session.apply(op);
@@ -64,7 +71,7 @@ export class StyleSession {
 
   /** A copy: changing it changes nothing here. */
   document(): StyleDocument {
-    return structuredClone({ head: this.head, params: this.params, operations: this.ops });
+    return structuredClone({ head: this.head, params: this.params, ...(this.scalp ? { scalp: this.scalp } : {}), operations: this.ops });
   }
 
   /** Applies one operation, all or nothing, as one undoable step. */
@@ -132,6 +139,12 @@ export class StyleSession {
     return StyleSession.replay(this.prepared, { ...this.document(), params });
   }
 
+  /** The same groom on hair grown from an edited scalp (the hair area, its regions, growth directions); a fresh history. */
+  withScalp(scalp: ScalpEdit): StyleSession {
+    this.assertIdle();
+    return StyleSession.replay(this.prepared, { ...this.document(), scalp });
+  }
+
   private assertIdle(): void {
     if (this.live) throw new Error('StyleSession: a stroke is in progress; end or cancel it first');
   }
@@ -169,4 +182,15 @@ export class LiveStroke {
   cancel(): void {
     if (!this.done) { this.done = true; this.finish(false); }
   }
+}
+
+/** The head prepared again with an edited scalp; what the edit leaves out stays as `prepared` has it. */
+function prepareScalp(prepared: PreparedHead, scalp: ScalpEdit): PreparedHead {
+  const area = scalp.area ? { triangles: Uint32Array.from(scalp.area.triangles), regions: Uint8Array.from(scalp.area.regions) } : prepared.hairArea;
+  try {
+    validateHairArea(prepared.head, area);
+  } catch (e) {
+    throw new StyleError('scalp.area', (e as Error).message.replace(/^hair area: /, ''));
+  }
+  return prepareHead(prepared.head, prepared.bufferResolution, area, scalp.growth ?? prepared.directions);
 }

@@ -25,6 +25,12 @@ async function settle(page: Page): Promise<void> {
   await waitForHair(page);
 }
 
+/** Waits until the editor has answered everything, with the hair hidden (the scalp tool). */
+async function quiet(page: Page): Promise<void> {
+  await page.waitForFunction(() => !(window as unknown as { coif: Coif }).coif.state().busy, undefined, { timeout: 120_000, polling: 100 });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
 /** Where on the page the outermost hair nearest a head-frame point shows. */
 function screenOf(page: Page, p: Vec): Promise<[number, number]> {
   return page.evaluate(([x, y, z]) => {
@@ -221,6 +227,48 @@ describe('a styling session', () => {
     await expect.poll(() => page.locator('sl-alert[variant="danger"]').first().textContent()).toContain('Your work is unchanged');
     expect((await stats(page)).tips).toEqual(before.tips);
     expect((await state(page)).history.done).toHaveLength(7);
+  });
+
+  it('sets a growth direction and paints the scalp bare: the hair regrows from it, the groom kept', async () => {
+    const before = await state(page);
+    const beforeStats = await stats(page);
+    await page.keyboard.press('0');
+    expect((await state(page)).tool).toBe('scalp');
+    // A growth drag on the left fringe, toward the head's left: that region's hair leans there.
+    await page.click('#scalp-mode sl-radio-button[value="growth"]');
+    const from = await page.evaluate(() => (window as unknown as { coif: Coif }).coif.project(3, 10, 7));
+    await page.mouse.move(from[0], from[1]);
+    await page.mouse.down();
+    for (let k = 1; k <= 5; k++) await page.mouse.move(from[0] + 12 * k, from[1]);
+    await page.mouse.up();
+    await quiet(page);
+    const leaned = await stats(page);
+    // The same strands, the fringe's regrown along the new direction; the operations replayed on them.
+    expect(leaned.tips.length).toBe(beforeStats.tips.length);
+    expect(moved(beforeStats, leaned, 0.5)).toBeGreaterThan(leaned.tips.length / 3 * 0.01);
+    expect((await state(page)).history.done).toEqual(before.history.done);
+    // Paint a stripe over the top bare.
+    await page.click('#scalp-mode sl-radio-button[value="remove"]');
+    const a = await page.evaluate(() => (window as unknown as { coif: Coif }).coif.project(-3, 11, 4));
+    const b = await page.evaluate(() => (window as unknown as { coif: Coif }).coif.project(3, 11, 4));
+    await page.mouse.move(a[0], a[1]);
+    await page.mouse.down();
+    for (let k = 1; k <= 8; k++) await page.mouse.move(a[0] + ((b[0] - a[0]) * k) / 8, a[1] + ((b[1] - a[1]) * k) / 8);
+    await page.mouse.up();
+    await quiet(page);
+    await shot(page, '10-scalp-bare');
+    const bare = await state(page);
+    expect(bare.strands).toBeLessThan(before.strands * 0.99);
+    expect(bare.history.done).toEqual(before.history.done);
+    await page.keyboard.press('2');
+    await settle(page);
+    await shot(page, '11-scalp-regrown');
+    // Saved with the style: the document carries the edited scalp.
+    const download = page.waitForEvent('download');
+    await page.keyboard.press('Control+s');
+    const doc = JSON.parse(readFileSync(await (await download).path(), 'utf8'));
+    expect(doc.scalp.area.triangles.length).toBeGreaterThan(100);
+    expect(doc.scalp.growth.regions[0].dir[0]).toBeGreaterThan(0.5);
   });
 
   it('answers the keyboard: tools, brush size, symmetry, rendered shading', async () => {

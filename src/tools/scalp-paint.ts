@@ -1,0 +1,45 @@
+/**
+ * Editing the hair area with a brush (the paper §3.1, done by hand): triangles
+ * whose centre lies within the brush are painted into the hair area (with a
+ * region), out of it, or given another region. The area is kept as one entry per
+ * head triangle (-1: bare skin) while it is edited.
+ */
+import type { HeadMesh } from '../core/head-mesh.ts';
+import type { HairArea } from '../core/hair-area.ts';
+import { regionOf } from '../core/hair-area.ts';
+import type { Vec3 } from '../core/growth-direction.ts';
+
+/** Per head triangle: its region, or -1 where no hair grows. */
+export function regionPerTriangle(head: HeadMesh, area: HairArea): Int8Array {
+  const out = new Int8Array(head.indices.length / 3).fill(-1);
+  area.triangles.forEach((t, i) => { out[t] = area.regions[i]; });
+  return out;
+}
+
+export function hairAreaOf(perTriangle: Int8Array): HairArea {
+  const triangles: number[] = [], regions: number[] = [];
+  perTriangle.forEach((r, t) => { if (r >= 0) { triangles.push(t); regions.push(r); } });
+  return { triangles: Uint32Array.from(triangles), regions: Uint8Array.from(regions) };
+}
+
+/**
+ * Paints the triangles whose centre lies within `radius` of `centre`:
+ * 'add' grows hair there (in the region the head's layout gives each, unless `region` is set),
+ * 'remove' leaves the skin bare, 'region' moves hair triangles already there into `region`.
+ * Returns how many triangles changed.
+ */
+export function paintScalp(head: HeadMesh, perTriangle: Int8Array, mode: 'add' | 'remove' | 'region', centre: Vec3, radius: number, region?: number): number {
+  const p = head.positions, idx = head.indices, r2 = radius * radius;
+  let changed = 0;
+  for (let t = 0; t < perTriangle.length; t++) {
+    const a = idx[t * 3] * 3, b = idx[t * 3 + 1] * 3, c = idx[t * 3 + 2] * 3;
+    const x = (p[a] + p[b] + p[c]) / 3, y = (p[a + 1] + p[b + 1] + p[c + 1]) / 3, z = (p[a + 2] + p[b + 2] + p[c + 2]) / 3;
+    if ((x - centre[0]) ** 2 + (y - centre[1]) ** 2 + (z - centre[2]) ** 2 > r2) continue;
+    const before = perTriangle[t];
+    if (mode === 'remove') perTriangle[t] = -1;
+    else if (mode === 'add') perTriangle[t] = before >= 0 ? before : region ?? regionOf(x, y, z);
+    else if (before >= 0 && region !== undefined) perTriangle[t] = region;
+    if (perTriangle[t] !== before) changed++;
+  }
+  return changed;
+}
