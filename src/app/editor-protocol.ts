@@ -63,6 +63,8 @@ export interface HairMessage {
   offsets: Uint32Array;
   keyPoints: Float32Array;
   keyOffsets: Uint32Array;
+  /** Strands of wisp w: wispOffsets[w] .. wispOffsets[w + 1] - 1. */
+  wispOffsets: Uint32Array;
   /** Per strand, bits: 1 selected, 2 locked, 4 hidden (another region is isolated). */
   flags: Uint8Array;
   params: ModelParams;

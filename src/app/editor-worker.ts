@@ -121,16 +121,16 @@ function sendHair(cause: string, ms: number, whole = true): void {
   if (!session) return;
   const s = session, model = s.model;
   const points = model.strands.positions().slice(), offsets = model.strands.offsets().slice();
-  const keyPoints = model.keys.positions().slice(), keyOffsets = model.keys.offsets().slice();
+  const keyPoints = model.keys.positions().slice(), keyOffsets = model.keys.offsets().slice(), wispOffsets = model.wispOffsets.slice();
   const flags = strandFlags(s);
   const undoable = s.history.undoCount;
   const done = s.operations.map(operationLabel);
   scope.postMessage({
-    type: 'hair', points, offsets, keyPoints, keyOffsets, flags, params: { ...s.params },
+    type: 'hair', points, offsets, keyPoints, keyOffsets, wispOffsets, flags, params: { ...s.params },
     history: { done, undone: s.history.redoOperations().map(operationLabel), fixed: done.length - undoable },
     ...(whole ? { document: writeStyleDocument(s.document()) } : {}),
     cause, ms,
-  }, [points.buffer, offsets.buffer, keyPoints.buffer, keyOffsets.buffer, flags.buffer]);
+  }, [points.buffer, offsets.buffer, keyPoints.buffer, keyOffsets.buffer, wispOffsets.buffer, flags.buffer]);
 }
 
 function requirePrepared(): PreparedHead {

@@ -321,6 +321,7 @@ const actions = {
   rendered: () => setShading(viewport.shading === 'quick'),
   keys: () => setKeyHairs(!viewport.keyHairsVisible),
   hair: () => setHairVisible(!viewport.hairVisible),
+  wisps: () => { viewport.setWispColours(!viewport.wispColours); menuItem('wisps').checked = viewport.wispColours; },
   front: () => viewFrom(0, 0, 1), back: () => viewFrom(0, 0, -1), side: () => viewFrom(1, 0, 0), top: () => viewFrom(0, 1, 0.001),
   home: () => { viewport.camera.position.set(42, 10, 78); viewport.controls.target.set(0, -3, 0); viewport.controls.update(); },
 };
@@ -335,6 +336,7 @@ $('redo').addEventListener('click', actions.redo);
 $('render-open').addEventListener('click', actions.render);
 
 function menuItem(value: string): SlMenuItem { return document.querySelector(`#view-menu sl-menu-item[value="${value}"]`) as SlMenuItem; }
+viewport.onShading = (s) => { menuItem('rendered').checked = s === 'rendered'; };
 function setShading(rendered: boolean): void { viewport.setShading(rendered ? 'rendered' : 'quick'); menuItem('rendered').checked = rendered; }
 function setKeyHairs(v: boolean): void { viewport.setKeyHairsVisible(v); menuItem('keys').checked = v; }
 function setHairVisible(v: boolean): void { viewport.setHairVisible(v); menuItem('hair').checked = v; }

@@ -6,7 +6,7 @@
  */
 import type { SlColorPicker } from '@shoelace-style/shoelace';
 import { PARAM_RANGES, type ModelParams } from '../core/params.ts';
-import type { Rgb } from '../render/render-settings.ts';
+import { hexFromRgb, rgbFromHex, type Rgb } from '../render/render-settings.ts';
 import { numberField } from './param-field.ts';
 import { coalesced, el } from './ui-kit.ts';
 
@@ -44,8 +44,8 @@ export function createParamPanel(root: HTMLElement, params: ModelParams, onChang
       root.append(f);
     }
     const picker = (id: string, label: string, which: keyof HairColour) => {
-      const p = el('sl-color-picker', { id, label, size: 'small', hoist: true, value: toHex(colour[which]), title: `${label} of the hair` }) as SlColorPicker;
-      p.addEventListener('sl-change', () => { colour[which] = fromHex(p.value); onColour({ ...colour }); });
+      const p = el('sl-color-picker', { id, label, size: 'small', hoist: true, value: hexFromRgb(colour[which]), title: `${label} of the hair` }) as SlColorPicker;
+      p.addEventListener('sl-change', () => { colour[which] = rgbFromHex(p.value.slice(0, 7)) ?? colour[which]; onColour({ ...colour }); });
       return el('div', { class: 'colour' }, p, el('span', {}, label));
     };
     root.append(el('div', { class: 'colours' }, picker('hair-base', 'Root colour', 'base'), picker('hair-tip', 'Tip colour', 'tip')));
@@ -58,14 +58,4 @@ export function createParamPanel(root: HTMLElement, params: ModelParams, onChang
       build();
     },
   };
-}
-
-/** Render colours are linear light; the picker shows display (sRGB) colours. */
-function toHex(c: Rgb): string {
-  return '#' + c.map((v) => Math.round(Math.min(1, Math.max(0, v)) ** (1 / 2.2) * 255).toString(16).padStart(2, '0')).join('');
-}
-
-function fromHex(hex: string): Rgb {
-  const n = parseInt(hex.replace('#', '').slice(0, 6), 16);
-  return [(n >> 16) & 255, (n >> 8) & 255, n & 255].map((v) => (v / 255) ** 2.2) as Rgb;
 }

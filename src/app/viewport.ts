@@ -12,7 +12,7 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { acceleratedRaycast, computeBoundsTree } from 'three-mesh-bvh';
-import { createHairLines, createHairMaterial, LOD_STRIDES, moveHairGeometry, setStrandFlags } from '../render/hair-lines.ts';
+import { createHairLines, createHairMaterial, LOD_STRIDES, moveHairGeometry, setStrandFlags, setWispTints } from '../render/hair-lines.ts';
 import { createHeadObject } from '../render/head-view.ts';
 import { HairRenderer } from '../render/hair-renderer.ts';
 import { INTERACTIVE, resolveRenderSettings, type RenderSettings } from '../render/render-settings.ts';
@@ -35,6 +35,8 @@ export const REGION_COLOURS = [0xe6194b, 0xf58231, 0xffe119, 0xbfef45, 0x3cb44b,
 
 /** A full frame slower than this is replaced by fewer strands while the view moves. */
 const FLUID_MS = 50;
+/** A full quick frame this fast means a real GPU: the view then shows the rendered shading by default. */
+const AUTO_RENDERED_MS = 12;
 /** The view rests this long after the last change before a full frame is drawn. */
 const REST_MS = 300;
 /** How close to the view ray a key-hair node must pass to be picked, cm. */
@@ -70,6 +72,10 @@ export class Viewport {
   hairFrames = 0;
   frameMs = 0;
   shading: Shading = 'quick';
+  /** Until the user picks a shading, 'rendered' is chosen where the GPU draws every strand fast (see AUTO_RENDERED_MS). */
+  autoShading = true;
+  /** Told when the view picks its shading by itself. */
+  onShading: ((s: Shading) => void) | null = null;
   hairVisible = true;
   keyHairsVisible = false;
   settings: RenderSettings = INTERACTIVE;
@@ -131,6 +137,7 @@ export class Viewport {
       this.scene.add(this.hair);
       this.offsets = msg.offsets;
       setStrandFlags(this.hair.geometry, msg.offsets, msg.flags);
+      setWispTints(this.hair.geometry, msg.offsets, msg.wispOffsets);
     }
     this.setKeyHairs(msg.keyPoints, msg.keyOffsets);
     // The rendered shading draws from positions it keeps: give it its own copy.
@@ -200,7 +207,17 @@ export class Viewport {
     this.invalidate();
   }
 
+  /** Each wisp in its own colour (quick shading). */
+  setWispColours(v: boolean): void {
+    this.hairMaterial.uniforms.showWisps.value = v ? 1 : 0;
+    this.invalidate();
+  }
+
+  get wispColours(): boolean { return this.hairMaterial.uniforms.showWisps.value === 1; }
+
+  /** The user's choice: no longer picked by the GPU's speed. */
   setShading(s: Shading): void {
+    this.autoShading = false;
     this.shading = s;
     this.invalidate();
   }
@@ -296,6 +313,11 @@ export class Viewport {
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
       this.fullMs = performance.now() - t;
       this.adaptLod();
+      if (this.autoShading && this.shading === 'quick' && this.fullMs < AUTO_RENDERED_MS) {
+        this.shading = 'rendered';
+        this.onShading?.('rendered');
+        this.invalidate();
+      }
     }
     this.frameMs = performance.now() - t;
     this.reduced = reduce;

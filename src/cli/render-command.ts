@@ -8,17 +8,23 @@ import { readFile, writeFile } from 'node:fs/promises';
 import { parseArgs } from 'node:util';
 import { PNG } from 'pngjs';
 import { UsageError } from './usage-error.ts';
-import { LIGHT_PRESETS } from '../render/render-settings.ts';
+import { FINAL, LIGHT_PRESETS, rgbFromHex, type RenderSettings, type Rgb } from '../render/render-settings.ts';
+import type { Vec3 } from '../core/growth-direction.ts';
 import { StyleError } from '../style/read-style.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';
 import type { RenderRequest } from '../render/render-request.ts';
 
-export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--size N] [--filter 1|2|4] [--hairs N] [--lights PRESET] [--json]
+export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--size N] [--filter 1|2|4] [--hairs N] [--lights PRESET]
+       [--hair-color HEX] [--tip-color HEX] [--specular HEX] [--background HEX] [--camera X,Y,Z] [--target X,Y,Z] [--fov DEG] [--json]
   -o, --out FILE    the PNG to write
   --size N          width and height in pixels (default 512)
   --filter F        supersampling: the hair is drawn at F x the size (1, 2 or 4; default 4)
   --hairs N         number of strands (default: the style's or the default density)
   --lights PRESET   ${Object.keys(LIGHT_PRESETS).join(', ')} (default studio)
+  --hair-color HEX  hair colour at the root, #rrggbb (display colour); --tip-color at the tip
+  --specular HEX    colour of the highlight; --background HEX the backdrop
+  --camera X,Y,Z    camera position, head frame in cm (default ${FINAL.camera.position.join(',')}); --target X,Y,Z where it looks
+  --fov DEG         vertical field of view (default ${FINAL.camera.fov})
   --json            print one JSON object at the end
   Chromium: CHROMIUM_PATH, or /usr/bin/chromium; WebGL2 runs on the CPU unless COIF_GPU=1`;
 
@@ -30,6 +36,37 @@ function integer(v: string | undefined, name: string, min: number, max: number, 
   return n;
 }
 
+function colour(v: string | undefined, name: string): Rgb | undefined {
+  if (v === undefined) return undefined;
+  const c = rgbFromHex(v);
+  if (!c) throw new UsageError(`--${name} must be a colour written #rrggbb (got "${v}")`);
+  return c;
+}
+
+function point(v: string | undefined, name: string): Vec3 | undefined {
+  if (v === undefined) return undefined;
+  const n = v.split(',').map(Number);
+  if (n.length !== 3 || !n.every(Number.isFinite)) throw new UsageError(`--${name} must be three numbers X,Y,Z in cm (got "${v}")`);
+  return n as Vec3;
+}
+
+/** The colours and camera given on the command line, as render settings. */
+function lookSettings(values: Record<string, string | boolean | undefined>): Partial<RenderSettings> {
+  const str = (k: string) => values[k] as string | undefined;
+  const out: Partial<RenderSettings> = {};
+  const set = <K extends keyof RenderSettings>(k: K, v: RenderSettings[K] | undefined) => { if (v !== undefined) out[k] = v; };
+  set('hairBase', colour(str('hair-color'), 'hair-color'));
+  set('hairTip', colour(str('tip-color'), 'tip-color') ?? out.hairBase);
+  set('specular', colour(str('specular'), 'specular'));
+  // The background is given to the renderer as a display colour, not as light.
+  set('background', colour(str('background'), 'background')?.map((v) => v ** (1 / 2.2)) as Rgb | undefined);
+  const position = point(str('camera'), 'camera'), target = point(str('target'), 'target');
+  const fov = str('fov') === undefined ? undefined : Number(str('fov'));
+  if (fov !== undefined && !(fov >= 1 && fov <= 170)) throw new UsageError(`--fov must be a number of degrees between 1 and 170 (got "${str('fov')}")`);
+  if (position || target || fov !== undefined) out.camera = { ...FINAL.camera, ...(position ? { position } : {}), ...(target ? { target } : {}), ...(fov !== undefined ? { fov } : {}) };
+  return out;
+}
+
 export async function renderCommand(argv: string[], print: (line: string) => void, progress: (line: string) => void): Promise<void> {
   let values, positionals;
   try {
@@ -38,6 +75,8 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
       options: {
         out: { type: 'string', short: 'o' }, size: { type: 'string' }, filter: { type: 'string' }, hairs: { type: 'string' },
         lights: { type: 'string' }, json: { type: 'boolean' }, help: { type: 'boolean', short: 'h' },
+        'hair-color': { type: 'string' }, 'tip-color': { type: 'string' }, specular: { type: 'string' }, background: { type: 'string' },
+        camera: { type: 'string' }, target: { type: 'string' }, fov: { type: 'string' },
       },
       strict: true, allowPositionals: true,
     }));
@@ -52,6 +91,7 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
   if (filter === 3) throw new UsageError('--filter must be 1, 2 or 4 (got "3")');
   const hairs = values.hairs === undefined ? undefined : integer(values.hairs, 'hairs', 1, 2_000_000, 0);
   if (values.lights !== undefined && !(values.lights in LIGHT_PRESETS)) throw new UsageError(`--lights must be one of ${Object.keys(LIGHT_PRESETS).join(', ')} (got "${values.lights}")`);
+  const look = lookSettings(values);
   const styleFile = positionals[0];
   const style = styleFile ? { name: styleFile, text: await readFile(styleFile, 'utf8').catch((e: NodeJS.ErrnoException) => { throw new StyleError('', `${styleFile}: ${e.code === 'ENOENT' ? 'file not found' : e.message}`); }) } : undefined;
 
@@ -62,7 +102,7 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
   const host = await openRenderPage(chromium);
   try {
     progress(`growing ${style ? `the hair of ${styleFile}` : 'the default hair'} and rendering ${size}×${size} with a ${filter}×${filter} filter…`);
-    const request: RenderRequest = { preset: 'final', lights: values.lights, hairs, style, settings: { width: size, height: size, filter: filter as 1 | 2 | 4 } };
+    const request: RenderRequest = { preset: 'final', lights: values.lights, hairs, style, settings: { ...look, width: size, height: size, filter: filter as 1 | 2 | 4 } };
     const result = await host.render(request);
     const png = new PNG({ width: result.width, height: result.height });
     png.data = Buffer.from(result.pixels, 'base64');

@@ -18,8 +18,10 @@ const vertexShader = /* glsl */ `
   attribute vec3 tangent;
   attribute float along;
   attribute float flag;
+  attribute float tint;
   varying vec3 vTangent;
   varying float vFlag;
+  varying float vTint;
   varying vec3 vView;
   varying float vAlong;
   void main() {
@@ -28,6 +30,7 @@ const vertexShader = /* glsl */ `
     vView = -viewPos.xyz;
     vAlong = along;
     vFlag = flag;
+    vTint = tint;
     gl_Position = projectionMatrix * viewPos;
   }
 `;
@@ -39,8 +42,10 @@ const fragmentShader = /* glsl */ `
   uniform float specular;
   uniform float shininess;
   uniform float showSelection;
+  uniform float showWisps;
   varying vec3 vTangent;
   varying float vFlag;
+  varying float vTint;
   varying vec3 vView;
   varying float vAlong;
   float kajiyaKay(vec3 T, vec3 L, vec3 E, out float spec) {
@@ -58,10 +63,15 @@ const fragmentShader = /* glsl */ `
     // Roots sit in the shade of the hair above them.
     float depth = mix(0.45, 1.0, smoothstep(0.0, 0.35, vAlong));
     vec3 c = color * (0.25 + 0.75 * d1 + 0.3 * d2) * depth + vec3(specular * (s1 + 0.3 * s2)) * depth;
+    // Each wisp in its own hue, shaded as the hair is.
+    vec3 hue = clamp(abs(mod(vTint * 6.0 + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0);
+    c = mix(c, hue * (0.3 + 0.7 * d1) * depth + vec3(specular * s1) * depth, showWisps);
     // flag bits: 1 selected, 2 locked, 4 hidden (another region is isolated).
-    if (vFlag > 3.5) discard;
-    float selected = showSelection * mod(vFlag, 2.0), locked = step(1.5, vFlag);
-    c = mix(c, vec3(0.33, 0.38, 0.46) * (0.5 + d1), 0.7 * locked);
+    // Rounded first: an interpolated 2.0 may arrive as 1.9999.
+    float f = floor(vFlag + 0.5);
+    if (f > 3.5) discard;
+    float selected = showSelection * mod(f, 2.0), locked = step(1.5, f);
+    c = mix(c, c * vec3(0.7, 0.85, 1.3) + vec3(0.03, 0.05, 0.1), locked);
     c = mix(c, vec3(1.0, 0.62, 0.25) * (0.35 + 0.65 * d1), 0.55 * selected);
     gl_FragColor = vec4(c, 1.0);
   }
@@ -153,14 +163,29 @@ export function createHairMaterial(look: HairLook = DEFAULT_LOOK): ShaderMateria
       specular: { value: look.specular },
       shininess: { value: look.shininess },
       showSelection: { value: 1 },
+      showWisps: { value: 0 },
     },
   });
+}
+
+/** One hue per wisp (strands wispOffsets[w] .. wispOffsets[w + 1] - 1), from a hash of w so neighbours differ. */
+export function setWispTints(g: BufferGeometry, offsets: Uint32Array, wispOffsets: Uint32Array): void {
+  const n = offsets[offsets.length - 1];
+  let attr = g.getAttribute('tint') as BufferAttribute | undefined;
+  if (!attr || attr.count !== n) { attr = new BufferAttribute(new Float32Array(n), 1); g.setAttribute('tint', attr); }
+  const out = attr.array as Float32Array;
+  for (let w = 0; w + 1 < wispOffsets.length; w++) {
+    const tint = (Math.imul(w + 1, 2654435761) >>> 0) / 4294967296;
+    out.fill(tint, offsets[wispOffsets[w]], offsets[wispOffsets[w + 1]]);
+  }
+  attr.needsUpdate = true;
 }
 
 /** A drawable for strands; dispose its geometry when replacing it. */
 export function createHairLines(points: Float32Array, offsets: Uint32Array, material: ShaderMaterial): LineSegments {
   const g = buildHairGeometry(points, offsets);
   setStrandFlags(g, offsets, new Uint8Array(offsets.length - 1));
+  setWispTints(g, offsets, Uint32Array.of(0, offsets.length - 1));
   const lines = new LineSegments(g, material);
   lines.frustumCulled = false;
   return lines;

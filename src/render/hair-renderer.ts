@@ -299,6 +299,8 @@ function shadedMaterial(lit: Lit, s: RenderSettings, what: 'head' | 'hair'): Sha
   const u = material.uniforms;
   u.hairBase.value.set(...s.hairBase); u.hairTip.value.set(...s.hairTip); u.specularColor.value.set(...s.specular);
   u.shininess.value = s.shininess; u.reflectance.value = s.reflect; u.transmittance.value = s.transmit; u.tipWidth.value = s.tipWidth;
+  // A line is one pixel of the supersampled image: it keeps the share of its fragments that makes the strand strandWidth output pixels wide.
+  u.coverage.value = Math.min(1, s.strandWidth * s.filter);
   lit.forEach(({ light, maps }, i) => {
     u[`lightDir${i}`].value.set(...light.direction).normalize();
     u[`lightColor${i}`].value.set(...light.color).multiplyScalar(light.intensity);
@@ -310,7 +312,7 @@ function shadedMaterial(lit: Lit, s: RenderSettings, what: 'head' | 'hair'): Sha
 function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
   const uniforms: Record<string, { value: unknown }> = {
     hairBase: { value: new Vector3() }, hairTip: { value: new Vector3() }, specularColor: { value: new Vector3() },
-    shininess: { value: 1 }, reflectance: { value: 1 }, transmittance: { value: 0 }, tipWidth: { value: 1 },
+    shininess: { value: 1 }, reflectance: { value: 1 }, transmittance: { value: 0 }, tipWidth: { value: 1 }, coverage: { value: 1 },
   };
   const chunks: string[] = [];
   const terms: string[] = [];
@@ -371,7 +373,7 @@ function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
       }`,
     fragmentShader: /* glsl */ `
       in vec3 vColor; in float vAlong; in float vSeed; out vec4 color;
-      uniform float tipWidth;
+      uniform float tipWidth, coverage;
       // An integer hash (Jarzynski and Olano's pcg3d): exact on every GPU, unlike sin() of large pixel coordinates.
       uvec3 pcg3d(uvec3 v) {
         v = v * 1664525u + 1013904223u;
@@ -381,8 +383,8 @@ function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
         return v;
       }
       void main() {
-        // Thinner toward the tip: a stable share of the strand's pixels is left out.
-        float width = mix(1.0, tipWidth, vAlong);
+        // Thinner than a pixel, and thinner toward the tip: a stable share of the strand's pixels is left out.
+        float width = coverage * mix(1.0, tipWidth, vAlong);
         if (float(pcg3d(uvec3(uvec2(gl_FragCoord.xy), floatBitsToUint(vSeed))).x) / 4294967296.0 > width) discard;
         color = vec4(max(vColor, vec3(0.0)), 1.0);
       }`,

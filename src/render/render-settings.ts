@@ -34,6 +34,12 @@ export interface RenderSettings {
   shadowSize: number;
   /** Strand width at the tip as a share of the root (hair thins toward the tip). */
   tipWidth: number;
+  /**
+   * Strand width at the root in output pixels, the same whatever the filter: a
+   * strand covers this share of the pixels it crosses (lines are one pixel wide
+   * at filter x the size, so beyond 1 / filter a strand is as wide as a line can be).
+   */
+  strandWidth: number;
   /** Points per segment when strands are drawn as Cardinal splines (1: straight segments). */
   subdivisions: number;
   /** Share of the strands drawn, (0, 1]: the viewport draws fewer while the view moves. */
@@ -60,17 +66,32 @@ export const LIGHT_PRESETS: Record<string, RenderLight[]> = {
   key: [{ direction: [-0.5, 0.8, 0.6], color: [1, 1, 1], intensity: 1.3, shadows: true }],
 };
 
-const BASE: Omit<RenderSettings, 'width' | 'height' | 'filter' | 'subdivisions' | 'shadowSize' | 'detail'> = {
+const BASE: Omit<RenderSettings, 'width' | 'height' | 'filter' | 'subdivisions' | 'shadowSize' | 'detail' | 'strandWidth'> = {
   hairBase: [0.045, 0.024, 0.012], hairTip: [0.1, 0.06, 0.032], specular: [0.35, 0.32, 0.3], shininess: 60,
   reflect: 1, transmit: 0.8, strandOpacity: 0.25, tipWidth: 0.35, shadows: true,
   lights: LIGHT_PRESETS.studio, background: [0.16, 0.17, 0.2],
   camera: { position: [42, 4, 78], target: [0, -3, 0], fov: 35 },
 };
 
-/** The viewport: no supersampling, straight segments, a quarter of the strands, small maps. */
-export const INTERACTIVE: RenderSettings = { ...BASE, width: 1280, height: 720, filter: 1, subdivisions: 1, shadowSize: 512, detail: 0.25 };
-/** Final images: 4x4 supersampling, spline strands, every strand, large maps. */
-export const FINAL: RenderSettings = { ...BASE, width: 512, height: 512, filter: 4, subdivisions: 2, shadowSize: 1024, detail: 1 };
+/** The viewport: no supersampling, straight segments, a quarter of the strands (a pixel wide each), small maps. */
+export const INTERACTIVE: RenderSettings = { ...BASE, width: 1280, height: 720, filter: 1, subdivisions: 1, shadowSize: 512, detail: 0.25, strandWidth: 1 };
+/** Final images: 4x4 supersampling, spline strands, every strand (a quarter pixel wide), large maps. */
+export const FINAL: RenderSettings = { ...BASE, width: 512, height: 512, filter: 4, subdivisions: 2, shadowSize: 1024, detail: 1, strandWidth: 0.25 };
+
+/**
+ * Colours are linear light here; people pick display (sRGB) colours, written
+ * #rrggbb. These convert with the display's gamma of 2.2.
+ */
+export function rgbFromHex(hex: string): Rgb | null {
+  const m = /^#?([0-9a-f]{6})$/i.exec(hex.trim());
+  if (!m) return null;
+  const n = parseInt(m[1], 16);
+  return [(n >> 16) & 255, (n >> 8) & 255, n & 255].map((v) => (v / 255) ** 2.2) as Rgb;
+}
+
+export function hexFromRgb(c: Rgb): string {
+  return '#' + c.map((v) => Math.round(Math.min(1, Math.max(0, v)) ** (1 / 2.2) * 255).toString(16).padStart(2, '0')).join('');
+}
 
 export class RenderSettingsError extends Error {
   constructor(readonly field: string, reason: string) {
@@ -104,6 +125,7 @@ export function resolveRenderSettings(input: Partial<RenderSettings>, base: Rend
   num(s.strandOpacity, 'strandOpacity', 0, 1);
   num(s.shadowSize, 'shadowSize', 64, 8192, true);
   num(s.tipWidth, 'tipWidth', 0.05, 1);
+  num(s.strandWidth, 'strandWidth', 0.01, 1);
   num(s.subdivisions, 'subdivisions', 1, 8, true);
   num(s.detail, 'detail', 0.01, 1);
   if (!Array.isArray(s.lights) || s.lights.length < 1 || s.lights.length > 4) throw new RenderSettingsError('lights', `must hold 1 to 4 lights (got ${Array.isArray(s.lights) ? s.lights.length : JSON.stringify(s.lights)})`);

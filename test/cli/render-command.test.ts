@@ -24,7 +24,23 @@ describe('coif render', () => {
     expect(other).toBeGreaterThan(96 * 96 * 0.1);
   });
 
+  it('takes the hair colour, background and camera from the command line', async () => {
+    const dark = join(dir, 'dark.png'), blonde = join(dir, 'blonde.png');
+    const common = ['--size', '64', '--filter', '1', '--hairs', '6000', '--background', '#204060', '--camera', '0,4,90', '--target', '0,2,0'];
+    await coif('render', '-o', dark, ...common, '--hair-color', '#201008');
+    await coif('render', '-o', blonde, ...common, '--hair-color', '#e0c080', '--tip-color', '#f0d8a0');
+    const a = PNG.sync.read(readFileSync(dark)), b = PNG.sync.read(readFileSync(blonde));
+    // The backdrop is the colour asked for, exactly as a display colour.
+    for (const [v, want] of [[b.data[0], 0x20], [b.data[1], 0x40], [b.data[2], 0x60]]) expect(Math.abs(v - want)).toBeLessThanOrEqual(1);
+    // Seen from the front, the top of the head is hair: brighter for blonde hair.
+    const brightness = (p: PNG) => { let s = 0; for (let y = 22; y < 27; y++) for (let x = 26; x < 38; x++) { const i = (y * 64 + x) * 4; s += p.data[i] + p.data[i + 1] + p.data[i + 2]; } return s; };
+    expect(brightness(b)).toBeGreaterThan(brightness(a) * 1.5);
+  });
+
   it('refuses bad options and missing files with clear messages', async () => {
+    expect((await fails('render', '-o', 'x.png', '--hair-color', 'brown')).stderr).toMatch(/--hair-color must be a colour written #rrggbb \(got "brown"\)/);
+    expect((await fails('render', '-o', 'x.png', '--camera', '1,2')).stderr).toMatch(/--camera must be three numbers X,Y,Z in cm \(got "1,2"\)/);
+    expect((await fails('render', '-o', 'x.png', '--fov', '0')).stderr).toMatch(/--fov must be a number of degrees between 1 and 170/);
     expect((await fails('render', '--size', '96')).stderr).toMatch(/give the PNG to write with -o/);
     expect((await fails('render', '-o', 'x.png', '--size', 'big')).stderr).toMatch(/--size must be an integer between 16 and 4096 \(got "big"\)/);
     expect((await fails('render', '-o', 'x.png', '--filter', '3')).stderr).toMatch(/--filter must be 1, 2 or 4/);

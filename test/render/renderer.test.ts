@@ -93,14 +93,21 @@ describe('the renderer', () => {
   });
 
   it('supersampling 4x4 has less edge aliasing than 1x1, against a finely sampled reference', async () => {
-    const small = { hairs: 20_000, settings: { width: 96, height: 96, camera: { position: [30, 0, 55], target: [0, -2, 0], fov: 35 } } };
+    // Strands 1/16 of a pixel of the 96-pixel image wide in all three (one line of the reference's 1536² hair image),
+    // so that they differ in sampling only.
+    const small = { hairs: 20_000, settings: { width: 96, height: 96, strandWidth: 1 / 16, camera: { position: [30, 0, 55], target: [0, -2, 0], fov: 35 } } };
     const one = await render(page, 'filter-1', { ...small, settings: { ...small.settings, filter: 1 } });
     const four = await render(page, 'filter-4', { ...small, settings: { ...small.settings, filter: 4 } });
     // The reference: 4x the size at 4x4, averaged down by 4 (16 x 16 samples a pixel).
-    const big = await render(page, 'filter-ref', { ...small, settings: { ...small.settings, width: 384, height: 384, filter: 4 } });
+    const big = await render(page, 'filter-ref', { ...small, settings: { ...small.settings, width: 384, height: 384, filter: 4, strandWidth: 1 / 4 } });
     const ref = new Float64Array(96 * 96);
     for (let y = 0; y < 384; y++) for (let x = 0; x < 384; x++) ref[(y >> 2) * 96 + (x >> 2)] += luma(big, y * 384 + x) / 16;
-    const error = (im: Image) => { let e = 0; for (let i = 0; i < 96 * 96; i++) e += Math.abs(luma(im, i) - ref[i]); return e / (96 * 96); };
+    // Hair over the backdrop only: the head is drawn at output size at every filter, so its own edge is the same in all.
+    const bald = await render(page, 'filter-bald', { ...small, settings: { ...small.settings, filter: 1 }, bald: true });
+    const clear = (i: number) => [-97, -96, -95, -1, 0, 1, 95, 96, 97].every((d) => i + d >= 0 && i + d < 96 * 96 && isBackground(bald, i + d));
+    const pixels = [...Array(96 * 96).keys()].filter((i) => clear(i) && Math.abs(ref[i] - luma(bald, i)) > 2);
+    expect(pixels.length).toBeGreaterThan(300);
+    const error = (im: Image) => pixels.reduce((e, i) => e + Math.abs(luma(im, i) - ref[i]), 0) / pixels.length;
     expect(error(four)).toBeLessThan(0.75 * error(one));
   });
 });
