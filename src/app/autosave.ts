@@ -1,39 +1,50 @@
 /**
- * The work in progress, kept in the browser's IndexedDB after every operation:
- * the style document and, for a loaded head, the head file itself, so a reload
- * or a crash restores the work.
+ * The work in progress, kept in the browser's IndexedDB: the style document
+ * after every operation and, for a loaded head, the head file itself (written
+ * once per head, not per operation), so a reload or a crash restores the work.
  */
 import { createStore, del, get, set } from 'idb-keyval';
+
+export interface HeadFile { name: string; bytes: ArrayBuffer }
 
 export interface SavedWork {
   style: string;
   /** The head file, absent for the mannequin. */
-  head?: { name: string; bytes: ArrayBuffer };
+  head?: HeadFile;
   savedAt: number;
   operations: number;
 }
 
+interface SavedStyle { style: string; head?: string; savedAt: number; operations: number }
+
 const store = createStore('coif', 'autosave');
-const KEY = 'work';
 
 export async function loadWork(): Promise<SavedWork | undefined> {
   try {
-    const w = await get<SavedWork>(KEY, store);
-    return w && typeof w.style === 'string' ? w : undefined;
+    const w = await get<SavedStyle>('style', store);
+    if (!w || typeof w.style !== 'string') return undefined;
+    const head = w.head === undefined ? undefined : await get<HeadFile>('head', store);
+    // A style made on a head whose file is gone cannot be restored on it: the replay says so.
+    return { style: w.style, savedAt: w.savedAt, operations: w.operations, ...(head && head.name === w.head ? { head } : w.head ? { head: { name: w.head, bytes: new ArrayBuffer(0) } } : {}) };
   } catch {
     // Storage refused (private mode, quota): the app still works, without autosave.
     return undefined;
   }
 }
 
-/** Saves in order: a slow write is overtaken by no later one. */
+/** Writes in order: a slow write is overtaken by no later one. */
 let chain: Promise<unknown> = Promise.resolve();
-export function saveWork(w: SavedWork): Promise<void> {
-  const next = chain.then(() => set(KEY, w, store));
+function inOrder(write: () => Promise<void>): Promise<void> {
+  const next = chain.then(write);
   chain = next.catch(() => undefined);
   return next;
 }
 
-export function forgetWork(): Promise<void> {
-  return del(KEY, store);
+export function autosaveStyle(style: string, operations: number, head: string | undefined): Promise<void> {
+  return inOrder(() => set('style', { style, head, savedAt: Date.now(), operations } satisfies SavedStyle, store));
+}
+
+/** The head the style is made on (undefined: the mannequin). */
+export function autosaveHead(head: HeadFile | undefined): Promise<void> {
+  return inOrder(() => (head ? set('head', head, store) : del('head', store)));
 }

@@ -9,7 +9,7 @@ import { createMannequin } from '../core/mannequin.ts';
 import { measureLandmarks } from '../core/head-frame.ts';
 import { hairAreaCm2 } from '../core/hair-area.ts';
 import { prepareHead, type PreparedHead } from '../core/hair-model.ts';
-import { resolveParams, type ModelParams } from '../core/params.ts';
+import { DEFAULT_PARAMS, resolveParams, type ModelParams } from '../core/params.ts';
 import { HeadFileError, parseHeadFile } from '../io/head-file.ts';
 import { parseStyleDocument } from '../style/read-style.ts';
 import { headReference, writeStyleDocument } from '../style/style-document.ts';
@@ -33,12 +33,23 @@ let selection: SelectionSpec | undefined;
 let isolate: RegionName | null = null;
 /** A stroke's samples are answered once the samples queued behind them are applied. */
 let pendingSend: ReturnType<typeof setTimeout> | null = null;
+/** Settles when that answer is sent: the samples count as done then. */
+let sampleSent: Promise<void> | null = null;
+let sampleSettle: (() => void) | null = null;
+
+function settleSamples(): void {
+  sampleSettle?.();
+  sampleSettle = null;
+  sampleSent = null;
+}
 /** Time spent applying the stroke's samples, and how many. */
 let strokeMs = 0, strokeSamples = 0;
 
 /** The scalp being edited, per head triangle (see paintScalp); null until the first dab after a new session. */
 let draftArea: Int8Array | null = null;
 let draftGrowth: GrowthDirections | null = null;
+/** The requests, one after another (see onmessage). */
+let queue = Promise.resolve();
 /** Settles once the scheduled regrowth from the edited scalp is done (requests are answered after it). */
 let scalpRegrown: Promise<void> | null = null;
 
@@ -51,28 +62,49 @@ function sendScalp(s: StyleSession): void {
 /** A new session: its scalp is what the next edit starts from. */
 function setSession(next: { prepared: PreparedHead; session: StyleSession }): void {
   endStroke(false);
+  // A regrowth still waiting was for the session being replaced.
+  if (scalpTimer) { clearTimeout(scalpTimer); scalpTimer = null; scalpSettle?.(); scalpSettle = null; scalpRegrown = null; }
   ({ prepared, session } = next);
   draftArea = null;
   draftGrowth = null;
   sendScalp(next.session);
 }
 
-/** Regrows from the edited scalp once the dabs queued behind this one are painted too. */
+/** A regrowth from the edited scalp, waiting for the dabs queued behind the one that asked for it. */
+let scalpTimer: ReturnType<typeof setTimeout> | null = null;
+let scalpSettle: (() => void) | null = null;
+
 function regrowScalpSoon(): void {
-  scalpRegrown ??= new Promise<void>((resolve) => setTimeout(() => {
+  if (scalpTimer) return;
+  scalpRegrown = new Promise<void>((resolve) => { scalpSettle = resolve; });
+  scalpTimer = setTimeout(() => queue = queue.then(flushScalp), 0);
+}
+
+/**
+ * Runs the pending regrowth now. Every request that reads or replaces the
+ * session calls it first, so none can come between a dab and its regrowth.
+ */
+function flushScalp(): void {
+  if (!scalpTimer) return;
+  clearTimeout(scalpTimer);
+  scalpTimer = null;
+  try {
+    const s = requireSession(), t = performance.now();
+    const area = hairAreaOf(draftArea ?? regionPerTriangle(s.prepared.head, s.prepared.hairArea));
+    if (!area.triangles.length) throw new Error('the hair area is empty: paint some scalp in');
+    session = s.withScalp({ area: { triangles: Array.from(area.triangles), regions: Array.from(area.regions) }, growth: draftGrowth ?? s.prepared.directions });
+    sendHair('scalp', performance.now() - t);
+  } catch (err) {
+    // The session keeps the scalp it had; the overlay goes back to it.
+    draftArea = null;
+    draftGrowth = null;
+    if (session) sendScalp(session);
+    scope.postMessage({ type: 'error', during: 'scalpPaint', message: (err as Error).message });
+  } finally {
+    scalpSettle?.();
+    scalpSettle = null;
     scalpRegrown = null;
-    try {
-      const s = requireSession(), t = performance.now();
-      const area = hairAreaOf(draftArea ?? regionPerTriangle(s.prepared.head, s.prepared.hairArea));
-      if (!area.triangles.length) throw new Error('the hair area is empty: paint some scalp in');
-      session = s.withScalp({ area: { triangles: Array.from(area.triangles), regions: Array.from(area.regions) }, growth: draftGrowth ?? s.prepared.directions });
-      sendHair('scalp', performance.now() - t);
-    } catch (err) {
-      scope.postMessage({ type: 'error', during: 'scalpPaint', message: (err as Error).message });
-    } finally {
-      resolve();
-    }
-  }, 0));
+  }
 }
 
 function sendHead(p: PreparedHead): void {
@@ -144,7 +176,7 @@ function requireSession(): StyleSession {
 }
 
 function endStroke(commit: boolean): void {
-  if (pendingSend) { clearTimeout(pendingSend); pendingSend = null; }
+  if (pendingSend) { clearTimeout(pendingSend); pendingSend = null; settleSamples(); }
   const live = stroke;
   stroke = null;
   if (!live) return;
@@ -153,6 +185,7 @@ function endStroke(commit: boolean): void {
 }
 
 async function handle(msg: ToWorker): Promise<void> {
+  if (msg.type !== 'scalpPaint' && msg.type !== 'scalpGrowth' && msg.type !== 'select') flushScalp();
   const t = performance.now();
   switch (msg.type) {
     case 'init': {
@@ -185,7 +218,7 @@ async function handle(msg: ToWorker): Promise<void> {
     }
     case 'open': {
       if (!prepared) throw new Error('no head loaded yet');
-      setSession(startSession(prepared, headFile, requireSession().params, msg.style));
+      setSession(startSession(requirePrepared(), headFile, DEFAULT_PARAMS, msg.style));
       sendHair('open', performance.now() - t);
       return;
     }
@@ -211,7 +244,10 @@ async function handle(msg: ToWorker): Promise<void> {
       stroke.add(msg.sample);
       strokeMs += performance.now() - t;
       strokeSamples++;
-      pendingSend ??= setTimeout(() => { pendingSend = null; sendHair('stroke sample', strokeMs / strokeSamples, false); }, 0);
+      if (!pendingSend) {
+        sampleSent = new Promise<void>((resolve) => { sampleSettle = resolve; });
+        pendingSend = setTimeout(() => { pendingSend = null; sendHair('stroke sample', strokeMs / strokeSamples, false); settleSamples(); }, 0);
+      }
       return;
     case 'strokeEnd':
       endStroke(msg.commit);
@@ -258,9 +294,12 @@ async function handle(msg: ToWorker): Promise<void> {
       endStroke(true);
       const s = requireSession();
       if (!(msg.region >= 0 && msg.region < REGION_NAMES.length)) throw new Error(`no region ${msg.region}`);
-      draftGrowth ??= structuredClone(s.prepared.directions);
-      draftGrowth.regions[msg.region] = { dir: msg.dir, weight: 0.9 };
-      validateGrowthDirections(draftGrowth);
+      // Checked on a copy: a bad direction leaves the draft as it was.
+      const next = structuredClone(draftGrowth ?? s.prepared.directions);
+      next.regions[msg.region] = { dir: msg.dir, weight: 0.9 };
+      validateGrowthDirections(next);
+      if (!(Math.hypot(...msg.dir) > 0)) throw new Error('a growth direction must not be zero');
+      draftGrowth = next;
       sendScalp(s);
       regrowScalpSoon();
       return;
@@ -269,10 +308,10 @@ async function handle(msg: ToWorker): Promise<void> {
       endStroke(true);
       const s = requireSession();
       const p = requirePrepared();
-      draftArea = regionPerTriangle(p.head, p.hairArea);
-      draftGrowth = structuredClone(p.directions);
-      sendScalp(s);
       session = StyleSession.replay(p, { ...s.document(), scalp: undefined });
+      draftArea = null;
+      draftGrowth = null;
+      sendScalp(session);
       sendHair('scalp', performance.now() - t);
       return;
     }
@@ -289,8 +328,7 @@ async function handle(msg: ToWorker): Promise<void> {
 
 // One request at a time, in order: a head still loading holds the strokes behind it.
 // A request is answered done once its effect is whole: a scalp dab after the regrowth
-// it led to, which the dabs queued meanwhile join.
-let queue = Promise.resolve();
+// it led to, which the dabs queued meanwhile join; a stroke sample once its hair is sent.
 scope.onmessage = (e) => {
   const msg = e.data;
   queue = queue.then(() => handle(msg)).catch((err: unknown) => {
@@ -298,5 +336,5 @@ scope.onmessage = (e) => {
     if (msg.type === 'strokeSample') endStroke(false);
     scope.postMessage({ type: 'error', during: msg.type, message: (err as Error).message ?? String(err) });
   });
-  void queue.then(() => scalpRegrown ?? undefined).then(() => scope.postMessage({ type: 'done' }));
+  void queue.then(() => scalpRegrown ?? sampleSent ?? undefined).then(() => scope.postMessage({ type: 'done' }));
 };

@@ -21,7 +21,7 @@ export function createHistoryPanel(root: HTMLElement, goto: (done: number) => vo
       };
       const n = h.done.length;
       item('Grown hair', 0, n === 0 ? 'current' : h.fixed > 0 ? 'fixed' : 'done');
-      h.done.forEach((label, i) => item(label, i + 1, i + 1 === n ? 'current' : i + 1 <= h.fixed ? 'fixed' : 'done'));
+      h.done.forEach((label, i) => item(label, i + 1, i + 1 === n ? 'current' : i + 1 < h.fixed ? 'fixed' : 'done'));
       h.undone.forEach((label, i) => item(label, n + i + 1, 'undone'));
       list.replaceChildren(...items);
       // Scrolls the list only, not the panel around it.

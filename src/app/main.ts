@@ -5,7 +5,7 @@
  */
 import './ui-kit.ts';
 import type { SlAlert, SlMenuItem } from '@shoelace-style/shoelace';
-import { MOUSE, Vector3 } from 'three';
+import { MOUSE, TOUCH, Vector3 } from 'three';
 import { DEFAULT_PARAMS, type ModelParams } from '../core/params.ts';
 import { defaultToolParams, TOOL_NAMES, TOOL_PARAMS, type ParamSpec } from '../tools/tool-params.ts';
 import type { StrokeSettings, StrokeTool } from '../tools/stroke.ts';
@@ -19,7 +19,7 @@ import { createParamPanel, type HairColour } from './param-panel.ts';
 import { createHistoryPanel } from './history-panel.ts';
 import { createRenderDialog } from './render-dialog.ts';
 import { isHairTool, TOOLBAR, type AppTool } from './toolbar-tools.ts';
-import { loadWork, saveWork, type SavedWork } from './autosave.ts';
+import { autosaveHead, autosaveStyle, loadWork, type HeadFile } from './autosave.ts';
 import { attachShortcuts } from './shortcuts.ts';
 import { el } from './ui-kit.ts';
 import type { FromWorker, HairMessage, HistoryState, ScalpMessage, ToWorker } from './editor-protocol.ts';
@@ -40,14 +40,16 @@ const tools: EditorTools = {
 };
 let headName = 'mannequin';
 /** The loaded head file (kept for autosave); undefined for the mannequin. */
-let headFile: SavedWork['head'];
-let pendingHead: SavedWork['head'];
+let headFile: HeadFile | undefined;
+let pendingHead: HeadFile | undefined;
 let hair: HairMessage | null = null;
 let history: HistoryState = { done: [], undone: [], fixed: 0 };
 let lastOp = '';
 let lastError = '';
 let sent = 0, done = 0;
 let restoring = false;
+let restoreText = '';
+let hairBeforeScalp = true;
 let scalp: ScalpMessage | null = null;
 
 /** The region of a head triangle, or -1 where no hair grows. */
@@ -78,7 +80,10 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
     case 'head':
       viewport.setHead(msg);
       headName = msg.name;
-      headFile = pendingHead;
+      if (headFile !== pendingHead) {
+        headFile = pendingHead;
+        autosaveHead(headFile).catch(storageRefused);
+      }
       break;
     case 'hair':
       hair = msg;
@@ -92,6 +97,10 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
         lastOp = `${label} ${msg.ms.toFixed(0)} ms${msg.cause === 'stroke' ? '/sample' : ''}`;
         lastError = '';
         $('message').textContent = '';
+      }
+      if (msg.cause === 'restore' && restoring) {
+        restoring = false;
+        notify('primary', 'Your work is back', `Restored the style you were working on (${msg.history.done.length} operations${headFile ? `, head ${headFile.name}` : ''}). File → New starts over.`);
       }
       if (msg.document) autosave(msg.document, msg.history.done.length);
       break;
@@ -119,10 +128,15 @@ function failed(during: ToWorker['type'], message: string): void {
   if (restoring && (during === 'init' || during === 'loadHead')) {
     // The saved work cannot be replayed (made by another version?): start fresh, and say so.
     restoring = false;
-    notify('warning', 'Your saved work could not be restored', message);
+    // Fresh hair is about to be autosaved over it: offer the saved style as a file first.
+    const keep = el('a', { href: URL.createObjectURL(new Blob([restoreText], { type: 'application/json' })), download: 'unrestored.coif.json' }, 'Download it');
+    notify('warning', 'Your saved work could not be restored', `${message}. `, keep);
+    pendingHead = undefined;
     post({ type: 'init', params: { ...params } });
     return;
   }
+  // The panel goes back to the parameters the hair was grown with.
+  if (during === 'params' && hair) { paramPanel.show(hair.params); Object.assign(params, hair.params); }
   const what: Partial<Record<ToWorker['type'], string>> = {
     open: 'The style could not be opened', loadHead: 'The head could not be loaded', strokeSample: 'The stroke was undone',
     apply: 'The operation failed', applyToSelection: 'The operation failed', params: 'The hair could not be regrown',
@@ -131,10 +145,10 @@ function failed(during: ToWorker['type'], message: string): void {
 }
 
 /** A toast in the corner. */
-function notify(variant: 'primary' | 'success' | 'warning' | 'danger', title: string, text: string): void {
+function notify(variant: 'primary' | 'success' | 'warning' | 'danger', title: string, text: string, action?: HTMLElement): void {
   const icon = variant === 'danger' || variant === 'warning' ? 'exclamation-triangle' : 'info-circle';
-  const alert = el('sl-alert', { variant, closable: true, duration: variant === 'danger' ? 12000 : 6000 },
-    el('sl-icon', { slot: 'icon', name: icon }), el('strong', {}, title), el('br'), text) as SlAlert;
+  const alert = el('sl-alert', { variant, closable: true, duration: action ? Infinity : variant === 'danger' ? 12000 : 6000 },
+    el('sl-icon', { slot: 'icon', name: icon }), el('strong', {}, title), el('br'), text, ...(action ? [action] : [])) as SlAlert;
   alert.classList.add('notice');
   document.body.append(alert);
   void alert.toast();
@@ -142,26 +156,27 @@ function notify(variant: 'primary' | 'success' | 'warning' | 'danger', title: st
 
 // ---- autosave
 let saveFailed = false;
+function storageRefused(e: Error): void {
+  if (!saveFailed) notify('warning', 'Autosave is off', `The browser refused to store your work (${e.message}). Save your style with Ctrl+S.`);
+  saveFailed = true;
+}
 function autosave(style: string, operations: number): void {
-  saveWork({ style, head: headFile, savedAt: Date.now(), operations }).catch((e: Error) => {
-    if (!saveFailed) notify('warning', 'Autosave is off', `The browser refused to store your work (${e.message}). Save your style with Ctrl+S.`);
-    saveFailed = true;
-  });
+  autosaveStyle(style, operations, headFile?.name).catch(storageRefused);
 }
 
 async function start(): Promise<void> {
   const saved = await loadWork();
   if (!saved) { post({ type: 'init', params: { ...params } }); return; }
   restoring = true;
+  restoreText = saved.style;
   const style = { name: 'autosave', text: saved.style };
   if (saved.head) {
-    pendingHead = saved.head;
+    // Already stored: the head message must not write it again.
+    pendingHead = headFile = saved.head;
     post({ type: 'loadHead', name: saved.head.name, bytes: saved.head.bytes.slice(0), params: { ...params }, style });
   } else {
     post({ type: 'init', params: { ...params }, style });
   }
-  const when = new Date(saved.savedAt).toLocaleString();
-  notify('primary', 'Your work is back', `Restored the style saved ${when} (${saved.operations} operations${saved.head ? `, head ${saved.head.name}` : ''}). File → New starts over.`);
 }
 
 // ---- status bar
@@ -183,12 +198,15 @@ for (const t of TOOLBAR) {
 function setTool(t: AppTool): void {
   tools.tool = t;
   for (const b of toolbar.querySelectorAll('sl-icon-button')) b.classList.toggle('active', b.getAttribute('data-tool') === t);
-  // The camera tool orbits with the left button; the others leave it to the stroke.
-  viewport.controls.mouseButtons.LEFT = t === 'camera' ? MOUSE.ROTATE : null;
-  // The scalp is edited on the bare head; the hair comes back with the other tools.
+  // The camera tool orbits with the left button (one finger) and pans with the right; with the others those
+  // belong to the stroke, and the right or middle button orbits (Shift: pans).
+  const camera = t === 'camera';
+  Object.assign(viewport.controls.mouseButtons, { LEFT: camera ? MOUSE.ROTATE : null, MIDDLE: camera ? MOUSE.DOLLY : MOUSE.ROTATE, RIGHT: camera ? MOUSE.PAN : MOUSE.ROTATE });
+  viewport.controls.touches.ONE = camera ? TOUCH.ROTATE : null;
+  // The scalp is edited on the bare head; leaving it shows the hair as the user had it.
   if ((t === 'scalp') !== viewport.scalpVisible) {
     viewport.setScalpVisible(t === 'scalp');
-    setHairVisible(t !== 'scalp');
+    if (t === 'scalp') { hairBeforeScalp = viewport.hairVisible; setHairVisible(false); } else setHairVisible(hairBeforeScalp);
   }
   toolPanel.refresh();
   viewport.showCursor(null, 0);
@@ -301,9 +319,12 @@ const renderDialog = createRenderDialog(async (choice, progress) => {
     width: choice.size, height: choice.size, filter: choice.filter, lights: LIGHT_PRESETS[choice.lights],
     hairBase: colour.base, hairTip: colour.tip, camera: viewport.cameraSettings(),
   }, FINAL);
+  // The view draws quick lines meanwhile: its rendered shading shares the renderer's light maps.
+  viewport.finalRendering = true;
   try {
     return await viewport.hairRenderer.renderAsync(settings, (pass, n) => progress(pass, n));
   } finally {
+    viewport.finalRendering = false;
     viewport.invalidate();
   }
 });
@@ -377,7 +398,7 @@ void start();
   state: () => ({
     frames: viewport.frames, hairFrames: viewport.hairFrames, busy: busy() || !hair, strands: hair ? hair.offsets.length - 1 : 0,
     nodes: hair ? hair.points.length / 3 : 0, head: headName, error: lastError, params: { ...params }, history, tool: tools.tool,
-    symmetry: tools.symmetry, shading: viewport.shading, radius: reach(),
+    symmetry: tools.symmetry, shading: viewport.shading, radius: reach(), fullFrameMs: viewport.fullMs,
   }),
   /** Per strand: tip position (x, y, z) and polyline length, flattened; and strands selected and locked. */
   strandStats(): { tips: number[]; lengths: number[]; selected: number; locked: number } {

@@ -34,7 +34,9 @@ export function createRenderDialog(render: Render): { open(): void } {
 
   go.addEventListener('click', async () => {
     const choice: RenderChoice = { size: Number(size.value), filter: Number(filter.value) as 1 | 2 | 4, lights: String(lights.value) };
+    if (go.hasAttribute('disabled')) return;
     go.setAttribute('loading', '');
+    go.setAttribute('disabled', '');
     image.hidden = true;
     save.hidden = true;
     bar.hidden = false;
@@ -63,6 +65,7 @@ export function createRenderDialog(render: Render): { open(): void } {
       state.textContent = `The render failed: ${(e as Error).message}`;
     } finally {
       go.removeAttribute('loading');
+      go.removeAttribute('disabled');
     }
   });
   return { open: () => { void dialog.show(); } };

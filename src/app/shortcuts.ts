@@ -15,7 +15,7 @@ export interface ShortcutActions {
   orbit: (dx: number, dy: number) => void;
 }
 
-const FIELDS = 'input, textarea, select, sl-input, sl-range, sl-select, sl-color-picker, sl-textarea';
+const FIELDS = 'input, textarea, select, sl-input, sl-range, sl-select, sl-color-picker, sl-textarea, sl-radio-group, sl-switch';
 const STEP = Math.PI / 12;
 
 export function attachShortcuts(a: ShortcutActions): void {

@@ -72,7 +72,8 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
   };
 
   const painting = () => host.tool() === 'select' || host.tool() === 'scalp';
-  const pickFor = (x: number, y: number, depth?: number) => viewport.pick(x, y, depth, host.tool() === 'scalp');
+  // Select and scalp brushes paint the scalp itself, seen through the hair.
+  const pickFor = (x: number, y: number, depth?: number) => viewport.pick(x, y, depth, painting());
 
   canvas.addEventListener('pointerdown', (e) => {
     if (e.button !== 0 || e.altKey || host.tool() === 'camera' || down) return;
@@ -125,6 +126,8 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
   };
   canvas.addEventListener('pointerup', (e) => finish(e, true));
   canvas.addEventListener('pointercancel', (e) => finish(e, false));
+  // Capture lost without a pointerup (the window lost focus): the stroke so far is kept.
+  canvas.addEventListener('lostpointercapture', (e) => finish(e, true));
   canvas.addEventListener('pointerleave', () => { if (!down) viewport.showCursor(null, 0); });
 
   return {

@@ -22,7 +22,7 @@ export const TOOLBAR: ToolInfo[] = [
   { id: 'fluff', label: 'Fluff', icon: 'hurricane', key: '7', help: 'Click or drag to add volume and disorder' },
   { id: 'braid', label: 'Braid', icon: 'link-45deg', key: '8', help: 'Choose three parts of the hair, then weave them' },
   { id: 'scalp', label: 'Scalp', icon: 'palette2', key: '0', help: 'Paint where hair grows and its regions, or drag to set a region’s growth direction; the hair regrows' },
-  { id: 'camera', label: 'Camera', icon: 'camera', key: '9', help: 'Drag to orbit, right-drag to pan, wheel to zoom (any tool: right- or middle-drag orbits)' },
+  { id: 'camera', label: 'Camera', icon: 'camera', key: '9', help: 'Drag to orbit, right-drag to pan, wheel to zoom (with any tool: right- or middle-drag orbits, Shift pans)' },
 ];
 
 /** Tooltips for the tools' parameters (TOOL_PARAMS holds their ranges). */

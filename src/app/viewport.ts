@@ -8,7 +8,7 @@
  */
 import {
   AmbientLight, BufferGeometry, Color, DirectionalLight, Float32BufferAttribute, HemisphereLight, Line, LineBasicMaterial, LineSegments,
-  Mesh, MeshBasicMaterial, PerspectiveCamera, Raycaster, Scene, Vector2, Vector3, WebGLRenderer, BufferAttribute, Group,
+  type Material, Mesh, MeshBasicMaterial, PerspectiveCamera, Raycaster, Scene, Vector2, Vector3, WebGLRenderer, BufferAttribute, Group,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { acceleratedRaycast, computeBoundsTree } from 'three-mesh-bvh';
@@ -53,11 +53,12 @@ export class Viewport {
   /** While the view moves, every lodStride-th strand is drawn (see LOD_STRIDES). */
   private lodStride = 1;
   /** GPU time of the last full frame, ms. */
-  private fullMs = 0;
+  fullMs = 0;
   /** A reduced frame is showing: a full one is due once the view rests. */
   private reduced = false;
   private keys: LineSegments | null = null;
   private keyPoints: Float32Array = new Float32Array(0);
+  private keyOffsets: Uint32Array = new Uint32Array(1);
   private offsets: Uint32Array = new Uint32Array(1);
   private readonly cursor: Group;
   private scalp: Mesh | null = null;
@@ -65,6 +66,17 @@ export class Viewport {
   private headIndices: Uint32Array = new Uint32Array(0);
   scalpVisible = false;
   private readonly finalRenderer: HairRenderer;
+  /** The hair the final renderer has not been given yet (it copies and rebuilds, so only when it draws). */
+  private rendererHair: HairMessage | null = null;
+  private readonly keyMaterial = new LineBasicMaterial({ color: 0x7fd4ff, depthTest: false, transparent: true, opacity: 0.85 });
+  private readonly scalpMaterial = new MeshBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.55, polygonOffset: true, polygonOffsetFactor: -2, polygonOffsetUnits: -2, depthWrite: false });
+  /** Per wisp: 1 where its strands are hidden (another region isolated), so its key hair is not picked. */
+  private hiddenWisps: Uint8Array = new Uint8Array(0);
+  private wispOffsets: Uint32Array = new Uint32Array(1);
+  /** Some strands are selected or hidden: shown in quick shading, which draws the flags. */
+  private flagged = false;
+  /** A final render is in progress on the same renderer: the view keeps to quick lines. */
+  finalRendering = false;
   private dirty = true;
   private lastChange = 0;
   /** Frames drawn, frames drawn with hair, time of the last frame (ms). */
@@ -110,7 +122,7 @@ export class Viewport {
   }
 
   setHead(msg: HeadMessage): void {
-    if (this.head) { this.scene.remove(this.head); this.head.geometry.dispose(); }
+    if (this.head) { this.scene.remove(this.head); this.head.geometry.dispose(); (this.head.material as Material).dispose(); }
     const head = { name: msg.name, positions: msg.positions, normals: msg.normals, indices: msg.indices };
     this.head = createHeadObject(head);
     this.head.geometry.computeBoundsTree = computeBoundsTree;
@@ -130,6 +142,7 @@ export class Viewport {
     if (sameLayout) {
       moveHairGeometry(this.hair!.geometry, msg.points, msg.offsets);
       setStrandFlags(this.hair!.geometry, msg.offsets, msg.flags);
+      setWispTints(this.hair!.geometry, msg.offsets, msg.wispOffsets);
     } else {
       if (this.hair) { this.scene.remove(this.hair); this.hair.geometry.dispose(); }
       this.hair = createHairLines(msg.points, msg.offsets, this.hairMaterial);
@@ -151,9 +164,17 @@ export class Viewport {
 
   setFlags(flags: Uint8Array): void {
     this.strandFlags = flags;
+    this.noteFlags(flags);
     if (!this.hair) return;
     setStrandFlags(this.hair.geometry, this.offsets, flags);
     this.invalidate();
+  }
+
+  private noteFlags(flags: Uint8Array): void {
+    const wo = this.wispOffsets;
+    this.hiddenWisps = new Uint8Array(Math.max(0, wo.length - 1));
+    for (let w = 0; w + 1 < wo.length; w++) if (flags[wo[w]] & 4) this.hiddenWisps[w] = 1;
+    this.flagged = flags.some((f) => (f & 5) !== 0);
   }
 
   /** The hair area as an overlay on the head, each triangle in its region's colour. */
@@ -174,7 +195,7 @@ export class Viewport {
     g.setAttribute('position', new BufferAttribute(pos, 3));
     g.setAttribute('color', new BufferAttribute(col, 3));
     // Drawn just in front of the skin it covers.
-    this.scalp = new Mesh(g, new MeshBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.55, polygonOffset: true, polygonOffsetFactor: -2, polygonOffsetUnits: -2, depthWrite: false }));
+    this.scalp = new Mesh(g, this.scalpMaterial);
     this.scalp.visible = this.scalpVisible;
     this.scalp.renderOrder = 1;
     this.scene.add(this.scalp);
@@ -223,11 +244,20 @@ export class Viewport {
   }
 
   /** The final renderer on this view's canvas (a Render dialog). */
-  get hairRenderer(): HairRenderer { return this.finalRenderer; }
+  get hairRenderer(): HairRenderer {
+    if (this.rendererHair) {
+      // The rendered shading draws from positions it keeps: give it its own copy.
+      this.finalRenderer.setHair(this.rendererHair.points.slice(), this.rendererHair.offsets);
+      this.rendererHair = null;
+    }
+    return this.finalRenderer;
+  }
 
   /** The brush cursor: a ring of `radius` at the pick, facing the view, or hidden. */
   showCursor(pick: Pick | null, radius: number): void {
     this.cursor.visible = !!pick && pick.on !== 'air';
+    // The cursor moving is the view moving: a slow GPU draws fewer strands meanwhile.
+    this.lastChange = performance.now();
     if (pick) {
       this.cursor.position.copy(pick.point);
       this.cursor.scale.setScalar(radius);
@@ -251,12 +281,15 @@ export class Viewport {
       if (hit) { best = hit.distance; on = 'head'; face = hit.faceIndex ?? undefined; }
     }
     if (this.hairVisible && !headOnly) {
-      const kp = this.keyPoints, w2 = PICK_WIDTH * PICK_WIDTH;
-      for (let i = 0; i < kp.length; i += 3) {
-        const dx = kp[i] - origin.x, dy = kp[i + 1] - origin.y, dz = kp[i + 2] - origin.z;
-        const t = dx * direction.x + dy * direction.y + dz * direction.z;
-        if (t <= 0 || t >= best) continue;
-        if (dx * dx + dy * dy + dz * dz - t * t <= w2) { best = t; on = 'hair'; }
+      const kp = this.keyPoints, ko = this.keyOffsets, w2 = PICK_WIDTH * PICK_WIDTH;
+      for (let w = 0; w + 1 < ko.length; w++) {
+        if (this.hiddenWisps[w]) continue;
+        for (let i = ko[w] * 3; i < ko[w + 1] * 3; i += 3) {
+          const dx = kp[i] - origin.x, dy = kp[i + 1] - origin.y, dz = kp[i + 2] - origin.z;
+          const t = dx * direction.x + dy * direction.y + dz * direction.z;
+          if (t <= 0 || t >= best) continue;
+          if (dx * dx + dy * dy + dz * dz - t * t <= w2) { best = t; on = 'hair'; }
+        }
       }
     }
     const depth = on === 'air' ? fallbackDepth ?? this.camera.position.distanceTo(this.controls.target) : best;
@@ -270,13 +303,15 @@ export class Viewport {
 
   private setKeyHairs(points: Float32Array, offsets: Uint32Array): void {
     this.keyPoints = points;
+    this.keyOffsets = offsets;
     if (this.keys) { this.scene.remove(this.keys); this.keys.geometry.dispose(); }
     const g = new BufferGeometry();
     g.setAttribute('position', new BufferAttribute(points, 3));
-    const index: number[] = [];
-    for (let s = 0; s + 1 < offsets.length; s++) for (let i = offsets[s]; i + 1 < offsets[s + 1]; i++) index.push(i, i + 1);
-    g.setIndex(index);
-    this.keys = new LineSegments(g, new LineBasicMaterial({ color: 0x7fd4ff, depthTest: false, transparent: true, opacity: 0.85 }));
+    const index = new Uint32Array(2 * (offsets[offsets.length - 1] - (offsets.length - 1)));
+    let k = 0;
+    for (let s = 0; s + 1 < offsets.length; s++) for (let i = offsets[s]; i + 1 < offsets[s + 1]; i++) { index[k++] = i; index[k++] = i + 1; }
+    g.setIndex(new BufferAttribute(index, 1));
+    this.keys = new LineSegments(g, this.keyMaterial);
     this.keys.renderOrder = 2;
     this.keys.frustumCulled = false;
     this.keys.visible = this.keyHairsVisible;
@@ -305,8 +340,19 @@ export class Viewport {
       const counts = this.hair.geometry.userData.lodCount as Record<number, number>;
       this.hair.geometry.setDrawRange(0, reduce ? counts[this.lodStride] : Infinity);
     }
-    if (this.shading === 'rendered' && hairShown && !reduce) this.presentRendered();
-    else this.renderer.render(this.scene, this.camera);
+    if (this.shading === 'rendered' && hairShown && !reduce && !this.flagged && !this.finalRendering) {
+      try {
+        this.presentRendered();
+      } catch (e) {
+        // A view the renderer refuses (too large a canvas for this GPU): quick lines from now on.
+        console.warn('rendered shading failed; back to quick shading:', (e as Error).message);
+        this.shading = 'quick';
+        this.onShading?.('quick');
+        this.renderer.render(this.scene, this.camera);
+      }
+    } else {
+      this.renderer.render(this.scene, this.camera);
+    }
     if (hairShown && !reduce) {
       // A full frame at rest: wait for the GPU (one pixel read back) to learn what it costs.
       const gl = this.renderer.getContext();
@@ -334,7 +380,7 @@ export class Viewport {
   private presentRendered(): void {
     const size = this.renderer.getDrawingBufferSize(new Vector2());
     const settings = resolveRenderSettings({ ...this.settings, width: size.x, height: size.y, camera: this.cameraSettings() }, INTERACTIVE);
-    this.finalRenderer.present(settings);
+    this.hairRenderer.present(settings);
     // The overlays go on top of the rendered image.
     const autoClear = this.renderer.autoClear;
     this.renderer.autoClear = false;

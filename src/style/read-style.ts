@@ -217,8 +217,11 @@ export function checkSample(s: ToolSample, path = 'sample'): ToolSample {
   return sample([...s.position, ...s.direction], path);
 }
 
-/** Migrations from each older version to the next; none yet, version 1 is the first. */
-const MIGRATIONS: Record<number, (doc: Record<string, Json>) => Record<string, Json>> = {};
+/** Migrations from each older version to the next. */
+const MIGRATIONS: Record<number, (doc: Record<string, Json>) => Record<string, Json>> = {
+  // Version 2 added the optional edited `scalp`; a version 1 document has none and reads as it is.
+  1: (doc) => ({ ...doc, version: 2 }),
+};
 
 /** Checks a parsed document and returns it typed; throws StyleError naming the first bad field. */
 export function readStyleDocument(json: Json): StyleDocument {

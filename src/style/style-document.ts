@@ -11,7 +11,7 @@ import type { GrowthDirections } from '../core/growth-direction.ts';
 
 export const STYLE_FORMAT = 'coif-style';
 /** The version this build writes and the newest it reads. */
-export const STYLE_VERSION = 1;
+export const STYLE_VERSION = 2;
 
 export interface HeadReference {
   /** 'mannequin' for the built-in head, else the head file's name. */

@@ -85,6 +85,7 @@ describe('the viewer', () => {
   it('regrows the hair when a slider moves', async () => {
     const before = await state(page);
     // A click at the left end of the density slider takes it to its lowest value.
+    await page.locator('#param-density').scrollIntoViewIfNeeded();
     const box = (await page.locator('#param-density').boundingBox())!;
     await page.mouse.click(box.x + 2, box.y + box.height / 2);
     await page.waitForFunction((n) => {
@@ -165,5 +166,10 @@ describe('the viewer', () => {
     expect(s.strands).toBeGreaterThan(40_000);
     expect(await page.textContent('#message')).toBe('');
     await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer-lee-perry-smith.png` });
+    // The head file is kept with the work: a reload restores the hair on it.
+    await page.reload();
+    await page.waitForFunction(() => (window as unknown as { coif: { state(): CoifState } }).coif.state().head === 'LeePerrySmith.glb', undefined, { timeout: 60_000 });
+    await waitForHair(page);
+    expect((await state(page)).strands).toBe(s.strands);
   });
 });

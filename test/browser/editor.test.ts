@@ -294,4 +294,31 @@ describe('a styling session', () => {
     expect((await state(page)).shading).toBe('quick');
     expect((page as Page & { errors: string[] }).errors).toEqual([]);
   });
+
+  it('offers saved work that cannot be restored as a file, and starts fresh', async () => {
+    // A saved style this build cannot replay (an operation names a region that does not exist).
+    const bad = JSON.parse(saved);
+    bad.operations[0].selection = { regions: ['fringe middle'] };
+    await page.evaluate((style) => new Promise<void>((resolve, reject) => {
+      const open = indexedDB.open('coif');
+      open.onsuccess = () => {
+        const tx = open.result.transaction('autosave', 'readwrite');
+        tx.objectStore('autosave').put({ style, savedAt: Date.now(), operations: 7 }, 'style');
+        tx.oncomplete = () => resolve();
+        tx.onerror = () => reject(tx.error);
+      };
+      open.onerror = () => reject(open.error);
+    }), JSON.stringify(bad));
+    await page.reload();
+    await settle(page);
+    const notice = page.locator('sl-alert[variant="warning"]').first();
+    await expect.poll(() => notice.textContent()).toContain('could not be restored');
+    expect(await notice.textContent()).toContain('unknown region "fringe middle"');
+    const href = await notice.locator('a[download]').getAttribute('href');
+    expect(href).toMatch(/^blob:/);
+    await shot(page, '12-unrestorable');
+    const s = await state(page);
+    expect(s.history.done).toEqual([]);
+    expect(s.strands).toBeGreaterThan(70_000);
+  });
 });

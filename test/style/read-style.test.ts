@@ -38,6 +38,9 @@ describe('reading style documents', () => {
     expect(comb.path[1].direction).toEqual([0, 0, 1]);
     const again = readStyleDocument(JSON.parse(writeStyleDocument(doc)));
     expect(again).toEqual(doc);
+    // Read as version 1, written as the current version.
+    expect(JSON.parse(writeStyleDocument(doc)).version).toBe(STYLE_VERSION);
+    expect(STYLE_VERSION).toBe(2);
   });
 
   it('names the JSON path of the first bad field and why', () => {
@@ -68,7 +71,7 @@ describe('reading style documents', () => {
 
   it('refuses a newer version with a clear message, and text that is not JSON', () => {
     const e = errorOf((d) => { d.version = STYLE_VERSION + 1; });
-    expect(e.message).toMatch(/version 2, newer than this Coif reads \(up to 1\); update Coif/);
+    expect(e.message).toBe(`version: this document is version ${STYLE_VERSION + 1}, newer than this Coif reads (up to ${STYLE_VERSION}); update Coif to open it`);
     expect(() => parseStyleDocument('{"format": "coif-style",', 'broken.coif.json')).toThrow(/broken.coif.json: not valid JSON/);
     expect(() => parseStyleDocument('{"format": "coif-style", "version": 1, "head": 3}', 'h.coif.json')).toThrow(/^head: must be an object \(got 3\) \(in h.coif.json\)$/);
   });
