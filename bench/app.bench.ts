@@ -39,12 +39,9 @@ try {
     await page.keyboard.press('ArrowLeft');
     await frames();
     orbit.push(performance.now() - t);
-    await page.waitForTimeout(400);
-    await page.keyboard.press('ArrowRight');
-    // The view rests: the full frame follows the reduced one.
-    await page.waitForTimeout(320);
+    // The view rests: a full frame follows the reduced ones.
     const before = await page.evaluate(() => (window as unknown as { coif: Coif }).coif.state().hairFrames);
-    await page.waitForFunction((n) => (window as unknown as { coif: Coif }).coif.state().hairFrames > n, before, { polling: 10 });
+    await page.waitForFunction((n) => (window as unknown as { coif: Coif }).coif.state().hairFrames !== n, before, { polling: 10, timeout: 120_000 });
     // The view times its own full frames (it waits for the GPU on them).
     rest.push(await page.evaluate(() => (window as unknown as { coif: Coif }).coif.state().fullFrameMs));
   }
