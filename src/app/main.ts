@@ -36,7 +36,7 @@ const tools: EditorTools = {
   params: Object.fromEntries(TOOL_NAMES.map((t) => [t, defaultToolParams(t)])) as EditorTools['params'],
   symmetry: false, regions: [], spots: [], invert: false, selectRadius: 2, isolate: null,
   braidParts: [['back left', 'top left'], ['nape', 'crown'], ['back right', 'top right']],
-  scalp: { mode: 'add', region: 'crown', radius: 1.5 },
+  scalp: { mode: 'add', region: 'auto', radius: 1.5 },
 };
 let headName = 'mannequin';
 /** The loaded head file (kept for autosave); undefined for the mannequin. */
@@ -212,7 +212,7 @@ function setTool(t: AppTool): void {
   viewport.showCursor(null, 0);
 }
 
-const sendSelection = () => post({ type: 'select', selection: selectionOf(tools), isolate: tools.isolate });
+const sendSelection = () => post({ type: 'select', selection: selectionOf(tools, false), isolate: tools.isolate });
 const toolPanel = createToolPanel($('tool-panel'), tools, {
   onSelection: sendSelection,
   lock: (locked) => apply({ tool: 'lock', selection: selectionOf(tools), locked, symmetry: tools.symmetry }),
@@ -264,7 +264,7 @@ const gestures = attachGestures(viewport, {
     if (tools.tool === 'scalp') {
       const { mode, region, radius } = tools.scalp;
       if (mode === 'growth') return;
-      post({ type: 'scalpPaint', mode, centre: [at.point.x, at.point.y, at.point.z], radius, region: REGION_NAMES.indexOf(region) });
+      post({ type: 'scalpPaint', mode, centre: [at.point.x, at.point.y, at.point.z], radius, ...(region === 'auto' ? {} : { region: REGION_NAMES.indexOf(region) }) });
       return;
     }
     const c = at.point;

@@ -129,6 +129,11 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
   // Capture lost without a pointerup (the window lost focus): the stroke so far is kept.
   canvas.addEventListener('lostpointercapture', (e) => finish(e, true));
   canvas.addEventListener('pointerleave', () => { if (!down) viewport.showCursor(null, 0); });
+  // Keys go where the pointer is: over the view, a control still focused from the panel lets go of them.
+  canvas.addEventListener('pointerenter', () => {
+    const focused = document.activeElement;
+    if (focused instanceof HTMLElement && focused !== document.body) focused.blur();
+  });
 
   return {
     /** Escape: the stroke in progress is rolled back. */

@@ -26,16 +26,21 @@ export interface EditorTools {
   selectRadius: number;
   isolate: RegionName | null;
   braidParts: [RegionName[], RegionName[], RegionName[]];
-  scalp: { mode: ScalpMode; region: RegionName; radius: number };
+  /** region 'auto': each triangle's region from where it lies on the head. */
+  scalp: { mode: ScalpMode; region: RegionName | 'auto'; radius: number };
 }
 
 /** What a drag with the scalp tool does. */
 export type ScalpMode = 'add' | 'remove' | 'region' | 'growth';
 
-/** The selection as an operation names it, or undefined for all hair. */
-export function selectionOf(t: EditorTools): SelectionSpec | undefined {
+/**
+ * The selection as an operation names it, or undefined for all hair. With none
+ * made, an isolated region is what the tools reach (`withIsolated`), though it is
+ * not shown as a selection.
+ */
+export function selectionOf(t: EditorTools, withIsolated = true): SelectionSpec | undefined {
   const spec: SelectionSpec = {};
-  const regions = t.regions.length ? t.regions : t.isolate && !t.spots.length ? [t.isolate] : [];
+  const regions = t.regions.length ? t.regions : withIsolated && t.isolate && !t.spots.length ? [t.isolate] : [];
   if (regions.length) spec.regions = [...regions];
   if (t.spots.length) spec.spheres = t.spots.map((s) => ({ centre: [...s.centre], radius: s.radius }));
   if (t.invert && (spec.regions || spec.spheres)) spec.invert = true;
@@ -83,9 +88,10 @@ export function createToolPanel(root: HTMLElement, t: EditorTools, actions: Tool
       const group = el('sl-radio-group', { id: 'scalp-mode', label: 'Brush', value: t.scalp.mode, size: 'small' }) as SlRadioGroup;
       for (const [v, label, help] of modes) group.append(el('sl-radio-button', { value: v, title: help }, label));
       group.addEventListener('sl-change', () => { t.scalp.mode = group.value as ScalpMode; });
-      const region = el('sl-select', { id: 'scalp-region', label: 'Region', value: t.scalp.region.replace(' ', '-'), size: 'small', hoist: true, title: 'The region painted hair is given (Paint hair in, Assign region)' }) as SlSelect;
+      const region = el('sl-select', { id: 'scalp-region', label: 'Region', value: t.scalp.region.replace(' ', '-'), size: 'small', hoist: true, title: 'The region painted hair is given (Grow, Region); automatic: by where it lies on the head' }) as SlSelect;
+      region.append(el('sl-option', { value: 'auto' }, 'automatic (by position)'));
       REGION_NAMES.forEach((r, i) => region.append(el('sl-option', { value: r.replace(' ', '-') }, el('span', { class: 'swatch', slot: 'prefix', style: `background:#${REGION_COLOURS[i].toString(16).padStart(6, '0')}` }), r)));
-      region.addEventListener('sl-change', () => { t.scalp.region = String(region.value).replace('-', ' ') as RegionName; });
+      region.addEventListener('sl-change', () => { t.scalp.region = String(region.value).replace('-', ' ') as RegionName | 'auto'; });
       root.append(group, numberField({ id: 'scalp-radius', label: 'Brush radius', help: 'Radius of the scalp brush', min: 0.3, max: 8, unit: 'cm', value: t.scalp.radius, live: true, onChange: (v) => { t.scalp.radius = v; } }),
         region, el('p', { class: 'hint' }, 'The hair regrows after each change (this starts a new undo history, as a parameter change does). H shows or hides the hair.'),
         button('scalp-reset', 'Reset scalp', 'Back to the hair area and growth Coif proposes for this head', actions.resetScalp));

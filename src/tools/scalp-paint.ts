@@ -24,8 +24,9 @@ export function hairAreaOf(perTriangle: Int8Array): HairArea {
 
 /**
  * Paints the triangles whose centre lies within `radius` of `centre`:
- * 'add' grows hair there (in the region the head's layout gives each, unless `region` is set),
- * 'remove' leaves the skin bare, 'region' moves hair triangles already there into `region`.
+ * 'add' grows hair there, 'remove' leaves the skin bare, 'region' moves hair triangles
+ * already there into another region. The region is `region`, or without one the
+ * region the head's layout gives each triangle (regionOf).
  * Returns how many triangles changed.
  */
 export function paintScalp(head: HeadMesh, perTriangle: Int8Array, mode: 'add' | 'remove' | 'region', centre: Vec3, radius: number, region?: number): number {
@@ -38,7 +39,7 @@ export function paintScalp(head: HeadMesh, perTriangle: Int8Array, mode: 'add' |
     const before = perTriangle[t];
     if (mode === 'remove') perTriangle[t] = -1;
     else if (mode === 'add') perTriangle[t] = before >= 0 ? before : region ?? regionOf(x, y, z);
-    else if (before >= 0 && region !== undefined) perTriangle[t] = region;
+    else if (before >= 0) perTriangle[t] = region ?? regionOf(x, y, z);
     if (perTriangle[t] !== before) changed++;
   }
   return changed;

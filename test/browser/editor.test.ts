@@ -271,7 +271,40 @@ describe('a styling session', () => {
     expect(doc.scalp.growth.regions[0].dir[0]).toBeGreaterThan(0.5);
   });
 
+  it('isolates a region: only its hair is shown, and a stroke reaches only it', async () => {
+    const flags = () => page.evaluate(() => (window as unknown as { coif: { viewportFlags(): number[] } }).coif.viewportFlags());
+    await page.keyboard.press('2');
+    await page.locator('#isolate').scrollIntoViewIfNeeded();
+    await page.click('#isolate');
+    await page.click('#isolate sl-option[value="side-left"]');
+    await page.waitForFunction(() => (window as unknown as { coif: { viewportFlags(): number[] } }).coif.viewportFlags().some((f) => f & 4));
+    await settle(page);
+    await shot(page, '11b-isolated');
+    const shown = (await flags()).filter((f) => !(f & 4)).length;
+    expect(shown).toBeGreaterThan(1000);
+    expect(shown).toBeLessThan((await flags()).length * 0.3);
+    // A comb across the whole head changes the isolated region only.
+    const before = await stats(page);
+    await drag(page, [16, 6, 6], [-16, 6, 6], 10);
+    const after = await stats(page);
+    const f = await flags();
+    let movedHidden = 0, movedShown = 0;
+    for (let s = 0; s < f.length; s++) {
+      const d = Math.hypot(after.tips[s * 3] - before.tips[s * 3], after.tips[s * 3 + 1] - before.tips[s * 3 + 1], after.tips[s * 3 + 2] - before.tips[s * 3 + 2]);
+      if (d > 0) { if (f[s] & 4) movedHidden++; else movedShown++; }
+    }
+    expect(movedShown).toBeGreaterThan(50);
+    expect(movedHidden).toBe(0);
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    await page.click('#isolate [part~="clear-button"]');
+    await page.waitForFunction(() => !(window as unknown as { coif: { viewportFlags(): number[] } }).coif.viewportFlags().some((f) => f & 4));
+  });
+
   it('answers the keyboard: tools, brush size, symmetry, rendered shading', async () => {
+    // The keys follow the pointer: over the view, the panel's controls let go of them.
+    const box = (await page.locator('#viewport canvas').boundingBox())!;
+    await page.mouse.move(box.x + 20, box.y + 20);
     await page.keyboard.press('2');
     const r = (await state(page)).radius;
     await page.keyboard.press(']');

@@ -38,6 +38,9 @@ describe('scalp painting', () => {
     expect(paintScalp(head, per, 'add', top, 2, 4)).toBeGreaterThan(5);
     expect(paintScalp(head, per, 'region', top, 2, 9)).toBeGreaterThan(5);
     expect(paintScalp(head, per, 'region', top, 2, 9)).toBe(0);
+    // Without a region, each triangle goes back to the region its place on the head gives it.
+    expect(paintScalp(head, per, 'region', top, 2)).toBeGreaterThan(5);
+    expect(paintScalp(head, per, 'region', top, 2, 9)).toBeGreaterThan(5);
     const area = hairAreaOf(per);
     expect(Array.from(area.triangles)).toEqual([...area.triangles].sort((a, b) => a - b));
     expect(area.regions.filter((r) => r === REGION_NAMES.indexOf('nape')).length).toBeGreaterThan(5);
