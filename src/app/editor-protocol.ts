@@ -76,6 +76,18 @@ export interface HairMessage {
   ms: number;
 }
 
+/**
+ * New positions for some strands during a stroke, the strand layout unchanged:
+ * strand ranges as (first, count) pairs and their points, one after another.
+ */
+export interface HairPatchMessage {
+  type: 'hairPatch';
+  strands: Uint32Array;
+  points: Float32Array;
+  keyPoints: Float32Array;
+  ms: number;
+}
+
 /** The hair area (triangles of the head, ascending, with their regions) and growth directions the hair grows from. */
 export interface ScalpMessage { type: 'scalp'; triangles: Uint32Array; regions: Uint8Array; growth: GrowthDirections }
 
@@ -92,4 +104,4 @@ export interface ErrorMessage {
 /** One request handled (or failed): the app is busy while requests are outstanding. */
 export interface DoneMessage { type: 'done' }
 
-export type FromWorker = HeadMessage | HairMessage | ScalpMessage | FlagsMessage | ErrorMessage | DoneMessage;
+export type FromWorker = HeadMessage | HairMessage | HairPatchMessage | ScalpMessage | FlagsMessage | ErrorMessage | DoneMessage;

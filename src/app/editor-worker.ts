@@ -42,6 +42,7 @@ function settleSamples(): void {
   sampleSettle = null;
   sampleSent = null;
 }
+let strokeTool = '';
 /** Time spent applying the stroke's samples, and how many. */
 let strokeMs = 0, strokeSamples = 0;
 
@@ -165,6 +166,35 @@ function sendHair(cause: string, ms: number, whole = true): void {
   }, [points.buffer, offsets.buffer, keyPoints.buffer, keyOffsets.buffer, wispOffsets.buffer, flags.buffer]);
 }
 
+/**
+ * The hair during a stroke: only the strands of the wisps the stroke has touched
+ * (a copy of 2 million points and their upload per sample would be most of its
+ * cost); the whole hair where the scissors change the strand layout.
+ */
+function sendStrokeHair(): void {
+  const s = requireSession(), record = s.groom.record;
+  if (!record || strokeTool === 'scissors') { sendHair('stroke sample', strokeMs / strokeSamples, false); return; }
+  const model = s.model, so = model.strands.offsets(), wo = model.wispOffsets, sp = model.strands.positions();
+  const wisps = [...record.wisps].sort((a, b) => a - b);
+  const ranges: number[] = [];
+  let total = 0;
+  for (const w of wisps) {
+    const first = wo[w], count = wo[w + 1] - wo[w];
+    const last = ranges.length - 2;
+    if (last >= 0 && ranges[last] + ranges[last + 1] === first) ranges[last + 1] += count; else ranges.push(first, count);
+    total += so[wo[w + 1]] - so[first];
+  }
+  const points = new Float32Array(total * 3);
+  let at = 0;
+  for (let k = 0; k < ranges.length; k += 2) {
+    const a = so[ranges[k]] * 3, b = so[ranges[k] + ranges[k + 1]] * 3;
+    points.set(sp.subarray(a, b), at);
+    at += b - a;
+  }
+  const strands = Uint32Array.from(ranges), keyPoints = model.keys.positions().slice();
+  scope.postMessage({ type: 'hairPatch', strands, points, keyPoints, ms: strokeMs / strokeSamples }, [strands.buffer, points.buffer, keyPoints.buffer]);
+}
+
 function requirePrepared(): PreparedHead {
   if (!prepared) throw new Error('no head loaded yet');
   return prepared;
@@ -236,6 +266,7 @@ async function handle(msg: ToWorker): Promise<void> {
     case 'strokeBegin':
       endStroke(true);
       stroke = requireSession().beginStroke(msg.settings);
+      strokeTool = msg.settings.tool;
       strokeMs = 0;
       strokeSamples = 0;
       return;
@@ -246,7 +277,7 @@ async function handle(msg: ToWorker): Promise<void> {
       strokeSamples++;
       if (!pendingSend) {
         sampleSent = new Promise<void>((resolve) => { sampleSettle = resolve; });
-        pendingSend = setTimeout(() => { pendingSend = null; sendHair('stroke sample', strokeMs / strokeSamples, false); settleSamples(); }, 0);
+        pendingSend = setTimeout(() => { pendingSend = null; sendStrokeHair(); settleSamples(); }, 0);
       }
       return;
     case 'strokeEnd':

@@ -104,6 +104,9 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
       }
       if (msg.document) autosave(msg.document, msg.history.done.length);
       break;
+    case 'hairPatch':
+      if (hair) viewport.patchHair(hair, msg);
+      break;
     case 'flags':
       viewport.setFlags(msg.flags);
       break;

@@ -85,6 +85,7 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
       return;
     }
     down = { x: e.clientX, y: e.clientY, pick, id: e.pointerId };
+    viewport.interacting = true;
     last = { x: e.clientX, y: e.clientY, point: pick.point, depth: depthOf(pick) };
     canvas.setPointerCapture(e.pointerId);
   });
@@ -123,6 +124,8 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
     stroking = null;
     down = null;
     last = null;
+    viewport.interacting = false;
+    viewport.invalidate();
   };
   canvas.addEventListener('pointerup', (e) => finish(e, true));
   canvas.addEventListener('pointercancel', (e) => finish(e, false));
@@ -142,6 +145,8 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
       stroking = null;
       down = null;
       last = null;
+      viewport.interacting = false;
+      viewport.invalidate();
     },
   };
 }

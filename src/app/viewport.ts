@@ -12,11 +12,11 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { acceleratedRaycast, computeBoundsTree } from 'three-mesh-bvh';
-import { createHairLines, createHairMaterial, LOD_STRIDES, moveHairGeometry, setStrandFlags, setWispTints } from '../render/hair-lines.ts';
+import { createHairLines, createHairMaterial, LOD_STRIDES, moveHairGeometry, patchHairGeometry, setStrandFlags, setWispTints } from '../render/hair-lines.ts';
 import { createHeadObject } from '../render/head-view.ts';
 import { HairRenderer } from '../render/hair-renderer.ts';
 import { INTERACTIVE, resolveRenderSettings, type RenderSettings } from '../render/render-settings.ts';
-import type { HairMessage, HeadMessage } from './editor-protocol.ts';
+import type { HairMessage, HairPatchMessage, HeadMessage } from './editor-protocol.ts';
 
 export type Shading = 'quick' | 'rendered';
 
@@ -77,6 +77,8 @@ export class Viewport {
   private flagged = false;
   /** A final render is in progress on the same renderer: the view keeps to quick lines. */
   finalRendering = false;
+  /** A stroke or a brush is being dragged: the view is not at rest, however long the pointer pauses. */
+  interacting = false;
   private dirty = true;
   private lastChange = 0;
   /** Frames drawn, frames drawn with hair, time of the last frame (ms). */
@@ -156,6 +158,16 @@ export class Viewport {
     // The rendered shading draws from positions it keeps: give it its own copy.
     this.finalRenderer.setHair(msg.points.slice(), msg.offsets);
     this.hairFrames = 0;
+    this.invalidate();
+  }
+
+  /** Some strands moved during a stroke (see patchHairGeometry); `hair` is the message they are patched into too. */
+  patchHair(hair: HairMessage, msg: HairPatchMessage): void {
+    if (!this.hair) return;
+    patchHairGeometry(this.hair.geometry, this.offsets, hair.points, msg.strands, msg.points);
+    hair.keyPoints = msg.keyPoints;
+    this.setKeyHairs(msg.keyPoints, hair.keyOffsets);
+    this.rendererHair = hair;
     this.invalidate();
   }
 
@@ -329,7 +341,7 @@ export class Viewport {
   private frame(): void {
     this.controls.update();
     const now = performance.now();
-    const moving = now - this.lastChange < REST_MS;
+    const moving = this.interacting || now - this.lastChange < REST_MS;
     if (!this.dirty && !(this.reduced && !moving)) return;
     this.dirty = false;
     const hairShown = !!this.hair && this.hairVisible;

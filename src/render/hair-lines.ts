@@ -77,9 +77,9 @@ const fragmentShader = /* glsl */ `
   }
 `;
 
-/** Per-point unit tangents (central differences inside, one-sided at the ends) and arc fraction. */
-function strandFrames(points: Float32Array, offsets: Uint32Array, tangent: Float32Array, along: Float32Array): void {
-  for (let s = 0; s + 1 < offsets.length; s++) {
+/** Per-point unit tangents (central differences inside, one-sided at the ends) and arc fraction, for strands s0 .. s1 - 1. */
+function strandFrames(points: Float32Array, offsets: Uint32Array, tangent: Float32Array, along: Float32Array, s0 = 0, s1 = offsets.length - 1): void {
+  for (let s = s0; s < s1; s++) {
     const first = offsets[s], last = offsets[s + 1] - 1;
     for (let i = first; i <= last; i++) {
       const a = Math.max(first, i - 1) * 3, b = Math.min(last, i + 1) * 3;
@@ -134,6 +134,28 @@ export function moveHairGeometry(g: BufferGeometry, points: Float32Array, offset
   const position = g.getAttribute('position') as BufferAttribute, tangent = g.getAttribute('tangent') as BufferAttribute;
   (position.array as Float32Array).set(points);
   strandFrames(points, offsets, tangent.array as Float32Array, g.getAttribute('along').array as Float32Array);
+  position.needsUpdate = true;
+  tangent.needsUpdate = true;
+}
+
+/**
+ * New positions for some strands (ranges of (first strand, count) pairs, their
+ * points one after another in `points`), written into `all` (the whole hair's
+ * points) and the geometry; only those ranges are uploaded.
+ */
+export function patchHairGeometry(g: BufferGeometry, offsets: Uint32Array, all: Float32Array, strands: Uint32Array, points: Float32Array): void {
+  const position = g.getAttribute('position') as BufferAttribute, tangent = g.getAttribute('tangent') as BufferAttribute;
+  const pos = position.array as Float32Array;
+  let at = 0;
+  for (let k = 0; k < strands.length; k += 2) {
+    const s0 = strands[k], s1 = s0 + strands[k + 1], a = offsets[s0] * 3, n = offsets[s1] * 3 - a;
+    all.set(points.subarray(at, at + n), a);
+    if (pos !== all) pos.set(points.subarray(at, at + n), a);
+    at += n;
+    strandFrames(pos, offsets, tangent.array as Float32Array, g.getAttribute('along').array as Float32Array, s0, s1);
+    position.addUpdateRange(a, n);
+    tangent.addUpdateRange(a, n);
+  }
   position.needsUpdate = true;
   tangent.needsUpdate = true;
 }
