@@ -120,6 +120,10 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
       emit(tool, down.pick);
       stroking = tool;
     }
+    end(commit);
+  };
+  /** Ends the stroke (kept or rolled back) and the drag. */
+  const end = (commit: boolean) => {
     if (stroking) host.endStroke(commit);
     stroking = null;
     down = null;
@@ -140,13 +144,6 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
 
   return {
     /** Escape: the stroke in progress is rolled back. */
-    cancel() {
-      if (stroking) host.endStroke(false);
-      stroking = null;
-      down = null;
-      last = null;
-      viewport.interacting = false;
-      viewport.invalidate();
-    },
+    cancel: () => end(false),
   };
 }
