@@ -96,7 +96,8 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
     if (!down || e.pointerId !== down.id || !last) return;
     if (Math.hypot(e.clientX - last.x, e.clientY - last.y) < DRAG_PX) return;
     if (painting()) {
-      if (pick.on !== 'air' && !host.dragsGrowth()) host.paint(pick);
+      if (host.dragsGrowth()) viewport.showArrow(down.pick.point, pick.point);
+      else if (pick.on !== 'air') host.paint(pick);
     } else {
       const tool = strokeTool();
       if (!tool) return;
@@ -124,6 +125,7 @@ export function attachGestures(viewport: Viewport, host: GestureHost): { cancel(
   };
   /** Ends the stroke (kept or rolled back) and the drag. */
   const end = (commit: boolean) => {
+    viewport.showArrow(null);
     if (stroking) host.endStroke(commit);
     stroking = null;
     down = null;

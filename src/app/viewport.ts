@@ -61,6 +61,7 @@ export class Viewport {
   private keyOffsets: Uint32Array = new Uint32Array(1);
   private offsets: Uint32Array = new Uint32Array(1);
   private readonly cursor: Group;
+  private readonly arrow: LineSegments;
   private scalp: Mesh | null = null;
   private headPositions: Float32Array = new Float32Array(0);
   private headIndices: Uint32Array = new Uint32Array(0);
@@ -111,6 +112,13 @@ export class Viewport {
     this.scene.add(key, rim);
     this.cursor = createCursor();
     this.scene.add(this.cursor);
+    const arrow = new BufferGeometry();
+    arrow.setAttribute('position', new BufferAttribute(new Float32Array(18), 3));
+    this.arrow = new LineSegments(arrow, new LineBasicMaterial({ color: 0xffe08a, depthTest: false, transparent: true }));
+    this.arrow.renderOrder = 3;
+    this.arrow.frustumCulled = false;
+    this.arrow.visible = false;
+    this.scene.add(this.arrow);
     this.finalRenderer = new HairRenderer(this.renderer);
     this.controls.addEventListener('change', () => this.invalidate());
     new ResizeObserver(() => this.resize()).observe(host);
@@ -278,6 +286,22 @@ export class Viewport {
     this.dirty = true;
   }
 
+  /** The growth drag's arrow from where it was pressed to the pointer, or hidden. */
+  showArrow(from: Vector3 | null, to?: Vector3): void {
+    const arrow = this.arrow;
+    arrow.visible = !!from && !!to;
+    if (from && to) {
+      const d = to.clone().sub(from), len = d.length(), side = new Vector3().crossVectors(d, this.camera.getWorldDirection(new Vector3())).normalize().multiplyScalar(Math.min(0.6, len * 0.25));
+      const back = to.clone().addScaledVector(d, -Math.min(0.8, len * 0.3) / Math.max(len, 1e-6));
+      const p = arrow.geometry.getAttribute('position') as BufferAttribute;
+      p.setXYZ(0, from.x, from.y, from.z); p.setXYZ(1, to.x, to.y, to.z);
+      p.setXYZ(2, to.x, to.y, to.z); p.setXYZ(3, back.x + side.x, back.y + side.y, back.z + side.z);
+      p.setXYZ(4, to.x, to.y, to.z); p.setXYZ(5, back.x - side.x, back.y - side.y, back.z - side.z);
+      p.needsUpdate = true;
+    }
+    this.invalidate();
+  }
+
   /** The hair (a key hair near the ray) or head under the pointer, nearest first; else the point at `fallbackDepth` along the ray. */
   pick(clientX: number, clientY: number, fallbackDepth?: number, headOnly = false): Pick {
     const rect = this.renderer.domElement.getBoundingClientRect();
@@ -397,7 +421,7 @@ export class Viewport {
     const autoClear = this.renderer.autoClear;
     this.renderer.autoClear = false;
     const shown = this.scene.children.filter((c) => c.visible);
-    for (const c of shown) c.visible = c === this.cursor || c === this.keys || c === this.scalp || c instanceof DirectionalLight;
+    for (const c of shown) c.visible = c === this.cursor || c === this.arrow || c === this.keys || c === this.scalp || c instanceof DirectionalLight;
     const background = this.scene.background;
     this.scene.background = null;
     this.renderer.render(this.scene, this.camera);
