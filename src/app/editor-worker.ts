@@ -64,7 +64,7 @@ function sendScalp(s: StyleSession): void {
 function setSession(next: { prepared: PreparedHead; session: StyleSession }): void {
   endStroke(false);
   // A regrowth still waiting was for the session being replaced.
-  if (scalpTimer) { clearTimeout(scalpTimer); scalpTimer = null; scalpSettle?.(); scalpSettle = null; scalpRegrown = null; }
+  if (scalpTimer) { clearTimeout(scalpTimer); scalpTimer = null; settleScalp(); }
   ({ prepared, session } = next);
   draftArea = null;
   draftGrowth = null;
@@ -74,6 +74,12 @@ function setSession(next: { prepared: PreparedHead; session: StyleSession }): vo
 /** A regrowth from the edited scalp, waiting for the dabs queued behind the one that asked for it. */
 let scalpTimer: ReturnType<typeof setTimeout> | null = null;
 let scalpSettle: (() => void) | null = null;
+
+function settleScalp(): void {
+  scalpSettle?.();
+  scalpSettle = null;
+  scalpRegrown = null;
+}
 
 function regrowScalpSoon(): void {
   if (scalpTimer) return;
@@ -102,9 +108,7 @@ function flushScalp(): void {
     if (session) sendScalp(session);
     scope.postMessage({ type: 'error', during: 'scalpPaint', message: (err as Error).message });
   } finally {
-    scalpSettle?.();
-    scalpSettle = null;
-    scalpRegrown = null;
+    settleScalp();
   }
 }
 

@@ -57,12 +57,22 @@ export interface ToolPanelActions {
   resetScalp(): void;
 }
 
+// Shoelace separates a multiple select's values with spaces, so region names travel with a dash.
+const optionOf = (r: string) => r.replace(' ', '-');
+const regionOf = (v: unknown) => String(v).replace('-', ' ') as RegionName;
+
+/** One option per region, the region's overlay colour beside it where `swatches`. */
+function appendRegions(select: SlSelect, swatches = false): void {
+  REGION_NAMES.forEach((r, i) => select.append(el('sl-option', { value: optionOf(r) },
+    ...(swatches ? [el('span', { class: 'swatch', slot: 'prefix', style: `background:#${REGION_COLOURS[i].toString(16).padStart(6, '0')}` })] : []), r)));
+}
+
 export function createToolPanel(root: HTMLElement, t: EditorTools, actions: ToolPanelActions): { refresh(): void } {
   const regionSelect = (id: string, label: string, value: RegionName[], onChange: (v: RegionName[]) => void, help: string) => {
     const s = el('sl-select', { id, label, multiple: true, clearable: true, size: 'small', hoist: true, 'max-options-visible': 2, placeholder: 'all hair', title: help }) as SlSelect;
-    for (const r of REGION_NAMES) s.append(el('sl-option', { value: r.replace(' ', '-') }, r));
-    s.value = value.map((r) => r.replace(' ', '-'));
-    s.addEventListener('sl-change', () => onChange((s.value as string[]).map((v) => v.replace('-', ' ') as RegionName)));
+    appendRegions(s);
+    s.value = value.map(optionOf);
+    s.addEventListener('sl-change', () => onChange((s.value as string[]).map(regionOf)));
     return s;
   };
   const toggle = (id: string, label: string, checked: boolean, help: string, onChange: (v: boolean) => void) => {
@@ -88,10 +98,10 @@ export function createToolPanel(root: HTMLElement, t: EditorTools, actions: Tool
       const group = el('sl-radio-group', { id: 'scalp-mode', label: 'Brush', value: t.scalp.mode, size: 'small' }) as SlRadioGroup;
       for (const [v, label, help] of modes) group.append(el('sl-radio-button', { value: v, title: help }, label));
       group.addEventListener('sl-change', () => { t.scalp.mode = group.value as ScalpMode; });
-      const region = el('sl-select', { id: 'scalp-region', label: 'Region', value: t.scalp.region.replace(' ', '-'), size: 'small', hoist: true, title: 'The region painted hair is given (Grow, Region); automatic: by where it lies on the head' }) as SlSelect;
+      const region = el('sl-select', { id: 'scalp-region', label: 'Region', value: optionOf(t.scalp.region), size: 'small', hoist: true, title: 'The region painted hair is given (Grow, Region); automatic: by where it lies on the head' }) as SlSelect;
       region.append(el('sl-option', { value: 'auto' }, 'automatic (by position)'));
-      REGION_NAMES.forEach((r, i) => region.append(el('sl-option', { value: r.replace(' ', '-') }, el('span', { class: 'swatch', slot: 'prefix', style: `background:#${REGION_COLOURS[i].toString(16).padStart(6, '0')}` }), r)));
-      region.addEventListener('sl-change', () => { t.scalp.region = String(region.value).replace('-', ' ') as RegionName | 'auto'; });
+      appendRegions(region, true);
+      region.addEventListener('sl-change', () => { t.scalp.region = region.value === 'auto' ? 'auto' : regionOf(region.value); });
       root.append(group, numberField({ id: 'scalp-radius', label: 'Brush radius', help: 'Radius of the scalp brush', min: 0.3, max: 8, unit: 'cm', value: t.scalp.radius, live: true, onChange: (v) => { t.scalp.radius = v; } }),
         region, el('p', { class: 'hint' }, 'The hair regrows after each change (this starts a new undo history, as a parameter change does). H shows or hides the hair.'),
         button('scalp-reset', 'Reset scalp', 'Back to the hair area and growth Coif proposes for this head', actions.resetScalp));
@@ -134,9 +144,9 @@ export function createToolPanel(root: HTMLElement, t: EditorTools, actions: Tool
       toggle('symmetry', 'Symmetry (X)', t.symmetry, 'Every stroke also acts on the mirror image across the face', (v) => { t.symmetry = v; actions.onSelection(); }),
     );
     const isolate = el('sl-select', { id: 'isolate', label: 'Isolate region', clearable: true, size: 'small', hoist: true, placeholder: 'show all hair', title: 'Show only this region; with no other selection the tools change only it' }) as SlSelect;
-    for (const r of REGION_NAMES) isolate.append(el('sl-option', { value: r.replace(' ', '-') }, r));
-    isolate.value = t.isolate ? t.isolate.replace(' ', '-') : '';
-    isolate.addEventListener('sl-change', () => { t.isolate = isolate.value ? String(isolate.value).replace('-', ' ') as RegionName : null; actions.onSelection(); });
+    appendRegions(isolate);
+    isolate.value = t.isolate ? optionOf(t.isolate) : '';
+    isolate.addEventListener('sl-change', () => { t.isolate = isolate.value ? regionOf(isolate.value) : null; actions.onSelection(); });
     root.append(isolate);
   });
   refresh();
