@@ -3,8 +3,8 @@
  * interchange format, with the head beside it in the same frame and units.
  */
 import { parseArgs } from 'node:util';
-import { rename, unlink, writeFile } from 'node:fs/promises';
-import { basename, dirname, extname, join } from 'node:path';
+import { writeAtomically } from '../io/write-atomically.ts';
+import { extname } from 'node:path';
 import { prepareHead } from '../core/hair-model.ts';
 import { hairAreaCm2 } from '../core/hair-area.ts';
 import { resolveParams } from '../core/params.ts';
@@ -27,18 +27,6 @@ export const EXPORT_USAGE = `usage: coif export STYLE.coif.json -o FILE [--forma
   --head-out F   the head beside the hair as FILE.head.obj (default; the same frame and units),
                  FILE.head.glb (glTF: y up and metres, as glTF is, its importers turn it as they turn the hair) or none
   --hairs N      regrow with about N strands (the groom kept), for a lighter file`;
-
-async function writeAtomically(file: string, bytes: Uint8Array): Promise<void> {
-  // Written beside, then renamed: a failure leaves no half-written file, and an earlier one stays whole.
-  const tmp = join(dirname(file), `.${basename(file)}.${process.pid}.tmp`);
-  try {
-    await writeFile(tmp, bytes);
-    await rename(tmp, file);
-  } catch (e) {
-    await unlink(tmp).catch(() => undefined);
-    throw e;
-  }
-}
 
 export async function exportCommand(argv: string[], print: (line: string) => void): Promise<void> {
   let values, positionals;
