@@ -9,6 +9,7 @@
  * Run: npm run bench:render
  */
 import { openRenderPage } from '../src/cli/render-page-host.ts';
+import { requireChromium } from '../src/cli/find-chromium.ts';
 import type { RenderRequest } from '../src/render/render-request.ts';
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 3);
@@ -16,7 +17,7 @@ const PAPER_S: Record<string, number> = { '82571 2': 75, '82571 4': 120, '144360
 const median = (xs: number[]) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
 const emit = (o: Record<string, unknown>) => process.stdout.write(JSON.stringify(o) + '\n');
 
-const host = await openRenderPage(process.env.CHROMIUM_PATH ?? '/usr/bin/chromium');
+const host = await openRenderPage(requireChromium());
 try {
   const cases: [string, RenderRequest, string | null][] = [];
   for (const hairs of [82_571, 144_360]) {

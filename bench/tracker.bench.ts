@@ -16,6 +16,7 @@ import { join } from 'node:path';
 import { build } from 'vite';
 import { WebSocket } from 'ws';
 import { createStaticServer } from '../src/server/static-server.ts';
+import { requireChromium } from '../src/cli/find-chromium.ts';
 import { createTrackerRelay } from '../src/server/tracker-relay.ts';
 
 const POSES = Number(process.env.BENCH_POSES ?? 500);
@@ -37,7 +38,7 @@ relay.attach(server);
 await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
 const port = (server.address() as AddressInfo).port;
 const gpu = process.env.COIF_GPU === '1';
-const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: gpu ? ['--ignore-gpu-blocklist'] : ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'] });
+const browser = await chromium.launch({ executablePath: requireChromium(), args: gpu ? ['--ignore-gpu-blocklist'] : ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'] });
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   await page.goto(`http://127.0.0.1:${port}/`);

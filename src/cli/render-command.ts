@@ -12,6 +12,7 @@ import { FINAL, LIGHT_PRESETS, rgbFromHex, type RenderSettings, type Rgb } from 
 import type { Vec3 } from '../core/growth-direction.ts';
 import { parseStyleDocument, StyleError } from '../style/read-style.ts';
 import { loadImportedHair } from './load-head.ts';
+import { findChromium, missingChromium } from './find-chromium.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';
 import type { RenderRequest } from '../render/render-request.ts';
 
@@ -27,7 +28,7 @@ export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--
   --camera X,Y,Z    camera position, head frame in cm (default ${FINAL.camera.position.join(',')}); --target X,Y,Z where it looks
   --fov DEG         vertical field of view (default ${FINAL.camera.fov})
   --json            print one JSON object at the end
-  Chromium: CHROMIUM_PATH, or /usr/bin/chromium; WebGL2 runs on the CPU unless COIF_GPU=1`;
+  Chromium: CHROMIUM_PATH, or /usr/bin/chromium (or Chrome) where installed; WebGL2 runs on the CPU unless COIF_GPU=1`;
 
 
 function integer(v: string | undefined, name: string, min: number, max: number, fallback: number): number {
@@ -96,8 +97,8 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
   const styleFile = positionals[0];
   const style = styleFile ? { name: styleFile, text: await readFile(styleFile, 'utf8').catch((e: NodeJS.ErrnoException) => { throw new StyleError('', `${styleFile}: ${e.code === 'ENOENT' ? 'file not found' : e.message}`); }) } : undefined;
 
-  const chromium = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-  if (!existsSync(chromium)) throw new RenderError(`no Chromium at ${chromium}: install the Debian package "chromium" or set CHROMIUM_PATH`);
+  const chromium = findChromium();
+  if (!chromium || !existsSync(chromium)) throw new RenderError(missingChromium());
   const t0 = performance.now();
   progress('starting the render page…');
   const host = await openRenderPage(chromium);

@@ -11,8 +11,7 @@ import { build } from 'vite';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { createStaticServer } from '../../src/server/static-server.ts';
 import { createTrackerRelay } from '../../src/server/tracker-relay.ts';
-
-export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+import { requireChromium } from '../../src/cli/find-chromium.ts';
 
 export interface AppHarness {
   url: string;
@@ -33,7 +32,7 @@ export async function startApp(): Promise<AppHarness> {
   await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
   const url = `http://127.0.0.1:${(server.address() as AddressInfo).port}/`;
   const browser = await chromium.launch({
-    executablePath: CHROMIUM,
+    executablePath: requireChromium(),
     args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
   });
   return {

@@ -1,0 +1,35 @@
+/**
+ * Vitest's global setup: the browser tests and `coif render` need a Chromium.
+ * Where none is found, the test command gets the Debian package `chromium`
+ * itself when it runs as root with apt (as on a fresh CI machine); otherwise
+ * it stops at once with one line saying what to install. The path found is
+ * passed to the tests (and the CLI they run) as CHROMIUM_PATH.
+ */
+import { execFileSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { findChromium, missingChromium } from '../src/cli/find-chromium.ts';
+
+function installChromium(): void {
+  console.log('notice: no Chromium found; installing the Debian package "chromium" (apt-get), once');
+  const env = { ...process.env, DEBIAN_FRONTEND: 'noninteractive' };
+  execFileSync('apt-get', ['update', '-qq'], { stdio: 'inherit', env });
+  execFileSync('apt-get', ['install', '-y', '-qq', 'chromium'], { stdio: 'inherit', env });
+}
+
+export default function setup(): void {
+  let chromium = findChromium();
+  if (!chromium && process.getuid?.() === 0 && existsSync('/usr/bin/apt-get')) {
+    try {
+      installChromium();
+    } catch (e) {
+      console.error(`coif tests: installing Chromium failed (${(e as Error).message.split('\n')[0]}): ${missingChromium()}`);
+      process.exit(1);
+    }
+    chromium = findChromium();
+  }
+  if (!chromium || !existsSync(chromium)) {
+    console.error(`coif tests: ${missingChromium()}`);
+    process.exit(1);
+  }
+  process.env.CHROMIUM_PATH = chromium;
+}
