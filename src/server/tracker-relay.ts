@@ -67,6 +67,8 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
   const send = (socket: WebSocket, msg: object) => { if (socket.readyState === socket.OPEN) socket.send(JSON.stringify(msg)); };
 
   const onUpgrade = (req: IncomingMessage, socket: Duplex, head: Buffer) => {
+    // A client may reset the connection at any time: without a handler, its ECONNRESET would end the server.
+    socket.on('error', () => socket.destroy());
     let url: URL;
     try {
       url = new URL(req.url ?? '/', 'http://localhost');
@@ -80,7 +82,7 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
     const origin = req.headers.origin;
     if (origin !== undefined && !sameOrigin(origin, req.headers.host)) {
       log(`coif relay: refused a connection from a page of ${JSON.stringify(origin).slice(0, 80)}`);
-      socket.end('HTTP/1.1 403 Forbidden\r\nConnection: close\r\n\r\n');
+      refuse(socket, 403, 'Forbidden');
       return;
     }
     wss.handleUpgrade(req, socket, head, (ws) => {
@@ -231,6 +233,12 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
       wss.close();
     },
   };
+}
+
+/** Answers an upgrade with an HTTP error and closes it once the reply is out, whatever the client does. */
+function refuse(socket: Duplex, status: number, text: string): void {
+  socket.once('finish', () => socket.destroy());
+  socket.end(`HTTP/1.1 ${status} ${text}\r\nConnection: close\r\nContent-Length: 0\r\n\r\n`);
 }
 
 /** An Origin header naming the Host the request came to (any scheme: the app's HTTP and the phones' HTTPS servers share the relay). */
