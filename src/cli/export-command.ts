@@ -3,7 +3,6 @@
  * interchange format, with the head beside it in the same frame and units.
  */
 import { parseArgs } from 'node:util';
-import { writeAtomically } from '../io/write-atomically.ts';
 import { extname } from 'node:path';
 import { prepareHead } from '../core/hair-model.ts';
 import { hairAreaCm2 } from '../core/hair-area.ts';
@@ -14,6 +13,7 @@ import { METERS_PER_UNIT, type Units, type UpAxis } from '../io/strand-export.ts
 import { EXPORT_FORMATS, exportGroom, type ExportFormat } from '../io/groom-export.ts';
 import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair, loadStyle } from './load-head.ts';
+import { checkOutputs, styleInputs, writeOutput } from './output-files.ts';
 
 export const EXPORT_USAGE = `usage: coif export STYLE.coif.json -o FILE [--format F] [--up y|z] [--units cm|m|mm] [--guides|--all] [--head FILE] [--head-out obj|glb|none] [--hairs N]
   -o FILE        the file to write; its extension gives the format unless --format does
@@ -56,15 +56,21 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
   const hairs = values.hairs === undefined ? undefined : Number(values.hairs);
   if (hairs !== undefined && !(Number.isInteger(hairs) && hairs >= 1 && hairs <= 2_000_000)) throw new UsageError(`--hairs must be an integer between 1 and 2000000 (got "${values.hairs}")`);
 
-  const { doc, headFile } = await loadStyle(positionals[0]);
+  const styleFile = positionals[0];
+  const { doc, headFile } = await loadStyle(styleFile);
+  const inputs = [...styleInputs(styleFile, doc), ...(values.head ? [{ file: values.head, what: 'the head' }] : [])];
+  const base = out.slice(0, out.length - ext.length);
+  await checkOutputs([{ file: base + EXPORT_FORMATS[format] }], inputs);
   const head = await loadHead(values.head ?? headFile);
   const prepared = prepareHead(head, doc.params.collisionResolution);
   if (hairs !== undefined && doc.hair) throw new UsageError(`--hairs: the style starts from the ${doc.hair.strands} strands imported from ${doc.hair.file}, which are not regrown`);
   const params = hairs === undefined ? doc.params : resolveParams({ density: Math.min(1000, hairs / hairAreaCm2(head, prepared.hairArea)) }, doc.params);
-  const session = StyleSession.replay(prepared, { ...doc, params, head: values.head ? headReference(head) : doc.head }, { limit: 1, strandBudget: 0 }, await loadImportedHair(doc.hair, positionals[0]));
-  const files = exportGroom(session.model, head, out.slice(0, out.length - ext.length), {
+  const session = StyleSession.replay(prepared, { ...doc, params, head: values.head ? headReference(head) : doc.head }, { limit: 1, strandBudget: 0 }, await loadImportedHair(doc.hair, styleFile));
+  const files = exportGroom(session.model, head, base, {
     format, units: values.units as Units, up: values.up as UpAxis, curves: values.guides ? 'guides' : values.all ? 'all' : 'strands', head: headOut as 'obj' | 'glb' | 'none',
   });
-  for (const f of files) await writeAtomically(f.name, f.bytes);
+  // The files beside -o are known only now: checked again, all of them before any is written.
+  await checkOutputs(files.map((f) => ({ file: f.name, ...(f.name === `${base}.head.${headOut}` ? { remedy: 'give -o another file or --head-out none' } : {}) })), inputs);
+  for (const f of files) await writeOutput(f.name, f.bytes);
   print(`exported ${files.map((f) => `${f.what} to ${f.name} (${f.bytes.length.toLocaleString('en')} bytes)`).join(', ')} (${values.units}, ${values.up} up)`);
 }

@@ -4,7 +4,6 @@
  * tool, `coif apply`, `coif export` and the app work on.
  */
 import { parseArgs } from 'node:util';
-import { writeFile } from 'node:fs/promises';
 import { dirname, relative, resolve } from 'node:path';
 import { prepareHead } from '../core/hair-model.ts';
 import { DEFAULT_PARAMS, resolveParams } from '../core/params.ts';
@@ -14,6 +13,7 @@ import { HAIR_FILE_EXTENSIONS } from '../io/hair-import.ts';
 import { axesFrom } from '../io/axes.ts';
 import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair } from './load-head.ts';
+import { checkOutputs, writeOutput } from './output-files.ts';
 
 export const IMPORT_USAGE = `usage: coif import HAIR -o STYLE.coif.json [--head FILE] [--made-on FILE] [--units auto|cm|m|mm] [--up AXIS] [--front AXIS] [--wisp-size N]
   HAIR           a strand file: ${HAIR_FILE_EXTENSIONS.join(', ')}
@@ -50,17 +50,23 @@ export async function importCommand(argv: string[], print: (line: string) => voi
     throw new UsageError(`--up/--front: ${(e as Error).message}`);
   }
   const params = resolveParams(values['wisp-size'] === undefined ? {} : { wispSize: values['wisp-size'] }, DEFAULT_PARAMS);
+  const hairFile = positionals[0];
+  await checkOutputs([{ file: out }], [
+    { file: hairFile, what: 'the strand file' },
+    ...(values.head ? [{ file: values.head, what: 'the head' }] : []),
+    ...(values['made-on'] ? [{ file: values['made-on'], what: 'the head the strands were made on' }] : []),
+  ]);
 
   const docDir = dirname(resolve(out));
   const rel = (f: string) => relative(docDir, resolve(f));
   const head = await loadHead(values.head);
-  const ref: ImportedHairReference = { file: rel(positionals[0]), units: values.units as ImportedHairReference['units'], ...axes, strands: 0, points: 0, ...(values['made-on'] ? { madeOn: rel(values['made-on']) } : {}) };
+  const ref: ImportedHairReference = { file: rel(hairFile), units: values.units as ImportedHairReference['units'], ...axes, strands: 0, points: 0, ...(values['made-on'] ? { madeOn: rel(values['made-on']) } : {}) };
   // Read as the document will read it: relative to the document.
   const imported = (await loadImportedHair(ref, resolve(out)))!;
   ref.strands = imported.strands.offsets.length - 1;
   ref.points = imported.strands.points.length / 3;
   const session = StyleSession.importHair(prepareHead(head, params.collisionResolution), params, headReference(head, values.head ? rel(values.head) : undefined), imported);
-  await writeFile(out, writeStyleDocument(session.document()));
+  await writeOutput(out, writeStyleDocument(session.document()));
   const m = session.model;
-  print(`imported ${ref.strands} strands (${ref.points} points) from ${positionals[0]} as ${m.strands.strandCount} strands in ${m.keys.strandCount} wisps on ${head.name}; wrote ${out}`);
+  print(`imported ${ref.strands} strands (${ref.points} points) from ${hairFile} as ${m.strands.strandCount} strands in ${m.keys.strandCount} wisps on ${head.name}; wrote ${out}`);
 }

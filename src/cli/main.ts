@@ -5,13 +5,7 @@ import { renderCommand, RENDER_USAGE } from './render-command.ts';
 import { bridgeCommand, BRIDGE_USAGE } from './bridge-command.ts';
 import { exportCommand, EXPORT_USAGE } from './export-command.ts';
 import { importCommand, IMPORT_USAGE } from './import-command.ts';
-import { RenderError } from './render-page-host.ts';
-import { RenderSettingsError } from '../render/render-settings.ts';
-import { StyleError } from '../style/read-style.ts';
 import { UsageError } from './usage-error.ts';
-import { HeadFileError } from '../io/head-file.ts';
-import { ParamError } from '../core/params.ts';
-import { StrandFileError } from '../io/strand-data.ts';
 
 const USAGE = `usage: coif <command> [options]
 commands:
@@ -32,7 +26,10 @@ ${EXPORT_USAGE}
 
 ${IMPORT_USAGE}
 
-${BRIDGE_USAGE}`;
+${BRIDGE_USAGE}
+
+Every failure prints one "coif: …" line and exits with 1 (2 for a mistake in the options);
+COIF_DEBUG=1 also prints the stack.`;
 
 export async function main(argv: string[]): Promise<number> {
   const print = (line: string) => process.stdout.write(line + '\n');
@@ -49,8 +46,17 @@ export async function main(argv: string[]): Promise<number> {
       default: throw new UsageError(`unknown command "${command}"\n${USAGE}`);
     }
   } catch (e) {
-    if (e instanceof UsageError) { process.stderr.write(`coif: ${e.message}\n`); return 2; }
-    if (e instanceof HeadFileError || e instanceof ParamError || e instanceof StyleError || e instanceof RenderError || e instanceof RenderSettingsError || e instanceof StrandFileError) { process.stderr.write(`coif: ${e.message}\n`); return 1; }
-    throw e;
+    return reportFailure(e);
   }
+}
+
+/**
+ * Prints any failure as one `coif: …` line with its cause, never a stack
+ * (unless COIF_DEBUG=1), and gives the exit code: 2 for a usage mistake, else 1.
+ */
+export function reportFailure(e: unknown): number {
+  const message = e instanceof Error ? e.message || e.name : String(e);
+  process.stderr.write(`coif: ${message}\n`);
+  if (process.env.COIF_DEBUG === '1' && e instanceof Error && e.stack) process.stderr.write(`${e.stack}\n`);
+  return e instanceof UsageError ? 2 : 1;
 }

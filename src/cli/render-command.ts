@@ -4,7 +4,7 @@
  * The render page is served from the sources by Vite, so no build step is needed.
  */
 import { existsSync } from 'node:fs';
-import { readFile, writeFile } from 'node:fs/promises';
+import { readFile } from 'node:fs/promises';
 import { parseArgs } from 'node:util';
 import { PNG } from 'pngjs';
 import { UsageError } from './usage-error.ts';
@@ -14,6 +14,7 @@ import { parseStyleDocument, StyleError } from '../style/read-style.ts';
 import { loadImportedHair } from './load-head.ts';
 import { findChromium, missingChromium } from './find-chromium.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';
+import { checkOutputs, styleInputs, writeOutput } from './output-files.ts';
 import type { RenderRequest } from '../render/render-request.ts';
 
 export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--size N] [--filter 1|2|4] [--hairs N] [--lights PRESET]
@@ -96,6 +97,9 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
   const look = lookSettings(values);
   const styleFile = positionals[0];
   const style = styleFile ? { name: styleFile, text: await readFile(styleFile, 'utf8').catch((e: NodeJS.ErrnoException) => { throw new StyleError('', `${styleFile}: ${e.code === 'ENOENT' ? 'file not found' : e.message}`); }) } : undefined;
+  const doc = style ? parseStyleDocument(style.text, style.name) : undefined;
+  // Before Chromium starts: a render takes a while, and the PNG must not end up over a file it read.
+  await checkOutputs([{ file: values.out }], doc ? styleInputs(styleFile, doc) : []);
 
   const chromium = findChromium();
   if (!chromium || !existsSync(chromium)) throw new RenderError(missingChromium());
@@ -105,14 +109,13 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
   try {
     progress(`growing ${style ? `the hair of ${styleFile}` : 'the default hair'} and rendering ${size}×${size} with a ${filter}×${filter} filter…`);
     // A style on imported hair brings its strands along: the page cannot read files.
-    const hair = style ? await loadImportedHair(parseStyleDocument(style.text, style.name).hair, styleFile) : undefined;
+    const hair = doc ? await loadImportedHair(doc.hair, styleFile) : undefined;
     const imported = hair ? { points: Buffer.from(hair.strands.points.buffer).toString('base64'), offsets: Buffer.from(hair.strands.offsets.buffer).toString('base64') } : undefined;
     const request: RenderRequest = { preset: 'final', lights: values.lights, hairs, style, imported, settings: { ...look, width: size, height: size, filter: filter as 1 | 2 | 4 } };
     const result = await host.render(request);
     const png = new PNG({ width: result.width, height: result.height });
     png.data = Buffer.from(result.pixels, 'base64');
-    const out = values.out;
-    await writeFile(out, PNG.sync.write(png)).catch((e: NodeJS.ErrnoException) => { throw new RenderError(`${out}: cannot write it (${e.code ?? e.message})`); });
+    await writeOutput(values.out, PNG.sync.write(png));
     const ms = performance.now() - t0;
     const stats = { out: values.out, width: result.width, height: result.height, filter, strands: result.strands, segments: result.segments, modelMs: Math.round(result.modelMs), passes: result.passes.map((p) => ({ pass: p.pass, ms: Math.round(p.ms) })), ms: Math.round(ms) };
     if (values.json) print(JSON.stringify(stats));

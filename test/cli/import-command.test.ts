@@ -1,8 +1,9 @@
-import { mkdtempSync, readFileSync, writeFileSync, copyFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync, copyFileSync, linkSync, symlinkSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { basename, join, relative } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { coif, fails } from './run-coif.ts';
+import { coif, fails, failureLine } from './run-coif.ts';
+import { writeObjHair } from './fixture-hair.ts';
 import { hasShared, PEER } from '../shared-assets.ts';
 import { readUsdCurves } from '../../src/io/usd-curves.ts';
 import { readStrandFile, strandsInHeadFrame } from '../../src/io/hair-import.ts';
@@ -71,5 +72,36 @@ describe.skipIf(!hasShared)('coif import: another tool\'s strands as a style', (
     const { code, stderr } = await fails('apply', style);
     expect(code).toBe(1);
     expect(stderr).toMatch(/bangs\.hair: byte \d+: /);
+  });
+});
+
+describe('coif import: never writes over what it reads', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'coif-import-inputs-'));
+
+  it.each([
+    ['the strand file itself', (hair: string) => hair],
+    ['the strand file spelt another way', (hair: string) => relative(process.cwd(), `${dir}//./${basename(hair)}`)],
+    ['a hard link to the strand file', (hair: string) => { const l = `${hair}.link`; linkSync(hair, l); return l; }],
+    ['a symbolic link to the strand file', (hair: string) => { const l = `${hair}.sym`; symlinkSync(hair, l); return l; }],
+  ])('refuses -o naming %s, and leaves it byte for byte as it was', async (what, output) => {
+    const hair = writeObjHair(join(dir, `${what.replaceAll(' ', '-')}.obj`));
+    const before = readFileSync(hair);
+    const out = output(hair);
+    const r = await fails('import', hair, '-o', out);
+    expect(r.code).toBe(1);
+    expect(failureLine(r.stderr)).toMatch(/: this is the strand file .*\.obj, which the command reads: give -o another file$/);
+    expect(readFileSync(hair).equals(before)).toBe(true);
+  });
+
+  it('refuses -o naming the head it styles on or the one the strands were made on', async () => {
+    const hair = writeObjHair(join(dir, 'heads.obj'));
+    const head = join(dir, 'head.obj');
+    writeFileSync(head, readFileSync(hair));
+    for (const option of ['--head', '--made-on']) {
+      const r = await fails('import', hair, option, head, '-o', head);
+      expect(r.code).toBe(1);
+      expect(failureLine(r.stderr)).toMatch(option === '--head' ? /this is the head .*head\.obj/ : /this is the head the strands were made on .*head\.obj/);
+      expect(readFileSync(head).equals(readFileSync(hair))).toBe(true);
+    }
   });
 });

@@ -1,9 +1,10 @@
-import { mkdtempSync, readFileSync } from 'node:fs';
+import { copyFileSync, mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { PNG } from 'pngjs';
-import { coif, fails, failsWith } from './run-coif.ts';
+import { coif, fails, failsWith, failureLine } from './run-coif.ts';
+import { writeObjHair } from './fixture-hair.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'coif-render-'));
 
@@ -51,5 +52,30 @@ describe('coif render', () => {
     const noBrowser = await failsWith({ CHROMIUM_PATH: '/no/such/chromium' }, 'render', '-o', join(dir, 'x.png'));
     expect(noBrowser.code).toBe(1);
     expect(noBrowser.stderr).toMatch(/no Chromium at \/no\/such\/chromium: install the Debian package "chromium" or set CHROMIUM_PATH/);
+  });
+
+  // Refused before Chromium starts: these need none.
+  describe('never writes over what it reads', () => {
+    const noChromium = { CHROMIUM_PATH: '/no/such/chromium' };
+
+    it('refuses -o naming the style, and leaves it as it was', async () => {
+      const style = join(dir, 'braid.coif.json');
+      copyFileSync('examples/braid.coif.json', style);
+      const before = readFileSync(style);
+      const r = await failsWith(noChromium, 'render', style, '-o', style);
+      expect(r.code).toBe(1);
+      expect(failureLine(r.stderr)).toMatch(/braid\.coif\.json: this is the style .*braid\.coif\.json, which the command reads: give -o another file$/);
+      expect(readFileSync(style).equals(before)).toBe(true);
+    });
+
+    it('refuses -o naming the strand file the style names', async () => {
+      const hair = writeObjHair(join(dir, 'hair.obj')), style = join(dir, 'imported.coif.json');
+      await coif('import', hair, '-o', style);
+      const before = readFileSync(hair);
+      const r = await failsWith(noChromium, 'render', style, '-o', hair);
+      expect(r.code).toBe(1);
+      expect(failureLine(r.stderr)).toMatch(/hair\.obj: this is the strand file .*hair\.obj, which the command reads/);
+      expect(readFileSync(hair).equals(before)).toBe(true);
+    });
   });
 });

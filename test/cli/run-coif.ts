@@ -24,3 +24,12 @@ export async function failsWith(env: Record<string, string>, ...args: string[]):
   }
   throw new Error('expected the command to fail');
 }
+
+/** The `coif: …` line a failed run ends with, checked to be its only one and to come with no stack trace. */
+export function failureLine(stderr: string): string {
+  const lines = stderr.trimEnd().split('\n');
+  if (lines.some((l) => /^\s+at /.test(l))) throw new Error(`a stack trace on stderr:\n${stderr}`);
+  const ours = lines.filter((l) => l.startsWith('coif: '));
+  if (ours.length !== 1 || ours[0] !== lines.at(-1)) throw new Error(`not one "coif: …" line at the end of stderr:\n${stderr}`);
+  return ours[0];
+}

@@ -1,0 +1,52 @@
+import { mkdirSync, mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { fails, failsWith, failureLine } from './run-coif.ts';
+import { writeObjHair } from './fixture-hair.ts';
+
+const dir = mkdtempSync(join(tmpdir(), 'coif-main-'));
+
+describe('coif: every failure is one line and a non-zero exit', () => {
+  it('an import whose strands all have zero length: the reason, no stack', async () => {
+    const hair = writeObjHair(join(dir, 'zero.obj'), { zeroLength: true });
+    const r = await fails('import', hair, '-o', join(dir, 'zero.coif.json'));
+    expect(r.code).toBe(1);
+    expect(failureLine(r.stderr)).toMatch(/^coif: .*strands/);
+  });
+
+  it('keeps the stack behind COIF_DEBUG=1, for a developer', async () => {
+    const hair = writeObjHair(join(dir, 'zero-debug.obj'), { zeroLength: true });
+    const r = await failsWith({ COIF_DEBUG: '1' }, 'import', hair, '-o', join(dir, 'zero-debug.coif.json'));
+    expect(r.code).toBe(1);
+    expect(r.stderr).toMatch(/^coif: .*strands/);
+    expect(r.stderr).toMatch(/\n\s+at importedModel /);
+  });
+
+  // Each case makes the output path for an extension and says the message that names it.
+  describe.each([
+    ['a folder', (ext: string) => { const d = join(dir, `folder${ext}`); mkdirSync(d, { recursive: true }); return d; }, 'folderEXT: cannot write it: it is a folder'],
+    ['a file under a missing folder', (ext: string) => join(dir, 'missing', `x${ext}`), 'xEXT: cannot write it: the folder .*missing does not exist'],
+    ['a file under a regular file', (ext: string) => { const f = join(dir, 'plain.txt'); writeFileSync(f, 'x'); return join(f, `x${ext}`); }, 'xEXT: cannot write it: .*plain\\.txt is a file, not a folder'],
+  ])('-o naming %s', (_, output, message) => {
+    const says = (ext: string) => new RegExp(`^coif: .*${message.replace('EXT', ext.replaceAll('.', '\\.'))}$`);
+
+    it('import says what is wrong with the output, and writes nothing', async () => {
+      const r = await fails('import', writeObjHair(join(dir, 'hair.obj')), '-o', output('.coif.json'));
+      expect(r.code).toBe(1);
+      expect(failureLine(r.stderr)).toMatch(says('.coif.json'));
+    });
+
+    it('export too', async () => {
+      const r = await fails('export', 'examples/braid.coif.json', '-o', output('.usda'));
+      expect(r.code).toBe(1);
+      expect(failureLine(r.stderr)).toMatch(says('.usda'));
+    });
+
+    it('render too, before it starts Chromium', async () => {
+      const r = await failsWith({ CHROMIUM_PATH: '/no/such/chromium' }, 'render', '-o', output('.png'));
+      expect(r.code).toBe(1);
+      expect(failureLine(r.stderr)).toMatch(says('.png'));
+    });
+  });
+});
