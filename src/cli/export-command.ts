@@ -14,6 +14,7 @@ import { EXPORT_FORMATS, exportGroom, type ExportFormat } from '../io/groom-expo
 import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair, loadStyle } from './load-head.ts';
 import { checkOutputs, styleInputs, writeOutput } from './output-files.ts';
+import { densityForHairs, parseHairs } from './param-options.ts';
 
 export const EXPORT_USAGE = `usage: coif export STYLE.coif.json -o FILE [--format F] [--up y|z] [--units cm|m|mm] [--guides|--all] [--head FILE] [--head-out obj|glb|none] [--hairs N]
   -o FILE        the file to write; its extension gives the format unless --format does
@@ -53,8 +54,7 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
   if (values.guides && values.all) throw new UsageError('--guides and --all: give one');
   const headOut = values['head-out'];
   if (!['obj', 'glb', 'none'].includes(headOut)) throw new UsageError(`--head-out must be obj, glb or none (got "${headOut}")`);
-  const hairs = values.hairs === undefined ? undefined : Number(values.hairs);
-  if (hairs !== undefined && !(Number.isInteger(hairs) && hairs >= 1 && hairs <= 2_000_000)) throw new UsageError(`--hairs must be an integer between 1 and 2000000 (got "${values.hairs}")`);
+  const hairs = parseHairs(values.hairs);
 
   const styleFile = positionals[0];
   const { doc, headFile } = await loadStyle(styleFile);
@@ -64,7 +64,7 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
   const head = await loadHead(values.head ?? headFile);
   const prepared = prepareHead(head, doc.params.collisionResolution);
   if (hairs !== undefined && doc.hair) throw new UsageError(`--hairs: the style starts from the ${doc.hair.strands} strands imported from ${doc.hair.file}, which are not regrown`);
-  const params = hairs === undefined ? doc.params : resolveParams({ density: Math.min(1000, hairs / hairAreaCm2(head, prepared.hairArea)) }, doc.params);
+  const params = hairs === undefined ? doc.params : resolveParams({ density: densityForHairs(hairs, hairAreaCm2(head, prepared.hairArea)) }, doc.params);
   const session = StyleSession.replay(prepared, { ...doc, params, head: values.head ? headReference(head) : doc.head }, { limit: 1, strandBudget: 0 }, await loadImportedHair(doc.hair, styleFile));
   const files = exportGroom(session.model, head, base, {
     format, units: values.units as Units, up: values.up as UpAxis, curves: values.guides ? 'guides' : values.all ? 'all' : 'strands', head: headOut as 'obj' | 'glb' | 'none',

@@ -6,7 +6,7 @@
 import { parseArgs } from 'node:util';
 import { dirname, relative, resolve } from 'node:path';
 import { prepareHead } from '../core/hair-model.ts';
-import { DEFAULT_PARAMS, resolveParams } from '../core/params.ts';
+import { DEFAULT_PARAMS } from '../core/params.ts';
 import { StyleSession } from '../style/style-session.ts';
 import { headReference, writeStyleDocument, type ImportedHairReference } from '../style/style-document.ts';
 import { HAIR_FILE_EXTENSIONS } from '../io/hair-import.ts';
@@ -14,6 +14,7 @@ import { axesFrom } from '../io/axes.ts';
 import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair } from './load-head.ts';
 import { checkOutputs, writeOutput } from './output-files.ts';
+import { paramsFromOptions } from './param-options.ts';
 
 export const IMPORT_USAGE = `usage: coif import HAIR -o STYLE.coif.json [--head FILE] [--made-on FILE] [--units auto|cm|m|mm] [--up AXIS] [--front AXIS] [--wisp-size N]
   HAIR           a strand file: ${HAIR_FILE_EXTENSIONS.join(', ')}
@@ -49,7 +50,7 @@ export async function importCommand(argv: string[], print: (line: string) => voi
   } catch (e) {
     throw new UsageError(`--up/--front: ${(e as Error).message}`);
   }
-  const params = resolveParams(values['wisp-size'] === undefined ? {} : { wispSize: values['wisp-size'] }, DEFAULT_PARAMS);
+  const params = paramsFromOptions({ wispSize: values['wisp-size'] }, DEFAULT_PARAMS);
   const hairFile = positionals[0];
   await checkOutputs([{ file: out }], [
     { file: hairFile, what: 'the strand file' },

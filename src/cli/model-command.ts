@@ -11,6 +11,7 @@ import { headReference } from '../style/style-document.ts';
 import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair, loadStyle } from './load-head.ts';
 import { hairStats, round } from './hair-stats.ts';
+import { densityForHairs, paramsFromOptions, parseHairs } from './param-options.ts';
 
 export const MODEL_USAGE = `usage: coif model [--head FILE] [--style FILE] [--hairs N] [--seed S] [--json]
   --head FILE   grow on this head (.glb, .gltf or .obj) instead of the mannequin (or the style's head)
@@ -32,12 +33,9 @@ export async function modelCommand(argv: string[], print: (line: string) => void
     throw new UsageError(`${(e as Error).message}\n${MODEL_USAGE}`);
   }
   if (values.help) { print(MODEL_USAGE); return; }
-  const hairs = values.hairs === undefined ? undefined : Number(values.hairs);
-  if (hairs !== undefined && !(Number.isInteger(hairs) && hairs >= 1 && hairs <= 2_000_000)) {
-    throw new UsageError(`--hairs must be an integer between 1 and 2000000 (got "${values.hairs}")`);
-  }
+  const hairs = parseHairs(values.hairs);
   const style = values.style ? await loadStyle(values.style) : undefined;
-  let params = resolveParams({ seed: values.seed }, style?.doc.params ?? DEFAULT_PARAMS);
+  let params = paramsFromOptions({ seed: values.seed }, style?.doc.params ?? DEFAULT_PARAMS);
 
   const times: Record<string, number> = {};
   const time = <T>(stage: string, f: () => T): T => {
@@ -51,7 +49,7 @@ export async function modelCommand(argv: string[], print: (line: string) => void
   times.head = performance.now() - t0;
   const prepared = time('contourBuffers', () => prepareHead(head, params.collisionResolution));
   const area = hairAreaCm2(head, prepared.hairArea);
-  if (hairs !== undefined) params = resolveParams({ density: Math.min(1000, hairs / area) }, params);
+  if (hairs !== undefined) params = resolveParams({ density: densityForHairs(hairs, area) }, params);
   let model, operations = 0;
   if (style) {
     const doc = { ...style.doc, params, head: values.head ? headReference(head) : style.doc.head };

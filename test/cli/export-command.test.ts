@@ -64,3 +64,17 @@ describe('coif export: never writes over what it reads', () => {
     expect(readFileSync(join(dir, 'fine.head.obj'), 'utf8')).toMatch(/^v /m);
   });
 });
+
+describe('coif export --hairs', () => {
+  it('names --hairs and its range in strands on this head, not the density behind it', async () => {
+    const r = await fails('export', 'examples/braid.coif.json', '-o', join(dir, 'few.usda'), '--hairs', '300');
+    expect(r.code).toBe(2);
+    expect(failureLine(r.stderr)).toMatch(/^coif: --hairs must be between ([\d,]+) and ([\d,]+) strands on this head \([\d.]+ cm² of hair area at 1 to 1000 pores\/cm²\) \(got 300\)$/);
+    const [, fewest, most, area] = /between ([\d,]+) and ([\d,]+) strands on this head \(([\d.]+) cm²/.exec(r.stderr)!.map((v) => Number(v.replaceAll(',', '')));
+    expect(Math.abs(fewest - area)).toBeLessThan(1);
+    expect(Math.abs(most - 1000 * area)).toBeLessThan(100);
+    // The fewest is accepted.
+    const { stdout } = await coif('export', 'examples/braid.coif.json', '-o', join(dir, 'fewest.usda'), '--hairs', String(fewest), '--head-out', 'none');
+    expect(stdout).toMatch(/exported \d+ strands/);
+  });
+});

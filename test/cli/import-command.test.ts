@@ -104,4 +104,10 @@ describe('coif import: never writes over what it reads', () => {
       expect(readFileSync(head).equals(readFileSync(hair))).toBe(true);
     }
   });
+
+  it('names --wisp-size, not the parameter behind it', async () => {
+    const r = await fails('import', writeObjHair(join(dir, 'wisps.obj')), '-o', join(dir, 'wisps.coif.json'), '--wisp-size', '0');
+    expect(r.code).toBe(2);
+    expect(failureLine(r.stderr)).toBe('coif: --wisp-size must be an integer between 1 and 1000 strands (got "0")');
+  });
 });

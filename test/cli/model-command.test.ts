@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { coif, fails } from './run-coif.ts';
+import { coif, fails, failureLine } from './run-coif.ts';
 import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
 
 describe('coif model', () => {
@@ -38,8 +38,15 @@ describe('coif model', () => {
   });
 
   it('refuses bad options with the range', async () => {
-    expect((await fails('model', '--hairs', 'many')).stderr).toContain('--hairs must be an integer between 1 and 2000000');
-    expect((await fails('model', '--seed=-3')).stderr).toContain('seed must be an integer between 0 and 4294967295');
+    expect(failureLine((await fails('model', '--hairs', 'many')).stderr)).toBe('coif: --hairs must be a whole number of strands (got "many")');
+    expect(failureLine((await fails('model', '--seed=-3')).stderr)).toBe('coif: --seed must be an integer between 0 and 4294967295 (got "-3")');
     expect((await fails('model', '--bogus')).code).toBe(2);
+  });
+
+  it('names --hairs and its range in strands on this head, not the density behind it', async () => {
+    const few = await fails('model', '--hairs', '300');
+    expect(few.code).toBe(2);
+    expect(failureLine(few.stderr)).toMatch(/^coif: --hairs must be between [\d,]+ and [\d,]+ strands on this head \([\d.]+ cm² of hair area at 1 to 1000 pores\/cm²\) \(got 300\)$/);
+    expect(failureLine((await fails('model', '--hairs', '1000000')).stderr)).toMatch(/--hairs must be between .* \(got 1,000,000\)$/);
   });
 });
