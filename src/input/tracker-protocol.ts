@@ -27,9 +27,15 @@ export const MAX_RATE = 250;
 export const HELLO_TIMEOUT_MS = 5000;
 /** Digits in a pairing code. */
 export const CODE_DIGITS = 6;
+/** A code that has paired no device is replaced after this long, ms. */
+export const CODE_LIFETIME_MS = 5 * 60_000;
+/** A device that lost its connection may pair again with its spent code, from the same address, for this long, ms. */
+export const REJOIN_MS = 2 * 60_000;
+/** Wrong codes the server checks a minute, from all devices together (the rest wait their turn). */
+export const WRONG_CODES_PER_MINUTE = 6;
 
 /** WebSocket close codes the server uses. */
-export const CLOSE = { pairing: 4001, protocol: 4002, tooFast: 4008, replaced: 4009 } as const;
+export const CLOSE = { pairing: 4001, protocol: 4002, dropped: 4003, tooFast: 4008, replaced: 4009 } as const;
 
 export type Role = 'head' | 'tool';
 
@@ -44,6 +50,9 @@ export interface PoseMessage {
   buttons: Buttons;
 }
 export type DeviceMessage = HelloMessage | PoseMessage;
+
+/** From the app (the host) to the server: a fresh code, or drop a paired device. */
+export type AppMessage = { type: 'newCode' } | { type: 'drop'; device: string };
 
 /** From the server to the app (the host). `device` is the server's id for a paired device. */
 export type HostMessage =
@@ -164,9 +173,19 @@ export function parseHostMessage(raw: string): HostMessage {
   }
 }
 
+/** A message from the app to the server, checked; throws ProtocolError. */
+export function parseAppMessage(raw: string): AppMessage {
+  const m = json(raw);
+  switch (m.type) {
+    case 'newCode': return { type: 'newCode' };
+    case 'drop': return { type: 'drop', device: text(m.device, 'device', 40) };
+    default: fail('type', 'must be "newCode" or "drop"');
+  }
+}
+
 /**
  * A token bucket: `take()` is false once more than `rate` a second (with a
- * burst of a fifth of a second's worth) have come. Times in ms.
+ * burst of a fifth of a second's worth, unless given) have come. Times in ms.
  */
 export class RateLimit {
   private tokens: number;
@@ -182,5 +201,16 @@ export class RateLimit {
     if (this.tokens < 1) return false;
     this.tokens -= 1;
     return true;
+  }
+
+  /** Gives back a token taken for something that turned out to cost nothing. */
+  refund(): void {
+    this.tokens = Math.min(this.burst, this.tokens + 1);
+  }
+
+  /** How long until `take()` can succeed, ms (0: now). */
+  waitMs(now: number): number {
+    const tokens = Math.min(this.burst, this.tokens + ((now - this.last) / 1000) * this.rate);
+    return tokens >= 1 ? 0 : ((1 - tokens) / this.rate) * 1000;
   }
 }

@@ -2,12 +2,17 @@
  * The tracker relay: devices (a phone, a tracker bridge) pair with the app by
  * its code and stream poses to it over WebSocket, at /relay (the protocol is
  * in src/input/tracker-protocol.ts). The app connects as the host
- * (/relay?host) from this machine only, and gets a fresh code; a device is
- * let through only with the code of an app that is open. Every message is
- * checked here: a malformed one is refused and logged and the device may go
- * on; one over MAX_MESSAGE_BYTES closes it (1009), poses beyond MAX_RATE a
- * second are dropped, and a device flooding far beyond it is closed. Wrong
- * codes from one address are limited, so a code cannot be guessed.
+ * (/relay?host) from this machine only, and gets a code; a device is let
+ * through only with the code of an app that is open. A code pairs one device
+ * (the app is then given the next) and one unused for CODE_LIFETIME_MS is
+ * replaced; a device that lost its connection may pair again with its spent
+ * code from the same address for REJOIN_MS (a bridge reconnecting, the phone
+ * pressing Start again), unless the app dropped it. Wrong codes are a budget
+ * of all devices together (pairing-gate.ts), so codes cannot be guessed.
+ * Every message is checked here: a malformed one is refused and logged and
+ * the device may go on; one over MAX_MESSAGE_BYTES closes it (1009), poses
+ * beyond MAX_RATE a second are dropped, and a device flooding far beyond it
+ * is closed.
  */
 import type { IncomingMessage, Server as HttpServer } from 'node:http';
 import type { Server as HttpsServer } from 'node:https';
@@ -15,26 +20,46 @@ import type { Duplex } from 'node:stream';
 import { randomInt } from 'node:crypto';
 import { networkInterfaces } from 'node:os';
 import { WebSocketServer, type WebSocket, type RawData } from 'ws';
-import { CLOSE, CODE_DIGITS, HELLO_TIMEOUT_MS, MAX_MESSAGE_BYTES, MAX_RATE, parseDeviceMessage, RateLimit } from '../input/tracker-protocol.ts';
+import {
+  CLOSE, CODE_DIGITS, CODE_LIFETIME_MS, HELLO_TIMEOUT_MS, MAX_MESSAGE_BYTES, MAX_RATE, REJOIN_MS, WRONG_CODES_PER_MINUTE,
+  parseAppMessage, parseDeviceMessage, RateLimit, type HelloMessage,
+} from '../input/tracker-protocol.ts';
+import { allowedHost } from './allowed-host.ts';
+import { PairingGate, type Attempt } from './pairing-gate.ts';
 
-/** Wrong codes one address may try in a minute before it is refused for the rest of it. */
-const MAX_FAILED_PAIRINGS = 5;
-/** Wrong codes from all addresses together in a minute before every app's code is changed (guessing from many addresses). */
-const MAX_FAILED_PAIRINGS_ALL = 30;
-/** Refusals logged a second per device; the rest are counted in the next line. */
+/** Refusals logged a second per device, and for unpaired connections together; the rest are counted in the next line. */
 const LOG_PER_SECOND = 10;
 /** A device dropping this many poses in a second is closed. */
 const FLOOD = MAX_RATE * 4;
+
+/** The pairing limits (tests shorten them). */
+export interface PairingLimits {
+  wrongCodesPerMinute: number;
+  /** Wrong codes that may come at once before the rate applies. */
+  wrongCodesBurst: number;
+  codeLifetimeMs: number;
+  rejoinMs: number;
+}
+const PAIRING_LIMITS: PairingLimits = {
+  wrongCodesPerMinute: WRONG_CODES_PER_MINUTE, wrongCodesBurst: WRONG_CODES_PER_MINUTE, codeLifetimeMs: CODE_LIFETIME_MS, rejoinMs: REJOIN_MS,
+};
 
 export interface RelayOptions {
   /** Where the server's log goes (default: stderr). */
   log?: (line: string) => void;
   /** The phone page's URLs (with the host's code to fill in), as a phone on the network reaches this server. */
   phoneUrls?: () => string[];
+  limits?: Partial<PairingLimits>;
 }
 
-interface Host { socket: WebSocket; code: string; devices: Map<string, Device>; renew(): void }
-interface Device { socket: WebSocket; id: string; name: string; host: Host }
+interface Host {
+  socket: WebSocket; code: string; devices: Map<string, Device>;
+  /** Devices that lost their connection and may pair again with their spent code. */
+  rejoin: { code: string; from: string; name: string; until: number }[];
+  expiry: ReturnType<typeof setTimeout> | null;
+  renew(): void;
+}
+interface Device { socket: WebSocket; id: string; name: string; from: string; code: string; host: Host; dropped: boolean }
 
 export interface TrackerRelay {
   /** Serves /relay on this server too (the HTTP one for the app, the HTTPS one for phones). */
@@ -49,13 +74,25 @@ function localAddresses(): Set<string> {
   return out;
 }
 
+/** A log for many sources: LOG_PER_SECOND lines a second, the rest counted in the next. */
+function throttledLog(log: (line: string) => void): (line: string) => void {
+  let logged = 0, since = 0, unlogged = 0;
+  return (line) => {
+    const now = Date.now();
+    if (now - since >= 1000) { since = now; logged = 0; }
+    if (logged++ >= LOG_PER_SECOND) { unlogged++; return; }
+    log(`${line}${unlogged ? ` (and ${unlogged} more refused)` : ''}`);
+    unlogged = 0;
+  };
+}
+
 export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
   const log = options.log ?? ((line: string) => console.error(line));
+  const limits = { ...PAIRING_LIMITS, ...options.limits };
   const wss = new WebSocketServer({ noServer: true, maxPayload: MAX_MESSAGE_BYTES });
   const hosts = new Map<string, Host>();
-  /** Times of wrong codes in the last minute, per address and in all. */
-  const failures = new Map<string, number[]>();
-  let allFailures: number[] = [];
+  const gate = new PairingGate(limits.wrongCodesPerMinute, limits.wrongCodesBurst);
+  const logUnpaired = throttledLog(log);
   let nextDevice = 1;
 
   const newCode = (): string => {
@@ -77,11 +114,16 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
     }
     // Nothing else here speaks WebSocket: other upgrades are closed, not left open.
     if (url.pathname !== '/relay') { socket.destroy(); return; }
+    if (!allowedHost(req.headers.host)) {
+      logUnpaired(`coif relay: refused a connection to the host ${JSON.stringify(req.headers.host ?? '').slice(0, 80)}: only this machine's addresses and localhost are served`);
+      refuse(socket, 403, 'Forbidden');
+      return;
+    }
     // A browser says which page opened the socket: only this server's own pages (the app, the phone page) may.
     // Bridges and trackers are not browsers and send no Origin.
     const origin = req.headers.origin;
     if (origin !== undefined && !sameOrigin(origin, req.headers.host)) {
-      log(`coif relay: refused a connection from a page of ${JSON.stringify(origin).slice(0, 80)}`);
+      logUnpaired(`coif relay: refused a connection from a page of ${JSON.stringify(origin).slice(0, 80)}`);
       refuse(socket, 403, 'Forbidden');
       return;
     }
@@ -102,69 +144,107 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
     }
     const announce = () => send(ws, { type: 'code', code: host.code, phoneUrls: (options.phoneUrls?.() ?? []).map((u) => `${u}#code=${host.code}`) });
     const host: Host = {
-      socket: ws, code: newCode(), devices: new Map(),
+      socket: ws, code: '', devices: new Map(), rejoin: [], expiry: null,
       // A new code: devices paired already stay.
       renew() {
         hosts.delete(host.code);
         host.code = newCode();
         hosts.set(host.code, host);
+        if (host.expiry) clearTimeout(host.expiry);
+        host.expiry = setTimeout(() => host.renew(), limits.codeLifetimeMs);
         announce();
       },
     };
-    hosts.set(host.code, host);
-    announce();
+    host.renew();
     ws.on('message', (data: RawData) => {
-      let msg: unknown;
-      try { msg = JSON.parse(data.toString()); } catch { msg = null; }
-      if ((msg as { type?: unknown } | null)?.type === 'newCode') host.renew();
+      let msg;
+      try {
+        msg = parseAppMessage(data.toString());
+      } catch (e) {
+        log(`coif relay: the app sent a message that was refused: ${(e as Error).message}`);
+        return;
+      }
+      switch (msg.type) {
+        case 'newCode': host.renew(); break;
+        case 'drop': {
+          const device = host.devices.get(msg.device);
+          if (!device) break;
+          device.dropped = true;
+          log(`coif relay: device ${device.id} (${device.name}) dropped in the app`);
+          device.socket.close(CLOSE.dropped, 'dropped in the app');
+          break;
+        }
+      }
     });
     ws.on('close', () => {
       hosts.delete(host.code);
+      if (host.expiry) clearTimeout(host.expiry);
       for (const d of host.devices.values()) d.socket.close(1001, 'the app has closed');
     });
     ws.on('error', (e) => log(`coif relay: app connection: ${e.message}`));
   }
 
-  function refusedPairing(from: string, now: number): boolean {
-    const recent = (failures.get(from) ?? []).filter((t) => now - t < 60_000);
-    if (recent.length) failures.set(from, recent); else failures.delete(from);
-    return recent.length >= MAX_FAILED_PAIRINGS;
-  }
-
-  function failedPairing(from: string, now: number): void {
-    failures.set(from, [...(failures.get(from) ?? []), now]);
-    // Forget addresses that have stopped trying.
-    for (const [a, times] of failures) if (times.every((t) => now - t >= 60_000)) failures.delete(a);
-    allFailures = [...allFailures.filter((t) => now - t < 60_000), now];
-    if (allFailures.length < MAX_FAILED_PAIRINGS_ALL) return;
-    // Guessing from many addresses: every code changes, so what was learnt of them is worthless.
-    log(`coif relay: ${allFailures.length} wrong codes in a minute; every app gets a new code`);
-    allFailures = [];
-    for (const host of [...hosts.values()]) host.renew();
+  /** The host a device that lost its connection comes back to with its spent code, from the address it had; its place is used up. */
+  function rejoining(hello: HelloMessage, from: string, now: number): Host | null {
+    for (const host of hosts.values()) {
+      host.rejoin = host.rejoin.filter((r) => r.until > now);
+      const i = host.rejoin.findIndex((r) => r.code === hello.code && r.from === from && r.name === hello.name);
+      if (i >= 0) { host.rejoin.splice(i, 1); return host; }
+    }
+    return null;
   }
 
   function acceptDevice(ws: WebSocket, from: string): void {
     let device: Device | null = null;
+    /** The pairing attempt waiting at the gate. */
+    let waiting: Attempt | null = null;
     let bad = 0;
     const rate = new RateLimit(MAX_RATE, Date.now());
     let dropped = 0, droppedSince = Date.now();
     const timer = setTimeout(() => {
-      if (device) return;
+      if (device || waiting) return;
       log(`coif relay: ${from} did not pair within ${HELLO_TIMEOUT_MS / 1000} s`);
       ws.close(CLOSE.pairing, 'no hello');
     }, HELLO_TIMEOUT_MS);
 
-    let logged = 0, loggedSince = 0, unlogged = 0;
+    const logDevice = throttledLog(log);
     const reject = (reason: string) => {
-      const now = Date.now();
-      if (now - loggedSince >= 1000) { loggedSince = now; logged = 0; }
-      if (logged++ < LOG_PER_SECOND) {
-        log(`coif relay: ${device ? `device ${device.id} (${device.name})` : from}: ${reason}${unlogged ? ` (and ${unlogged} more refused)` : ''}`);
-        unlogged = 0;
-      } else {
-        unlogged++;
-      }
+      if (device) logDevice(`coif relay: device ${device.id} (${device.name}): ${reason}`);
+      else logUnpaired(`coif relay: ${from}: ${reason}`);
       send(ws, { type: 'rejected', reason });
+    };
+
+    const pair = (host: Host, code: string, name: string) => {
+      device = { socket: ws, id: `d${nextDevice++}`, name, from, code, host, dropped: false };
+      host.devices.set(device.id, device);
+      log(`coif relay: device ${device.id} (${device.name}) paired from ${from}`);
+      send(ws, { type: 'welcome', device: device.id });
+      send(host.socket, { type: 'device', device: device.id, name: device.name, state: 'connected' });
+    };
+
+    const hello = (msg: HelloMessage) => {
+      clearTimeout(timer);
+      const attempt: Attempt = () => {
+        waiting = null;
+        if (ws.readyState !== ws.OPEN) return true;
+        const host = hosts.get(msg.code);
+        if (host) {
+          pair(host, msg.code, msg.name);
+          // The code is spent: the next device needs the next one.
+          host.renew();
+          return true;
+        }
+        const back = rejoining(msg, from, Date.now());
+        if (back) { pair(back, msg.code, msg.name); return true; }
+        reject('wrong pairing code');
+        ws.close(CLOSE.pairing, 'wrong code');
+        return false;
+      };
+      waiting = attempt;
+      if (gate.request(from, attempt)) return;
+      waiting = null;
+      reject('this address is pairing another device; try again once it has its answer');
+      ws.close(CLOSE.pairing, 'one pairing at a time');
     };
 
     ws.on('message', (data: RawData, isBinary: boolean) => {
@@ -191,22 +271,10 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
         if (++bad >= 50) ws.close(CLOSE.protocol, 'too many malformed messages');
         return;
       }
+      if (waiting) { reject('wait for the answer to the pairing code'); return; }
       if (!device) {
         if (msg.type !== 'hello') { reject('pair first: send {"type":"hello","code":"<the code the app shows>"}'); ws.close(CLOSE.pairing, 'not paired'); return; }
-        if (refusedPairing(from, now)) { reject('too many wrong codes; wait a minute'); ws.close(CLOSE.pairing, 'too many wrong codes'); return; }
-        const host = hosts.get(msg.code);
-        if (!host) {
-          failedPairing(from, now);
-          reject('wrong pairing code');
-          ws.close(CLOSE.pairing, 'wrong code');
-          return;
-        }
-        clearTimeout(timer);
-        device = { socket: ws, id: `d${nextDevice++}`, name: msg.name, host };
-        host.devices.set(device.id, device);
-        log(`coif relay: device ${device.id} (${device.name}) paired from ${from}`);
-        send(ws, { type: 'welcome', device: device.id });
-        send(host.socket, { type: 'device', device: device.id, name: device.name, state: 'connected' });
+        hello(msg);
         return;
       }
       if (msg.type !== 'pose') { reject('already paired'); return; }
@@ -215,10 +283,15 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
     ws.on('error', (e) => log(`coif relay: ${device ? `device ${device.id}` : from}: ${e.message}`));
     ws.on('close', () => {
       clearTimeout(timer);
+      if (waiting) gate.cancel(from, waiting);
       if (!device) return;
-      device.host.devices.delete(device.id);
+      const { host } = device;
+      host.devices.delete(device.id);
       log(`coif relay: device ${device.id} (${device.name}) left`);
-      send(device.host.socket, { type: 'device', device: device.id, name: device.name, state: 'gone' });
+      if (!device.dropped && host.socket.readyState === host.socket.OPEN) {
+        host.rejoin.push({ code: device.code, from, name: device.name, until: Date.now() + limits.rejoinMs });
+      }
+      send(host.socket, { type: 'device', device: device.id, name: device.name, state: 'gone' });
     });
   }
 
@@ -228,6 +301,8 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
       servers.push(server);
     },
     close() {
+      gate.close();
+      for (const host of hosts.values()) if (host.expiry) clearTimeout(host.expiry);
       for (const server of servers) server.off('upgrade', onUpgrade);
       for (const c of wss.clients) c.terminate();
       wss.close();

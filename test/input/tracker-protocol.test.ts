@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { MAX_MESSAGE_BYTES, parseDeviceMessage, parseHostMessage, ProtocolError, RateLimit } from '../../src/input/tracker-protocol.ts';
+import { MAX_MESSAGE_BYTES, parseAppMessage, parseDeviceMessage, parseHostMessage, ProtocolError, RateLimit } from '../../src/input/tracker-protocol.ts';
 
 const pose = (over: Record<string, unknown> = {}) => JSON.stringify({ type: 'pose', role: 'tool', sensor: 's', t: 1, q: [0, 0, 0, 2], p: [0.1, 0.2, 0.3], ...over });
 
@@ -34,6 +34,23 @@ describe('the tracker protocol', () => {
     expect(parseHostMessage(JSON.stringify({ type: 'code', code: '123456', phoneUrls: ['https://10.0.0.2:5174/phone.html', 'javascript:alert(1)'] })))
       .toEqual({ type: 'code', code: '123456', phoneUrls: ['https://10.0.0.2:5174/phone.html'] });
     expect(() => parseHostMessage(JSON.stringify({ type: 'pose', device: 'd1', role: 'head', t: 0, q: [0, 0, 0, 0] }))).toThrow('q: must not be zero');
+  });
+
+  it('checks what the app sends the server: a new code, or drop a device', () => {
+    expect(parseAppMessage('{"type":"drop","device":"d3"}')).toEqual({ type: 'drop', device: 'd3' });
+    expect(parseAppMessage('{"type":"newCode"}')).toEqual({ type: 'newCode' });
+    expect(() => parseAppMessage('{"type":"drop"}')).toThrow('device: must be a string');
+    expect(() => parseAppMessage('{"type":"shutdown"}')).toThrow('type: must be "newCode" or "drop"');
+  });
+
+  it('says how long until the rate allows the next, and takes back a token given back', () => {
+    const limit = new RateLimit(10, 0, 1);
+    expect(limit.waitMs(0)).toBe(0);
+    expect(limit.take(0)).toBe(true);
+    expect(limit.waitMs(0)).toBeCloseTo(100, 9);
+    expect(limit.waitMs(40)).toBeCloseTo(60, 9);
+    limit.refund();
+    expect(limit.take(0)).toBe(true);
   });
 
   it('limits the rate: a burst, then the rate', () => {

@@ -2,8 +2,8 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { WebSocket } from 'ws';
-import { createTrackerRelay, type TrackerRelay } from '../../src/server/tracker-relay.ts';
-import { CLOSE, MAX_MESSAGE_BYTES, MAX_RATE } from '../../src/input/tracker-protocol.ts';
+import { createTrackerRelay, type PairingLimits, type TrackerRelay } from '../../src/server/tracker-relay.ts';
+import { CLOSE, CODE_DIGITS, CODE_LIFETIME_MS, MAX_MESSAGE_BYTES, MAX_RATE, WRONG_CODES_PER_MINUTE } from '../../src/input/tracker-protocol.ts';
 
 let server: Server, relay: TrackerRelay, url: string;
 const log: string[] = [];
@@ -20,9 +20,9 @@ afterAll(async () => {
   await new Promise((r) => server.close(r));
 });
 
-/** A socket with every message it got, parsed, and how it closed. */
-async function open(path = '') {
-  const ws = new WebSocket(url + path);
+/** A socket with every message it got, parsed, and how it closed; from `localAddress` (a loopback address) where given. */
+async function open(path = '', base = url, localAddress?: string) {
+  const ws = new WebSocket(base + path, { localAddress });
   const got: Record<string, unknown>[] = [];
   const closed = new Promise<number>((r) => ws.on('close', (code) => r(code)));
   ws.on('message', (d) => got.push(JSON.parse(d.toString())));
@@ -114,6 +114,13 @@ describe('the relay against stray connections', () => {
     host.ws.close();
   });
 
+  it('refuses a connection for a host name that is not this machine (DNS rebinding), even with a matching Origin', async () => {
+    const port = new URL(url).port;
+    expect(await refused('/relay?host', { Host: `evil.example:${port}`, Origin: `http://evil.example:${port}` })).toMatch(/403/);
+    expect(await refused('/relay', { Host: `evil.example:${port}` })).toMatch(/403/);
+    expect(await refused('/relay?host', { Host: `localhost:${port}`, Origin: `http://localhost:${port}` })).toBe('open');
+  });
+
   it('refuses pages of other sites, as the app or as a device', async () => {
     expect(await refused('/relay?host', { Origin: 'https://evil.example' })).toMatch(/403/);
     expect(await refused('/relay', { Origin: 'https://evil.example' })).toMatch(/403/);
@@ -122,23 +129,185 @@ describe('the relay against stray connections', () => {
   });
 });
 
-describe('the relay against guessing', () => {
-  // Last on this relay: it locks 127.0.0.1 out of pairing for a minute.
-  it('stops an address from guessing codes after a few wrong ones', async () => {
-    const host = await open('?host');
-    const { code } = await host.next('code') as { code: string };
-    for (let i = 0; i < 6; i++) {
-      const guess = await open();
-      guess.send({ type: 'hello', code: String((Number(code) + 1 + i) % 1e6).padStart(6, '0') });
-      await guess.closed;
+/** A relay of its own on a fresh server (its pairing limits shortened where given). */
+async function ownRelay(limits: Partial<PairingLimits> = {}) {
+  const s = createServer();
+  const r = createTrackerRelay({ log: () => {}, limits });
+  r.attach(s);
+  await new Promise<void>((ok) => s.listen(0, '127.0.0.1', ok));
+  const base = `ws://127.0.0.1:${(s.address() as AddressInfo).port}/relay`;
+  return {
+    base,
+    async close() { r.close(); s.closeAllConnections(); await new Promise((ok) => s.close(ok)); },
+  };
+}
+const other = (code: string, by = 1) => String((Number(code) + by) % 10 ** CODE_DIGITS).padStart(CODE_DIGITS, '0');
+/** Sends a hello and resolves with what came of it: "welcome", the reason it was refused, or "waiting" (no answer yet) after `ms`. */
+async function pairWith(device: Awaited<ReturnType<typeof open>>, code: string, name = 'device', ms = 3000): Promise<string> {
+  device.send({ type: 'hello', code, name });
+  const t0 = Date.now();
+  for (;;) {
+    const m = device.got.find((x) => x.type === 'welcome' || x.type === 'rejected');
+    if (m) return m.type === 'welcome' ? 'welcome' : String(m.reason);
+    if (Date.now() - t0 > ms) return 'waiting';
+    await settle(10);
+  }
+}
+
+describe('pairing', () => {
+  it('pairs one device with a code, then gives the app the next', async () => {
+    const relay = await ownRelay();
+    try {
+      const host = await open('?host', relay.base);
+      const { code } = await host.next('code') as { code: string };
+      expect(await pairWith(await open('', relay.base), code, 'Phone')).toBe('welcome');
+      const next = (await host.next('code')).code as string;
+      expect(next).toMatch(/^\d{6}$/);
+      expect(next).not.toBe(code);
+      expect(await pairWith(await open('', relay.base), code, 'Other')).toBe('wrong pairing code');
+      expect(await pairWith(await open('', relay.base), next, 'Other')).toBe('welcome');
+      host.ws.close();
+    } finally {
+      await relay.close();
     }
-    // Even the right code is refused for the rest of the minute.
-    const late = await open();
-    late.send({ type: 'hello', code });
-    expect((await late.next('rejected')).reason).toMatch(/too many wrong codes/);
-    host.ws.close();
   });
 
+  it('replaces a code that has paired nothing for a while', async () => {
+    expect(CODE_LIFETIME_MS).toBeLessThanOrEqual(10 * 60_000);
+    const relay = await ownRelay({ codeLifetimeMs: 300 });
+    try {
+      const host = await open('?host', relay.base);
+      const { code } = await host.next('code') as { code: string };
+      const next = (await host.next('code', 1000)).code as string;
+      expect(next).not.toBe(code);
+      expect(await pairWith(await open('', relay.base), code)).toBe('wrong pairing code');
+      expect(await pairWith(await open('', relay.base), next)).toBe('welcome');
+      host.ws.close();
+    } finally {
+      await relay.close();
+    }
+  });
+
+  it('lets a device that lost its connection pair again with its spent code, from its address only, unless the app dropped it', async () => {
+    const relay = await ownRelay();
+    try {
+      const host = await open('?host', relay.base);
+      const { code } = await host.next('code') as { code: string };
+      const rig = await open('', relay.base);
+      expect(await pairWith(rig, code, 'Rig')).toBe('welcome');
+      await host.next('device');
+      rig.ws.terminate();
+      expect(await host.next('device')).toMatchObject({ state: 'gone' });
+      // From another address the spent code is just wrong; from its own, it pairs again (once).
+      expect(await pairWith(await open('', relay.base, '127.0.0.2'), code, 'Rig')).toBe('wrong pairing code');
+      const back = await open('', relay.base);
+      expect(await pairWith(back, code, 'Rig')).toBe('welcome');
+      const { device } = await host.next('device') as { device: string };
+      expect(await pairWith(await open('', relay.base), code, 'Rig')).toBe('wrong pairing code');
+
+      // Dropped in the app: closed, and the spent code no longer brings it back.
+      host.send({ type: 'drop', device });
+      expect(await back.closed).toBe(CLOSE.dropped);
+      expect(await host.next('device')).toMatchObject({ device, state: 'gone' });
+      expect(await pairWith(await open('', relay.base), code, 'Rig')).toBe('wrong pairing code');
+      host.ws.close();
+    } finally {
+      await relay.close();
+    }
+  });
+
+  it('drops only the app\'s own devices', async () => {
+    const relay = await ownRelay();
+    try {
+      const a = await open('?host', relay.base), b = await open('?host', relay.base);
+      const { code } = await a.next('code') as { code: string };
+      const device = await open('', relay.base);
+      expect(await pairWith(device, code)).toBe('welcome');
+      const { device: id } = await a.next('device') as { device: string };
+      await b.next('code');
+      b.send({ type: 'drop', device: id });
+      b.send({ type: 'drop' });
+      await settle();
+      expect(device.ws.readyState).toBe(WebSocket.OPEN);
+      a.ws.close(); b.ws.close();
+    } finally {
+      await relay.close();
+    }
+  });
+});
+
+describe('the relay against guessing', () => {
+  it('checks wrong codes at one rate for all addresses together: more addresses bring no more guesses', async () => {
+    // The real limits: guessing one code of a million at this rate takes months.
+    const days = 10 ** CODE_DIGITS / WRONG_CODES_PER_MINUTE / 60 / 24;
+    expect(days).toBeGreaterThan(100);
+    const relay = await ownRelay();
+    try {
+      const host = await open('?host', relay.base);
+      const { code } = await host.next('code') as { code: string };
+      // Twenty addresses, five guesses each, as fast as they are answered.
+      let answered = 0;
+      const t0 = Date.now();
+      await Promise.all(Array.from({ length: 20 }, async (_, a) => {
+        for (let g = 0; g < 5; g++) {
+          const guess = await open('', relay.base, `127.0.0.${a + 2}`);
+          const got = await pairWith(guess, other(code, 1 + a * 5 + g), 'guess', 1500 - (Date.now() - t0));
+          guess.ws.terminate();
+          if (got === 'waiting') return;
+          expect(got).toBe('wrong pairing code');
+          answered++;
+        }
+      }));
+      const seconds = (Date.now() - t0) / 1000;
+      expect(answered).toBeGreaterThan(0);
+      expect(answered).toBeLessThanOrEqual(WRONG_CODES_PER_MINUTE + Math.ceil((WRONG_CODES_PER_MINUTE * seconds) / 60));
+      host.ws.close();
+    } finally {
+      await relay.close();
+    }
+  });
+
+  it('under a flood of wrong codes, lets the right code through, keeps the code, and leaves paired devices alone', async () => {
+    // Ten wrong codes a second, so the test is short; the turns are what is tested.
+    const relay = await ownRelay({ wrongCodesPerMinute: 600, wrongCodesBurst: 2 });
+    try {
+      const host = await open('?host', relay.base);
+      let { code } = await host.next('code') as { code: string };
+      const phone = await open('', relay.base);
+      expect(await pairWith(phone, code, 'Phone')).toBe('welcome');
+      code = (await host.next('code')).code as string;
+      let flooding = true, wrong = 0;
+      const flood = Promise.all(Array.from({ length: 10 }, async (_, a) => {
+        for (let g = 0; flooding; g++) {
+          const guess = await open('', relay.base, `127.0.1.${a + 2}`);
+          if (await pairWith(guess, other(code, 1 + ((a * 1000 + g) % 999_000)), 'guess', 10_000) === 'wrong pairing code') wrong++;
+          guess.ws.terminate();
+        }
+      }));
+      const t0 = Date.now();
+      let poses = 0;
+      while (Date.now() - t0 < 1000) { phone.send(pose(poses++)); await settle(20); }
+      // The user types the code the app shows, a second into the flood.
+      const late = await open('', relay.base);
+      const t1 = Date.now();
+      expect(await pairWith(late, code, 'Tracker', 5000)).toBe('welcome');
+      const waited = Date.now() - t1;
+      flooding = false;
+      await flood;
+      // One turn per flooding address at most, ten a second.
+      expect(waited).toBeLessThan(2500);
+      expect(wrong).toBeLessThanOrEqual(2 + (10 * (Date.now() - t0)) / 1000 + 1);
+      expect(wrong).toBeGreaterThan(5);
+      await settle();
+      expect(host.got.filter((m) => m.type === 'pose').length).toBe(poses);
+      expect(phone.ws.readyState).toBe(WebSocket.OPEN);
+      // The code changed only because the tracker paired with it, not because of the guesses.
+      expect(host.got.filter((m) => m.type === 'code').length).toBe(1);
+      host.ws.close();
+    } finally {
+      await relay.close();
+    }
+  });
 });
 
 describe('the relay under a flood', () => {
