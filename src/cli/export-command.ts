@@ -14,7 +14,7 @@ import { EXPORT_FORMATS, exportGroom, type ExportFormat } from '../io/groom-expo
 import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair, loadStyle } from './load-head.ts';
 import { checkOutputs, styleInputs, writeOutput } from './output-files.ts';
-import { densityForHairs, parseHairs } from './param-options.ts';
+import { densityForHairs, parseHairs, refuseHairsOnImported } from './param-options.ts';
 
 export const EXPORT_USAGE = `usage: coif export STYLE.coif.json -o FILE [--format F] [--up y|z] [--units cm|m|mm] [--guides|--all] [--head FILE] [--head-out obj|glb|none] [--hairs N]
   -o FILE        the file to write; its extension gives the format unless --format does
@@ -58,12 +58,12 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
 
   const styleFile = positionals[0];
   const { doc, headFile } = await loadStyle(styleFile);
+  if (hairs !== undefined) refuseHairsOnImported(doc.hair);
   const inputs = [...styleInputs(styleFile, doc), ...(values.head ? [{ file: values.head, what: 'the head' }] : [])];
   const base = out.slice(0, out.length - ext.length);
   await checkOutputs([{ file: base + EXPORT_FORMATS[format] }], inputs);
   const head = await loadHead(values.head ?? headFile);
   const prepared = prepareHead(head, doc.params.collisionResolution);
-  if (hairs !== undefined && doc.hair) throw new UsageError(`--hairs: the style starts from the ${doc.hair.strands} strands imported from ${doc.hair.file}, which are not regrown`);
   const params = hairs === undefined ? doc.params : resolveParams({ density: densityForHairs(hairs, hairAreaCm2(head, prepared.hairArea)) }, doc.params);
   const session = StyleSession.replay(prepared, { ...doc, params, head: values.head ? headReference(head) : doc.head }, { limit: 1, strandBudget: 0 }, await loadImportedHair(doc.hair, styleFile));
   const files = exportGroom(session.model, head, base, {

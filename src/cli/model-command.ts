@@ -11,7 +11,7 @@ import { headReference } from '../style/style-document.ts';
 import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair, loadStyle } from './load-head.ts';
 import { hairStats, round } from './hair-stats.ts';
-import { densityForHairs, paramsFromOptions, parseHairs } from './param-options.ts';
+import { densityForHairs, paramsFromOptions, parseHairs, refuseHairsOnImported } from './param-options.ts';
 
 export const MODEL_USAGE = `usage: coif model [--head FILE] [--style FILE] [--hairs N] [--seed S] [--json]
   --head FILE   grow on this head (.glb, .gltf or .obj) instead of the mannequin (or the style's head)
@@ -35,6 +35,7 @@ export async function modelCommand(argv: string[], print: (line: string) => void
   if (values.help) { print(MODEL_USAGE); return; }
   const hairs = parseHairs(values.hairs);
   const style = values.style ? await loadStyle(values.style) : undefined;
+  if (hairs !== undefined) refuseHairsOnImported(style?.doc.hair);
   let params = paramsFromOptions({ seed: values.seed }, style?.doc.params ?? DEFAULT_PARAMS);
 
   const times: Record<string, number> = {};

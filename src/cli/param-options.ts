@@ -4,6 +4,7 @@
  * parameter behind it.
  */
 import { describeRange, PARAM_RANGES, ParamError, resolveParams, type ModelParams } from '../core/params.ts';
+import type { ImportedHairReference } from '../style/style-document.ts';
 import { UsageError } from './usage-error.ts';
 
 const option = (name: string) => `--${name.replace(/[A-Z]/g, (c) => '-' + c.toLowerCase())}`;
@@ -39,4 +40,9 @@ export function densityForHairs(hairs: number, areaCm2: number): number {
     throw new UsageError(`--hairs must be between ${n(fewest)} and ${n(most)} strands on this head (${areaCm2.toFixed(1)} cm² of hair area at ${min} to ${max} ${unit}) (got ${n(hairs)})`);
   }
   return hairs / areaCm2;
+}
+
+/** Refuses `--hairs` for a style on imported strands (`hair`): they are the file's, never regrown. */
+export function refuseHairsOnImported(hair: ImportedHairReference | undefined): void {
+  if (hair) throw new UsageError(`--hairs: the style starts from the ${hair.strands} strands imported from ${hair.file}, which are not regrown`);
 }

@@ -77,4 +77,11 @@ describe('coif export --hairs', () => {
     const { stdout } = await coif('export', 'examples/braid.coif.json', '-o', join(dir, 'fewest.usda'), '--hairs', String(fewest), '--head-out', 'none');
     expect(stdout).toMatch(/exported \d+ strands/);
   });
+
+  it('refuses it for a style on imported strands, which are not regrown', async () => {
+    const { style } = await importedStyle('regrown');
+    const r = await fails('export', style, '-o', join(dir, 'regrown.usda'), '--hairs', '5000');
+    expect(r.code).toBe(2);
+    expect(failureLine(r.stderr)).toBe('coif: --hairs: the style starts from the 8 strands imported from regrown.obj, which are not regrown');
+  });
 });

@@ -1,5 +1,9 @@
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { coif, fails, failureLine } from './run-coif.ts';
+import { writeObjHair } from './fixture-hair.ts';
 import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
 
 describe('coif model', () => {
@@ -48,5 +52,14 @@ describe('coif model', () => {
     expect(few.code).toBe(2);
     expect(failureLine(few.stderr)).toMatch(/^coif: --hairs must be between [\d,]+ and [\d,]+ strands on this head \([\d.]+ cm² of hair area at 1 to 1000 pores\/cm²\) \(got 300\)$/);
     expect(failureLine((await fails('model', '--hairs', '1000000')).stderr)).toMatch(/--hairs must be between .* \(got 1,000,000\)$/);
+  });
+
+  it('refuses --hairs for a style on imported strands, which are not regrown, rather than ignore it', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'coif-model-'));
+    const style = join(dir, 'imported.coif.json');
+    await coif('import', writeObjHair(join(dir, 'hair.obj')), '-o', style);
+    const r = await fails('model', '--style', style, '--hairs', '5000');
+    expect(r.code).toBe(2);
+    expect(failureLine(r.stderr)).toMatch(/^coif: --hairs: the style starts from the 8 strands imported from hair\.obj, which are not regrown$/);
   });
 });
