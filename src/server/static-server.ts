@@ -1,10 +1,14 @@
 /**
  * Serves the built app (a folder of static files) over HTTP. Only files inside
- * the folder are reachable; unknown paths get 404, other methods 405.
+ * the folder are reachable (or only those listed); unknown paths get 404,
+ * other methods 405, and a request for a host that is not this machine
+ * (DNS rebinding) 403.
  */
 import { createServer, type IncomingMessage, type Server, type ServerResponse } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep } from 'node:path';
+import { allowedHost } from './allowed-host.ts';
+import { capConnections } from './connection-cap.ts';
 
 const MIME: Record<string, string> = {
   '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8',
@@ -13,13 +17,19 @@ const MIME: Record<string, string> = {
 };
 
 export function createStaticServer(root: string): Server {
-  return createServer(staticFiles(root));
+  const server = createServer(staticFiles(root));
+  capConnections(server);
+  return server;
 }
 
-/** The request handler, for an HTTPS server too. */
-export function staticFiles(root: string): (req: IncomingMessage, res: ServerResponse) => Promise<void> {
+/** The request handler, for an HTTPS server too; `only`: the URL paths it serves (all files when absent). */
+export function staticFiles(root: string, only?: ReadonlySet<string>): (req: IncomingMessage, res: ServerResponse) => Promise<void> {
   const base = resolve(root);
   return async (req, res) => {
+    if (!allowedHost(req.headers.host)) {
+      res.writeHead(403, { 'Content-Type': 'text/plain' }).end('forbidden: this server answers for this machine\'s addresses and localhost only');
+      return;
+    }
     if (req.method !== 'GET' && req.method !== 'HEAD') {
       res.writeHead(405, { Allow: 'GET, HEAD' }).end();
       return;
@@ -29,6 +39,10 @@ export function staticFiles(root: string): (req: IncomingMessage, res: ServerRes
       path = decodeURIComponent(new URL(req.url ?? '/', 'http://localhost').pathname);
     } catch {
       res.writeHead(400).end('bad request');
+      return;
+    }
+    if (only && !only.has(path)) {
+      res.writeHead(404, { 'Content-Type': 'text/plain' }).end('not found');
       return;
     }
     let file = normalize(join(base, path));
