@@ -11,6 +11,8 @@ import { el } from './ui-kit.ts';
 export interface DevicesActions {
   calibrate(): void;
   newCode(): void;
+  /** Disconnects a paired device (by the relay's id). */
+  drop(device: string): void;
   enterXr(mode: XrMode): void;
   exitXr(): void;
 }
@@ -21,7 +23,7 @@ export function createDevicesPanel(host: HTMLElement, a: DevicesActions) {
   calibrate.addEventListener('click', a.calibrate);
   const pair = el('sl-button', { id: 'pair-open', size: 'small' }, el('sl-icon', { slot: 'prefix', name: 'phone' }), 'Pair a phone or tracker…');
   const xrButtons = el('div', { class: 'button-row', id: 'xr-buttons' });
-  const devices = el('p', { id: 'devices', class: 'readout' }, 'No device paired');
+  const devices = el('div', { id: 'devices', class: 'readout' }, 'No device paired');
   host.append(
     el('h3', {}, 'Head'), pose,
     el('div', { class: 'button-row' }, calibrate, pair), xrButtons, devices,
@@ -37,6 +39,7 @@ export function createDevicesPanel(host: HTMLElement, a: DevicesActions) {
   const close = el('sl-button', { slot: 'footer' }, 'Close');
   const dialog = el('sl-dialog', { id: 'pair-dialog', label: 'Pair a phone or tracker' },
     el('div', { class: 'pair' }, qr, el('div', {}, el('p', { class: 'hint' }, 'Pairing code'), code, newCode)),
+    el('p', { class: 'hint' }, 'A code pairs one device, then the next code shows here; one unused for 5 minutes is replaced. A device that loses its connection may come back with its code for 2 minutes.'),
     phoneHelp,
     el('p', { class: 'hint' }, 'A tracker (Polhemus, OptiTrack, OpenTrack…) sends its poses to this server’s /relay with this code: see docs/tracker-protocol.md. For OpenTrack’s “UDP over network” output: ', el('code', {}, 'npx coif bridge opentrack --code CODE'), '.'),
     close) as SlDialog;
@@ -59,8 +62,14 @@ export function createDevicesPanel(host: HTMLElement, a: DevicesActions) {
         ? `Scan it with the phone, or open ${url.replace(/#.*/, '')} and type the code. Then turn the phone as you would turn the head (the browser will warn about the server's own certificate once: accept it).`
         : 'To use a phone as the rotor, start the server so that phones on your network can reach it: npm start -- --network';
     },
+    /** The paired devices, each with a button that drops it. */
     showDevices(list: LinkedDevice[]): void {
-      devices.textContent = list.length ? `Paired: ${list.map((d) => d.name).join(', ')}` : 'No device paired';
+      if (!list.length) { devices.replaceChildren('No device paired'); return; }
+      devices.replaceChildren('Paired:', ...list.map((d) => {
+        const drop = el('sl-button', { size: 'small', class: 'drop-device', 'data-device': d.id, title: `Disconnect ${d.name}; it pairs again only with a new code` }, 'Drop');
+        drop.addEventListener('click', () => a.drop(d.id));
+        return el('div', { class: 'button-row', 'data-device': d.id }, el('span', {}, `${d.name} (${d.id})`), drop);
+      }));
     },
     offerXr(modes: XrMode[]): void {
       xrButtons.replaceChildren(...modes.map((m) => {

@@ -90,7 +90,7 @@ export function createInputDevices(viewport: Viewport, panelHost: HTMLElement, w
       wiring.notify('danger', 'Could not start VR', `${(e as Error).message}.`);
     }
   };
-  const panel = createDevicesPanel(panelHost, { calibrate, newCode: () => link.newCode(), enterXr, exitXr: () => void xr.exit() });
+  const panel = createDevicesPanel(panelHost, { calibrate, newCode: () => link.newCode(), drop: (device) => link.drop(device), enterXr, exitXr: () => void xr.exit() });
   panel.showHead(rotor.angles());
   void offerXr(panel);
 

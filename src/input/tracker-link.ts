@@ -3,7 +3,7 @@
  * connects as the host, shows the pairing code it is given, and hands every
  * pose from a paired device on. It reconnects when the server comes back.
  */
-import { parseHostMessage, type PoseMessage } from './tracker-protocol.ts';
+import { parseHostMessage, type AppMessage, type PoseMessage } from './tracker-protocol.ts';
 
 export interface LinkedDevice { id: string; name: string }
 
@@ -31,12 +31,21 @@ export class TrackerLink {
 
   /** A new code: devices already paired stay, new ones need the new code. */
   newCode(): void {
-    if (this.socket && this.socket.readyState === this.socket.OPEN) this.socket.send(JSON.stringify({ type: 'newCode' }));
+    this.send({ type: 'newCode' });
+  }
+
+  /** Disconnects a paired device; it pairs again only with a new code. */
+  drop(device: string): void {
+    this.send({ type: 'drop', device });
   }
 
   close(): void {
     this.closed = true;
     this.socket?.close();
+  }
+
+  private send(msg: AppMessage): void {
+    if (this.socket && this.socket.readyState === this.socket.OPEN) this.socket.send(JSON.stringify(msg));
   }
 
   private connect(): void {

@@ -2,7 +2,8 @@
  * Two-handed styling in the real app, in real Chromium, through the real
  * server's relay: a scripted tracker turns the head and combs, and the result
  * equals the same stroke made with the mouse; unpaired and malformed clients
- * change nothing; the phone page turns the head; the desktop rotor's keys turn
+ * change nothing; a paired device is listed and its Drop button disconnects
+ * it; the phone page turns the head; the desktop rotor's keys turn
  * it; and in WebXR (IWER's emulated headset) the left grip turns the head and
  * the right trigger applies the tool.
  */
@@ -149,6 +150,25 @@ describe('two-handed styling', () => {
     expect((await headPose(page)).yaw).toBeCloseTo(40, 2);
     await page.locator('#calibrate').click();
     expect((await headPose(page)).yaw).toBe(0);
+  });
+
+  it('lists a paired device with a Drop button that disconnects it for good', async () => {
+    const code = (await coif(page).code())!;
+    const spare = await tracker(app.url);
+    spare.send({ type: 'hello', code, name: 'Spare tracker' });
+    const row = page.locator('#devices [data-device]', { hasText: 'Spare tracker' });
+    await row.waitFor({ timeout: 5000 });
+    // The code is spent: the dialog shows the next one.
+    await page.waitForFunction((c) => { const shown = document.querySelector('#pair-code')?.textContent; return shown !== c && /^\d{6}$/.test(shown ?? ''); }, code, { timeout: 5000 });
+    await row.locator('.drop-device').click();
+    expect(await spare.closed).toBe(4003);
+    await page.waitForFunction(() => document.querySelector('#devices')?.textContent === 'No device paired', undefined, { timeout: 5000 });
+    // Dropped, its spent code does not bring it back.
+    const again = await tracker(app.url);
+    again.send({ type: 'hello', code, name: 'Spare tracker' });
+    expect(await again.closed).toBe(4001);
+    expect(again.got.map((m) => m.reason)).toContain('wrong pairing code');
+    expect(await page.locator('#devices').textContent()).toBe('No device paired');
   });
 
   it('turns the head with the desktop rotor keys while the mouse is free', async () => {
