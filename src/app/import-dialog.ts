@@ -8,7 +8,7 @@ import type { HairFileText } from './editor-protocol.ts';
 import { el, labelledSelect } from './ui-kit.ts';
 import { axesFrom, SIGNED_AXES } from '../io/axes.ts';
 
-export function createImportDialog(start: (hair: HairFileText, wispSize: number) => void): { open(name: string, bytes: ArrayBuffer): void } {
+export function createImportDialog(start: (hair: HairFileText, wispSize: number) => void): { open(name: string, bytes: ArrayBuffer, unsaved: boolean): void } {
   const units = labelledSelect('import-units', 'Units', [['auto', 'Guess from the hair’s size'], ['cm', 'centimetres'], ['m', 'metres'], ['mm', 'millimetres']], 'auto');
   const axisOptions = SIGNED_AXES.map((a): [string, string] => [a, a.toUpperCase()]);
   const up = labelledSelect('import-up', 'Up', axisOptions, '+y');
@@ -16,6 +16,7 @@ export function createImportDialog(start: (hair: HairFileText, wispSize: number)
   const wisps = el('sl-input', { id: 'import-wisp-size', label: 'Strands a wisp', type: 'number', min: 1, max: 1000, value: 32, size: 'small' }) as unknown as SlInput;
   const file = el('p', { class: 'hint' });
   const hint = el('p', { class: 'hint', role: 'alert' });
+  const unsavedWarning = el('p', { id: 'import-unsaved', class: 'warning' }, 'Your current style is not saved to a file: importing replaces it. Save it first with Ctrl+S to keep it.');
   // The head the strands were made on: fitted with it, they land on the scalp they grew from.
   const madeOnInput = el('input', { id: 'import-made-on', type: 'file', accept: '.ply,.obj,.glb,.gltf' }) as HTMLInputElement;
   const madeOnLabel = el('label', { class: 'hint', for: 'import-made-on' }, 'The head they were made on (optional: .ply, .obj, .glb), to fit them as it fits this frame ');
@@ -26,7 +27,7 @@ export function createImportDialog(start: (hair: HairFileText, wispSize: number)
     el('p', { class: 'hint' }, 'Y up, +Z front: Coif, Maya, glTF. Z up, −Y front: Blender. X up, −Y front: CT2Hair’s scans.'),
     el('p', {}, madeOnLabel, madeOnInput),
     el('p', { class: 'hint' }, 'The strands’ roots go onto this head’s scalp; each wisp’s longest strand becomes its key hair, which the tools move. This starts a fresh style (the current one stays in its saved file).'),
-    hint, cancel, go) as SlDialog;
+    unsavedWarning, hint, cancel, go) as SlDialog;
   document.body.append(dialog);
   let pending: { name: string; bytes: ArrayBuffer } | null = null;
   cancel.addEventListener('click', () => void dialog.hide());
@@ -47,8 +48,9 @@ export function createImportDialog(start: (hair: HairFileText, wispSize: number)
     void dialog.hide();
   });
   return {
-    open(name, bytes) {
+    open(name, bytes, unsaved) {
       pending = { name, bytes };
+      unsavedWarning.hidden = !unsaved;
       hint.textContent = '';
       file.textContent = `${name} (${(bytes.byteLength / 1e6).toFixed(2)} MB)`;
       void dialog.show();

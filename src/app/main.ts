@@ -4,7 +4,7 @@
  * after every operation and comes back after a reload or a crash.
  */
 import './ui-kit.ts';
-import type { SlAlert, SlMenuItem } from '@shoelace-style/shoelace';
+import type { SlMenuItem } from '@shoelace-style/shoelace';
 import { MOUSE, TOUCH, Vector3 } from 'three';
 import { DEFAULT_PARAMS, type ModelParams } from '../core/params.ts';
 import { defaultToolParams, TOOL_NAMES, TOOL_PARAMS, type ParamSpec } from '../tools/tool-params.ts';
@@ -21,7 +21,10 @@ import { createHistoryPanel } from './history-panel.ts';
 import { createRenderDialog } from './render-dialog.ts';
 import { createExportDialog } from './export-dialog.ts';
 import { isHairTool, TOOLBAR, type AppTool } from './toolbar-tools.ts';
-import { autosaveHair, autosaveHead, autosaveStyle, loadWork, type HeadFile } from './autosave.ts';
+import type { HeadFile } from './autosave.ts';
+import { createWorkKeeper } from './work-keeper.ts';
+import { createUnsavedGuard } from './unsaved-guard.ts';
+import { notify } from './notice.ts';
 import { createImportDialog } from './import-dialog.ts';
 import { attachShortcuts } from './shortcuts.ts';
 import { el } from './ui-kit.ts';
@@ -53,8 +56,8 @@ let history: HistoryState = { done: [], undone: [], fixed: 0 };
 let lastOp = '';
 let lastError = '';
 let sent = 0, done = 0;
-let restoring = false;
-let restoreText = '';
+/** The style document as last saved to (or opened from) a file, or as grown fresh: replacing it loses nothing. */
+let cleanDocument = '';
 let hairBeforeScalp = true;
 let scalp: ScalpMessage | null = null;
 
@@ -88,17 +91,17 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
       headName = msg.name;
       if (headFile !== pendingHead) {
         headFile = pendingHead;
-        autosaveHead(headFile).catch(storageRefused);
+        keeper.saveHead(headFile);
       }
       break;
     case 'hair':
       // An import keeps its strand file (saved once); hair that is not imported (fresh, a head, a grown style opened) lets it go.
       if (msg.cause === 'import' && hairFile !== pendingHair) {
         hairFile = pendingHair;
-        autosaveHair(hairFile).catch(storageRefused);
+        keeper.saveHair(hairFile);
       } else if (!msg.imported && hairFile) {
         hairFile = undefined;
-        autosaveHair(undefined).catch(storageRefused);
+        keeper.saveHair(undefined);
       }
       hair = msg;
       viewport.setHair(msg);
@@ -112,11 +115,12 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
         lastError = '';
         $('message').textContent = '';
       }
-      if (msg.cause === 'restore' && restoring) {
-        restoring = false;
-        notify('primary', 'Your work is back', `Restored the style you were working on (${msg.history.done.length} operations${headFile ? `, head ${headFile.name}` : ''}). File → New starts over.`);
+      if (msg.document && ['grow', 'new', 'open', 'import'].includes(msg.cause)) cleanDocument = msg.document;
+      if (msg.cause === 'restore') {
+        cleanDocument = keeper.restoredSavedToFile ? msg.document ?? '' : '';
+        keeper.restored(msg.history.done.length);
       }
-      if (msg.document) autosave(msg.document, msg.history.done.length);
+      if (msg.document) keeper.saveStyle(msg.document, msg.history.done.length, headFile?.name, hairFile?.name, msg.document === cleanDocument);
       break;
     case 'hairPatch':
       if (hair) viewport.patchHair(hair, msg);
@@ -146,16 +150,8 @@ worker.onerror = (e) => failed('init', `the editor worker failed: ${e.message}`)
 function failed(during: ToWorker['type'], message: string): void {
   lastError = message;
   $('message').textContent = message;
-  if (restoring && (during === 'init' || during === 'loadHead')) {
-    // The saved work cannot be replayed (made by another version?): start fresh, and say so.
-    restoring = false;
-    // Fresh hair is about to be autosaved over it: offer the saved style as a file first.
-    const keep = el('a', { href: URL.createObjectURL(new Blob([restoreText], { type: 'application/json' })), download: 'unrestored.coif.json' }, 'Download it');
-    notify('warning', 'Your saved work could not be restored', `${message}. `, keep);
-    pendingHead = pendingHair = undefined;
-    post({ type: 'init', params: { ...params } });
-    return;
-  }
+  // The saved work cannot be replayed (made by another version, a file gone, the worker crashed): it is kept aside.
+  if ((during === 'init' || during === 'loadHead') && keeper.restoreFailed(message)) return;
   if (during === 'importHair') pendingHair = hairFile;
   // The panel goes back to the parameters the hair was grown with.
   if (during === 'params' && hair) { paramPanel.show(hair.params); Object.assign(params, hair.params); }
@@ -166,49 +162,34 @@ function failed(during: ToWorker['type'], message: string): void {
   notify('danger', what[during] ?? 'Something went wrong', `${message}. Your work is unchanged.`);
 }
 
-/** A toast in the corner. */
-function notify(variant: 'primary' | 'success' | 'warning' | 'danger', title: string, text: string, action?: HTMLElement): void {
-  const icon = variant === 'danger' || variant === 'warning' ? 'exclamation-triangle' : 'info-circle';
-  const alert = el('sl-alert', { variant, closable: true, duration: action ? Infinity : variant === 'danger' ? 12000 : 6000 },
-    el('sl-icon', { slot: 'icon', name: icon }), el('strong', {}, title), el('br'), text, ...(action ? [action] : [])) as SlAlert;
-  alert.classList.add('notice');
-  document.body.append(alert);
-  void alert.toast();
-}
-
-// ---- autosave
-let saveFailed = false;
-function storageRefused(e: Error): void {
-  if (!saveFailed) notify('warning', 'Autosave is off', `The browser refused to store your work (${e.message}). Save your style with Ctrl+S.`);
-  saveFailed = true;
-}
-function autosave(style: string, operations: number): void {
-  autosaveStyle(style, operations, headFile?.name, hairFile?.name).catch(storageRefused);
-}
-
-async function start(): Promise<void> {
-  const saved = await loadWork();
-  if (!saved) { post({ type: 'init', params: { ...params } }); return; }
-  restoring = true;
-  restoreText = saved.style;
-  const style = { name: 'autosave', text: saved.style };
-  const hairText = saved.hair ? { hair: { ...saved.hair, bytes: saved.hair.bytes.slice(0), ...(saved.hair.madeOn ? { madeOn: { ...saved.hair.madeOn, bytes: saved.hair.madeOn.bytes.slice(0) } } : {}) } } : {};
-  pendingHair = hairFile = saved.hair;
-  if (saved.head) {
-    // Already stored: the head message must not write it again.
+// ---- autosave and restore
+const keeper = createWorkKeeper({
+  notify,
+  startFresh() {
+    pendingHead = pendingHair = undefined;
+    post({ type: 'init', params: { ...params } });
+  },
+  restore(saved) {
+    const style = { name: 'autosave', text: saved.style };
+    const hairText = saved.hair ? { hair: { ...saved.hair, bytes: saved.hair.bytes.slice(0), ...(saved.hair.madeOn ? { madeOn: { ...saved.hair.madeOn, bytes: saved.hair.madeOn.bytes.slice(0) } } : {}) } } : {};
+    // Already stored: the head and hair messages must not write them again.
+    pendingHair = hairFile = saved.hair;
     pendingHead = headFile = saved.head;
-    post({ type: 'loadHead', name: saved.head.name, bytes: saved.head.bytes.slice(0), params: { ...params }, style, ...hairText });
-  } else {
-    post({ type: 'init', params: { ...params }, style, ...hairText });
-  }
-}
+    if (saved.head) post({ type: 'loadHead', name: saved.head.name, bytes: saved.head.bytes.slice(0), params: { ...params }, style, ...hairText });
+    else post({ type: 'init', params: { ...params }, style, ...hairText });
+  },
+  current: () => ({ style: hair?.document, operations: history.done.length, head: headFile, hair: hairFile, savedToFile: !!hair?.document && hair.document === cleanDocument }),
+  mayReplace: (what) => mayReplace(what),
+});
+const isUnsaved = () => !!hair?.document && hair.document !== cleanDocument;
+const mayReplace = createUnsavedGuard(isUnsaved, saveStyle);
 
 // ---- status bar
 function showStatus(): void {
   const text = $('status-text');
   if (!hair) { text.textContent = `${headName} · growing hair…`; return; }
   const strands = hair.offsets.length - 1, nodes = hair.points.length / 3, keys = hair.keyOffsets.length - 1;
-  text.textContent = `${headName} · ${strands.toLocaleString('en')} strands · ${keys.toLocaleString('en')} key hairs · ${nodes.toLocaleString('en')} nodes · frame ${viewport.frameMs.toFixed(0)} ms${lastOp ? ` · ${lastOp}` : ''}${busy() ? ' · working…' : ''}`;
+  text.textContent = `${headName} · ${strands.toLocaleString('en')} strands · ${keys.toLocaleString('en')} key hairs · ${nodes.toLocaleString('en')} nodes · frame ${viewport.frameMs.toFixed(0)} ms${lastOp ? ` · ${lastOp}` : ''}${busy() ? ' · working…' : ''}${keeper.status() ? ` · ${keeper.status()}` : ''}`;
 }
 setInterval(showStatus, 500);
 
@@ -325,6 +306,8 @@ function saveStyle(): void {
   const a = el('a', { href: URL.createObjectURL(new Blob([hair.document], { type: 'application/json' })), download: 'style.coif.json' }) as HTMLAnchorElement;
   a.click();
   setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+  cleanDocument = hair.document;
+  keeper.saveStyle(hair.document, history.done.length, headFile?.name, hairFile?.name, true);
 }
 /** A strand file rather than a head: by its extension, and for PLY and OBJ (both can be either) by what it holds. */
 function isHairFile(name: string, bytes: ArrayBuffer): boolean {
@@ -336,8 +319,10 @@ function isHairFile(name: string, bytes: ArrayBuffer): boolean {
 }
 async function openFile(file: File, asHair = false): Promise<void> {
   const bytes = await file.arrayBuffer();
-  if (asHair || isHairFile(file.name, bytes)) importDialog.open(file.name, bytes);
-  else if (/\.(glb|gltf|obj|ply)$/i.test(file.name)) loadHead(file.name, bytes);
+  // The import dialog is the question itself: it says when the current style is not saved.
+  if (asHair || isHairFile(file.name, bytes)) { importDialog.open(file.name, bytes, isUnsaved()); return; }
+  if (!(await mayReplace(`Opening ${file.name}`))) return;
+  if (/\.(glb|gltf|obj|ply)$/i.test(file.name)) loadHead(file.name, bytes);
   else openStyle(file.name, new TextDecoder().decode(bytes));
 }
 const importDialog = createImportDialog((h, wispSize) => {
@@ -390,12 +375,20 @@ const exportDialog = createExportDialog((options) => post({ type: 'export', base
 
 // ---- menus and shortcuts
 const actions = {
-  new: () => { pendingHair = undefined; post({ type: 'new', params: { ...params } }); },
+  new: async () => {
+    if (!(await mayReplace('A new style'))) return;
+    pendingHair = undefined;
+    post({ type: 'new', params: { ...params } });
+  },
   open: () => openInput.click(),
   save: saveStyle,
   'load-head': () => headInput.click(),
   'import-hair': () => hairInput.click(),
-  mannequin: () => { pendingHead = pendingHair = undefined; post({ type: 'init', params: { ...params } }); },
+  mannequin: async () => {
+    if (!(await mayReplace('The mannequin'))) return;
+    pendingHead = pendingHair = undefined;
+    post({ type: 'init', params: { ...params } });
+  },
   render: () => renderDialog.open(),
   export: () => exportDialog.open(),
   undo: () => post({ type: 'undo' }),
@@ -452,7 +445,7 @@ attachShortcuts({
   },
 });
 
-void start();
+void keeper.start();
 
 /** Hooks for tests and scripting: the same engine the UI drives. */
 (window as unknown as { coif: unknown }).coif = {
@@ -460,6 +453,7 @@ void start();
     frames: viewport.frames, hairFrames: viewport.hairFrames, busy: busy() || !hair, strands: hair ? hair.offsets.length - 1 : 0,
     nodes: hair ? hair.points.length / 3 : 0, head: headName, error: lastError, params: { ...params }, history, tool: tools.tool,
     symmetry: tools.symmetry, shading: viewport.shading, radius: reach(), fullFrameMs: viewport.fullMs,
+    unsaved: isUnsaved(), autosave: keeper.state(),
   }),
   /** Per strand: tip position (x, y, z) and polyline length, flattened; and strands selected and locked. */
   strandStats(): { tips: number[]; lengths: number[]; selected: number; locked: number } {

@@ -18,7 +18,8 @@ export interface AppHarness {
   browser: Browser;
   /** What the tracker relay logged. */
   relayLog: string[];
-  open(query?: string): Promise<Page>;
+  /** A page of the app in a fresh browser profile, or as another tab beside `beside` (the same storage). */
+  open(query?: string, beside?: Page): Promise<Page>;
   close(): Promise<void>;
 }
 
@@ -37,8 +38,8 @@ export async function startApp(): Promise<AppHarness> {
   });
   return {
     url, browser, relayLog,
-    async open(query = '') {
-      const page = await browser.newPage({ viewport: { width: 900, height: 700 } });
+    async open(query = '', beside?: Page) {
+      const page = await (beside?.context() ?? await browser.newContext({ viewport: { width: 900, height: 700 } })).newPage();
       const errors: string[] = [];
       page.on('pageerror', (e) => errors.push(e.message));
       await page.goto(url + query);

@@ -1,0 +1,186 @@
+/**
+ * Never losing the user's work: this tab's autosave (only the tab that holds
+ * the slot writes), the restore at start, and what happens when it fails.
+ *
+ * Saved work that cannot be restored (a file gone from storage, a replay that
+ * fails, a worker crash) is set aside whole before anything is written over
+ * it, and offered (style, head, hair) for download, another try or discarding
+ * until the user decides, on every start. Storage that cannot be read pauses
+ * autosave, so that whatever it holds is not overwritten. Every failed write
+ * is reported, and the warning goes once a write succeeds again.
+ */
+import type { SlAlert } from '@shoelace-style/shoelace';
+import {
+  autosaveHair, autosaveHead, autosaveStyle, discardUnrestored, keepUnrestored, loadWork, unrestoredWork,
+  type HeadFile, type SavedWork, type UnrestoredWork,
+} from './autosave.ts';
+import { claimAutosave } from './autosave-tab.ts';
+import { downloadLink, noticeButton, type Notify } from './notice.ts';
+import type { HairFileText } from './editor-protocol.ts';
+
+/** The work as it is now, for the writes a tab makes when it takes the slot over. */
+export interface CurrentWork { style?: string; operations: number; head?: HeadFile; hair?: HairFileText; savedToFile: boolean }
+
+export interface WorkKeeperHost {
+  notify: Notify;
+  /** Starts with fresh hair on the mannequin. */
+  startFresh(): void;
+  /** Replays saved work; the app answers with restored() or restoreFailed(). */
+  restore(work: SavedWork): void;
+  current(): CurrentWork;
+  /** Asks before the current work is replaced (false: the user kept it). */
+  mayReplace(what: string): Promise<boolean>;
+}
+
+export interface KeeperState { writer: boolean; paused: string | null; failing: string | null; failures: number; unrestored: number }
+
+export function createWorkKeeper(host: WorkKeeperHost) {
+  let writer = false;
+  /** Why autosave must not write now (storage unread, or work not yet set aside). */
+  let paused: string | null = null;
+  let failing: { reason: string; count: number; alert: SlAlert } | null = null;
+  /** The saved work being replayed, and the record it is kept under if it was set aside before. */
+  let restoring: { work: SavedWork; kept?: UnrestoredWork } | null = null;
+  const kept = new Map<string, SlAlert>();
+  let tabAlert: SlAlert | null = null;
+
+  function wrote(write: Promise<void>): void {
+    write.then(() => {
+      if (!failing) return;
+      void failing.alert.hide();
+      failing = null;
+      host.notify('success', 'Autosave works again', 'Your work is kept in this browser again.');
+    }, (e: Error) => {
+      const reason = e?.message || String(e);
+      if (failing && failing.reason === reason) {
+        failing.count++;
+        failing.alert.querySelector('.failures')!.textContent = ` (${failing.count} saves in a row)`;
+        if (!failing.alert.open) void failing.alert.toast();
+        return;
+      }
+      if (failing) void failing.alert.hide();
+      const alert = host.notify('warning', 'Autosave failed', `The browser refused to store your work (${reason}). A reload would lose what you did since; save your style with Ctrl+S.`);
+      alert.duration = Infinity;
+      alert.append(Object.assign(document.createElement('span'), { className: 'failures' }));
+      failing = { reason, count: 1, alert };
+    });
+  }
+  const writing = () => writer && paused === null;
+
+  function writeAll(): void {
+    const now = host.current();
+    wrote(autosaveHead(now.head));
+    wrote(autosaveHair(now.hair));
+    if (now.style !== undefined) wrote(autosaveStyle(now.style, now.operations, now.head?.name, now.hair?.name, now.savedToFile));
+  }
+
+  function lost(): void {
+    writer = false;
+    tabAlert = host.notify('warning', 'Another tab autosaves now', 'Coif was opened in another tab, which took over the autosave: this tab’s work is no longer kept over a reload. Save it with Ctrl+S, or ', takeOverButton());
+  }
+  function takeOverButton(): HTMLElement {
+    return noticeButton('autosave-here', 'Autosave this tab instead', async () => {
+      if (tabAlert) void tabAlert.hide();
+      writer = await claimAutosave(true, lost);
+      writeAll();
+      host.notify('primary', 'This tab autosaves', 'Its work is kept over a reload; the other tab’s is not.');
+    });
+  }
+
+  /** A notice for work set aside: its files to download, another try, or discarding it. */
+  function offer(work: UnrestoredWork, title: string): void {
+    const links: HTMLElement[] = [downloadLink('Download the style', 'unrestored.coif.json', work.style, 'application/json')];
+    if (work.head) links.push(downloadLink(`the head (${work.head.name})`, work.head.name, work.head.bytes));
+    if (work.hair) links.push(downloadLink(`the hair (${work.hair.name})`, work.hair.name, work.hair.bytes));
+    if (work.hair?.madeOn) links.push(downloadLink(`the head it was made on (${work.hair.madeOn.name})`, work.hair.madeOn.name, work.hair.madeOn.bytes));
+    const buttons = [
+      noticeButton('unrestored-retry', 'Try again', async () => {
+        if (!(await host.mayReplace('Restoring the saved work'))) return;
+        void kept.get(work.key)?.hide();
+        kept.delete(work.key);
+        const saved: SavedWork = { style: work.style, head: work.head, hair: work.hair, savedAt: work.savedAt, operations: 0, savedToFile: false, missing: [] };
+        restoring = { work: saved, kept: work };
+        host.restore(saved);
+      }),
+      noticeButton('unrestored-discard', 'Discard it', () => {
+        void kept.get(work.key)?.hide();
+        kept.delete(work.key);
+        wrote(discardUnrestored(work.key));
+      }),
+    ];
+    const alert = host.notify('warning', title, `${work.reason}. It is kept in this browser until you decide: `, ...links, ...buttons);
+    alert.classList.add('unrestored');
+    kept.set(work.key, alert);
+  }
+
+  /** Sets the work aside (autosave waits meanwhile), offers it, and starts fresh. */
+  function setAside(work: SavedWork, reason: string): void {
+    paused = 'the saved work is being set aside';
+    keepUnrestored(work, reason).then((k) => {
+      paused = null;
+      offer(k, 'Your saved work could not be restored');
+      writeAll();
+    }, (e: Error) => {
+      paused = `the saved work could not be set aside (${e.message})`;
+      // Nothing is written over it; the user can still take the style.
+      host.notify('danger', 'Your saved work could not be restored', `${reason}. Autosave is paused so that it is not overwritten: `,
+        downloadLink('Download the style', 'unrestored.coif.json', work.style, 'application/json'));
+    });
+    host.startFresh();
+  }
+
+  return {
+    async start(): Promise<void> {
+      writer = await claimAutosave(false, lost);
+      for (const k of await unrestoredWork()) offer(k, 'Saved work that could not be restored');
+      if (!writer) {
+        tabAlert = host.notify('warning', 'Coif is open in another tab', 'That tab autosaves its work; this one’s is not kept over a reload. Save it with Ctrl+S, or ', takeOverButton());
+        host.startFresh();
+        return;
+      }
+      const stored = await loadWork();
+      if (stored.kind === 'none') { host.startFresh(); return; }
+      if (stored.kind === 'unreadable') {
+        paused = `the saved work could not be read (${stored.reason})`;
+        host.notify('danger', 'Your saved work could not be read', `The browser’s storage refused (${stored.reason}). Autosave is paused so that it is not overwritten; save your style with Ctrl+S, and reload to try again.`);
+        host.startFresh();
+        return;
+      }
+      const { work } = stored;
+      if (work.missing.length) { setAside(work, `storage no longer holds its ${work.missing.join(' and ')}`); return; }
+      restoring = { work };
+      host.restore(work);
+    },
+    /** The saved work is back. */
+    restored(operations: number): void {
+      if (!restoring) return;
+      const { work, kept: k } = restoring;
+      restoring = null;
+      if (k) wrote(discardUnrestored(k.key));
+      host.notify('primary', 'Your work is back', `Restored the style you were working on (${operations} operations${work.head ? `, head ${work.head.name}` : ''}). File → New starts over.`);
+    },
+    /** Whether a failure was the restore's (it is then handled here). */
+    restoreFailed(message: string): boolean {
+      if (!restoring) return false;
+      const { work, kept: k } = restoring;
+      restoring = null;
+      // A retry of work set aside: it stays set aside, and the work the user had stays too.
+      if (k) offer(k, 'Your saved work could not be restored'); else setAside(work, message);
+      return true;
+    },
+    /** The saved style was the one restored: it counts as saved to a file if it was then. */
+    get restoredSavedToFile(): boolean { return restoring?.work.savedToFile ?? false; },
+    saveStyle(style: string, operations: number, head: string | undefined, hair: string | undefined, savedToFile: boolean): void {
+      if (writing()) wrote(autosaveStyle(style, operations, head, hair, savedToFile));
+    },
+    saveHead(head: HeadFile | undefined): void { if (writing()) wrote(autosaveHead(head)); },
+    saveHair(hair: HairFileText | undefined): void { if (writing()) wrote(autosaveHair(hair)); },
+    state: (): KeeperState => ({ writer, paused, failing: failing?.reason ?? null, failures: failing?.count ?? 0, unrestored: kept.size }),
+    /** A few words for the status bar while the work is not being kept. */
+    status(): string {
+      if (!writer) return 'not autosaved (another tab)';
+      if (paused !== null) return 'autosave paused';
+      return failing ? 'autosave failing' : '';
+    },
+  };
+}

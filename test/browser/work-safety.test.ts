@@ -1,0 +1,250 @@
+/**
+ * Never losing work, in the real app: saved work that cannot be restored is
+ * kept (style, head and hair) until the user discards it; unreadable storage
+ * is not written over; every failed autosave is reported and the warning goes
+ * after a save that succeeds; one tab autosaves and the other is told; and
+ * unsaved work is not replaced without asking.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { startApp, type AppHarness } from './app-harness.ts';
+import { settle, state, type State } from './page-steps.ts';
+
+interface KeeperState { writer: boolean; paused: string | null; failing: string | null; failures: number; unrestored: number }
+type AppState = State & { unsaved: boolean; autosave: KeeperState; params: Record<string, number> };
+const appState = (page: Page) => state(page) as Promise<AppState>;
+
+/** A record of the app's autosave store (IndexedDB "coif", store "autosave"), or every key with `key` undefined. */
+function readStore(page: Page, key?: string): Promise<unknown> {
+  return page.evaluate((k) => new Promise((resolve, reject) => {
+    const open = indexedDB.open('coif');
+    open.onsuccess = () => {
+      const s = open.result.transaction('autosave', 'readonly').objectStore('autosave');
+      // By cursor: a test may have made get() refuse, as a broken database does.
+      const req = k === undefined ? s.getAllKeys() : s.openCursor(k);
+      req.onsuccess = () => resolve(k === undefined ? req.result : (req.result as IDBCursorWithValue | null)?.value);
+      req.onerror = () => reject(req.error);
+    };
+    open.onerror = () => reject(open.error);
+  }), key);
+}
+function writeStore(page: Page, records: Record<string, unknown>, remove: string[] = []): Promise<void> {
+  return page.evaluate(([recs, gone]) => new Promise<void>((resolve, reject) => {
+    const open = indexedDB.open('coif');
+    open.onsuccess = () => {
+      const tx = open.result.transaction('autosave', 'readwrite');
+      for (const [k, v] of Object.entries(recs)) tx.objectStore('autosave').put(v, k);
+      for (const k of gone) tx.objectStore('autosave').delete(k);
+      tx.oncomplete = () => resolve();
+      tx.onerror = () => reject(tx.error);
+    };
+    open.onerror = () => reject(open.error);
+  }), [records, remove] as const);
+}
+const setParams = (page: Page, p: object) => page.evaluate((q) => (window as unknown as { coif: { setParams(p: object): void } }).coif.setParams(q), p);
+const savedStyle = async (page: Page) => ((await readStore(page, 'style')) as { style: string } | undefined)?.style;
+const notices = (page: Page, title: string) => page.locator('sl-alert[open]', { hasText: title });
+
+describe('never losing work', () => {
+  let app: AppHarness;
+  beforeAll(async () => { app = await startApp(); });
+  afterAll(async () => { await app?.close(); });
+
+  it('keeps saved work whose files storage lost, offers all of it, and lets it go only when discarded', async () => {
+    const page = await app.open();
+    await settle(page);
+    await setParams(page, { density: 40 });
+    await settle(page);
+    const style = await savedStyle(page);
+    // The style names a head and imported hair; storage still has the head but lost the strand file.
+    const headBytes = [...new TextEncoder().encode('a head the style was made on')];
+    await page.evaluate((bytes) => new Promise<void>((resolve, reject) => {
+      const open = indexedDB.open('coif');
+      open.onsuccess = () => {
+        const tx = open.result.transaction('autosave', 'readwrite');
+        tx.objectStore('autosave').put({ name: 'bust.glb', bytes: new Uint8Array(bytes).buffer }, 'head');
+        tx.oncomplete = () => resolve();
+        tx.onerror = () => reject(tx.error);
+      };
+    }), headBytes);
+    await writeStore(page, { style: { style, head: 'bust.glb', hair: 'bangs.hair', savedAt: 1, operations: 3 } }, ['hair']);
+    await page.reload();
+    await settle(page);
+
+    const notice = notices(page, 'could not be restored').first();
+    await expect.poll(() => notice.textContent()).toContain('storage no longer holds its strand file bangs.hair');
+    expect((await appState(page)).autosave).toMatchObject({ writer: true, paused: null, unrestored: 1 });
+    // Every piece is offered: the style as it was saved, and the head file, byte for byte.
+    const fetched = (name: string) => notice.locator(`a[download="${name}"]`).evaluate(async (a) => [...new Uint8Array(await (await fetch((a as HTMLAnchorElement).href)).arrayBuffer())]);
+    expect(new TextDecoder().decode(new Uint8Array(await fetched('unrestored.coif.json')))).toBe(style);
+    expect(await fetched('bust.glb')).toEqual(headBytes);
+    // Fresh hair was autosaved over the slot, but the work is kept aside, and offered again after a reload.
+    await expect.poll(() => savedStyle(page)).not.toBe(style);
+    await page.reload();
+    await settle(page);
+    await expect.poll(() => notices(page, 'Saved work that could not be restored').count()).toBe(1);
+    const kept = ((await readStore(page)) as string[]).filter((k) => k.startsWith('unrestored:'));
+    expect(kept).toHaveLength(1);
+    expect(await readStore(page, kept[0])).toMatchObject({ style, reason: 'storage no longer holds its strand file bangs.hair', head: { name: 'bust.glb' } });
+    // Discarded, it is gone for good.
+    await notices(page, 'Saved work that could not be restored').locator('#unrestored-discard').click();
+    await expect.poll(async () => ((await readStore(page)) as string[]).filter((k) => k.startsWith('unrestored:'))).toEqual([]);
+    await page.reload();
+    await settle(page);
+    expect(await notices(page, 'could not be restored').count()).toBe(0);
+    expect((page as Page & { errors: string[] }).errors).toEqual([]);
+    await page.close();
+  });
+
+  it('does not write over storage it could not read', { timeout: 180_000 }, async () => {
+    const page = await app.open();
+    await settle(page);
+    await setParams(page, { density: 40 });
+    await settle(page);
+    const style = await savedStyle(page);
+    // The next start finds the database refusing reads (as a broken or over-quota store does).
+    await page.addInitScript(() => {
+      if (sessionStorage.getItem('refuseReads') !== '1') return;
+      IDBObjectStore.prototype.get = () => { throw new DOMException('The database is broken.', 'UnknownError'); };
+    });
+    await page.evaluate(() => sessionStorage.setItem('refuseReads', '1'));
+    await page.reload();
+    await settle(page);
+    await expect.poll(() => notices(page, 'could not be read').count()).toBe(1);
+    expect((await appState(page)).autosave.paused).toContain('The database is broken.');
+    await setParams(page, { density: 30 });
+    await settle(page);
+    expect(await savedStyle(page)).toBe(style);
+    // Readable again: the work is back.
+    await page.evaluate(() => sessionStorage.removeItem('refuseReads'));
+    await page.reload();
+    await settle(page);
+    await expect.poll(() => notices(page, 'Your work is back').count()).toBe(1);
+    expect((await appState(page)).params).toMatchObject({ density: 40 });
+    await page.close();
+  });
+
+  it('reports every failed autosave, and clears the warning once a save succeeds', async () => {
+    const page = await app.open();
+    await page.addInitScript(() => {
+      const put = IDBObjectStore.prototype.put;
+      IDBObjectStore.prototype.put = function (this: IDBObjectStore, ...args: Parameters<IDBObjectStore['put']>) {
+        if ((window as unknown as { refusePuts?: boolean }).refusePuts) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+        return put.apply(this, args);
+      };
+    });
+    await page.reload();
+    await settle(page);
+    const refuse = (on: boolean) => page.evaluate((v) => { (window as unknown as { refusePuts: boolean }).refusePuts = v; }, on);
+    const failed = notices(page, 'Autosave failed');
+
+    await refuse(true);
+    await setParams(page, { density: 40 });
+    await settle(page);
+    await expect.poll(() => failed.count()).toBe(1);
+    expect(await failed.textContent()).toContain('The quota has been exceeded.');
+    await setParams(page, { density: 30 });
+    await settle(page);
+    await expect.poll(async () => (await appState(page)).autosave.failures).toBe(2);
+    expect(await failed.count()).toBe(1);
+    expect(await failed.textContent()).toContain('2 saves in a row');
+    expect(await page.locator('#status-text').textContent()).toContain('autosave failing');
+
+    await refuse(false);
+    await setParams(page, { density: 35 });
+    await settle(page);
+    await expect.poll(() => failed.count()).toBe(0);
+    expect(await notices(page, 'Autosave works again').count()).toBe(1);
+    expect((await appState(page)).autosave.failing).toBeNull();
+    expect(JSON.parse((await savedStyle(page))!).params.density).toBe(35);
+
+    // A failure after that is a new one: reported again.
+    await refuse(true);
+    await setParams(page, { density: 45 });
+    await settle(page);
+    await expect.poll(() => failed.count()).toBe(1);
+    await page.close();
+  });
+
+  it('lets one tab autosave, tells the other, and hands the slot over on request', async () => {
+    const first = await app.open();
+    await settle(first);
+    await setParams(first, { density: 40 });
+    await settle(first);
+    const firstStyle = await savedStyle(first);
+    const second = await app.open('', first);
+    await settle(second);
+    await expect.poll(() => notices(second, 'Coif is open in another tab').count()).toBe(1);
+    expect((await appState(second)).autosave.writer).toBe(false);
+    expect(await second.locator('#status-text').textContent()).toContain('not autosaved (another tab)');
+    // The second tab's work does not overwrite the first's.
+    await setParams(second, { density: 30 });
+    await settle(second);
+    expect(await savedStyle(first)).toBe(firstStyle);
+
+    await notices(second, 'Coif is open in another tab').locator('#autosave-here').click();
+    await expect.poll(() => notices(first, 'Another tab autosaves now').count()).toBe(1);
+    expect((await appState(first)).autosave.writer).toBe(false);
+    expect((await appState(second)).autosave.writer).toBe(true);
+    await expect.poll(async () => JSON.parse((await savedStyle(second))!).params.density).toBe(30);
+    // The first tab now leaves the slot alone.
+    await setParams(first, { density: 50 });
+    await settle(first);
+    expect(JSON.parse((await savedStyle(first))!).params.density).toBe(30);
+    await second.close();
+    await first.close();
+  });
+
+  it('asks before unsaved work is replaced, and not once it is saved', async () => {
+    const page = await app.open();
+    await settle(page);
+    expect((await appState(page)).unsaved).toBe(false);
+    await setParams(page, { density: 40 });
+    await settle(page);
+    expect((await appState(page)).unsaved).toBe(true);
+    const dialog = page.locator('#unsaved-dialog');
+    const menu = async (value: string) => {
+      await page.locator('#file-menu sl-button').click();
+      await page.locator(`#file-menu sl-menu-item[value="${value}"]`).click();
+    };
+
+    // File → New, then Cancel: the work stays.
+    await menu('new');
+    await expect.poll(() => dialog.getAttribute('open')).toBe('');
+    expect(await dialog.textContent()).toContain('not saved to a file');
+    await page.locator('#unsaved-cancel').click();
+    await settle(page);
+    expect((await appState(page)).params).toMatchObject({ density: 40 });
+    // A dropped or opened style file asks too.
+    await page.setInputFiles('#open-file', { name: 'other.coif.json', mimeType: 'application/json', buffer: Buffer.from((await page.evaluate(() => (window as unknown as { coif: { document(): string } }).coif.document())).replace('"density": 40', '"density": 20')) });
+    await expect.poll(() => dialog.getAttribute('open')).toBe('');
+    await page.keyboard.press('Escape');
+    await expect.poll(() => dialog.getAttribute('open')).toBeNull();
+    await settle(page);
+    expect((await appState(page)).params).toMatchObject({ density: 40 });
+    // Discard: the mannequin's fresh hair replaces it.
+    await menu('mannequin');
+    await page.locator('#unsaved-discard').click();
+    await settle(page);
+    expect((await appState(page)).params).toMatchObject({ density: 40 });
+    expect((await appState(page)).unsaved).toBe(false);
+
+    // Saved with Ctrl+S, nothing is asked.
+    await setParams(page, { density: 45 });
+    await settle(page);
+    const download = page.waitForEvent('download');
+    await page.keyboard.press('Control+s');
+    await download;
+    expect((await appState(page)).unsaved).toBe(false);
+    await menu('new');
+    await settle(page);
+    expect(await dialog.getAttribute('open')).toBeNull();
+    // Unsaved work and a strand file: the import dialog says so itself.
+    await setParams(page, { density: 50 });
+    await settle(page);
+    await page.setInputFiles('#hair-file', { name: 'x.hair', mimeType: 'application/octet-stream', buffer: Buffer.from('HAIR') });
+    await expect.poll(() => page.locator('#import-unsaved').isVisible()).toBe(true);
+    expect((page as Page & { errors: string[] }).errors).toEqual([]);
+    await page.close();
+  });
+});
