@@ -5,7 +5,7 @@
  * is typed. Browsers give a page the orientation only over HTTPS, and iOS only
  * after a tap: hence the Start button.
  */
-import { CODE_DIGITS, MAX_RATE } from '../input/tracker-protocol.ts';
+import { CLOSE, CODE_DIGITS, MAX_RATE } from '../input/tracker-protocol.ts';
 import { orientationOf } from '../input/device-orientation.ts';
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -37,7 +37,7 @@ function connect(code: string): void {
   ws.onclose = (e) => {
     paired = false;
     start.disabled = false;
-    if (socket === ws) say(e.code === 4001 ? 'Not paired: check the code shown in Coif.' : 'Disconnected from Coif. Press Start to connect again.', e.code !== 1000);
+    if (socket === ws) say(e.code === CLOSE.pairing ? 'Not paired: check the code shown in Coif.' : e.code === CLOSE.dropped ? 'Dropped in Coif. Enter the new code it shows to pair again.' : 'Disconnected from Coif. Press Start to connect again.', e.code !== 1000);
   };
 }
 

@@ -58,7 +58,7 @@ export interface OpenTrackBridge {
   readonly udpPort: number;
   /** The relay's id for this device, from the latest pairing. */
   readonly device: string;
-  /** Resolves once close() is done; rejects with a BridgeError if the relay refuses the code on a later pairing. */
+  /** Resolves once close() is done; rejects with a BridgeError if the app drops the device or the relay refuses the code on a later pairing. */
   stopped: Promise<void>;
   close(): Promise<void>;
 }
@@ -280,6 +280,10 @@ export async function startOpenTrackBridge(options: OpenTrackBridgeOptions): Pro
       paired = false;
       if (closing || ws !== socket) return;
       socket = null;
+      if (status === CLOSE.dropped) {
+        fail(new BridgeError('the app dropped this device (Head panel → Drop): pair again with the code it shows'));
+        return;
+      }
       if (status === CLOSE.pairing) {
         const after = everPaired ? '; the app may show a new code: run the bridge again with it' : '';
         fail(new BridgeError(`the relay refused the pairing code ${code} (${rejection ?? (why.toString() || 'no reason given')})${after}`));

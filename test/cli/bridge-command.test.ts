@@ -155,6 +155,13 @@ describe('coif bridge opentrack', () => {
     }
   });
 
+  it('stops, saying why, when the app drops it', async () => {
+    const b = await bridge();
+    await host.next('device');
+    host.ws.send(JSON.stringify({ type: 'drop', device: b.device }));
+    await expect(b.stopped).rejects.toThrow('the app dropped this device (Head panel → Drop): pair again with the code it shows');
+  });
+
   it('stops when the relay refuses the code', async () => {
     const wrong = String((Number(code) + 1) % 1e6).padStart(6, '0');
     await expect(bridge({ code: wrong })).rejects.toThrow(`the relay refused the pairing code ${wrong} (wrong pairing code)`);
