@@ -8,6 +8,9 @@ import { readFile } from 'node:fs/promises';
 import { parseArgs } from 'node:util';
 import { PNG } from 'pngjs';
 import { UsageError } from './usage-error.ts';
+import { densityForHairs, parseHairs, refuseHairsOnImported } from './param-options.ts';
+import { createMannequin } from '../core/mannequin.ts';
+import { detectHairArea, hairAreaCm2 } from '../core/hair-area.ts';
 import { FINAL, LIGHT_PRESETS, rgbFromHex, type RenderSettings, type Rgb } from '../render/render-settings.ts';
 import type { Vec3 } from '../core/growth-direction.ts';
 import { parseStyleDocument, StyleError } from '../style/read-style.ts';
@@ -22,7 +25,7 @@ export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--
   -o, --out FILE    the PNG to write
   --size N          width and height in pixels (default 512)
   --filter F        supersampling: the hair is drawn at F x the size (1, 2 or 4; default 4)
-  --hairs N         number of strands (default: the style's or the default density)
+  --hairs N         about N strands on the mannequin (the density range times its hair area; default: the style's or the default density)
   --lights PRESET   ${Object.keys(LIGHT_PRESETS).join(', ')} (default studio)
   --hair-color HEX  hair colour at the root, #rrggbb (display colour); --tip-color at the tip
   --specular HEX    colour of the highlight; --background HEX the backdrop
@@ -92,12 +95,18 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
   const size = integer(values.size, 'size', 16, 4096, 512);
   const filter = integer(values.filter, 'filter', 1, 4, 4);
   if (filter === 3) throw new UsageError('--filter must be 1, 2 or 4 (got "3")');
-  const hairs = values.hairs === undefined ? undefined : integer(values.hairs, 'hairs', 1, 2_000_000, 0);
+  // The render page grows on the mannequin's hair area: --hairs is checked against it here, not clamped there.
+  const hairs = parseHairs(values.hairs);
+  if (hairs !== undefined) {
+    const mannequin = createMannequin();
+    densityForHairs(hairs, hairAreaCm2(mannequin, detectHairArea(mannequin)));
+  }
   if (values.lights !== undefined && !(values.lights in LIGHT_PRESETS)) throw new UsageError(`--lights must be one of ${Object.keys(LIGHT_PRESETS).join(', ')} (got "${values.lights}")`);
   const look = lookSettings(values);
   const styleFile = positionals[0];
   const style = styleFile ? { name: styleFile, text: await readFile(styleFile, 'utf8').catch((e: NodeJS.ErrnoException) => { throw new StyleError('', `${styleFile}: ${e.code === 'ENOENT' ? 'file not found' : e.message}`); }) } : undefined;
   const doc = style ? parseStyleDocument(style.text, style.name) : undefined;
+  if (hairs !== undefined) refuseHairsOnImported(doc?.hair);
   // Before Chromium starts: a render takes a while, and the PNG must not end up over a file it read.
   await checkOutputs([{ file: values.out }], doc ? styleInputs(styleFile, doc) : []);
 

@@ -49,6 +49,10 @@ describe('coif render', () => {
     const missing = await fails('render', join(dir, 'none.coif.json'), '-o', 'x.png');
     expect(missing.code).toBe(1);
     expect(missing.stderr).toMatch(/none\.coif\.json: file not found/);
+    // --hairs is checked against the mannequin's hair area the page grows on, not clamped there.
+    const few = await failsWith({ CHROMIUM_PATH: '/no/such/chromium' }, 'render', '-o', join(dir, 'x.png'), '--hairs', '300');
+    expect(few.code).toBe(2);
+    expect(few.stderr).toMatch(/--hairs must be between [\d,]+ and [\d,]+ strands on this head \([\d.]+ cm² of hair area at 1 to 1000 pores\/cm²\) \(got 300\)/);
     const noBrowser = await failsWith({ CHROMIUM_PATH: '/no/such/chromium' }, 'render', '-o', join(dir, 'x.png'));
     expect(noBrowser.code).toBe(1);
     expect(noBrowser.stderr).toMatch(/no Chromium at \/no\/such\/chromium: install the Debian package "chromium" or set CHROMIUM_PATH/);
