@@ -5,6 +5,7 @@
  * skips the rest. Units are the file's own.
  */
 import { checkStrandData, MAX_POINTS, StrandFileError, type StrandData } from './strand-data.ts';
+import { decodeText, grown, Words } from './text-words.ts';
 
 /** Float32 precision kept exactly in text: 9 significant digits round-trip any float32. */
 const digits = (v: number) => Number(v.toPrecision(9)).toString();
@@ -23,40 +24,46 @@ export function writeObjCurves(d: StrandData, comment = 'Coif strands'): Uint8Ar
 }
 
 export function readObjCurves(bytes: Uint8Array, file: string): StrandData {
-  const text = new TextDecoder().decode(bytes);
-  const verts: number[] = [];
-  const strands: number[][] = [];
-  // Polylines may use a point again and again: their total is limited, not just the points'.
-  let total = 0;
-  const lines = text.split('\n');
-  for (let li = 0; li < lines.length; li++) {
-    const line = lines[li].trim();
-    const fail = (reason: string): never => { throw new StrandFileError(file, `line ${li + 1}`, reason); };
-    if (line.startsWith('v ')) {
-      const w = line.split(/\s+/);
-      const xyz = [Number(w[1]), Number(w[2]), Number(w[3])];
-      if (w.length < 4 || !xyz.every(Number.isFinite)) fail(`"${line.slice(0, 40)}" is not a point of three finite numbers`);
-      if (verts.length / 3 >= MAX_POINTS) fail(`more than ${MAX_POINTS} points`);
-      verts.push(...xyz);
-    } else if (line.startsWith('l ')) {
-      const count = verts.length / 3;
-      const ids = line.split(/\s+/).slice(1).map((w) => {
-        const n = Number(w.split('/')[0]);
-        const i = n < 0 ? count + n : n - 1;
-        if (!Number.isInteger(n) || n === 0 || i < 0 || i >= count) fail(`index "${w}" names no point (there are ${count} so far)`);
-        return i;
-      });
-      if (ids.length < 2) fail('a polyline needs two points or more');
-      total += ids.length;
-      if (total > MAX_POINTS) fail(`the polylines hold more than ${MAX_POINTS} points`);
-      strands.push(ids);
+  const text = decodeText(bytes, file);
+  // Points as float32 (what they become), and the polylines' point ids, both grown as they fill.
+  let verts = new Float32Array(3 * 1024), ids = new Uint32Array(1024);
+  let count = 0, total = 0;
+  const ends: number[] = [0];
+  for (let at = 0, li = 1; at < text.length; li++) {
+    const eol = text.indexOf('\n', at), end = eol < 0 ? text.length : eol;
+    const words = new Words(text, at, end);
+    const fail = (reason: string): never => { throw new StrandFileError(file, `line ${li}`, reason); };
+    if (words.next() && words.stop - words.start === 1) {
+      const key = text[words.start];
+      if (key === 'v') {
+        if (count >= MAX_POINTS) fail(`more than ${MAX_POINTS} points`);
+        if (verts.length < count * 3 + 3) verts = grown(verts, count * 3, verts.length * 2);
+        for (let k = 0; k < 3; k++) {
+          const v = Math.fround(words.next() ? words.number() : NaN);
+          if (!Number.isFinite(v)) fail(`"${text.slice(at, Math.min(end, at + 40)).trim()}" is not a point of three finite numbers`);
+          verts[count * 3 + k] = v;
+        }
+        count++;
+      } else if (key === 'l') {
+        let n = 0;
+        while (words.next()) {
+          // "l 1/3 2/4": the point, then its texture coordinate.
+          let stop = words.start;
+          while (stop < words.stop && text.charCodeAt(stop) !== 47) stop++;
+          const v = words.number(stop), i = v < 0 ? count + v : v - 1;
+          if (!Number.isInteger(v) || v === 0 || i < 0 || i >= count) fail(`index "${words.word()}" names no point (there are ${count} so far)`);
+          if (total + n >= MAX_POINTS) fail(`the polylines hold more than ${MAX_POINTS} points`);
+          if (ids.length <= total + n) ids = grown(ids, total + n, ids.length * 2);
+          ids[total + n++] = i;
+        }
+        if (n < 2) fail('a polyline needs two points or more');
+        total += n;
+        ends.push(total);
+      }
     }
+    at = end + 1;
   }
-  const points = new Float32Array(total * 3), offsets = new Uint32Array(strands.length + 1);
-  let k = 0;
-  strands.forEach((s, i) => {
-    for (const id of s) { points.set(verts.slice(id * 3, id * 3 + 3), k * 3); k++; }
-    offsets[i + 1] = k;
-  });
-  return { points, offsets };
+  const points = new Float32Array(total * 3);
+  for (let k = 0; k < total * 3; k++) points[k] = verts[ids[Math.floor(k / 3)] * 3 + (k % 3)];
+  return { points, offsets: Uint32Array.from(ends) };
 }

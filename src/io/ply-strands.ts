@@ -6,6 +6,7 @@
  * elements (edges, faces) are skipped. Units are the file's own.
  */
 import { checkStrandData, MAX_POINTS, StrandFileError, type StrandData } from './strand-data.ts';
+import { decodeText, Words } from './text-words.ts';
 
 const SIZES: Record<string, number> = {
   char: 1, int8: 1, uchar: 1, uint8: 1, short: 2, int16: 2, ushort: 2, uint16: 2,
@@ -33,11 +34,14 @@ export function readPlyStrands(bytes: Uint8Array, file: string): StrandData {
     else if (w[0] === 'element') {
       const count = Number(w[2]);
       if (!Number.isInteger(count) || count < 0 || count > MAX_POINTS) fail(where, `element ${w[1]} has a bad count "${w[2]}"`);
+      // Tables are kept by name: a second of one name would take the first's place.
+      if (elements.some((e) => e.name === w[1])) fail(where, `a second element named ${w[1]}`);
       elements.push({ name: w[1], count, properties: [] });
     } else if (w[0] === 'property') {
       const el = elements.at(-1) ?? fail(where, 'a property before any element');
       const p: Property = w[1] === 'list' ? { list: w[2], type: w[3], name: w[4] } : { type: w[1], name: w[2] };
       if (!(p.type in SIZES) || (p.list && !(p.list in SIZES))) fail(where, `unknown property type in "${line.trim()}"`);
+      if (el.properties.some((q) => q.name === p.name)) fail(where, `a second property named ${p.name} in element ${el.name}`);
       el.properties.push(p);
     }
   });
@@ -63,11 +67,15 @@ export function readPlyStrands(bytes: Uint8Array, file: string): StrandData {
     return v;
   };
   const wanted = new Set(['x', 'y', 'z', 'red', 'green', 'blue', 'nsegs']);
+  // A row takes at least its scalars' bytes (a list at least its count), an ascii one a character a value, and
+  // is counted as a byte at least: the rows of all elements together must fit the data, before any is read.
+  let left = bytes.length - at;
   for (const el of elements) {
-    // A row takes at least its scalars' bytes (a list at least its count), an ascii one a character a value:
-    // a count beyond the file is found before any allocation.
-    const row = values ? el.properties.length : el.properties.reduce((n, p) => n + SIZES[p.list ?? p.type], 0);
-    if (el.count * Math.max(1, row) > bytes.length - at) fail(`element ${el.name}`, `${el.count} of them cannot fit the ${bytes.length - at} bytes left`);
+    const row = Math.max(1, values ? el.properties.length : el.properties.reduce((n, p) => n + SIZES[p.list ?? p.type], 0));
+    if (el.count * row > left) fail(`element ${el.name}`, `${el.count} rows do not fit the ${left} bytes left for it`);
+    left -= el.count * row;
+  }
+  for (const el of elements) {
     const columns = new Map(el.properties.filter((p) => !p.list && wanted.has(p.name)).map((p) => [p.name, new Float64Array(el.count)]));
     for (let i = 0; i < el.count; i++) {
       for (const p of el.properties) {
@@ -123,14 +131,15 @@ function readBinary(view: DataView, at: number, type: string, little: boolean): 
   }
 }
 
-/** The numbers of an ascii PLY's body, one at a time. */
+/** The numbers of an ascii PLY's body, one at a time, read as they are asked for. */
 function asciiValues(bytes: Uint8Array, at: number, file: string): () => number {
-  const words = new TextDecoder('latin1').decode(bytes.subarray(at)).split(/\s+/).filter(Boolean);
+  const words = new Words(decodeText(bytes.subarray(at), file, 'latin1'));
   let k = 0;
   return () => {
-    if (k >= words.length) throw new StrandFileError(file, 'data', 'the file ends inside the data');
-    const v = Number(words[k++]);
-    if (Number.isNaN(v)) throw new StrandFileError(file, `data word ${k}`, `"${words[k - 1].slice(0, 20)}" is not a number`);
+    if (!words.next()) throw new StrandFileError(file, 'data', 'the file ends inside the data');
+    k++;
+    const v = words.number();
+    if (Number.isNaN(v)) throw new StrandFileError(file, `data word ${k}`, `"${words.word()}" is not a number`);
     return v;
   };
 }

@@ -8,6 +8,7 @@
  * takes the BasisCurves prims of a file in this form.
  */
 import { checkStrandData, MAX_POINTS, StrandFileError, type StrandData } from './strand-data.ts';
+import { decodeText, isListSeparator, isSpace, Words } from './text-words.ts';
 
 export interface UsdCurves { name: string; data: StrandData; guide: boolean }
 
@@ -103,27 +104,46 @@ export function writeUsdCurves(sets: UsdCurves[], options: { metersPerUnit: numb
 }
 
 export function readUsdCurves(bytes: Uint8Array, file: string): UsdCurves[] {
-  const text = new TextDecoder().decode(bytes);
+  const text = decodeText(bytes, file);
   if (!text.startsWith('#usda')) throw new StrandFileError(file, 'line 1', 'not a USD text file (it does not start with "#usda")');
   const out: UsdCurves[] = [];
-  // One run of whitespace at a time: two optional runs side by side backtrack quadratically on long blanks.
-  const prim = /def BasisCurves "([^"]+)"\s*(?:\([^)]*\)\s*)?\{/g;
-  let m: RegExpExecArray | null;
-  while ((m = prim.exec(text))) {
-    const name = m[1];
-    const start = m.index + m[0].length, end = text.indexOf('\n    }', start);
-    const body = text.slice(start, end < 0 ? text.length : end);
-    const where = `prim ${name}`;
-    const fail = (reason: string): never => { throw new StrandFileError(file, where, reason); };
-    const attr = (decl: string) => {
-      const a = new RegExp(`${decl.replace(/[[\]]/g, '\\$&')}\\s*=\\s*\\[([^\\]]*)\\]`).exec(body);
-      if (!a) return null;
-      const nums = a[1].replace(/[()]/g, ' ').split(/[\s,]+/).filter(Boolean).map(Number);
-      if (!nums.every(Number.isFinite)) fail(`${decl.split(' ').pop()} holds a value that is not a finite number`);
-      return nums;
+  // Read by hand, never backwards: each prim, then each of its arrays, is looked for once, so an
+  // unclosed quote, parenthesis, brace or bracket ends the reading instead of being scanned for again and again.
+  let points = 0;
+  for (let at = text.indexOf(PRIM); at >= 0; at = text.indexOf(PRIM, at)) {
+    const nameEnd = text.indexOf('"', at + PRIM.length);
+    if (nameEnd < 0) break;
+    const name = text.slice(at + PRIM.length, nameEnd);
+    const fail = (reason: string): never => { throw new StrandFileError(file, `prim ${name}`, reason); };
+    at = skipSpace(text, nameEnd + 1);
+    if (text[at] === '(') {
+      const close = text.indexOf(')', at);
+      if (close < 0) fail('its metadata has no closing parenthesis');
+      at = skipSpace(text, close + 1);
+    }
+    if (text[at] !== '{') continue;
+    const end = closingBrace(text, at);
+    if (end < 0) fail('it has no closing brace');
+    const body = text.slice(at + 1, end);
+    at = end;
+    const attr = (decl: string, max: number): Float64Array | null => {
+      const label = decl.split(' ').pop();
+      const list = arrayIn(body, decl);
+      if (!list) return null;
+      if (list.close < 0) fail(`${label} has no closing bracket`);
+      const words = new Words(body, list.open, list.close, isListSeparator);
+      let n = 0;
+      while (words.next()) if (++n > max) fail(`${label} holds more than ${max} values`);
+      const values = new Float64Array(n);
+      words.stop = list.open;
+      for (let i = 0; words.next(); i++) {
+        values[i] = words.number();
+        // Finite as float32 too: every array here is stored as float32 or int32.
+        if (!Number.isFinite(Math.fround(values[i]))) fail(`${label} holds a value that is not a finite number`);
+      }
+      return values;
     };
-    const counts = attr('int[] curveVertexCounts') ?? fail('no curveVertexCounts');
-    const pts = attr('point3f[] points') ?? fail('no points');
+    const counts = attr('int[] curveVertexCounts', MAX_POINTS) ?? fail('no curveVertexCounts');
     const offsets = new Uint32Array(counts.length + 1);
     counts.forEach((c, i) => {
       // Checked before it is added: a lying count must not wrap the offsets.
@@ -131,16 +151,18 @@ export function readUsdCurves(bytes: Uint8Array, file: string): UsdCurves[] {
       offsets[i + 1] = offsets[i] + c;
     });
     const total = offsets[counts.length];
-    if (total > MAX_POINTS) fail(`${total} points is more than this reader takes`);
+    points += total;
+    if (points > MAX_POINTS) fail(`the prims hold more than ${MAX_POINTS} points, more than this reader takes`);
+    const pts = attr('point3f[] points', MAX_POINTS * 3) ?? fail('no points');
     if (pts.length !== total * 3) fail(`curveVertexCounts add up to ${total} points but there are ${pts.length / 3}`);
     const data: StrandData = { points: Float32Array.from(pts), offsets };
-    const per = (decl: string, count: number, make: (a: number[]) => Float32Array | Int32Array) => {
-      const a = attr(decl);
+    const per = (decl: string, count: number, make: (a: Float64Array) => Float32Array | Int32Array) => {
+      const a = attr(decl, count);
       if (!a) return undefined;
       if (a.length !== count) fail(`${decl.split(' ').pop()} holds ${a.length} values, expected ${count}`);
       return make(a);
     };
-    const floats = (a: number[]) => Float32Array.from(a), ints = (a: number[]) => Int32Array.from(a);
+    const floats = (a: Float64Array) => Float32Array.from(a), ints = (a: Float64Array) => Int32Array.from(a);
     data.widths = per('float[] widths', total, floats) as Float32Array | undefined;
     data.rootUV = per('texCoord2f[] primvars:rootUV', counts.length * 2, floats) as Float32Array | undefined;
     data.regions = per('int[] primvars:region', counts.length, ints) as Int32Array | undefined;
@@ -151,4 +173,40 @@ export function readUsdCurves(bytes: Uint8Array, file: string): UsdCurves[] {
   }
   if (!out.length) throw new StrandFileError(file, '', 'no BasisCurves prim');
   return out;
+}
+
+const PRIM = 'def BasisCurves "';
+
+/** The index of the brace that closes the one at `open` (-1: none does), past strings and comments, in one pass. */
+function closingBrace(text: string, open: number): number {
+  let depth = 0;
+  for (let i = open; i < text.length; i++) {
+    const c = text[i];
+    if (c === '{') depth++;
+    else if (c === '}' && --depth === 0) return i;
+    else if (c === '"' || c === "'") {
+      for (i++; i < text.length && text[i] !== c; i++) if (text[i] === '\\') i++;
+    } else if (c === '#') {
+      const eol = text.indexOf('\n', i);
+      i = eol < 0 ? text.length : eol;
+    }
+  }
+  return -1;
+}
+
+function skipSpace(text: string, at: number): number {
+  while (at < text.length && isSpace(text.charCodeAt(at))) at++;
+  return at;
+}
+
+/** Where the values of `decl = [...]` lie in `body` (close -1: the bracket is never closed), or null where it has no such array. */
+function arrayIn(body: string, decl: string): { open: number; close: number } | null {
+  for (let at = body.indexOf(decl); at >= 0; at = body.indexOf(decl, at + 1)) {
+    let i = skipSpace(body, at + decl.length);
+    if (body[i] !== '=') continue;
+    i = skipSpace(body, i + 1);
+    if (body[i] !== '[') continue;
+    return { open: i + 1, close: body.indexOf(']', i) };
+  }
+  return null;
 }

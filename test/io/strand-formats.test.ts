@@ -14,6 +14,7 @@ import { readObjCurves, writeObjCurves } from '../../src/io/obj-curves.ts';
 import { readUsdCurves, writeUsdCurves } from '../../src/io/usd-curves.ts';
 import { checkStrandData, StrandFileError, type StrandData } from '../../src/io/strand-data.ts';
 import { createRandom } from '../../src/core/random.ts';
+import { MAX_TEXT_BYTES } from '../../src/io/text-words.ts';
 import { hasShared, PEER } from '../shared-assets.ts';
 
 type Reader = (bytes: Uint8Array, file: string) => StrandData;
@@ -98,6 +99,15 @@ describe('lying, truncated and broken files', () => {
     expect(() => read(bytes, 'f.bin')).toThrow(message);
   });
 
+  it('refuses cyHair header defaults that are not finite, where they would fill the thickness or colours', () => {
+    const bare = writeCyHair({ points: sample(3, 10).points, offsets: sample(3, 10).offsets });
+    const set = (at: number, v: number) => { const c = bare.slice(); new DataView(c.buffer).setFloat32(at, v, true); return c; };
+    expect(() => readCyHair(set(20, NaN), 'f.hair')).toThrow(new StrandFileError('f.hair', 'byte 20', 'the default thickness is NaN'));
+    expect(() => readCyHair(set(20, -1), 'f.hair')).toThrow('f.hair: byte 20: the default thickness is -1');
+    expect(() => readCyHair(set(32, Infinity), 'f.hair')).toThrow("f.hair: byte 32: the default colour's g is Infinity");
+    expect(readCyHair(set(32, 0.5), 'f.hair').colors![1]).toBe(0.5);
+  });
+
   // A hang fails by the test's timeout.
   it.each(FORMATS)('$name: 2,000 mutated files are each read whole or refused with a StrandFileError', { timeout: 30_000 }, ({ name, read, write }) => {
     const rand = createRandom(name.length * 101);
@@ -145,7 +155,13 @@ describe('counts that would wrap or run away', () => {
     const ply = new TextEncoder().encode(`ply\nformat binary_little_endian 1.0\nelement vertex 1000000\nproperty float x\nproperty float y\nproperty float z\n${props}\nelement strand 1\nproperty ushort nsegs\nend_header\n`);
     const bytes = new Uint8Array(ply.length + 2_000_000);
     bytes.set(ply);
-    expect(() => readPlyStrands(bytes, 'wide.ply')).toThrow(/element vertex: 1000000 of them cannot fit/);
+    expect(() => readPlyStrands(bytes, 'wide.ply')).toThrow(/element vertex: 1000000 rows do not fit/);
+  });
+
+  it('refuses a text file longer than a string can be, with a StrandFileError rather than a RangeError', () => {
+    // Zeroed and never written: the pages are not resident.
+    const huge = new Uint8Array(MAX_TEXT_BYTES + 1);
+    for (const read of [readObjCurves, readUsdCurves]) expect(() => read(huge, 'huge.txt')).toThrow(`huge.txt: ${MAX_TEXT_BYTES + 1} bytes of text, more than the ${MAX_TEXT_BYTES} this reader takes`);
   });
 
   // Quadratic backtracking would take minutes here: the test's timeout is the check.
