@@ -289,10 +289,20 @@ function digest(parts: Uint8Array[]): Uint8Array {
 // ---------------------------------------------------------------------------
 // Reading
 
-/** An archive being read: its file and its indexed metadata. */
+/**
+ * An archive being read: its file, its indexed metadata, and what its samples
+ * have cost so far. Objects may point at one data block (Alembic stores equal
+ * samples once), and each copies it: the bytes and points of all objects
+ * together are capped, or a small file could ask for gigabytes.
+ */
 interface Archive {
   o: OgawaReader;
   table: Map<string, string>[];
+  /** Bytes of sample data copied out so far, and the most allowed: twice the file's size. */
+  read: number;
+  budget: number;
+  /** Points of all curve objects so far. */
+  points: number;
 }
 
 interface PropHeader {
@@ -321,7 +331,7 @@ export function readAlembicCurves(bytes: Uint8Array, file: string): AlembicCurve
   if (version.left() !== 4 || version.uint(2) !== 0) o.fail(root[0].pos, 'unsupported AbcCoreOgawa file version');
   const table = metaTable(o, root[5]);
   const out: AlembicCurvesObject[] = [];
-  walk({ o, table }, root[2], '', false, 0, out);
+  walk({ o, table, read: 0, budget: 2 * bytes.length, points: 0 }, root[2], '', false, 0, out);
   return out;
 }
 
@@ -354,10 +364,11 @@ function readCurves(a: Archive, propsGroup: OgawaChild, name: string): AlembicCu
   const geom = properties(a, geomHeader.at);
   const P = geom.get('P'), counts = geom.get('nVertices');
   if (!P || !counts) o.fail(geomHeader.at.pos, `ICurves "${name}" lacks P or nVertices`);
-  const points = sample(o, P, [POD.f32], 3) as Float32Array;
-  const nVertices = sample(o, counts, [POD.i32], 1);
+  const points = sample(a, P, [POD.f32], 3) as Float32Array;
+  const nVertices = sample(a, counts, [POD.i32], 1);
   const nPoints = points.length / 3, n = nVertices.length;
-  if (nPoints > MAX_POINTS) o.fail(P.at.pos, `${nPoints} points, more than ${MAX_POINTS}`);
+  a.points += nPoints;
+  if (a.points > MAX_POINTS) o.fail(P.at.pos, `the curve objects hold more than ${MAX_POINTS} points`);
   const offsets = new Uint32Array(n + 1);
   for (let i = 0; i < n; i++) {
     if (nVertices[i] < 0 || offsets[i] + nVertices[i] > nPoints) o.fail(counts.at.pos, `nVertices[${i}] = ${nVertices[i]} runs past the ${nPoints} points`);
@@ -389,14 +400,14 @@ function spread(a: Archive, h: PropHeader, extent: number, offsets: Uint32Array,
     const parts = properties(a, h.at);
     const vals = parts.get('.vals'), indices = parts.get('.indices');
     if (!vals || !indices) o.fail(h.at.pos, `${h.name} is a compound without .vals and .indices`);
-    const v = sample(o, vals, NUMBERS, extent), idx = sample(o, indices, [POD.u32], 1);
+    const v = sample(a, vals, NUMBERS, extent), idx = sample(a, indices, [POD.u32], 1);
     const expanded = new Float64Array(idx.length * extent);
     for (let i = 0; i < idx.length; i++) {
       if (idx[i] >= v.length / extent) o.fail(indices.at.pos, `${h.name}.indices[${i}] = ${idx[i]} is beyond its ${v.length / extent} values`);
       for (let k = 0; k < extent; k++) expanded[i * extent + k] = v[idx[i] * extent + k];
     }
     values = expanded;
-  } else values = sample(o, h, NUMBERS, extent);
+  } else values = sample(a, h, NUMBERS, extent);
   const count = values.length / extent, n = offsets.length - 1, points = offsets[n];
   if (count === (to === 'point' ? points : n)) return values;
   const out = new Float64Array((to === 'point' ? points : n) * extent);
@@ -409,7 +420,8 @@ function spread(a: Archive, h: PropHeader, extent: number, offsets: Uint32Array,
 }
 
 /** Sample 0 of a numeric scalar or array property, as a typed array of its own POD, `extent` numbers an element. */
-function sample(o: OgawaReader, h: PropHeader, pods: readonly number[], extent: number): ArrayLike<number> {
+function sample(a: Archive, h: PropHeader, pods: readonly number[], extent: number): ArrayLike<number> {
+  const o: OgawaReader = a.o;
   if (h.kind === 'compound' || !pods.includes(h.pod) || h.extent !== extent) o.fail(h.at.pos, `${h.name} is not a ${extent}-wide array of the expected type`);
   if (h.samples < 1) o.fail(h.at.pos, `${h.name} has no samples`);
   const kids = o.children(h.at);
@@ -418,6 +430,8 @@ function sample(o: OgawaReader, h: PropHeader, pods: readonly number[], extent: 
   const Typed = POD_ARRAYS[h.pod];
   if (block.length === 0) return new Typed(0);
   if (block.length < 16 || (block.length - 16) % width !== 0) o.fail(kids[0].pos, `${h.name}'s sample is ${block.length} bytes, not a 16-byte key and whole ${width}-byte values`);
+  a.read += block.length;
+  if (a.read > a.budget) o.fail(kids[0].pos, `the samples read add up to more than ${a.budget} bytes, twice the file's size: objects share one sample over and over`);
   // Copied (a Buffer's slice would not be), as the view may be unaligned; Alembic is little-endian, like every host we run on.
   const values = new Typed(new Uint8Array(block.subarray(16)).buffer);
   if (h.pod === POD.f32 || h.pod === POD.f64) {

@@ -22,6 +22,9 @@ export function readCyHair(bytes: Uint8Array, file: string): StrandData {
   r.f32('the default transparency');
   const defaultColor = [r.f32('the default colour'), r.f32('the default colour'), r.f32('the default colour')];
   r.offset = HEADER;
+  // The defaults fill whole arrays where the file has none: a NaN there would reach every point.
+  if (!(arrays & THICKNESS) && !(defaultThickness >= 0 && Number.isFinite(defaultThickness))) r.fail(`the default thickness is ${defaultThickness}`, 20);
+  if (!(arrays & COLORS)) defaultColor.forEach((c, i) => { if (!Number.isFinite(c)) r.fail(`the default colour's ${'rgb'[i]} is ${c}`, 28 + i * 4); });
   if (!(arrays & POINTS)) r.fail('the file has no points array (bit 2 of the arrays bitfield is clear)', 12);
   if (points > MAX_POINTS) r.fail(`${points} points is more than this reader takes (${MAX_POINTS})`, 8);
   // Each hair has at least one point: a count beyond the points is a lie, found before any allocation.

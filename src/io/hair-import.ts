@@ -23,6 +23,8 @@ export interface HairImportOptions {
   axes: Axes;
   /** The fit of the head the strands were made on (readHeadFile's toFrame, after the same axes): it takes the place of units. */
   madeOn?: (points: Float32Array) => void;
+  /** The strand file, to name in errors. */
+  file?: string;
 }
 
 /** The strands of a strand file (USD and Alembic: all their non-guide curves, or the guides where that is all they hold). */
@@ -77,15 +79,20 @@ export function guessUnits(points: Float32Array): Units {
   return span > 150 ? 'mm' : span < 1.5 ? 'm' : 'cm';
 }
 
-/** The strands in the head frame (a copy). */
+/** The strands in the head frame (a copy); a StrandFileError where a point leaves float32's range on the way (metres far out, a tiny head). */
 export function strandsInHeadFrame(data: StrandData, o: HairImportOptions): ImportedStrands {
   const p = data.points.slice();
   toCoifAxes(p, o.axes);
+  let how = 'fitted with the head it was made on';
   if (o.madeOn) o.madeOn(p);
   else {
     const units = o.units === 'auto' ? guessUnits(p) : o.units;
     const s = units === 'mm' ? 0.1 : units === 'm' ? 100 : 1;
     if (s !== 1) for (let i = 0; i < p.length; i++) p[i] *= s;
+    how = `in ${units}`;
+  }
+  for (let i = 0; i < p.length; i++) {
+    if (!Number.isFinite(p[i])) throw new StrandFileError(o.file ?? 'the strands', `point ${Math.floor(i / 3)}`, `${how}, it lies beyond what a float32 holds in cm`);
   }
   return { points: p, offsets: data.offsets.slice() };
 }
