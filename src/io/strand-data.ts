@@ -32,6 +32,9 @@ export class StrandFileError extends Error {
 /** The most points a strand file may hold: far beyond any groom (about 400 MB of float32). */
 export const MAX_POINTS = 32_000_000;
 
+/** The largest strand file read: MAX_POINTS with every per-point array cyHair has takes about 1 GB. */
+export const MAX_STRAND_FILE_BYTES = 1 << 30;
+
 export function strandCount(d: StrandData): number {
   return d.offsets.length - 1;
 }

@@ -26,7 +26,14 @@ export class StyleError extends Error {
 
 type Json = unknown;
 const isObject = (v: Json): v is Record<string, Json> => typeof v === 'object' && v !== null && !Array.isArray(v);
-const describe = (v: Json) => (v === undefined ? 'nothing' : typeof v === 'number' && !Number.isFinite(v) ? String(v) : JSON.stringify(v)?.slice(0, 40) ?? String(v));
+/** A value for a message, in 40 characters or so; lists and objects by their size: written out, a deeply nested one would overflow the stack. */
+function describe(v: Json): string {
+  if (v === undefined) return 'nothing';
+  if (typeof v === 'number' && !Number.isFinite(v)) return String(v);
+  if (Array.isArray(v)) return `a list of ${v.length} ${v.length === 1 ? 'entry' : 'entries'}`;
+  if (isObject(v)) return 'an object';
+  return (typeof v === 'string' ? JSON.stringify(v.slice(0, 40)) : JSON.stringify(v)).slice(0, 40);
+}
 
 function object(v: Json, path: string): Record<string, Json> {
   if (!isObject(v)) throw new StyleError(path, `must be an object (got ${describe(v)})`);
@@ -61,6 +68,16 @@ function array(v: Json, path: string, min: number, max: number): Json[] {
   if (v.length < min || v.length > max) throw new StyleError(path, `must hold ${min === max ? min : `${min} to ${max}`} entries (got ${v.length})`);
   return v;
 }
+
+/** The largest style document read: the replay budget's samples take about 30 MB, an edited scalp of a big head as much again. */
+export const MAX_STYLE_BYTES = 256 << 20;
+
+/**
+ * The most operations and stroke samples, all together, a document may ask to
+ * replay (each operation counts one, each sample of its path one more): a long
+ * session records a few hundred thousand; the path and operation caps alone allowed 10^11.
+ */
+export const MAX_REPLAY_STEPS = 1_000_000;
 
 /** Coordinates are kept to a box well around any head, cm. */
 const REACH = 1000;
@@ -269,12 +286,39 @@ export function readStyleDocument(json: Json): StyleDocument {
   }
   const hair = o.hair === undefined ? undefined : importedHair(o.hair, 'hair');
   const scalp = o.scalp === undefined ? undefined : scalpEdit(o.scalp, 'scalp', head);
-  const operations = array(o.operations ?? [], 'operations', 0, 1_000_000).map((op, i) => operation(op, join('operations', i)));
+  const ops = array(o.operations ?? [], 'operations', 0, MAX_REPLAY_STEPS);
+  // Counted before any is checked, so that a document over the budget is refused at once.
+  let steps = 0;
+  ops.forEach((op, i) => {
+    const path = isObject(op) && Array.isArray(op.path) ? op.path : undefined;
+    steps += 1 + (path?.length ?? 0);
+    if (steps > MAX_REPLAY_STEPS) throw new StyleError(path ? join(join('operations', i), 'path') : join('operations', i), `the document asks to replay more than ${MAX_REPLAY_STEPS} operations and samples in all`);
+  });
+  const operations = ops.map((op, i) => operation(op, join('operations', i)));
   return { head, params, ...(hair ? { hair } : {}), ...(scalp ? { scalp } : {}), operations };
+}
+
+/** How deep a document's JSON may nest: a document needs 7 levels; JSON.parse holds a deep one whole, at tens of bytes a level. */
+const MAX_NESTING = 32;
+
+/** Throws where `text` nests lists and objects deeper than MAX_NESTING, found in one pass before it is parsed. */
+function checkNesting(text: string, file: string): void {
+  let depth = 0, inString = false;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (inString) {
+      if (c === 92) i++; // a backslash: the next character is escaped
+      else if (c === 34) inString = false;
+    } else if (c === 34) inString = true;
+    else if (c === 91 || c === 123) {
+      if (++depth > MAX_NESTING) throw new StyleError('', `${file}: lists and objects nest deeper than ${MAX_NESTING} levels (at character ${i})`);
+    } else if (c === 93 || c === 125) depth--;
+  }
 }
 
 /** Parses and checks document text; `file` names it in the error. */
 export function parseStyleDocument(text: string, file: string): StyleDocument {
+  checkNesting(text, file);
   let json: Json;
   try {
     json = JSON.parse(text);

@@ -1,4 +1,6 @@
 import { readFileSync } from 'node:fs';
+import { createServer } from 'node:http';
+import type { AddressInfo } from 'node:net';
 import { describe, expect, it } from 'vitest';
 import { createMannequin } from '../../src/core/mannequin.ts';
 import { measureLandmarks } from '../../src/core/head-frame.ts';
@@ -64,6 +66,20 @@ describe('head files', () => {
   it('refuses a broken GLB or glTF', async () => {
     expect(await reason('broken.glb', 'glTF\u0002\u0000\u0000\u0000garbage')).toMatch(/^not a readable GLB file/);
     expect(await reason('broken.gltf', '{"asset": {"version": "2.0"}, "meshes": [')).toMatch(/^not a readable GLTF file/);
+  });
+
+  it('never fetches a URL a glTF names: it is refused, naming the URL, and no request is made', async () => {
+    let requests = 0;
+    const server = createServer((_, res) => { requests++; res.end('x'); });
+    await new Promise<void>((done) => server.listen(0, '127.0.0.1', done));
+    try {
+      const url = `http://127.0.0.1:${(server.address() as AddressInfo).port}/head.bin`;
+      const gltf = { asset: { version: '2.0' }, buffers: [{ byteLength: 36, uri: url }], bufferViews: [{ buffer: 0, byteLength: 36 }], accessors: [{ bufferView: 0, componentType: 5126, count: 3, type: 'VEC3' }], meshes: [{ primitives: [{ attributes: { POSITION: 0 } }] }], nodes: [{ mesh: 0 }], scenes: [{ nodes: [0] }], scene: 0 };
+      expect(await reason('outside.gltf', JSON.stringify(gltf))).toContain(`it names an outside file "${url}"`);
+      expect(requests).toBe(0);
+    } finally {
+      server.close();
+    }
   });
 
   it('refuses coordinates that are not numbers', async () => {

@@ -79,6 +79,15 @@ describe('reading style documents', () => {
     }
   });
 
+  it('names a deeply nested value in a typed field by its size, with a StyleError rather than a RangeError', () => {
+    let deep: unknown = [];
+    for (let i = 0; i < 100_000; i++) deep = [deep];
+    // Read as it is (errorOf's JSON round trip would overflow the stack itself).
+    const read = (name: unknown) => () => readStyleDocument({ ...valid(), head: { ...valid().head, name } });
+    expect(read(deep)).toThrow(new StyleError('head.name', 'must be a name of 1 to 200 characters (got a list of 1 entry)'));
+    expect(read({ a: deep })).toThrow(new StyleError('head.name', 'must be a name of 1 to 200 characters (got an object)'));
+  });
+
   it('refuses a newer version with a clear message, and text that is not JSON', () => {
     const e = errorOf((d) => { d.version = STYLE_VERSION + 1; });
     expect(e.message).toBe(`version: this document is version ${STYLE_VERSION + 1}, newer than this Coif reads (up to ${STYLE_VERSION}); update Coif to open it`);
