@@ -131,7 +131,7 @@ function prepare(p: PreparedHead, params: ModelParams): PreparedHead {
 async function readHair(h: HairFileText): Promise<ImportedHair> {
   const data = readStrandFile(h.name, new Uint8Array(h.bytes));
   const madeOn = h.madeOn ? (await readHeadFile(h.madeOn.name, h.madeOn.bytes, reference, h.axes)).toFrame : undefined;
-  const strands = strandsInHeadFrame(data, { units: h.units, axes: h.axes, madeOn });
+  const strands = strandsInHeadFrame(data, { units: h.units, axes: h.axes, madeOn, file: h.name });
   return {
     ref: { file: h.name, units: h.units, up: h.axes.up, front: h.axes.front, ...(h.madeOn ? { madeOn: h.madeOn.name } : {}), strands: strands.offsets.length - 1, points: strands.points.length / 3 },
     strands,

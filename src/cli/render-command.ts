@@ -4,7 +4,7 @@
  * The render page is served from the sources by Vite, so no build step is needed.
  */
 import { existsSync } from 'node:fs';
-import { readFile } from 'node:fs/promises';
+import { readInputFile } from '../io/read-input-file.ts';
 import { parseArgs } from 'node:util';
 import { PNG } from 'pngjs';
 import { UsageError } from './usage-error.ts';
@@ -13,7 +13,7 @@ import { createMannequin } from '../core/mannequin.ts';
 import { detectHairArea, hairAreaCm2 } from '../core/hair-area.ts';
 import { FINAL, LIGHT_PRESETS, rgbFromHex, type RenderSettings, type Rgb } from '../render/render-settings.ts';
 import type { Vec3 } from '../core/growth-direction.ts';
-import { parseStyleDocument, StyleError } from '../style/read-style.ts';
+import { MAX_STYLE_BYTES, parseStyleDocument, StyleError } from '../style/read-style.ts';
 import { loadImportedHair } from './load-head.ts';
 import { findChromium, missingChromium } from './find-chromium.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';
@@ -104,7 +104,7 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
   if (values.lights !== undefined && !(values.lights in LIGHT_PRESETS)) throw new UsageError(`--lights must be one of ${Object.keys(LIGHT_PRESETS).join(', ')} (got "${values.lights}")`);
   const look = lookSettings(values);
   const styleFile = positionals[0];
-  const style = styleFile ? { name: styleFile, text: await readFile(styleFile, 'utf8').catch((e: NodeJS.ErrnoException) => { throw new StyleError('', `${styleFile}: ${e.code === 'ENOENT' ? 'file not found' : e.message}`); }) } : undefined;
+  const style = styleFile ? { name: styleFile, text: new TextDecoder().decode(await readInputFile(styleFile, MAX_STYLE_BYTES, (reason) => new StyleError('', `${styleFile}: ${reason}`))) } : undefined;
   const doc = style ? parseStyleDocument(style.text, style.name) : undefined;
   if (hairs !== undefined) refuseHairsOnImported(doc?.hair);
   // Before Chromium starts: a render takes a while, and the PNG must not end up over a file it read.

@@ -43,7 +43,7 @@ export function importedModel(prepared: PreparedHead, strands: ImportedStrands, 
   const src = strands.points, so = strands.offsets;
   const kept: number[] = [];
   for (let s = 0; s + 1 < so.length; s++) if (so[s + 1] - so[s] >= 2 && arcLength(src, so[s], so[s + 1]) > 1e-4) kept.push(s);
-  if (!kept.length) throw new Error('none of the imported strands has two points or more');
+  if (!kept.length) throw new Error('none of the imported strands is longer than 1 µm');
   const n = kept.length;
 
   // 1. Roots on the scalp: the nearest point of the hair area.

@@ -36,10 +36,15 @@ export function readStrandFile(file: string, bytes: Uint8Array): StrandData {
   let usable = 0;
   for (let s = 0; s < n; s++) {
     if (o[s + 1] < o[s]) throw new StrandFileError(file, `strand ${s}`, 'its points run backwards');
-    if (o[s + 1] - o[s] >= 2) usable++;
+    if (o[s + 1] - o[s] >= 2 && !allInOnePlace(data.points, o[s], o[s + 1])) usable++;
   }
-  if (!usable) throw new StrandFileError(file, '', 'none of its strands has two points or more');
+  if (!usable) throw new StrandFileError(file, '', 'none of its strands has a length (two points or more, not all in one place)');
   return data;
+}
+
+function allInOnePlace(p: Float32Array, from: number, to: number): boolean {
+  for (let i = from + 1; i < to; i++) if (p[i * 3] !== p[from * 3] || p[i * 3 + 1] !== p[from * 3 + 1] || p[i * 3 + 2] !== p[from * 3 + 2]) return false;
+  return true;
 }
 
 function readByExtension(file: string, bytes: Uint8Array): StrandData {

@@ -12,7 +12,7 @@ describe('coif: every failure is one line and a non-zero exit', () => {
     const hair = writeObjHair(join(dir, 'zero.obj'), { zeroLength: true });
     const r = await fails('import', hair, '-o', join(dir, 'zero.coif.json'));
     expect(r.code).toBe(1);
-    expect(failureLine(r.stderr)).toMatch(/^coif: .*strands/);
+    expect(failureLine(r.stderr)).toBe(`coif: ${hair}: none of its strands has a length (two points or more, not all in one place)`);
   });
 
   it('keeps the stack behind COIF_DEBUG=1, for a developer', async () => {
@@ -20,7 +20,7 @@ describe('coif: every failure is one line and a non-zero exit', () => {
     const r = await failsWith({ COIF_DEBUG: '1' }, 'import', hair, '-o', join(dir, 'zero-debug.coif.json'));
     expect(r.code).toBe(1);
     expect(r.stderr).toMatch(/^coif: .*strands/);
-    expect(r.stderr).toMatch(/\n\s+at importedModel /);
+    expect(r.stderr).toMatch(/\n\s+at readStrandFile /);
   });
 
   // Each case makes the output path for an extension and says the message that names it.

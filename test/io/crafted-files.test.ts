@@ -120,7 +120,7 @@ describe('USD', () => {
 
   it('reads points without splitting their text: 1 million points', () => {
     const n = 1_000_000;
-    const bytes = text(`#usda 1.0\n    def BasisCurves "c"\n    {\n        int[] curveVertexCounts = [${Array(n / 2).fill(2).join(', ')}]\n        point3f[] points = [${'(0, 1, 2), '.repeat(n - 1)}(0, 1, 2)]\n    }\n`);
+    const bytes = text(`#usda 1.0\n    def BasisCurves "c"\n    {\n        int[] curveVertexCounts = [${Array(n / 2).fill(2).join(', ')}]\n        point3f[] points = [${'(0, 1, 2), (0, 1, 3), '.repeat(n / 2 - 1)}(0, 1, 2), (0, 1, 3)]\n    }\n`);
     const m = measure('strands', 'many.usda', bytes);
     expect(m.error).toBeUndefined();
     expectBounded(m, bytes.length);
