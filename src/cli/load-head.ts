@@ -21,11 +21,11 @@ export async function loadHead(file: string | undefined): Promise<HeadMesh> {
   return parseHeadFile(file, await readHeadBytes(file), measureLandmarks(mannequin.positions));
 }
 
-/** A style document and the path of its head file (relative to the document), if it names one. */
-export async function loadStyle(file: string): Promise<{ doc: StyleDocument; headFile?: string }> {
+/** A style document, its text, and the path of its head file (relative to the document), if it names one. */
+export async function loadStyle(file: string): Promise<{ doc: StyleDocument; text: string; headFile?: string }> {
   const text = new TextDecoder().decode(await readInputFile(file, MAX_STYLE_BYTES, (reason) => new StyleError('', `${file}: ${reason}`)));
   const doc = parseStyleDocument(text, file);
-  return { doc, headFile: doc.head.file ? resolve(dirname(file), doc.head.file) : undefined };
+  return { doc, text, headFile: doc.head.file ? resolve(dirname(file), doc.head.file) : undefined };
 }
 
 /**

@@ -4,7 +4,6 @@
  * The render page is served from the sources by Vite, so no build step is needed.
  */
 import { existsSync } from 'node:fs';
-import { readInputFile } from '../io/read-input-file.ts';
 import { parseArgs } from 'node:util';
 import { PNG } from 'pngjs';
 import { UsageError } from './usage-error.ts';
@@ -13,8 +12,7 @@ import { createMannequin } from '../core/mannequin.ts';
 import { detectHairArea, hairAreaCm2 } from '../core/hair-area.ts';
 import { FINAL, LIGHT_PRESETS, rgbFromHex, type RenderSettings, type Rgb } from '../render/render-settings.ts';
 import type { Vec3 } from '../core/growth-direction.ts';
-import { MAX_STYLE_BYTES, parseStyleDocument, StyleError } from '../style/read-style.ts';
-import { loadImportedHair } from './load-head.ts';
+import { loadImportedHair, loadStyle } from './load-head.ts';
 import { findChromium, missingChromium } from './find-chromium.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';
 import { checkOutputs, styleInputs, writeOutput } from './output-files.ts';
@@ -104,8 +102,9 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
   if (values.lights !== undefined && !(values.lights in LIGHT_PRESETS)) throw new UsageError(`--lights must be one of ${Object.keys(LIGHT_PRESETS).join(', ')} (got "${values.lights}")`);
   const look = lookSettings(values);
   const styleFile = positionals[0];
-  const style = styleFile ? { name: styleFile, text: new TextDecoder().decode(await readInputFile(styleFile, MAX_STYLE_BYTES, (reason) => new StyleError('', `${styleFile}: ${reason}`))) } : undefined;
-  const doc = style ? parseStyleDocument(style.text, style.name) : undefined;
+  const loaded = styleFile ? await loadStyle(styleFile) : undefined;
+  const doc = loaded?.doc;
+  const style = loaded && { name: styleFile, text: loaded.text };
   if (hairs !== undefined) refuseHairsOnImported(doc?.hair);
   // Before Chromium starts: a render takes a while, and the PNG must not end up over a file it read.
   await checkOutputs([{ file: values.out }], doc ? styleInputs(styleFile, doc) : []);
