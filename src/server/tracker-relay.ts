@@ -12,7 +12,9 @@
  * Every message is checked here: a malformed one is refused and logged and
  * the device may go on; one over MAX_MESSAGE_BYTES closes it (1009), poses
  * beyond MAX_RATE a second are dropped, and a device flooding far beyond it
- * is closed.
+ * is closed. A device the server closes leaves its app at once: its messages
+ * are ignored from then on, and its connection is cut if it does not answer
+ * the close.
  */
 import type { IncomingMessage, Server as HttpServer } from 'node:http';
 import type { Server as HttpsServer } from 'node:https';
@@ -31,6 +33,8 @@ import { PairingGate, type Attempt } from './pairing-gate.ts';
 const LOG_PER_SECOND = 10;
 /** A device dropping this many poses in a second is closed. */
 const FLOOD = MAX_RATE * 4;
+/** How long a socket closed by the server has to answer before its connection is cut, ms (ws alone would wait 30 s). */
+const CLOSE_GRACE_MS = 1000;
 
 /** The pairing limits (tests shorten them). */
 export interface PairingLimits {
@@ -59,7 +63,11 @@ interface Host {
   expiry: ReturnType<typeof setTimeout> | null;
   renew(): void;
 }
-interface Device { socket: WebSocket; id: string; name: string; from: string; code: string; host: Host; dropped: boolean }
+interface Device {
+  socket: WebSocket; id: string; name: string; from: string; code: string; host: Host; dropped: boolean;
+  /** Closes it from the server: it leaves its app now, not when the client answers. */
+  close(code: number, reason: string): void;
+}
 
 export interface TrackerRelay {
   /** Serves /relay on this server too (the HTTP one for the app, the HTTPS one for phones). */
@@ -139,7 +147,7 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
     if (!localAddresses().has(from)) {
       log(`coif relay: refused an app from ${from}: the app must run on this machine`);
       send(ws, { type: 'rejected', reason: 'the app must run on the machine the server runs on' });
-      ws.close(CLOSE.pairing, 'not local');
+      shut(ws, CLOSE.pairing, 'not local');
       return;
     }
     const announce = () => send(ws, { type: 'code', code: host.code, phoneUrls: (options.phoneUrls?.() ?? []).map((u) => `${u}#code=${host.code}`) });
@@ -171,7 +179,7 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
           if (!device) break;
           device.dropped = true;
           log(`coif relay: device ${device.id} (${device.name}) dropped in the app`);
-          device.socket.close(CLOSE.dropped, 'dropped in the app');
+          device.close(CLOSE.dropped, 'dropped in the app');
           break;
         }
       }
@@ -179,7 +187,7 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
     ws.on('close', () => {
       hosts.delete(host.code);
       if (host.expiry) clearTimeout(host.expiry);
-      for (const d of host.devices.values()) d.socket.close(1001, 'the app has closed');
+      for (const d of [...host.devices.values()]) d.close(1001, 'the app has closed');
     });
     ws.on('error', (e) => log(`coif relay: app connection: ${e.message}`));
   }
@@ -204,7 +212,7 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
     const timer = setTimeout(() => {
       if (device || waiting) return;
       log(`coif relay: ${from} did not pair within ${HELLO_TIMEOUT_MS / 1000} s`);
-      ws.close(CLOSE.pairing, 'no hello');
+      shut(ws, CLOSE.pairing, 'no hello');
     }, HELLO_TIMEOUT_MS);
 
     const logDevice = throttledLog(log);
@@ -214,8 +222,20 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
       send(ws, { type: 'rejected', reason });
     };
 
+    /** The device leaves its app (once): when the server closes it, or else when its connection closes. */
+    const leave = () => {
+      if (!device?.host.devices.delete(device.id)) return;
+      const { host } = device;
+      log(`coif relay: device ${device.id} (${device.name}) left`);
+      if (!device.dropped && host.socket.readyState === host.socket.OPEN) {
+        host.rejoin.push({ code: device.code, from, name: device.name, until: Date.now() + limits.rejoinMs });
+      }
+      send(host.socket, { type: 'device', device: device.id, name: device.name, state: 'gone' });
+    };
+    const close = (code?: number, reason?: string) => { leave(); shut(ws, code, reason); };
+
     const pair = (host: Host, code: string, name: string) => {
-      device = { socket: ws, id: `d${nextDevice++}`, name, from, code, host, dropped: false };
+      device = { socket: ws, id: `d${nextDevice++}`, name, from, code, host, dropped: false, close };
       host.devices.set(device.id, device);
       log(`coif relay: device ${device.id} (${device.name}) paired from ${from}`);
       send(ws, { type: 'welcome', device: device.id });
@@ -237,24 +257,26 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
         const back = rejoining(msg, from, Date.now());
         if (back) { pair(back, msg.code, msg.name); return true; }
         reject('wrong pairing code');
-        ws.close(CLOSE.pairing, 'wrong code');
+        shut(ws, CLOSE.pairing, 'wrong code');
         return false;
       };
       waiting = attempt;
       if (gate.request(from, attempt)) return;
       waiting = null;
       reject('this address is pairing another device; try again once it has its answer');
-      ws.close(CLOSE.pairing, 'one pairing at a time');
+      shut(ws, CLOSE.pairing, 'one pairing at a time');
     };
 
     ws.on('message', (data: RawData, isBinary: boolean) => {
+      // ws goes on reading while a close waits for its answer: a socket being closed has nothing more to say.
+      if (ws.readyState !== ws.OPEN) return;
       const now = Date.now();
       // Every message counts against the rate, good or bad: a flood of bad ones is a flood.
       if (!rate.take(now)) {
         dropped++;
         if (now - droppedSince >= 1000) {
           log(`coif relay: ${device ? `device ${device.id} (${device.name})` : from}: ${dropped} messages dropped in ${((now - droppedSince) / 1000).toFixed(1)} s (over ${MAX_RATE} a second)`);
-          if (dropped / ((now - droppedSince) / 1000) > FLOOD) ws.close(CLOSE.tooFast, 'far too many messages');
+          if (dropped / ((now - droppedSince) / 1000) > FLOOD) close(CLOSE.tooFast, 'far too many messages');
           dropped = 0;
           droppedSince = now;
         }
@@ -268,30 +290,27 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
       } catch (e) {
         reject((e as Error).message);
         // A device that sends nothing else is closed.
-        if (++bad >= 50) ws.close(CLOSE.protocol, 'too many malformed messages');
+        if (++bad >= 50) close(CLOSE.protocol, 'too many malformed messages');
         return;
       }
       if (waiting) { reject('wait for the answer to the pairing code'); return; }
       if (!device) {
-        if (msg.type !== 'hello') { reject('pair first: send {"type":"hello","code":"<the code the app shows>"}'); ws.close(CLOSE.pairing, 'not paired'); return; }
+        if (msg.type !== 'hello') { reject('pair first: send {"type":"hello","code":"<the code the app shows>"}'); shut(ws, CLOSE.pairing, 'not paired'); return; }
         hello(msg);
         return;
       }
       if (msg.type !== 'pose') { reject('already paired'); return; }
       send(device.host.socket, { ...msg, device: device.id });
     });
-    ws.on('error', (e) => log(`coif relay: ${device ? `device ${device.id}` : from}: ${e.message}`));
+    ws.on('error', (e) => {
+      log(`coif relay: ${device ? `device ${device.id}` : from}: ${e.message}`);
+      // ws has sent its own close (1009 for a message over MAX_MESSAGE_BYTES, 1002 for a bad frame) and reads no more.
+      close();
+    });
     ws.on('close', () => {
       clearTimeout(timer);
       if (waiting) gate.cancel(from, waiting);
-      if (!device) return;
-      const { host } = device;
-      host.devices.delete(device.id);
-      log(`coif relay: device ${device.id} (${device.name}) left`);
-      if (!device.dropped && host.socket.readyState === host.socket.OPEN) {
-        host.rejoin.push({ code: device.code, from, name: device.name, until: Date.now() + limits.rejoinMs });
-      }
-      send(host.socket, { type: 'device', device: device.id, name: device.name, state: 'gone' });
+      leave();
     });
   }
 
@@ -308,6 +327,13 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
       wss.close();
     },
   };
+}
+
+/** Closes `ws` from the server, and cuts its connection if the client has not answered the close within CLOSE_GRACE_MS. */
+function shut(ws: WebSocket, code?: number, reason?: string): void {
+  ws.close(code, reason);
+  const cut = setTimeout(() => ws.terminate(), CLOSE_GRACE_MS);
+  ws.once('close', () => clearTimeout(cut));
 }
 
 /** Answers an upgrade with an HTTP error and closes it once the reply is out, whatever the client does. */

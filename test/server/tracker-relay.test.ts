@@ -1,6 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { createServer, type Server } from 'node:http';
-import type { AddressInfo } from 'node:net';
+import { connect, type AddressInfo } from 'node:net';
+import { randomBytes } from 'node:crypto';
 import { WebSocket } from 'ws';
 import { createTrackerRelay, type PairingLimits, type TrackerRelay } from '../../src/server/tracker-relay.ts';
 import { CLOSE, CODE_DIGITS, CODE_LIFETIME_MS, MAX_MESSAGE_BYTES, MAX_RATE, WRONG_CODES_PER_MINUTE } from '../../src/input/tracker-protocol.ts';
@@ -40,6 +41,57 @@ async function open(path = '', base = url, localAddress?: string) {
 }
 const pose = (i = 0) => ({ type: 'pose', role: 'head', sensor: 'phone', t: Date.now(), q: [0, Math.sin(i / 100), 0, Math.cos(i / 100)] });
 const settle = (ms = 150) => new Promise((r) => setTimeout(r, ms));
+
+/**
+ * A WebSocket client written by hand that ignores the server's close frame and
+ * goes on sending, as a broken or hostile device may: its messages, the close
+ * code it was sent (0: none yet) and whether its connection has ended.
+ */
+async function rawDevice(base: string) {
+  const { host, pathname } = new URL(base);
+  const [hostname, port] = host.split(':');
+  const socket = connect(Number(port), hostname);
+  socket.on('error', () => {});
+  const state = { got: [] as Record<string, unknown>[], closeCode: 0, ended: false };
+  socket.on('close', () => { state.ended = true; });
+  let buf = Buffer.alloc(0), upgraded = false;
+  await new Promise<void>((resolve, reject) => {
+    socket.on('data', (d: Buffer) => {
+      buf = Buffer.concat([buf, d]);
+      if (!upgraded) {
+        const end = buf.indexOf('\r\n\r\n');
+        if (end < 0) return;
+        if (!buf.subarray(0, end).toString().startsWith('HTTP/1.1 101')) { reject(new Error(buf.toString())); return; }
+        upgraded = true;
+        buf = buf.subarray(end + 4);
+        resolve();
+      }
+      // Unmasked server frames: opcode, then a 7-bit or 16-bit length.
+      for (;;) {
+        if (buf.length < 2) return;
+        let len = buf[1] & 0x7f, at = 2;
+        if (len === 126) { if (buf.length < 4) return; len = buf.readUInt16BE(2); at = 4; }
+        if (buf.length < at + len) return;
+        const payload = buf.subarray(at, at + len);
+        if ((buf[0] & 0x0f) === 1) state.got.push(JSON.parse(payload.toString()));
+        if ((buf[0] & 0x0f) === 8) state.closeCode = payload.readUInt16BE(0);
+        buf = buf.subarray(at + len);
+      }
+    });
+    socket.write([`GET ${pathname} HTTP/1.1`, `Host: ${host}`, 'Connection: Upgrade', 'Upgrade: websocket', 'Sec-WebSocket-Version: 13',
+      `Sec-WebSocket-Key: ${randomBytes(16).toString('base64')}`, '', ''].join('\r\n'));
+  });
+  /** A masked text frame, as a client must send. */
+  const send = (m: unknown) => {
+    const payload = Buffer.from(JSON.stringify(m)), mask = randomBytes(4);
+    const head = payload.length < 126 ? Buffer.from([0x81, 0x80 | payload.length]) : Buffer.from([0x81, 0x80 | 126, payload.length >> 8, payload.length & 0xff]);
+    if (!socket.destroyed) socket.write(Buffer.concat([head, mask, payload.map((b, i) => b ^ mask[i % 4])]));
+  };
+  const until = async (done: () => boolean, what: string, timeout = 3000) => {
+    for (const t0 = Date.now(); !done(); await settle(10)) if (Date.now() - t0 > timeout) throw new Error(`no ${what}`);
+  };
+  return { state, send, until, socket };
+}
 
 describe('the tracker relay', () => {
   it('gives the app a code and the phone page address, and lets a device with that code through', async () => {
@@ -343,5 +395,53 @@ describe('the relay under a flood', () => {
     host.close();
     r.close();
     await new Promise((ok) => s.close(ok));
+  });
+});
+
+describe('devices the relay closes', () => {
+  it('passes on nothing from a dropped device, tells the app at once, and cuts it if it ignores the close', async () => {
+    const relay = await ownRelay();
+    try {
+      const host = await open('?host', relay.base);
+      const { code } = await host.next('code') as { code: string };
+      const rig = await rawDevice(relay.base);
+      rig.send({ type: 'hello', code, name: 'Rig' });
+      await rig.until(() => rig.state.got.some((m) => m.type === 'welcome'), 'welcome');
+      const { device } = await host.next('device') as { device: string };
+      host.send({ type: 'drop', device });
+      await rig.until(() => rig.state.closeCode !== 0, 'close frame');
+      expect(rig.state.closeCode).toBe(CLOSE.dropped);
+      for (let i = 0; i < 20; i++) { rig.send(pose(i)); await settle(5); }
+      expect(await host.next('device', 300)).toMatchObject({ device, state: 'gone' });
+      await rig.until(() => rig.state.ended, 'end of the connection');
+      expect(host.got.filter((m) => m.type === 'pose')).toEqual([]);
+      host.ws.close();
+    } finally {
+      await relay.close();
+    }
+  });
+
+  it('passes on nothing from a device closed for flooding, and tells the app at once', async () => {
+    const relay = await ownRelay();
+    try {
+      const host = await open('?host', relay.base);
+      const { code } = await host.next('code') as { code: string };
+      const rig = await rawDevice(relay.base);
+      rig.send({ type: 'hello', code, name: 'Rig' });
+      await rig.until(() => rig.state.got.some((m) => m.type === 'welcome'), 'welcome');
+      await host.next('device');
+      for (const t0 = Date.now(); !rig.state.closeCode && Date.now() - t0 < 3000; await settle(10)) for (let i = 0; i < 200; i++) rig.send(pose(i));
+      expect(rig.state.closeCode).toBe(CLOSE.tooFast);
+      // The rate's budget fills again; poses at a tenth of it still go nowhere.
+      await settle(300);
+      const before = host.got.filter((m) => m.type === 'pose').length;
+      for (let i = 0; i < 20 && !rig.state.ended; i++) { rig.send(pose(i)); await settle(10); }
+      expect(await host.next('device', 300)).toMatchObject({ state: 'gone' });
+      await rig.until(() => rig.state.ended, 'end of the connection');
+      expect(host.got.filter((m) => m.type === 'pose').length).toBe(before);
+      host.ws.close();
+    } finally {
+      await relay.close();
+    }
   });
 });
