@@ -24,10 +24,10 @@ export async function applyCommand(argv: string[], print: (line: string) => void
       strict: true, allowPositionals: true,
     }));
   } catch (e) {
-    throw new UsageError(`${(e as Error).message}\n${APPLY_USAGE}`);
+    throw new UsageError(`${(e as Error).message}`);
   }
   if (values.help) { print(APPLY_USAGE); return; }
-  if (positionals.length !== 1) throw new UsageError(`give one style document (got ${positionals.length})\n${APPLY_USAGE}`);
+  if (positionals.length !== 1) throw new UsageError(`give one style document (got ${positionals.length})`);
   const file = positionals[0];
   const times: Record<string, number> = {};
   let t = performance.now();

@@ -81,11 +81,11 @@ export function parseBridgeOptions(argv: string[]): OpenTrackBridgeOptions | 'he
       strict: true, allowPositionals: false,
     }));
   } catch (e) {
-    throw new UsageError(`${(e as Error).message}\n${BRIDGE_USAGE}`);
+    throw new UsageError(`${(e as Error).message}`);
   }
   if (values.help) return 'help';
   const code = values.code;
-  if (code === undefined) throw new UsageError(`--code is required: the pairing code the app shows\n${BRIDGE_USAGE}`);
+  if (code === undefined) throw new UsageError(`--code is required: the pairing code the app shows`);
   if (!new RegExp(`^\\d{${CODE_DIGITS}}$`).test(code)) throw new UsageError(`--code must be the ${CODE_DIGITS} digits the app shows (got "${code}")`);
   const role = values.role ?? DEFAULTS.role;
   if (role !== 'head' && role !== 'tool') throw new UsageError(`--role must be head or tool (got "${role}")`);
@@ -319,7 +319,7 @@ export async function startOpenTrackBridge(options: OpenTrackBridgeOptions): Pro
 export async function bridgeCommand(argv: string[], print: (line: string) => void, warn: (line: string) => void): Promise<number> {
   const [kind, ...rest] = argv;
   if (kind === '--help' || kind === '-h') { print(BRIDGE_USAGE); return 0; }
-  if (kind !== 'opentrack') throw new UsageError(`${kind === undefined ? 'name the bridge' : `unknown bridge "${kind}"`}: the only one is "opentrack"\n${BRIDGE_USAGE}`);
+  if (kind !== 'opentrack') throw new UsageError(`${kind === undefined ? 'name the bridge' : `unknown bridge "${kind}"`}: the only one is "opentrack"`);
   const options = parseBridgeOptions(rest);
   if (options === 'help') { print(BRIDGE_USAGE); return 0; }
   const stopping = new AbortController();

@@ -41,11 +41,11 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
       strict: true, allowPositionals: true,
     }));
   } catch (e) {
-    throw new UsageError(`${(e as Error).message}\n${EXPORT_USAGE}`);
+    throw new UsageError(`${(e as Error).message}`);
   }
   if (values.help) { print(EXPORT_USAGE); return; }
-  if (positionals.length !== 1) throw new UsageError(`give one style document (got ${positionals.length})\n${EXPORT_USAGE}`);
-  const out = values.output ?? (() => { throw new UsageError(`-o FILE is needed\n${EXPORT_USAGE}`); })();
+  if (positionals.length !== 1) throw new UsageError(`give one style document (got ${positionals.length})`);
+  const out = values.output ?? (() => { throw new UsageError(`-o FILE is needed`); })();
   const ext = extname(out).toLowerCase();
   const format = (values.format ?? Object.entries(EXPORT_FORMATS).find(([, e]) => e === ext)?.[0]) as ExportFormat | undefined;
   if (!format || !(format in EXPORT_FORMATS)) throw new UsageError(values.format ? `--format must be one of ${Object.keys(EXPORT_FORMATS).join(', ')} (got "${values.format}")` : `-o ${out}: the extension names no format (${Object.values(EXPORT_FORMATS).join(', ')}); give --format`);

@@ -38,11 +38,11 @@ export async function importCommand(argv: string[], print: (line: string) => voi
       strict: true, allowPositionals: true,
     }));
   } catch (e) {
-    throw new UsageError(`${(e as Error).message}\n${IMPORT_USAGE}`);
+    throw new UsageError(`${(e as Error).message}`);
   }
   if (values.help) { print(IMPORT_USAGE); return; }
-  if (positionals.length !== 1) throw new UsageError(`give one strand file (got ${positionals.length})\n${IMPORT_USAGE}`);
-  const out = values.output ?? (() => { throw new UsageError(`-o STYLE.coif.json is needed\n${IMPORT_USAGE}`); })();
+  if (positionals.length !== 1) throw new UsageError(`give one strand file (got ${positionals.length})`);
+  const out = values.output ?? (() => { throw new UsageError(`-o STYLE.coif.json is needed`); })();
   if (!['auto', 'cm', 'm', 'mm'].includes(values.units)) throw new UsageError(`--units must be auto, cm, m or mm (got "${values.units}")`);
   let axes;
   try {

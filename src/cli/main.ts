@@ -43,20 +43,24 @@ export async function main(argv: string[]): Promise<number> {
       case 'import': await importCommand(rest, print); return 0;
       case 'bridge': return await bridgeCommand(rest, print, (line) => process.stderr.write(line + '\n'));
       case undefined: case '--help': case '-h': case 'help': print(USAGE); return command === undefined ? 2 : 0;
-      default: throw new UsageError(`unknown command "${command}"\n${USAGE}`);
+      default: throw new UsageError(`unknown command "${command}"`);
     }
   } catch (e) {
-    return reportFailure(e);
+    return reportFailure(e, COMMANDS.includes(command) ? `coif ${command} --help` : 'coif --help');
   }
 }
 
+const COMMANDS = ['model', 'apply', 'render', 'export', 'import', 'bridge'];
+
 /**
- * Prints any failure as one `coif: …` line with its cause, never a stack
- * (unless COIF_DEBUG=1), and gives the exit code: 2 for a usage mistake, else 1.
+ * Prints any failure as one `coif: …` line with its cause, the last line on
+ * stderr: before it, a usage mistake names `help` (the command that lists the
+ * options) and COIF_DEBUG=1 prints the stack. Gives the exit code: 2 for a usage mistake, else 1.
  */
-export function reportFailure(e: unknown): number {
+export function reportFailure(e: unknown, help = 'coif --help'): number {
   const message = e instanceof Error ? e.message || e.name : String(e);
-  process.stderr.write(`coif: ${message}\n`);
   if (process.env.COIF_DEBUG === '1' && e instanceof Error && e.stack) process.stderr.write(`${e.stack}\n`);
+  if (e instanceof UsageError) process.stderr.write(`(${help} lists the options)\n`);
+  process.stderr.write(`coif: ${message.trim().replace(/\s*[\r\n]+\s*/g, ' ')}\n`);
   return e instanceof UsageError ? 2 : 1;
 }

@@ -30,7 +30,7 @@ export async function modelCommand(argv: string[], print: (line: string) => void
       strict: true, allowPositionals: false,
     }));
   } catch (e) {
-    throw new UsageError(`${(e as Error).message}\n${MODEL_USAGE}`);
+    throw new UsageError(`${(e as Error).message}`);
   }
   if (values.help) { print(MODEL_USAGE); return; }
   const hairs = parseHairs(values.hairs);

@@ -85,10 +85,10 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
       strict: true, allowPositionals: true,
     }));
   } catch (e) {
-    throw new UsageError(`${(e as Error).message}\n${RENDER_USAGE}`);
+    throw new UsageError(`${(e as Error).message}`);
   }
   if (values.help) { print(RENDER_USAGE); return; }
-  if (!values.out) throw new UsageError(`give the PNG to write with -o\n${RENDER_USAGE}`);
+  if (!values.out) throw new UsageError(`give the PNG to write with -o`);
   if (positionals.length > 1) throw new UsageError(`give at most one style document (got ${positionals.length})`);
   const size = integer(values.size, 'size', 16, 4096, 512);
   const filter = integer(values.filter, 'filter', 1, 4, 4);

@@ -1,4 +1,4 @@
-/** A mistake in how the command was called: printed with usage, exit code 2. */
+/** A mistake in how the command was called: exit code 2, with a pointer to the command's --help. */
 export class UsageError extends Error {
   override name = 'UsageError';
 }

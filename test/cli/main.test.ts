@@ -1,8 +1,9 @@
 import { mkdirSync, mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { describe, expect, it } from 'vitest';
-import { fails, failsWith, failureLine } from './run-coif.ts';
+import { describe, expect, it, vi } from 'vitest';
+import { coif, fails, failsWith, failureLine } from './run-coif.ts';
+import { reportFailure } from '../../src/cli/main.ts';
 import { writeObjHair } from './fixture-hair.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'coif-main-'));
@@ -19,8 +20,41 @@ describe('coif: every failure is one line and a non-zero exit', () => {
     const hair = writeObjHair(join(dir, 'zero-debug.obj'), { zeroLength: true });
     const r = await failsWith({ COIF_DEBUG: '1' }, 'import', hair, '-o', join(dir, 'zero-debug.coif.json'));
     expect(r.code).toBe(1);
-    expect(r.stderr).toMatch(/^coif: .*strands/);
-    expect(r.stderr).toMatch(/\n\s+at readStrandFile /);
+    // The stack first, then the one line a user reads, still last.
+    expect(r.stderr).toMatch(/\n\s+at readStrandFile [^]*\ncoif: [^\n]*strands[^\n]*\n$/);
+  });
+
+  // A usage mistake: the reason and where to look, never the whole usage after it.
+  it.each([
+    ['an unknown command', ['frobnicate'], "coif: unknown command \"frobnicate\"", 'coif --help'],
+    ['an unknown option', ['model', '--bogus'], "coif: Unknown option '--bogus'", 'coif model --help'],
+    ['a missing -o', ['export', 'examples/braid.coif.json'], 'coif: -o FILE is needed', 'coif export --help'],
+    ['a missing style', ['apply'], 'coif: give one style document (got 0)', 'coif apply --help'],
+    ['a missing bridge', ['bridge'], 'coif: name the bridge: the only one is "opentrack"', 'coif bridge --help'],
+    ['a missing code', ['bridge', 'opentrack'], 'coif: --code is required: the pairing code the app shows', 'coif bridge --help'],
+  ])('%s ends with the one coif: line, after a hint to --help', async (_, args, line, help) => {
+    const r = await fails(...args);
+    expect(r.code).toBe(2);
+    expect(failureLine(r.stderr)).toMatch(new RegExp(`^${line.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}`));
+    expect(r.stderr).toContain(help);
+    expect(r.stderr).not.toMatch(/usage:/);
+  });
+
+  it('prints the full usage for --help and for no arguments', async () => {
+    expect((await coif('--help')).stdout).toMatch(/^usage: coif <command>[^]*usage: coif render/);
+    expect((await coif('render', '--help')).stdout).toMatch(/^usage: coif render/);
+    const none = await fails();
+    expect(none.code).toBe(2);
+  });
+
+  it('puts a message of several lines on one', () => {
+    const write = vi.spyOn(process.stderr, 'write').mockImplementation(() => true);
+    try {
+      expect(reportFailure(new Error('first\n  second\r\nthird\n'))).toBe(1);
+      expect(write.mock.calls.map((c) => c[0])).toEqual(['coif: first second third\n']);
+    } finally {
+      write.mockRestore();
+    }
   });
 
   // Each case makes the output path for an extension and says the message that names it.
