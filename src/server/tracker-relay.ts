@@ -58,6 +58,8 @@ export interface RelayOptions {
 
 interface Host {
   socket: WebSocket; code: string; devices: Map<string, Device>;
+  /** Codes that have paired a device: one replaced unused still pairs an attempt that matched it before (it waited its turn). */
+  spent: Set<string>;
   /** Devices that lost their connection and may pair again with their spent code. */
   rejoin: { code: string; from: string; name: string; until: number }[];
   expiry: ReturnType<typeof setTimeout> | null;
@@ -152,7 +154,7 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
     }
     const announce = () => send(ws, { type: 'code', code: host.code, phoneUrls: (options.phoneUrls?.() ?? []).map((u) => `${u}#code=${host.code}`) });
     const host: Host = {
-      socket: ws, code: '', devices: new Map(), rejoin: [], expiry: null,
+      socket: ws, code: '', devices: new Map(), spent: new Set(), rejoin: [], expiry: null,
       // A new code: devices paired already stay.
       renew() {
         hosts.delete(host.code);
@@ -244,14 +246,17 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
 
     const hello = (msg: HelloMessage) => {
       clearTimeout(timer);
+      // The code is checked against the app's code now, as the user typed it: if it is renewed (its age, "New code") while the attempt waits its turn, it still pairs.
+      const matched = hosts.get(msg.code);
       const attempt: Attempt = () => {
         waiting = null;
         if (ws.readyState !== ws.OPEN) return true;
-        const host = hosts.get(msg.code);
+        const host = matched && hosts.get(matched.code) === matched && !matched.spent.has(msg.code) ? matched : undefined;
         if (host) {
           pair(host, msg.code, msg.name);
-          // The code is spent: the next device needs the next one.
-          host.renew();
+          host.spent.add(msg.code);
+          // The code is spent: the next device needs the next one (unless the app shows another already).
+          if (host.code === msg.code) host.renew();
           return true;
         }
         const back = rejoining(msg, from, Date.now());

@@ -362,6 +362,47 @@ describe('the relay against guessing', () => {
   });
 });
 
+describe('a right code waiting its turn', () => {
+  // One wrong code a second and none saved up: after one wrong code, the next attempt waits about a second.
+  const slow = { wrongCodesPerMinute: 60, wrongCodesBurst: 1 };
+
+  it('still pairs when the user asks for a new code while it waits, and pairs one device only', async () => {
+    const relay = await ownRelay(slow);
+    try {
+      const host = await open('?host', relay.base);
+      const { code } = await host.next('code') as { code: string };
+      expect(await pairWith(await open('', relay.base, '127.0.0.2'), other(code), 'guess')).toBe('wrong pairing code');
+      const first = await open('', relay.base, '127.0.0.3'), second = await open('', relay.base, '127.0.0.4');
+      const paired = [pairWith(first, code, 'First'), pairWith(second, code, 'Second')];
+      await settle(100);
+      host.send({ type: 'newCode' });
+      const next = (await host.next('code')).code as string;
+      expect(next).not.toBe(code);
+      expect(await Promise.all(paired)).toEqual(['welcome', 'wrong pairing code']);
+      // The code shown paired nothing yet: it stays, and pairs.
+      expect(await pairWith(await open('', relay.base), next, 'Third')).toBe('welcome');
+      host.ws.close();
+    } finally {
+      await relay.close();
+    }
+  });
+
+  it('still pairs when its code is replaced for its age while it waits', async () => {
+    const relay = await ownRelay({ ...slow, codeLifetimeMs: 400 });
+    try {
+      const host = await open('?host', relay.base);
+      const { code } = await host.next('code') as { code: string };
+      expect(await pairWith(await open('', relay.base, '127.0.0.2'), other(code), 'guess')).toBe('wrong pairing code');
+      const device = open('', relay.base).then((d) => pairWith(d, code));
+      expect((await host.next('code', 1000)).code).not.toBe(code);
+      expect(await device).toBe('welcome');
+      host.ws.close();
+    } finally {
+      await relay.close();
+    }
+  });
+});
+
 describe('the relay under a flood', () => {
   it('passes at most its rate of poses, and closes a device that floods far beyond it', async () => {
     // Its own relay: the other tests' wrong codes must not lock this one out.
