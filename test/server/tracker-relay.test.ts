@@ -2,6 +2,8 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { createServer, type Server } from 'node:http';
 import { connect, type AddressInfo } from 'node:net';
 import { randomBytes } from 'node:crypto';
+import type { IncomingMessage } from 'node:http';
+import { Duplex } from 'node:stream';
 import { WebSocket } from 'ws';
 import { createTrackerRelay, type PairingLimits, type TrackerRelay } from '../../src/server/tracker-relay.ts';
 import { CLOSE, CODE_DIGITS, CODE_LIFETIME_MS, MAX_MESSAGE_BYTES, MAX_RATE, WRONG_CODES_PER_MINUTE } from '../../src/input/tracker-protocol.ts';
@@ -171,6 +173,22 @@ describe('the relay against stray connections', () => {
     expect(await refused('/relay?host', { Host: `evil.example:${port}`, Origin: `http://evil.example:${port}` })).toMatch(/403/);
     expect(await refused('/relay', { Host: `evil.example:${port}` })).toMatch(/403/);
     expect(await refused('/relay?host', { Host: `localhost:${port}`, Origin: `http://localhost:${port}` })).toBe('open');
+  });
+
+  it('survives a connection reset while it answers an upgrade', async () => {
+    // A client that takes nothing of the reply, then resets: the refusal's 403 is never out when the reset comes.
+    const reset = Object.assign(new Error('read ECONNRESET'), { code: 'ECONNRESET' });
+    for (const [path, hostHeader] of [['/relay', 'evil.example'], ['/other', '127.0.0.1'], ['/relay', '127.0.0.1']]) {
+      const socket = new Duplex({ read() {}, write() {} });
+      const req = { url: path, headers: { host: hostHeader, origin: hostHeader === 'evil.example' ? undefined : 'https://evil.example' }, socket: { remoteAddress: '127.0.0.1' } };
+      server.emit('upgrade', req as unknown as IncomingMessage, socket, Buffer.alloc(0));
+      // With no listener for it, this error would be thrown, and would end the server.
+      expect(() => socket.emit('error', reset), path).not.toThrow();
+      expect(socket.destroyed, path).toBe(true);
+    }
+    const host = await open('?host');
+    expect((await host.next('code')).code).toMatch(/^\d{6}$/);
+    host.ws.close();
   });
 
   it('refuses pages of other sites, as the app or as a device', async () => {
