@@ -48,7 +48,7 @@ export async function applyCommand(argv: string[], print: (line: string) => void
   const stats = {
     style: file,
     head: head.name,
-    hairAreaCm2: round(hairAreaCm2(head, prepared.hairArea), 1),
+    hairAreaCm2: round(hairAreaCm2(head, session.prepared.hairArea), 1),
     operations: doc.operations.length,
     tools,
     ...hair,

@@ -5,7 +5,6 @@
 import { parseArgs } from 'node:util';
 import { extname } from 'node:path';
 import { prepareHead } from '../core/hair-model.ts';
-import { hairAreaCm2 } from '../core/hair-area.ts';
 import { resolveParams } from '../core/params.ts';
 import { StyleSession } from '../style/style-session.ts';
 import { headReference } from '../style/style-document.ts';
@@ -15,6 +14,7 @@ import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair, loadStyle } from './load-head.ts';
 import { checkOutputs, styleInputs, writeOutput } from './output-files.ts';
 import { densityForHairs, parseHairs, refuseHairsOnImported } from './param-options.ts';
+import { styleHairAreaCm2 } from './style-hair-area.ts';
 
 export const EXPORT_USAGE = `usage: coif export STYLE.coif.json -o FILE [--format F] [--up y|z] [--units cm|m|mm] [--guides|--all] [--head FILE] [--head-out obj|glb|none] [--hairs N]
   -o FILE        the file to write; its extension gives the format unless --format does
@@ -64,7 +64,7 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
   await checkOutputs([{ file: base + EXPORT_FORMATS[format] }], inputs);
   const head = await loadHead(values.head ?? headFile);
   const prepared = prepareHead(head, doc.params.collisionResolution);
-  const params = hairs === undefined ? doc.params : resolveParams({ density: densityForHairs(hairs, hairAreaCm2(head, prepared.hairArea)) }, doc.params);
+  const params = hairs === undefined ? doc.params : resolveParams({ density: densityForHairs(hairs, styleHairAreaCm2(prepared, doc)) }, doc.params);
   const session = StyleSession.replay(prepared, { ...doc, params, head: values.head ? headReference(head) : doc.head }, { limit: 1, strandBudget: 0 }, await loadImportedHair(doc.hair, styleFile));
   const files = exportGroom(session.model, head, base, {
     format, units: values.units as Units, up: values.up as UpAxis, curves: values.guides ? 'guides' : values.all ? 'all' : 'strands', head: headOut as 'obj' | 'glb' | 'none',

@@ -12,6 +12,7 @@ import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair, loadStyle } from './load-head.ts';
 import { hairStats, round } from './hair-stats.ts';
 import { densityForHairs, paramsFromOptions, parseHairs, refuseHairsOnImported } from './param-options.ts';
+import { styleHairAreaCm2 } from './style-hair-area.ts';
 
 export const MODEL_USAGE = `usage: coif model [--head FILE] [--style FILE] [--hairs N] [--seed S] [--json]
   --head FILE   grow on this head (.glb, .gltf or .obj) instead of the mannequin (or the style's head)
@@ -49,13 +50,13 @@ export async function modelCommand(argv: string[], print: (line: string) => void
   const head = await loadHead(values.head ?? style?.headFile);
   times.head = performance.now() - t0;
   const prepared = time('contourBuffers', () => prepareHead(head, params.collisionResolution));
-  const area = hairAreaCm2(head, prepared.hairArea);
-  if (hairs !== undefined) params = resolveParams({ density: densityForHairs(hairs, area) }, params);
-  let model, operations = 0;
+  if (hairs !== undefined) params = resolveParams({ density: densityForHairs(hairs, styleHairAreaCm2(prepared, style?.doc)) }, params);
+  // The head the hair grew on: a style's edited scalp is part of it.
+  let model, grownOn = prepared, operations = 0;
   if (style) {
     const doc = { ...style.doc, params, head: values.head ? headReference(head) : style.doc.head };
     const imported = await loadImportedHair(doc.hair, values.style!);
-    model = time('model', () => StyleSession.replay(prepared, doc, { limit: 1, strandBudget: 0 }, imported).model);
+    ({ model, prepared: grownOn } = time('model', () => StyleSession.replay(prepared, doc, { limit: 1, strandBudget: 0 }, imported)));
     operations = doc.operations.length;
   } else {
     const grown = growHair(prepared, params);
@@ -69,8 +70,8 @@ export async function modelCommand(argv: string[], print: (line: string) => void
   const stats = {
     head: head.name,
     triangles: head.indices.length / 3,
-    hairAreaCm2: round(area, 1),
-    hairTriangles: prepared.hairArea.triangles.length,
+    hairAreaCm2: round(hairAreaCm2(head, grownOn.hairArea), 1),
+    hairTriangles: grownOn.hairArea.triangles.length,
     ...hair,
     ...(style ? { style: values.style, operations } : {}),
     seed: params.seed,

@@ -7,6 +7,7 @@ import { createMannequin } from '../../src/core/mannequin.ts';
 import { resolveParams } from '../../src/core/params.ts';
 import { headReference, writeStyleDocument } from '../../src/style/style-document.ts';
 import { defaultToolParams } from '../../src/tools/tool-params.ts';
+import { writeScalpedStyle } from './fixture-style.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'coif-apply-'));
 const file = (name: string, text: string) => { const p = join(dir, name); writeFileSync(p, text); return p; };
@@ -20,6 +21,11 @@ const doc = {
 };
 
 describe('coif apply', () => {
+  it('reports the hair area of a style\'s edited scalp, the one its hair grows on', async () => {
+    const { file: style, areaCm2 } = writeScalpedStyle(join(dir, 'half.coif.json'));
+    expect(JSON.parse((await coif('apply', style, '--json')).stdout).hairAreaCm2).toBeCloseTo(areaCm2, 1);
+  });
+
   it('replays a style document and prints statistics as JSON', async () => {
     const style = file('cut.coif.json', writeStyleDocument(doc));
     const stats = JSON.parse((await coif('apply', style, '--json')).stdout);

@@ -4,6 +4,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { coif, fails, failureLine } from './run-coif.ts';
 import { writeObjHair } from './fixture-hair.ts';
+import { writeScalpedStyle } from './fixture-style.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'coif-export-'));
 
@@ -76,6 +77,15 @@ describe('coif export --hairs', () => {
     // The fewest is accepted.
     const { stdout } = await coif('export', 'examples/braid.coif.json', '-o', join(dir, 'fewest.usda'), '--hairs', String(fewest), '--head-out', 'none');
     expect(stdout).toMatch(/exported \d+ strands/);
+  });
+
+  it('measures it on a style\'s edited scalp, the area its hair grows on', async () => {
+    const { file, areaCm2 } = writeScalpedStyle(join(dir, 'half.coif.json'));
+    const few = await fails('export', file, '-o', join(dir, 'half.usda'), '--hairs', '200');
+    expect(failureLine(few.stderr)).toMatch(new RegExp(`strands on this head \\(${areaCm2.toFixed(1)} cm² of hair area`));
+    const { stdout } = await coif('export', file, '-o', join(dir, 'half.usda'), '--hairs', '20000', '--head-out', 'none');
+    const strands = Number(/exported ([\d,]+) strands/.exec(stdout)![1].replaceAll(',', ''));
+    expect(Math.abs(strands - 20000)).toBeLessThanOrEqual(1);
   });
 
   it('refuses it for a style on imported strands, which are not regrown', async () => {

@@ -4,6 +4,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { coif, fails, failureLine } from './run-coif.ts';
 import { writeObjHair } from './fixture-hair.ts';
+import { writeScalpedStyle } from './fixture-style.ts';
 import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
 
 describe('coif model', () => {
@@ -61,5 +62,14 @@ describe('coif model', () => {
     const r = await fails('model', '--style', style, '--hairs', '5000');
     expect(r.code).toBe(2);
     expect(failureLine(r.stderr)).toMatch(/^coif: --hairs: the style starts from the 8 strands imported from hair\.obj, which are not regrown$/);
+  });
+
+  it('measures --hairs on a style\'s edited scalp, the area its hair grows on', async () => {
+    const { file, areaCm2 } = writeScalpedStyle(join(mkdtempSync(join(tmpdir(), 'coif-model-')), 'half.coif.json'));
+    const few = await fails('model', '--style', file, '--hairs', '200');
+    expect(failureLine(few.stderr)).toMatch(new RegExp(`strands on this head \\(${areaCm2.toFixed(1)} cm² of hair area`));
+    const stats = JSON.parse((await coif('model', '--style', file, '--hairs', '20000', '--json')).stdout);
+    expect(Math.abs(stats.strands - 20000)).toBeLessThanOrEqual(1);
+    expect(stats.hairAreaCm2).toBeCloseTo(areaCm2, 1);
   });
 });
