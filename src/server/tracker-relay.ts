@@ -26,7 +26,7 @@ import {
   CLOSE, CODE_DIGITS, CODE_LIFETIME_MS, HELLO_TIMEOUT_MS, MAX_MESSAGE_BYTES, MAX_RATE, REJOIN_MS, WRONG_CODES_PER_MINUTE,
   parseAppMessage, parseDeviceMessage, RateLimit, type HelloMessage,
 } from '../input/tracker-protocol.ts';
-import { allowedHost } from './allowed-host.ts';
+import { allowedHost, sameOrigin } from './allowed-host.ts';
 import { PairingGate, type Attempt } from './pairing-gate.ts';
 
 /** Refusals logged a second per device, and for unpaired connections together; the rest are counted in the next line. */
@@ -132,7 +132,7 @@ export function createTrackerRelay(options: RelayOptions = {}): TrackerRelay {
     // A browser says which page opened the socket: only this server's own pages (the app, the phone page) may.
     // Bridges and trackers are not browsers and send no Origin.
     const origin = req.headers.origin;
-    if (origin !== undefined && !sameOrigin(origin, req.headers.host)) {
+    if (origin !== undefined && !sameOrigin(origin, req.headers.host, 'encrypted' in req.socket ? 443 : 80)) {
       logUnpaired(`coif relay: refused a connection from a page of ${JSON.stringify(origin).slice(0, 80)}`);
       refuse(socket, 403, 'Forbidden');
       return;
@@ -347,11 +347,3 @@ function refuse(socket: Duplex, status: number, text: string): void {
   socket.end(`HTTP/1.1 ${status} ${text}\r\nConnection: close\r\nContent-Length: 0\r\n\r\n`);
 }
 
-/** An Origin header naming the Host the request came to (any scheme: the app's HTTP and the phones' HTTPS servers share the relay). */
-function sameOrigin(origin: string, host: string | undefined): boolean {
-  try {
-    return !!host && new URL(origin).host === host;
-  } catch {
-    return false;
-  }
-}

@@ -173,6 +173,15 @@ describe('the relay against stray connections', () => {
     expect(await refused('/relay?host', { Host: `evil.example:${port}`, Origin: `http://evil.example:${port}` })).toMatch(/403/);
     expect(await refused('/relay', { Host: `evil.example:${port}` })).toMatch(/403/);
     expect(await refused('/relay?host', { Host: `localhost:${port}`, Origin: `http://localhost:${port}` })).toBe('open');
+    // URL would read the name before an @ as a user: the host is evil.example's.
+    expect(await refused('/relay?host', { Host: `evil.example@127.0.0.1:${port}` })).toMatch(/403/);
+  });
+
+  it('compares the Host and the Origin as names, whatever their case or default port', async () => {
+    const port = new URL(url).port;
+    expect(await refused('/relay?host', { Host: `LOCALHOST:${port}`, Origin: `http://localhost:${port}` })).toBe('open');
+    expect(await refused('/relay?host', { Host: `localhost:${port}`, Origin: `http://LocalHost:${port}` })).toBe('open');
+    expect(await refused('/relay?host', { Host: `localhost:${port}`, Origin: `http://localhost:${Number(port) + 1}` })).toMatch(/403/);
   });
 
   it('survives a connection reset while it answers an upgrade', async () => {
