@@ -96,7 +96,7 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
       break;
     case 'hair':
       // An import keeps its strand file (saved once); hair that is not imported (fresh, a head, a grown style opened) lets it go.
-      if (msg.cause === 'import' && hairFile !== pendingHair) {
+      if ((msg.cause === 'import' || msg.cause === 'restore') && hairFile !== pendingHair) {
         hairFile = pendingHair;
         keeper.saveHair(hairFile);
       } else if (!msg.imported && hairFile) {
@@ -150,8 +150,13 @@ worker.onerror = (e) => failed('init', `the editor worker failed: ${e.message}`)
 function failed(during: ToWorker['type'], message: string): void {
   lastError = message;
   $('message').textContent = message;
-  // The saved work cannot be replayed (made by another version, a file gone, the worker crashed): it is kept aside.
-  if ((during === 'init' || during === 'loadHead') && keeper.restoreFailed(message)) return;
+  if (during === 'init' || during === 'loadHead') {
+    // The worker kept the hair it had: so do the files kept with it.
+    pendingHead = headFile;
+    pendingHair = hairFile;
+    // The saved work cannot be replayed (made by another version, a file gone, the worker crashed): it is kept aside.
+    if (keeper.restoreFailed(message)) return;
+  }
   if (during === 'importHair') pendingHair = hairFile;
   // The panel goes back to the parameters the hair was grown with.
   if (during === 'params' && hair) { paramPanel.show(hair.params); Object.assign(params, hair.params); }
@@ -169,20 +174,26 @@ const keeper = createWorkKeeper({
     pendingHead = pendingHair = undefined;
     post({ type: 'init', params: { ...params } });
   },
-  restore(saved) {
+  restore(saved, stored) {
     const style = { name: 'autosave', text: saved.style };
     const hairText = saved.hair ? { hair: { ...saved.hair, bytes: saved.hair.bytes.slice(0), ...(saved.hair.madeOn ? { madeOn: { ...saved.hair.madeOn, bytes: saved.hair.madeOn.bytes.slice(0) } } : {}) } } : {};
+    pendingHair = saved.hair;
+    pendingHead = saved.head;
     // Already stored: the head and hair messages must not write them again.
-    pendingHair = hairFile = saved.hair;
-    pendingHead = headFile = saved.head;
+    if (stored) { hairFile = saved.hair; headFile = saved.head; }
     if (saved.head) post({ type: 'loadHead', name: saved.head.name, bytes: saved.head.bytes.slice(0), params: { ...params }, style, ...hairText });
     else post({ type: 'init', params: { ...params }, style, ...hairText });
   },
   current: () => ({ style: hair?.document, operations: history.done.length, head: headFile, hair: hairFile, savedToFile: !!hair?.document && hair.document === cleanDocument }),
   mayReplace: (what) => mayReplace(what),
 });
-const isUnsaved = () => !!hair?.document && hair.document !== cleanDocument;
-const mayReplace = createUnsavedGuard(isUnsaved, saveStyle);
+const isUnsaved = () => keeper.restoring || (!!hair?.document && hair.document !== cleanDocument);
+const askUnsaved = createUnsavedGuard(isUnsaved, saveStyle);
+/** Whether the user lets `what` replace the current work; nothing replaces it before the saved work is claimed. */
+async function mayReplace(what: string): Promise<boolean> {
+  await started;
+  return askUnsaved(what);
+}
 
 // ---- status bar
 function showStatus(): void {
@@ -319,6 +330,7 @@ function isHairFile(name: string, bytes: ArrayBuffer): boolean {
 }
 async function openFile(file: File, asHair = false): Promise<void> {
   const bytes = await file.arrayBuffer();
+  await started;
   // The import dialog is the question itself: it says when the current style is not saved.
   if (asHair || isHairFile(file.name, bytes)) { importDialog.open(file.name, bytes, isUnsaved()); return; }
   if (!(await mayReplace(`Opening ${file.name}`))) return;
@@ -445,7 +457,7 @@ attachShortcuts({
   },
 });
 
-void keeper.start();
+const started = keeper.start();
 
 /** Hooks for tests and scripting: the same engine the UI drives. */
 (window as unknown as { coif: unknown }).coif = {

@@ -14,6 +14,8 @@ export const notify: Notify = (variant, title, text, ...actions) => {
     el('sl-icon', { slot: 'icon', name: icon }), el('strong', {}, title), el('br'), text,
     ...(actions.length ? [el('span', { class: 'notice-actions' }, ...actions)] : [])) as SlAlert;
   alert.classList.add('notice');
+  // Files offered in it (a head can be megabytes) are let go with it.
+  alert.addEventListener('sl-after-hide', () => { for (const a of alert.querySelectorAll<HTMLAnchorElement>('a[href^="blob:"]')) URL.revokeObjectURL(a.href); });
   document.body.append(alert);
   void alert.toast();
   return alert;

@@ -5,9 +5,11 @@
  * Saved work that cannot be restored (a file gone from storage, a replay that
  * fails, a worker crash) is set aside whole before anything is written over
  * it, and offered (style, head, hair) for download, another try or discarding
- * until the user decides, on every start. Storage that cannot be read pauses
- * autosave, so that whatever it holds is not overwritten. Every failed write
- * is reported, and the warning goes once a write succeeds again.
+ * until the user decides, on every start; a record set aside goes only once
+ * the work it holds is autosaved again, or when the user discards it. Storage
+ * that cannot be read pauses autosave, so that whatever it holds is not
+ * overwritten. Every failed write is reported, and the warning goes once each
+ * kind of write that failed has succeeded again.
  */
 import type { SlAlert } from '@shoelace-style/shoelace';
 import {
@@ -25,8 +27,11 @@ export interface WorkKeeperHost {
   notify: Notify;
   /** Starts with fresh hair on the mannequin. */
   startFresh(): void;
-  /** Replays saved work; the app answers with restored() or restoreFailed(). */
-  restore(work: SavedWork): void;
+  /**
+   * Replays saved work; the app answers with restored() or restoreFailed().
+   * `stored`: its head and hair files are in storage already (at start), else they are written once it is back.
+   */
+  restore(work: SavedWork, stored: boolean): void;
   current(): CurrentWork;
   /** Asks before the current work is replaced (false: the user kept it). */
   mayReplace(what: string): Promise<boolean>;
@@ -34,44 +39,63 @@ export interface WorkKeeperHost {
 
 export interface KeeperState { writer: boolean; paused: string | null; failing: string | null; failures: number; unrestored: number }
 
+type WriteKind = 'style' | 'head' | 'hair' | 'set aside';
+
+/** The files of work set aside, as links to download. */
+function downloads(work: { style: string; head?: HeadFile; hair?: HairFileText }): HTMLElement[] {
+  const links = [downloadLink('Download the style', 'unrestored.coif.json', work.style, 'application/json')];
+  if (work.head) links.push(downloadLink(`the head (${work.head.name})`, work.head.name, work.head.bytes));
+  if (work.hair) links.push(downloadLink(`the hair (${work.hair.name})`, work.hair.name, work.hair.bytes));
+  if (work.hair?.madeOn) links.push(downloadLink(`the head it was made on (${work.hair.madeOn.name})`, work.hair.madeOn.name, work.hair.madeOn.bytes));
+  return links;
+}
+
 export function createWorkKeeper(host: WorkKeeperHost) {
   let writer = false;
+  let starting = true;
   /** Why autosave must not write now (storage unread, or work not yet set aside). */
   let paused: string | null = null;
-  let failing: { reason: string; count: number; alert: SlAlert } | null = null;
+  /** The writes failing now, by kind, and the one warning about them. */
+  const failed = new Map<WriteKind, string>();
+  let warning: { alert: SlAlert; count: number } | null = null;
   /** The saved work being replayed, and the record it is kept under if it was set aside before. */
   let restoring: { work: SavedWork; kept?: UnrestoredWork } | null = null;
   const kept = new Map<string, SlAlert>();
   let tabAlert: SlAlert | null = null;
 
-  function wrote(write: Promise<void>): void {
-    write.then(() => {
-      if (!failing) return;
-      void failing.alert.hide();
-      failing = null;
+  function wrote(kind: WriteKind, write: Promise<void>): Promise<void> {
+    return write.then(() => {
+      if (!failed.delete(kind) || failed.size || !warning) return;
+      void warning.alert.hide();
+      warning = null;
       host.notify('success', 'Autosave works again', 'Your work is kept in this browser again.');
     }, (e: Error) => {
       const reason = e?.message || String(e);
-      if (failing && failing.reason === reason) {
-        failing.count++;
-        failing.alert.querySelector('.failures')!.textContent = ` (${failing.count} saves in a row)`;
-        if (!failing.alert.open) void failing.alert.toast();
-        return;
+      failed.set(kind, reason);
+      const text = `The browser refused to store your work (${reason}). A reload would lose what you did since; save your style with Ctrl+S.`;
+      if (warning) {
+        warning.count++;
+        warning.alert.querySelector('.failure')!.textContent = `${text} (${warning.count} saves in a row)`;
+        if (!warning.alert.open) void warning.alert.toast();
+      } else {
+        const alert = host.notify('warning', 'Autosave failed', '');
+        alert.duration = Infinity;
+        alert.append(Object.assign(document.createElement('span'), { className: 'failure', textContent: text }));
+        warning = { alert, count: 1 };
       }
-      if (failing) void failing.alert.hide();
-      const alert = host.notify('warning', 'Autosave failed', `The browser refused to store your work (${reason}). A reload would lose what you did since; save your style with Ctrl+S.`);
-      alert.duration = Infinity;
-      alert.append(Object.assign(document.createElement('span'), { className: 'failures' }));
-      failing = { reason, count: 1, alert };
+      throw e;
     });
   }
   const writing = () => writer && paused === null;
 
-  function writeAll(): void {
+  /** Everything this tab has, written again: resolves once all of it is stored. */
+  function writeAll(): Promise<unknown> {
     const now = host.current();
-    wrote(autosaveHead(now.head));
-    wrote(autosaveHair(now.hair));
-    if (now.style !== undefined) wrote(autosaveStyle(now.style, now.operations, now.head?.name, now.hair?.name, now.savedToFile));
+    return Promise.all([
+      wrote('head', autosaveHead(now.head)),
+      wrote('hair', autosaveHair(now.hair)),
+      ...(now.style === undefined ? [] : [wrote('style', autosaveStyle(now.style, now.operations, now.head?.name, now.hair?.name, now.savedToFile))]),
+    ]);
   }
 
   function lost(): void {
@@ -82,33 +106,30 @@ export function createWorkKeeper(host: WorkKeeperHost) {
     return noticeButton('autosave-here', 'Autosave this tab instead', async () => {
       if (tabAlert) void tabAlert.hide();
       writer = await claimAutosave(true, lost);
-      writeAll();
+      writeAll().catch(() => undefined);
       host.notify('primary', 'This tab autosaves', 'Its work is kept over a reload; the other tab’s is not.');
     });
   }
 
   /** A notice for work set aside: its files to download, another try, or discarding it. */
   function offer(work: UnrestoredWork, title: string): void {
-    const links: HTMLElement[] = [downloadLink('Download the style', 'unrestored.coif.json', work.style, 'application/json')];
-    if (work.head) links.push(downloadLink(`the head (${work.head.name})`, work.head.name, work.head.bytes));
-    if (work.hair) links.push(downloadLink(`the hair (${work.hair.name})`, work.hair.name, work.hair.bytes));
-    if (work.hair?.madeOn) links.push(downloadLink(`the head it was made on (${work.hair.madeOn.name})`, work.hair.madeOn.name, work.hair.madeOn.bytes));
+    const close = () => { void kept.get(work.key)?.hide(); kept.delete(work.key); };
     const buttons = [
       noticeButton('unrestored-retry', 'Try again', async () => {
+        // Only a tab that autosaves can keep it once it is back.
+        if (!writer) { host.notify('warning', 'This tab does not autosave', 'Make it the one that autosaves first (Autosave this tab instead), or download the files.'); return; }
         if (!(await host.mayReplace('Restoring the saved work'))) return;
-        void kept.get(work.key)?.hide();
-        kept.delete(work.key);
+        close();
         const saved: SavedWork = { style: work.style, head: work.head, hair: work.hair, savedAt: work.savedAt, operations: 0, savedToFile: false, missing: [] };
         restoring = { work: saved, kept: work };
-        host.restore(saved);
+        host.restore(saved, false);
       }),
       noticeButton('unrestored-discard', 'Discard it', () => {
-        void kept.get(work.key)?.hide();
-        kept.delete(work.key);
-        wrote(discardUnrestored(work.key));
+        close();
+        wrote('set aside', discardUnrestored(work.key)).catch(() => undefined);
       }),
     ];
-    const alert = host.notify('warning', title, `${work.reason}. It is kept in this browser until you decide: `, ...links, ...buttons);
+    const alert = host.notify('warning', title, `${work.reason}. It is kept in this browser until you decide: `, ...downloads(work), ...buttons);
     alert.classList.add('unrestored');
     kept.set(work.key, alert);
   }
@@ -119,44 +140,49 @@ export function createWorkKeeper(host: WorkKeeperHost) {
     keepUnrestored(work, reason).then((k) => {
       paused = null;
       offer(k, 'Your saved work could not be restored');
-      writeAll();
+      writeAll().catch(() => undefined);
     }, (e: Error) => {
       paused = `the saved work could not be set aside (${e.message})`;
-      // Nothing is written over it; the user can still take the style.
-      host.notify('danger', 'Your saved work could not be restored', `${reason}. Autosave is paused so that it is not overwritten: `,
-        downloadLink('Download the style', 'unrestored.coif.json', work.style, 'application/json'));
+      // Nothing is written over it; the user can still take every file.
+      host.notify('danger', 'Your saved work could not be restored', `${reason}. Autosave is paused so that it is not overwritten: `, ...downloads(work));
     });
     host.startFresh();
   }
 
+  async function begin(): Promise<void> {
+    writer = await claimAutosave(false, lost);
+    for (const k of await unrestoredWork()) offer(k, 'Saved work that could not be restored');
+    if (!writer) {
+      tabAlert = host.notify('warning', 'Coif is open in another tab', 'That tab autosaves its work; this one’s is not kept over a reload. Save it with Ctrl+S, or ', takeOverButton());
+      host.startFresh();
+      return;
+    }
+    const stored = await loadWork();
+    if (stored.kind === 'none') { host.startFresh(); return; }
+    if (stored.kind === 'unreadable') {
+      paused = `the saved work could not be read (${stored.reason})`;
+      host.notify('danger', 'Your saved work could not be read', `The browser’s storage refused (${stored.reason}). Autosave is paused so that it is not overwritten; save your style with Ctrl+S, and reload to try again.`);
+      host.startFresh();
+      return;
+    }
+    const { work } = stored;
+    if (work.missing.length) { setAside(work, `storage no longer holds its ${work.missing.join(' and ')}`); return; }
+    restoring = { work };
+    host.restore(work, true);
+  }
+
   return {
-    async start(): Promise<void> {
-      writer = await claimAutosave(false, lost);
-      for (const k of await unrestoredWork()) offer(k, 'Saved work that could not be restored');
-      if (!writer) {
-        tabAlert = host.notify('warning', 'Coif is open in another tab', 'That tab autosaves its work; this one’s is not kept over a reload. Save it with Ctrl+S, or ', takeOverButton());
-        host.startFresh();
-        return;
-      }
-      const stored = await loadWork();
-      if (stored.kind === 'none') { host.startFresh(); return; }
-      if (stored.kind === 'unreadable') {
-        paused = `the saved work could not be read (${stored.reason})`;
-        host.notify('danger', 'Your saved work could not be read', `The browser’s storage refused (${stored.reason}). Autosave is paused so that it is not overwritten; save your style with Ctrl+S, and reload to try again.`);
-        host.startFresh();
-        return;
-      }
-      const { work } = stored;
-      if (work.missing.length) { setAside(work, `storage no longer holds its ${work.missing.join(' and ')}`); return; }
-      restoring = { work };
-      host.restore(work);
-    },
+    /** Claims the slot and restores the saved work (or starts fresh): requests to the editor wait for this. */
+    start: () => begin().finally(() => { starting = false; }),
+    /** The saved work is on its way back (or the app has not decided yet): replacing it would lose it. */
+    get restoring(): boolean { return starting || restoring !== null; },
     /** The saved work is back. */
     restored(operations: number): void {
       if (!restoring) return;
       const { work, kept: k } = restoring;
       restoring = null;
-      if (k) wrote(discardUnrestored(k.key));
+      // Work set aside is let go only once all of it is stored again.
+      if (k) writeAll().then(() => wrote('set aside', discardUnrestored(k.key))).catch(() => undefined);
       host.notify('primary', 'Your work is back', `Restored the style you were working on (${operations} operations${work.head ? `, head ${work.head.name}` : ''}). File → New starts over.`);
     },
     /** Whether a failure was the restore's (it is then handled here). */
@@ -171,16 +197,16 @@ export function createWorkKeeper(host: WorkKeeperHost) {
     /** The saved style was the one restored: it counts as saved to a file if it was then. */
     get restoredSavedToFile(): boolean { return restoring?.work.savedToFile ?? false; },
     saveStyle(style: string, operations: number, head: string | undefined, hair: string | undefined, savedToFile: boolean): void {
-      if (writing()) wrote(autosaveStyle(style, operations, head, hair, savedToFile));
+      if (writing()) wrote('style', autosaveStyle(style, operations, head, hair, savedToFile)).catch(() => undefined);
     },
-    saveHead(head: HeadFile | undefined): void { if (writing()) wrote(autosaveHead(head)); },
-    saveHair(hair: HairFileText | undefined): void { if (writing()) wrote(autosaveHair(hair)); },
-    state: (): KeeperState => ({ writer, paused, failing: failing?.reason ?? null, failures: failing?.count ?? 0, unrestored: kept.size }),
+    saveHead(head: HeadFile | undefined): void { if (writing()) wrote('head', autosaveHead(head)).catch(() => undefined); },
+    saveHair(hair: HairFileText | undefined): void { if (writing()) wrote('hair', autosaveHair(hair)).catch(() => undefined); },
+    state: (): KeeperState => ({ writer, paused, failing: [...failed.values()].at(-1) ?? null, failures: warning?.count ?? 0, unrestored: kept.size }),
     /** A few words for the status bar while the work is not being kept. */
     status(): string {
-      if (!writer) return 'not autosaved (another tab)';
+      if (!writer) return starting ? '' : 'not autosaved (another tab)';
       if (paused !== null) return 'autosave paused';
-      return failing ? 'autosave failing' : '';
+      return failed.size ? 'autosave failing' : '';
     },
   };
 }

@@ -9,6 +9,8 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
 import { settle, state, type State } from './page-steps.ts';
+import { hasShared, PEER } from '../shared-assets.ts';
+import { join } from 'node:path';
 
 interface KeeperState { writer: boolean; paused: string | null; failing: string | null; failures: number; unrestored: number }
 type AppState = State & { unsaved: boolean; autosave: KeeperState; params: Record<string, number> };
@@ -53,7 +55,7 @@ describe('never losing work', () => {
   it('keeps saved work whose files storage lost, offers all of it, and lets it go only when discarded', async () => {
     const page = await app.open();
     await settle(page);
-    await setParams(page, { density: 40 });
+    await setParams(page, { density: 10 });
     await settle(page);
     const style = await savedStyle(page);
     // The style names a head and imported hair; storage still has the head but lost the strand file.
@@ -96,10 +98,54 @@ describe('never losing work', () => {
     await page.close();
   });
 
+  it.skipIf(!hasShared)('tries work set aside again: once back, its style and strand file are autosaved before the record goes', async () => {
+    const page = await app.open();
+    await settle(page);
+    await page.locator('#hair-file').setInputFiles(join(PEER, 'Bangs_100.hair'));
+    await page.locator('#import').click();
+    await page.waitForFunction(() => (window as unknown as { coif: { state(): { strands: number } } }).coif.state().strands === 100, undefined, { timeout: 60_000 });
+    await settle(page);
+    const style = await savedStyle(page);
+    expect(await readStore(page, 'hair')).toMatchObject({ name: 'Bangs_100.hair' });
+    // As a worker crash at the last start left it: set aside whole (in the page: the strand file's bytes stay bytes).
+    await page.evaluate(() => new Promise<void>((resolve, reject) => {
+      const open = indexedDB.open('coif');
+      open.onsuccess = () => {
+        const tx = open.result.transaction('autosave', 'readwrite'), s = tx.objectStore('autosave');
+        const style = s.get('style'), hair = s.get('hair');
+        hair.onsuccess = () => {
+          s.put({ key: 'unrestored:1-1', style: style.result.style, hair: hair.result, reason: 'the editor worker failed', savedAt: 1 }, 'unrestored:1-1');
+          s.delete('style');
+          s.delete('hair');
+        };
+        tx.oncomplete = () => resolve();
+        tx.onerror = () => reject(tx.error);
+      };
+    }));
+    await page.reload();
+    await settle(page);
+    const notice = notices(page, 'Saved work that could not be restored');
+    await expect.poll(() => notice.count()).toBe(1);
+    expect(await notice.locator('a[download="Bangs_100.hair"]').count()).toBe(1);
+    await notice.locator('#unrestored-retry').click();
+    await page.waitForFunction(() => (window as unknown as { coif: { state(): { strands: number } } }).coif.state().strands === 100, undefined, { timeout: 60_000 });
+    await settle(page);
+    await expect.poll(async () => ((await readStore(page)) as string[]).filter((k) => k.startsWith('unrestored:'))).toEqual([]);
+    expect(await savedStyle(page)).toBe(style);
+    expect(await readStore(page, 'hair')).toMatchObject({ name: 'Bangs_100.hair' });
+    // And a reload brings it back from the slot.
+    await page.reload();
+    await settle(page);
+    await expect.poll(() => notices(page, 'Your work is back').count()).toBe(1);
+    expect((await appState(page)).strands).toBe(100);
+    expect((page as Page & { errors: string[] }).errors).toEqual([]);
+    await page.close();
+  });
+
   it('does not write over storage it could not read', { timeout: 180_000 }, async () => {
     const page = await app.open();
     await settle(page);
-    await setParams(page, { density: 40 });
+    await setParams(page, { density: 10 });
     await settle(page);
     const style = await savedStyle(page);
     // The next start finds the database refusing reads (as a broken or over-quota store does).
@@ -112,7 +158,7 @@ describe('never losing work', () => {
     await settle(page);
     await expect.poll(() => notices(page, 'could not be read').count()).toBe(1);
     expect((await appState(page)).autosave.paused).toContain('The database is broken.');
-    await setParams(page, { density: 30 });
+    await setParams(page, { density: 12 });
     await settle(page);
     expect(await savedStyle(page)).toBe(style);
     // Readable again: the work is back.
@@ -120,7 +166,7 @@ describe('never losing work', () => {
     await page.reload();
     await settle(page);
     await expect.poll(() => notices(page, 'Your work is back').count()).toBe(1);
-    expect((await appState(page)).params).toMatchObject({ density: 40 });
+    expect((await appState(page)).params).toMatchObject({ density: 10 });
     await page.close();
   });
 
@@ -139,11 +185,11 @@ describe('never losing work', () => {
     const failed = notices(page, 'Autosave failed');
 
     await refuse(true);
-    await setParams(page, { density: 40 });
+    await setParams(page, { density: 10 });
     await settle(page);
     await expect.poll(() => failed.count()).toBe(1);
     expect(await failed.textContent()).toContain('The quota has been exceeded.');
-    await setParams(page, { density: 30 });
+    await setParams(page, { density: 12 });
     await settle(page);
     await expect.poll(async () => (await appState(page)).autosave.failures).toBe(2);
     expect(await failed.count()).toBe(1);
@@ -151,16 +197,16 @@ describe('never losing work', () => {
     expect(await page.locator('#status-text').textContent()).toContain('autosave failing');
 
     await refuse(false);
-    await setParams(page, { density: 35 });
+    await setParams(page, { density: 14 });
     await settle(page);
     await expect.poll(() => failed.count()).toBe(0);
     expect(await notices(page, 'Autosave works again').count()).toBe(1);
     expect((await appState(page)).autosave.failing).toBeNull();
-    expect(JSON.parse((await savedStyle(page))!).params.density).toBe(35);
+    expect(JSON.parse((await savedStyle(page))!).params.density).toBe(14);
 
     // A failure after that is a new one: reported again.
     await refuse(true);
-    await setParams(page, { density: 45 });
+    await setParams(page, { density: 16 });
     await settle(page);
     await expect.poll(() => failed.count()).toBe(1);
     await page.close();
@@ -169,7 +215,7 @@ describe('never losing work', () => {
   it('lets one tab autosave, tells the other, and hands the slot over on request', async () => {
     const first = await app.open();
     await settle(first);
-    await setParams(first, { density: 40 });
+    await setParams(first, { density: 10 });
     await settle(first);
     const firstStyle = await savedStyle(first);
     const second = await app.open('', first);
@@ -178,7 +224,7 @@ describe('never losing work', () => {
     expect((await appState(second)).autosave.writer).toBe(false);
     expect(await second.locator('#status-text').textContent()).toContain('not autosaved (another tab)');
     // The second tab's work does not overwrite the first's.
-    await setParams(second, { density: 30 });
+    await setParams(second, { density: 12 });
     await settle(second);
     expect(await savedStyle(first)).toBe(firstStyle);
 
@@ -186,11 +232,11 @@ describe('never losing work', () => {
     await expect.poll(() => notices(first, 'Another tab autosaves now').count()).toBe(1);
     expect((await appState(first)).autosave.writer).toBe(false);
     expect((await appState(second)).autosave.writer).toBe(true);
-    await expect.poll(async () => JSON.parse((await savedStyle(second))!).params.density).toBe(30);
+    await expect.poll(async () => JSON.parse((await savedStyle(second))!).params.density).toBe(12);
     // The first tab now leaves the slot alone.
-    await setParams(first, { density: 50 });
+    await setParams(first, { density: 18 });
     await settle(first);
-    expect(JSON.parse((await savedStyle(first))!).params.density).toBe(30);
+    expect(JSON.parse((await savedStyle(first))!).params.density).toBe(12);
     await second.close();
     await first.close();
   });
@@ -199,7 +245,7 @@ describe('never losing work', () => {
     const page = await app.open();
     await settle(page);
     expect((await appState(page)).unsaved).toBe(false);
-    await setParams(page, { density: 40 });
+    await setParams(page, { density: 10 });
     await settle(page);
     expect((await appState(page)).unsaved).toBe(true);
     const dialog = page.locator('#unsaved-dialog');
@@ -214,23 +260,23 @@ describe('never losing work', () => {
     expect(await dialog.textContent()).toContain('not saved to a file');
     await page.locator('#unsaved-cancel').click();
     await settle(page);
-    expect((await appState(page)).params).toMatchObject({ density: 40 });
+    expect((await appState(page)).params).toMatchObject({ density: 10 });
     // A dropped or opened style file asks too.
-    await page.setInputFiles('#open-file', { name: 'other.coif.json', mimeType: 'application/json', buffer: Buffer.from((await page.evaluate(() => (window as unknown as { coif: { document(): string } }).coif.document())).replace('"density": 40', '"density": 20')) });
+    await page.setInputFiles('#open-file', { name: 'other.coif.json', mimeType: 'application/json', buffer: Buffer.from((await page.evaluate(() => (window as unknown as { coif: { document(): string } }).coif.document())).replace('"density": 10', '"density": 8')) });
     await expect.poll(() => dialog.getAttribute('open')).toBe('');
     await page.keyboard.press('Escape');
     await expect.poll(() => dialog.getAttribute('open')).toBeNull();
     await settle(page);
-    expect((await appState(page)).params).toMatchObject({ density: 40 });
+    expect((await appState(page)).params).toMatchObject({ density: 10 });
     // Discard: the mannequin's fresh hair replaces it.
     await menu('mannequin');
     await page.locator('#unsaved-discard').click();
     await settle(page);
-    expect((await appState(page)).params).toMatchObject({ density: 40 });
+    expect((await appState(page)).params).toMatchObject({ density: 10 });
     expect((await appState(page)).unsaved).toBe(false);
 
     // Saved with Ctrl+S, nothing is asked.
-    await setParams(page, { density: 45 });
+    await setParams(page, { density: 16 });
     await settle(page);
     const download = page.waitForEvent('download');
     await page.keyboard.press('Control+s');
@@ -240,7 +286,7 @@ describe('never losing work', () => {
     await settle(page);
     expect(await dialog.getAttribute('open')).toBeNull();
     // Unsaved work and a strand file: the import dialog says so itself.
-    await setParams(page, { density: 50 });
+    await setParams(page, { density: 18 });
     await settle(page);
     await page.setInputFiles('#hair-file', { name: 'x.hair', mimeType: 'application/octet-stream', buffer: Buffer.from('HAIR') });
     await expect.poll(() => page.locator('#import-unsaved').isVisible()).toBe(true);
