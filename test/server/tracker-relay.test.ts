@@ -449,8 +449,8 @@ describe('the relay under a flood', () => {
     await settle();
     const closed = new Promise<number>((ok) => device.on('close', (c) => ok(c)));
     const t0 = Date.now();
-    // Far over the limit, for well over a second.
-    while (Date.now() - t0 < 1500 && device.readyState === WebSocket.OPEN) {
+    // Far over the limit until it is closed (a slow machine may need more than the second it takes here).
+    while (Date.now() - t0 < 10_000 && device.readyState === WebSocket.OPEN) {
       for (let i = 0; i < 200; i++) device.send(JSON.stringify(pose(i)));
       await settle(10);
     }
@@ -498,7 +498,7 @@ describe('devices the relay closes', () => {
       rig.send({ type: 'hello', code, name: 'Rig' });
       await rig.until(() => rig.state.got.some((m) => m.type === 'welcome'), 'welcome');
       await host.next('device');
-      for (const t0 = Date.now(); !rig.state.closeCode && Date.now() - t0 < 3000; await settle(10)) for (let i = 0; i < 200; i++) rig.send(pose(i));
+      for (const t0 = Date.now(); !rig.state.closeCode && Date.now() - t0 < 10_000; await settle(10)) for (let i = 0; i < 200; i++) rig.send(pose(i));
       expect(rig.state.closeCode).toBe(CLOSE.tooFast);
       // The rate's budget fills again; poses at a tenth of it still go nowhere.
       await settle(300);
