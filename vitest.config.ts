@@ -1,11 +1,16 @@
-import { defineConfig } from 'vitest/config';
+import { configDefaults, defineConfig } from 'vitest/config';
+
+/** Tests that drive Chromium: only a run that includes one of them looks for (or installs) it. */
+const CHROMIUM_TESTS = ['test/browser/**/*.test.ts', 'test/render/**/*.test.ts', 'test/cli/render-command.test.ts', 'test/cli/import-command.test.ts'];
 
 export default defineConfig({
   test: {
-    include: ['test/**/*.test.ts'],
-    // Finds (or, as root with apt, installs) the Chromium the browser tests drive.
-    globalSetup: ['test/chromium-setup.ts'],
     testTimeout: 60_000,
     hookTimeout: 120_000,
+    projects: [
+      { extends: true, test: { name: 'node', include: ['test/**/*.test.ts'], exclude: [...configDefaults.exclude, ...CHROMIUM_TESTS] } },
+      // Finds (or, as root with apt, installs) the Chromium these tests drive.
+      { extends: true, test: { name: 'chromium', include: CHROMIUM_TESTS, globalSetup: ['test/chromium-setup.ts'] } },
+    ],
   },
 });

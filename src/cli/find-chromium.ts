@@ -12,9 +12,9 @@ export const CHROMIUM_PLACES = [
   '/Applications/Chromium.app/Contents/MacOS/Chromium', '/Applications/Google Chrome.app/Contents/MacOS/Google Chrome',
 ];
 
-export function findChromium(env: NodeJS.ProcessEnv = process.env): string | undefined {
+export function findChromium(env: NodeJS.ProcessEnv = process.env, places = CHROMIUM_PLACES): string | undefined {
   if (env.CHROMIUM_PATH) return env.CHROMIUM_PATH;
-  return CHROMIUM_PLACES.find((p) => existsSync(p));
+  return places.find((p) => existsSync(p));
 }
 
 /** The one line that says why there is no Chromium to drive and what to do about it. */
@@ -24,9 +24,9 @@ export function missingChromium(env: NodeJS.ProcessEnv = process.env): string {
     : `no Chromium found (CHROMIUM_PATH, ${CHROMIUM_PLACES[0]} or the usual places): install the Debian package "chromium" (apt-get install chromium) or set CHROMIUM_PATH`;
 }
 
-/** The Chromium to drive, or an error saying what to install. */
-export function requireChromium(env: NodeJS.ProcessEnv = process.env): string {
-  const found = findChromium(env);
-  if (!found || !existsSync(found)) throw new Error(missingChromium(env));
+/** The Chromium to drive, or an error (from `error`) saying what to install. */
+export function requireChromium(env: NodeJS.ProcessEnv = process.env, places = CHROMIUM_PLACES, error = (message: string) => new Error(message)): string {
+  const found = findChromium(env, places);
+  if (!found || !existsSync(found)) throw error(missingChromium(env));
   return found;
 }
