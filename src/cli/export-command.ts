@@ -12,7 +12,7 @@ import { METERS_PER_UNIT, type Units, type UpAxis } from '../io/strand-export.ts
 import { EXPORT_FORMATS, exportGroom, type ExportFormat } from '../io/groom-export.ts';
 import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair, loadStyle } from './load-head.ts';
-import { checkOutputs, styleInputs, writeOutput } from './output-files.ts';
+import { checkOutputs, isStdout, isStream, styleInputs, writeOutput } from './output-files.ts';
 import { densityForHairs, parseHairs, refuseHairsOnImported } from './param-options.ts';
 import { styleHairAreaCm2 } from './style-hair-area.ts';
 
@@ -29,7 +29,7 @@ export const EXPORT_USAGE = `usage: coif export STYLE.coif.json -o FILE [--forma
                  FILE.head.glb (glTF: y up and metres, as glTF is, its importers turn it as they turn the hair) or none
   --hairs N      regrow with about N strands (the groom kept), for a lighter file`;
 
-export async function exportCommand(argv: string[], print: (line: string) => void): Promise<void> {
+export async function exportCommand(argv: string[], print: (line: string) => void, warn: (line: string) => void): Promise<void> {
   let values, positionals;
   try {
     ({ values, positionals } = parseArgs({
@@ -61,7 +61,10 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
   if (hairs !== undefined) refuseHairsOnImported(doc.hair);
   const inputs = [...styleInputs(styleFile, doc), ...(values.head ? [{ file: values.head, what: 'the head' }] : [])];
   const base = out.slice(0, out.length - ext.length);
-  await checkOutputs([{ file: base + EXPORT_FORMATS[format] }], inputs);
+  // A pipe or a device (/dev/stdout, /dev/null) takes the hair under its own name, and nothing beside it.
+  const stream = await isStream(out);
+  if (stream && headOut !== 'none') throw new UsageError(`-o ${out} is a pipe or a device: it takes the hair alone; give --head-out none`);
+  await checkOutputs([{ file: stream ? out : base + EXPORT_FORMATS[format] }], inputs);
   const head = await loadHead(values.head ?? headFile);
   const prepared = prepareHead(head, doc.params.collisionResolution);
   const params = hairs === undefined ? doc.params : resolveParams({ density: densityForHairs(hairs, styleHairAreaCm2(prepared, doc)) }, doc.params);
@@ -69,8 +72,12 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
   const files = exportGroom(session.model, head, base, {
     format, units: values.units as Units, up: values.up as UpAxis, curves: values.guides ? 'guides' : values.all ? 'all' : 'strands', head: headOut as 'obj' | 'glb' | 'none',
   });
+  if (stream) {
+    if (files.length > 1) throw new UsageError(`-o ${out} is a pipe or a device: it takes one file, and ${format} puts the guides in another; give --guides, or --format usd or abc`);
+    files[0].name = out;
+  }
   // The files beside -o are known only now: checked again, all of them before any is written.
   await checkOutputs(files.map((f) => ({ file: f.name, ...(f.name === `${base}.head.${headOut}` ? { remedy: 'give -o another file or --head-out none' } : {}) })), inputs);
   for (const f of files) await writeOutput(f.name, f.bytes);
-  print(`exported ${files.map((f) => `${f.what} to ${f.name} (${f.bytes.length.toLocaleString('en')} bytes)`).join(', ')} (${values.units}, ${values.up} up)`);
+  (await isStdout(out) ? warn : print)(`exported ${files.map((f) => `${f.what} to ${f.name} (${f.bytes.length.toLocaleString('en')} bytes)`).join(', ')} (${values.units}, ${values.up} up)`);
 }

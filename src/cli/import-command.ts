@@ -13,7 +13,7 @@ import { HAIR_FILE_EXTENSIONS } from '../io/hair-import.ts';
 import { axesFrom } from '../io/axes.ts';
 import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair } from './load-head.ts';
-import { checkOutputs, writeOutput } from './output-files.ts';
+import { checkOutputs, isStdout, writeOutput } from './output-files.ts';
 import { paramsFromOptions } from './param-options.ts';
 
 export const IMPORT_USAGE = `usage: coif import HAIR -o STYLE.coif.json [--head FILE] [--made-on FILE] [--units auto|cm|m|mm] [--up AXIS] [--front AXIS] [--wisp-size N]
@@ -26,7 +26,7 @@ export const IMPORT_USAGE = `usage: coif import HAIR -o STYLE.coif.json [--head 
   --front AXIS   the way their face looks (default +z; -y for z up, Blender's; CT2Hair's scans: --up=+x --front=-y; a value with a sign goes after =)
   --wisp-size N  strands a wisp (default ${DEFAULT_PARAMS.wispSize}); each wisp's longest strand is its key hair`;
 
-export async function importCommand(argv: string[], print: (line: string) => void): Promise<void> {
+export async function importCommand(argv: string[], print: (line: string) => void, warn: (line: string) => void): Promise<void> {
   let values, positionals;
   try {
     ({ values, positionals } = parseArgs({
@@ -69,5 +69,5 @@ export async function importCommand(argv: string[], print: (line: string) => voi
   const session = StyleSession.importHair(prepareHead(head, params.collisionResolution), params, headReference(head, values.head ? rel(values.head) : undefined), imported);
   await writeOutput(out, writeStyleDocument(session.document()));
   const m = session.model;
-  print(`imported ${ref.strands} strands (${ref.points} points) from ${hairFile} as ${m.strands.strandCount} strands in ${m.keys.strandCount} wisps on ${head.name}; wrote ${out}`);
+  (await isStdout(out) ? warn : print)(`imported ${ref.strands} strands (${ref.points} points) from ${hairFile} as ${m.strands.strandCount} strands in ${m.keys.strandCount} wisps on ${head.name}; wrote ${out}`);
 }

@@ -33,15 +33,16 @@ COIF_DEBUG=1 also prints the stack.`;
 
 export async function main(argv: string[]): Promise<number> {
   const print = (line: string) => process.stdout.write(line + '\n');
+  const warn = (line: string) => process.stderr.write(line + '\n');
   const [command, ...rest] = argv;
   try {
     switch (command) {
       case 'model': await modelCommand(rest, print); return 0;
       case 'apply': await applyCommand(rest, print); return 0;
-      case 'render': await renderCommand(rest, print, (line) => process.stderr.write(line + '\n')); return 0;
-      case 'export': await exportCommand(rest, print); return 0;
-      case 'import': await importCommand(rest, print); return 0;
-      case 'bridge': return await bridgeCommand(rest, print, (line) => process.stderr.write(line + '\n'));
+      case 'render': await renderCommand(rest, print, warn); return 0;
+      case 'export': await exportCommand(rest, print, warn); return 0;
+      case 'import': await importCommand(rest, print, warn); return 0;
+      case 'bridge': return await bridgeCommand(rest, print, warn);
       case undefined: case '--help': case '-h': case 'help': print(USAGE); return command === undefined ? 2 : 0;
       default: throw new UsageError(`unknown command "${command}"`);
     }

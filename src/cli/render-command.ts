@@ -15,7 +15,7 @@ import type { Vec3 } from '../core/growth-direction.ts';
 import { loadImportedHair, loadStyle } from './load-head.ts';
 import { findChromium, missingChromium } from './find-chromium.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';
-import { checkOutputs, styleInputs, writeOutput } from './output-files.ts';
+import { checkOutputs, isStdout, styleInputs, writeOutput } from './output-files.ts';
 import type { RenderRequest } from '../render/render-request.ts';
 
 export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--size N] [--filter 1|2|4] [--hairs N] [--lights PRESET]
@@ -126,8 +126,9 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
     await writeOutput(values.out, PNG.sync.write(png));
     const ms = performance.now() - t0;
     const stats = { out: values.out, width: result.width, height: result.height, filter, strands: result.strands, segments: result.segments, modelMs: Math.round(result.modelMs), passes: result.passes.map((p) => ({ pass: p.pass, ms: Math.round(p.ms) })), ms: Math.round(ms) };
-    if (values.json) print(JSON.stringify(stats));
-    else print(`wrote ${values.out}: ${result.width}×${result.height}, ${result.strands.toLocaleString('en')} strands, ${(ms / 1000).toFixed(1)} s`);
+    const say = await isStdout(values.out) ? progress : print;
+    if (values.json) say(JSON.stringify(stats));
+    else say(`wrote ${values.out}: ${result.width}×${result.height}, ${result.strands.toLocaleString('en')} strands, ${(ms / 1000).toFixed(1)} s`);
   } finally {
     await host.close();
   }

@@ -1,18 +1,38 @@
 /**
  * Writes a file beside its place, then renames it there (Node only): a failure
- * leaves no half-written file, and an earlier one stays whole.
+ * leaves no half-written file, and an earlier one stays whole. A symbolic link
+ * is followed, so the link stays a link and its target gets the file.
  */
 import { rename, unlink, writeFile } from 'node:fs/promises';
-import { renameSync, unlinkSync, writeFileSync } from 'node:fs';
-import { basename, dirname, join } from 'node:path';
+import { lstatSync, readlinkSync, renameSync, unlinkSync, writeFileSync } from 'node:fs';
+import { basename, dirname, join, resolve } from 'node:path';
+
+/** Links followed before giving up, as the kernel does (ELOOP). */
+const MAX_LINKS = 40;
+
+/** The path `file` names once its symbolic links are followed: `file` itself if it is none; the target may not exist yet. */
+export function linkTarget(file: string): string {
+  for (let i = 0; i <= MAX_LINKS; i++) {
+    let isLink;
+    try {
+      isLink = lstatSync(file).isSymbolicLink();
+    } catch (e) {
+      if ((e as NodeJS.ErrnoException).code === 'ENOENT') return file;
+      throw e;
+    }
+    if (!isLink) return file;
+    file = resolve(dirname(file), readlinkSync(file));
+  }
+  throw Object.assign(new Error(`${file}: too many levels of symbolic links`), { code: 'ELOOP' });
+}
 
 const tempBeside = (file: string) => join(dirname(file), `.${basename(file)}.${process.pid}.tmp`);
 
 export async function writeAtomically(file: string, bytes: Uint8Array | string, mode?: number): Promise<void> {
-  const tmp = tempBeside(file);
+  const target = linkTarget(file), tmp = tempBeside(target);
   try {
     await writeFile(tmp, bytes, { mode });
-    await rename(tmp, file);
+    await rename(tmp, target);
   } catch (e) {
     await unlink(tmp).catch(() => undefined);
     throw e;
@@ -20,10 +40,10 @@ export async function writeAtomically(file: string, bytes: Uint8Array | string, 
 }
 
 export function writeAtomicallySync(file: string, bytes: Uint8Array | string, mode?: number): void {
-  const tmp = tempBeside(file);
+  const target = linkTarget(file), tmp = tempBeside(target);
   try {
     writeFileSync(tmp, bytes, { mode });
-    renameSync(tmp, file);
+    renameSync(tmp, target);
   } catch (e) {
     try { unlinkSync(tmp); } catch { /* it was never made */ }
     throw e;
