@@ -3,7 +3,6 @@
  * app's own WebGL2 renderer in headless Chromium (playwright-core) and writes a PNG.
  * The render page is served from the sources by Vite, so no build step is needed.
  */
-import { existsSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { PNG } from 'pngjs';
 import { UsageError } from './usage-error.ts';
@@ -13,7 +12,7 @@ import { detectHairArea, hairAreaCm2 } from '../core/hair-area.ts';
 import { FINAL, LIGHT_PRESETS, rgbFromHex, type RenderSettings, type Rgb } from '../render/render-settings.ts';
 import type { Vec3 } from '../core/growth-direction.ts';
 import { loadImportedHair, loadStyle } from './load-head.ts';
-import { findChromium, missingChromium } from './find-chromium.ts';
+import { requireChromium } from './find-chromium.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';
 import { checkOutputs, isStdout, styleInputs, writeOutput } from './output-files.ts';
 import type { RenderRequest } from '../render/render-request.ts';
@@ -109,8 +108,7 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
   // Before Chromium starts: a render takes a while, and the PNG must not end up over a file it read.
   await checkOutputs([{ file: values.out }], doc ? styleInputs(styleFile, doc) : []);
 
-  const chromium = findChromium();
-  if (!chromium || !existsSync(chromium)) throw new RenderError(missingChromium());
+  const chromium = requireChromium(process.env, undefined, (message) => new RenderError(message));
   const t0 = performance.now();
   progress('starting the render page…');
   const host = await openRenderPage(chromium);
