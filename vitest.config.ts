@@ -5,7 +5,9 @@ const CHROMIUM_TESTS = ['test/browser/**/*.test.ts', 'test/render/**/*.test.ts',
 
 export default defineConfig({
   test: {
-    testTimeout: 60_000,
+    // Two workers on two cores: most of a browser test's time is Chromium's and the editor worker's, not the test's.
+    maxWorkers: 2,
+    testTimeout: 90_000,
     hookTimeout: 120_000,
     projects: [
       { extends: true, test: { name: 'node', include: ['test/**/*.test.ts'], exclude: [...configDefaults.exclude, ...CHROMIUM_TESTS] } },

@@ -18,8 +18,8 @@ export interface AppHarness {
   browser: Browser;
   /** What the tracker relay logged. */
   relayLog: string[];
-  /** A page of the app in a fresh browser profile, or as another tab beside `beside` (the same storage). */
-  open(query?: string, beside?: Page): Promise<Page>;
+  /** A page of the app in a fresh browser profile, or as another tab beside `beside` (the same storage); `init` runs in it before the app. */
+  open(query?: string, beside?: Page, init?: () => void): Promise<Page>;
   close(): Promise<void>;
 }
 
@@ -38,8 +38,9 @@ export async function startApp(): Promise<AppHarness> {
   });
   return {
     url, browser, relayLog,
-    async open(query = '', beside?: Page) {
+    async open(query = '', beside?: Page, init?: () => void) {
       const page = await (beside?.context() ?? await browser.newContext({ viewport: { width: 900, height: 700 } })).newPage();
+      if (init) await page.addInitScript(init);
       const errors: string[] = [];
       page.on('pageerror', (e) => errors.push(e.message));
       await page.goto(url + query);

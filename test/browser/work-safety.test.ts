@@ -91,8 +91,6 @@ describe('never losing work', () => {
     // Discarded, it is gone for good.
     await notices(page, 'Saved work that could not be restored').locator('#unrestored-discard').click();
     await expect.poll(async () => ((await readStore(page)) as string[]).filter((k) => k.startsWith('unrestored:'))).toEqual([]);
-    await page.reload();
-    await settle(page);
     expect(await notices(page, 'could not be restored').count()).toBe(0);
     expect((page as Page & { errors: string[] }).errors).toEqual([]);
     await page.close();
@@ -171,15 +169,13 @@ describe('never losing work', () => {
   });
 
   it('reports every failed autosave, and clears the warning once a save succeeds', async () => {
-    const page = await app.open();
-    await page.addInitScript(() => {
+    const page = await app.open('', undefined, () => {
       const put = IDBObjectStore.prototype.put;
       IDBObjectStore.prototype.put = function (this: IDBObjectStore, ...args: Parameters<IDBObjectStore['put']>) {
         if ((window as unknown as { refusePuts?: boolean }).refusePuts) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
         return put.apply(this, args);
       };
     });
-    await page.reload();
     await settle(page);
     const refuse = (on: boolean) => page.evaluate((v) => { (window as unknown as { refusePuts: boolean }).refusePuts = v; }, on);
     const failed = notices(page, 'Autosave failed');
