@@ -9,7 +9,7 @@ import { createMannequin } from '../src/core/mannequin.ts';
 import { hairAreaCm2 } from '../src/core/hair-area.ts';
 import { prepareHead } from '../src/core/hair-model.ts';
 import { resolveParams } from '../src/core/params.ts';
-import type { Vec3 } from '../src/core/growth-direction.ts';
+import type { Vec3 } from '../src/core/vec3.ts';
 import { StyleSession } from '../src/style/style-session.ts';
 import { headReference } from '../src/style/style-document.ts';
 import { defaultToolParams } from '../src/tools/tool-params.ts';

@@ -3,13 +3,14 @@
  * style session (hair, tools, history) so that regrowing strands never stalls the UI.
  */
 import type { ModelParams } from '../core/params.ts';
-import type { GrowthDirections, Vec3 } from '../core/growth-direction.ts';
+import type { GrowthDirections } from '../core/growth-direction.ts';
+import type { Vec3 } from '../core/vec3.ts';
 import type { Operation } from '../style/operation.ts';
 import type { StrokeSettings } from '../tools/stroke.ts';
 import type { ToolSample } from '../tools/tool-sample.ts';
 import type { RegionName, SelectionSpec } from '../tools/selection.ts';
 import type { ExportedFile, GroomExportOptions } from '../io/groom-export.ts';
-import type { Axes } from '../io/axes.ts';
+import type { Axes } from '../core/axes.ts';
 
 export type ToWorker =
   /** The mannequin with fresh hair, or with the hair of `style` (a restored autosave). */
@@ -61,7 +62,6 @@ export interface HeadMessage {
   positions: Float32Array;
   normals: Float32Array;
   indices: Uint32Array;
-  hairAreaCm2: number;
 }
 
 /** What the history panel shows. */
@@ -81,7 +81,7 @@ export interface HairMessage {
   keyOffsets: Uint32Array;
   /** Strands of wisp w: wispOffsets[w] .. wispOffsets[w + 1] - 1. */
   wispOffsets: Uint32Array;
-  /** Per strand, bits: 1 selected, 2 locked, 4 hidden (another region is isolated). */
+  /** Per strand, the flags of src/core/strand-flags.ts. */
   flags: Uint8Array;
   params: ModelParams;
   history: HistoryState;

@@ -7,7 +7,7 @@
  */
 import { createMannequin } from '../core/mannequin.ts';
 import { measureLandmarks } from '../core/head-frame.ts';
-import { hairAreaCm2 } from '../core/hair-area.ts';
+import { STRAND_HIDDEN, STRAND_LOCKED, STRAND_SELECTED } from '../core/strand-flags.ts';
 import { prepareHead, type PreparedHead } from '../core/hair-model.ts';
 import { DEFAULT_PARAMS, resolveParams, type ModelParams } from '../core/params.ts';
 import { HeadFileError, parseHeadFile, readHeadFile } from '../io/head-file.ts';
@@ -120,7 +120,7 @@ function flushScalp(): void {
 function sendHead(p: PreparedHead): void {
   const { head } = p;
   // Copies travel, so the worker keeps its own head.
-  scope.postMessage({ type: 'head', name: head.name, positions: head.positions.slice(), normals: head.normals.slice(), indices: head.indices.slice(), hairAreaCm2: hairAreaCm2(head, p.hairArea) });
+  scope.postMessage({ type: 'head', name: head.name, positions: head.positions.slice(), normals: head.normals.slice(), indices: head.indices.slice() });
 }
 
 function prepare(p: PreparedHead, params: ModelParams): PreparedHead {
@@ -171,7 +171,7 @@ function strandFlags(s: StyleSession): Uint8Array {
   const shown = isolate === null ? -1 : REGION_NAMES.indexOf(isolate);
   for (let w = 0; w + 1 < wo.length; w++) {
     const hidden = shown >= 0 && model.region[wo[w]] !== shown;
-    const f = (mask && mask[w] ? 1 : 0) | (s.groom.locked[w] ? 2 : 0) | (hidden ? 4 : 0);
+    const f = (mask && mask[w] ? STRAND_SELECTED : 0) | (s.groom.locked[w] ? STRAND_LOCKED : 0) | (hidden ? STRAND_HIDDEN : 0);
     if (f) flags.fill(f, wo[w], wo[w + 1]);
   }
   return flags;

@@ -6,7 +6,7 @@
 import type { SlDialog, SlInput } from '@shoelace-style/shoelace';
 import type { HairFileText } from './editor-protocol.ts';
 import { el, labelledSelect } from './ui-kit.ts';
-import { axesFrom, SIGNED_AXES } from '../io/axes.ts';
+import { axesFrom, SIGNED_AXES } from '../core/axes.ts';
 
 export function createImportDialog(start: (hair: HairFileText, wispSize: number) => void): { open(name: string, bytes: ArrayBuffer, unsaved: boolean): void } {
   const units = labelledSelect('import-units', 'Units', [['auto', 'Guess from the hair’s size'], ['cm', 'centimetres'], ['m', 'metres'], ['mm', 'millimetres']], 'auto');

@@ -30,6 +30,7 @@ import { attachShortcuts } from './shortcuts.ts';
 import { el } from './ui-kit.ts';
 import type { FromWorker, HairFileText, HairMessage, HistoryState, ScalpMessage, ToWorker } from './editor-protocol.ts';
 import { REGION_NAMES } from '../core/hair-area.ts';
+import { STRAND_LOCKED, STRAND_SELECTED } from '../core/strand-flags.ts';
 
 const $ = (id: string) => document.getElementById(id)!;
 const viewport = new Viewport($('viewport'));
@@ -479,10 +480,10 @@ const started = keeper.start();
       lengths.push(len);
     }
     let selected = 0, locked = 0;
-    for (const f of viewport.strandFlags ?? []) { if (f & 1) selected++; if (f & 2) locked++; }
+    for (const f of viewport.strandFlags ?? []) { if (f & STRAND_SELECTED) selected++; if (f & STRAND_LOCKED) locked++; }
     return { tips, lengths, selected, locked };
   },
-  /** Per strand, the flags shown (bits: 1 selected, 2 locked, 4 hidden). */
+  /** Per strand, the flags shown (src/core/strand-flags.ts). */
   viewportFlags: () => Array.from(viewport.strandFlags ?? []),
   /** Points of strand i, as [x, y, z] triples. */
   strand(i: number): number[][] {

@@ -23,6 +23,7 @@ import type { HeadSurface } from '../input/six-dof-tool.ts';
 import type { HeadPoint } from '../input/tool-driver.ts';
 import { toQuaternion, type Pose } from '../input/pose.ts';
 import type { XrPlacement } from '../input/webxr-styling.ts';
+import { STRAND_HIDDEN, STRAND_SELECTED } from '../core/strand-flags.ts';
 
 export type Shading = 'quick' | 'rendered';
 
@@ -192,7 +193,7 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
     this.invalidate();
   }
 
-  /** The strand flags shown (bits: 1 selected, 2 locked, 4 hidden). */
+  /** The strand flags shown (src/core/strand-flags.ts). */
   strandFlags: Uint8Array | null = null;
 
   setFlags(flags: Uint8Array): void {
@@ -206,8 +207,8 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
   private noteFlags(flags: Uint8Array): void {
     const wo = this.wispOffsets;
     this.hiddenWisps = new Uint8Array(Math.max(0, wo.length - 1));
-    for (let w = 0; w + 1 < wo.length; w++) if (flags[wo[w]] & 4) this.hiddenWisps[w] = 1;
-    this.flagged = flags.some((f) => (f & 5) !== 0);
+    for (let w = 0; w + 1 < wo.length; w++) if (flags[wo[w]] & STRAND_HIDDEN) this.hiddenWisps[w] = 1;
+    this.flagged = flags.some((f) => (f & (STRAND_SELECTED | STRAND_HIDDEN)) !== 0);
   }
 
   /** The hair area as an overlay on the head, each triangle in its region's colour. */

@@ -10,7 +10,7 @@ import { DEFAULT_PARAMS } from '../core/params.ts';
 import { StyleSession } from '../style/style-session.ts';
 import { headReference, writeStyleDocument, type ImportedHairReference } from '../style/style-document.ts';
 import { HAIR_FILE_EXTENSIONS } from '../io/hair-import.ts';
-import { axesFrom } from '../io/axes.ts';
+import { axesFrom } from '../core/axes.ts';
 import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair } from './load-head.ts';
 import { checkOutputs, isStdout, writeOutput } from './output-files.ts';

@@ -10,7 +10,7 @@ import { densityForHairs, parseHairs, refuseHairsOnImported } from './param-opti
 import { createMannequin } from '../core/mannequin.ts';
 import { detectHairArea, hairAreaCm2 } from '../core/hair-area.ts';
 import { FINAL, LIGHT_PRESETS, rgbFromHex, type RenderSettings, type Rgb } from '../render/render-settings.ts';
-import type { Vec3 } from '../core/growth-direction.ts';
+import type { Vec3 } from '../core/vec3.ts';
 import { loadImportedHair, loadStyle } from './load-head.ts';
 import { requireChromium } from './find-chromium.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';

@@ -5,9 +5,7 @@
  * away from a line. Plain data, so the UI can edit and save it.
  */
 import { REGION_COUNT } from './hair-area.ts';
-import { length3 } from './vec3.ts';
-
-export type Vec3 = [number, number, number];
+import { length3, type Vec3 } from './vec3.ts';
 
 export interface RegionGrowth {
   /** Direction (head frame, need not be unit or tangent) the region's hair leans toward. */

@@ -7,9 +7,6 @@ import { length3 } from './vec3.ts';
 export class Strands {
   private points: Float32Array;
   private strandOffsets: Uint32Array;
-  /** Bumped on every write, so a renderer re-uploads only what changed. */
-  version = 0;
-
   constructor(points: Float32Array, offsets: Uint32Array) {
     if (offsets.length < 1 || offsets[offsets.length - 1] * 3 !== points.length) {
       throw new Error(`Strands: offsets end at ${offsets[offsets.length - 1]} points but ${points.length / 3} were given`);
@@ -39,7 +36,6 @@ export class Strands {
   }
 
   positionsForWrite(): Float32Array {
-    this.version++;
     return this.points;
   }
 
@@ -52,7 +48,6 @@ export class Strands {
     if (offsets[offsets.length - 1] * 3 !== points.length) throw new Error('Strands.replace: offsets and points disagree');
     this.points = points;
     this.strandOffsets = offsets;
-    this.version++;
   }
 
   /** Length of strand i along its polyline, cm. */

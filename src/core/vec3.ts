@@ -1,4 +1,6 @@
-/** Scalar helpers for xyz math on flat arrays. Math.hypot is exact but slow in V8's hot loops. */
+/** xyz vectors: the tuple type, and scalar helpers for math on flat arrays (Math.hypot is exact but slow in V8's hot loops). */
+
+export type Vec3 = [number, number, number];
 
 /** Length of (x, y, z). */
 export function length3(x: number, y: number, z: number): number {

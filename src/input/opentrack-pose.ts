@@ -10,7 +10,7 @@
  * the head looks along its -Z.
  */
 import { Euler, Quaternion } from 'three';
-import type { Vec3 } from '../core/growth-direction.ts';
+import type { Vec3 } from '../core/vec3.ts';
 import type { Quat } from './pose.ts';
 
 /** Bytes in one OpenTrack packet. */

@@ -9,7 +9,7 @@
  * axis, with +X to the tool's right (the WebXR convention).
  */
 import { Matrix4, Quaternion, Vector3 } from 'three';
-import type { Vec3 } from '../core/growth-direction.ts';
+import type { Vec3 } from '../core/vec3.ts';
 
 /** A rotation as x, y, z, w. */
 export type Quat = [number, number, number, number];
@@ -27,8 +27,6 @@ export interface Buttons {
   /** Held with a turn, or a stroke, for the finer variant. */
   modifier: boolean;
 }
-
-export const NO_BUTTONS: Readonly<Buttons> = { apply: false, select: false, modifier: false };
 
 const basis = new Matrix4();
 const up = new Vector3();

@@ -16,7 +16,7 @@
  * for a head sensor that has none (a phone). t: the sender's clock, ms since the
  * epoch (for latency). buttons: apply, select, modifier; missing ones are up.
  */
-import type { Vec3 } from '../core/growth-direction.ts';
+import type { Vec3 } from '../core/vec3.ts';
 import type { Buttons, Quat } from './pose.ts';
 
 /** The server refuses a message longer than this, in bytes. */

@@ -14,7 +14,7 @@ import { StrandFileError, type StrandData } from './strand-data.ts';
 import type { Units } from './strand-export.ts';
 import { readUscData } from './usc-data.ts';
 import { readUsdCurves } from './usd-curves.ts';
-import { toCoifAxes, type Axes } from './axes.ts';
+import { toCoifAxes, type Axes } from '../core/axes.ts';
 
 export const HAIR_FILE_EXTENSIONS = ['.hair', '.data', '.abc', '.ply', '.usda', '.obj'] as const;
 

@@ -11,7 +11,7 @@ import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
 import type { HeadMesh } from '../core/head-mesh.ts';
 import { computeVertexNormals, meshBounds } from '../core/head-mesh.ts';
 import { fitToFrame, measureLandmarks, moveToFrame, type HeadLandmarks } from '../core/head-frame.ts';
-import { COIF_AXES, toCoifAxes, type Axes } from './axes.ts';
+import { COIF_AXES, toCoifAxes, type Axes } from '../core/axes.ts';
 
 export class HeadFileError extends Error {
   constructor(readonly file: string, readonly reason: string) {

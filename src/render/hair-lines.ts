@@ -66,7 +66,7 @@ const fragmentShader = /* glsl */ `
     // Each wisp in its own hue, shaded as the hair is.
     vec3 hue = clamp(abs(mod(vTint * 6.0 + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0);
     c = mix(c, hue * (0.3 + 0.7 * d1) * depth + vec3(specular * s1) * depth, showWisps);
-    // flag bits: 1 selected, 2 locked, 4 hidden (another region is isolated).
+    // The bits of src/core/strand-flags.ts: 1 selected, 2 locked, 4 hidden (another region is isolated).
     // Rounded first: an interpolated 2.0 may arrive as 1.9999.
     float f = floor(vFlag + 0.5);
     if (f > 3.5) discard;
@@ -161,7 +161,7 @@ export function patchHairGeometry(g: BufferGeometry, offsets: Uint32Array, all: 
 }
 
 /**
- * Per-strand flags (bits: 1 selected, 2 locked, 4 hidden) onto every point of the strand.
+ * Per-strand flags (src/core/strand-flags.ts) onto every point of the strand.
  * Floats, not bytes: a 1-byte vertex attribute is unaligned for ANGLE, which then
  * converts the whole buffer on the CPU at every draw (seconds for 2M points on SwiftShader).
  */

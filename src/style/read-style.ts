@@ -5,7 +5,7 @@
  */
 import { REGION_NAMES } from '../core/hair-area.ts';
 import { ParamError, resolveParams } from '../core/params.ts';
-import type { Vec3 } from '../core/growth-direction.ts';
+import type { Vec3 } from '../core/vec3.ts';
 import type { ParamSpec, ToolName } from '../tools/tool-params.ts';
 import { TOOL_PARAMS } from '../tools/tool-params.ts';
 import type { SelectionSpec, RegionName } from '../tools/selection.ts';
@@ -15,7 +15,7 @@ import type { Operation } from './operation.ts';
 import { OPERATION_TOOLS } from './operation.ts';
 import type { HeadReference, ScalpEdit, StyleDocument } from './style-document.ts';
 import { operationToJson, STYLE_FORMAT, STYLE_VERSION, type ImportedHairReference } from './style-document.ts';
-import { axesProblem, SIGNED_AXES, type SignedAxis } from '../io/axes.ts';
+import { axesProblem, SIGNED_AXES, type SignedAxis } from '../core/axes.ts';
 
 export class StyleError extends Error {
   constructor(readonly path: string, readonly reason: string) {

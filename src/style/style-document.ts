@@ -8,7 +8,7 @@ import type { ModelParams } from '../core/params.ts';
 import type { HeadMesh } from '../core/head-mesh.ts';
 import type { Operation } from './operation.ts';
 import type { GrowthDirections } from '../core/growth-direction.ts';
-import type { SignedAxis } from '../io/axes.ts';
+import type { SignedAxis } from '../core/axes.ts';
 
 export const STYLE_FORMAT = 'coif-style';
 /** The version this build writes and the newest it reads. */

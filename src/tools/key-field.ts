@@ -21,7 +21,7 @@ const v = new Float64Array(3);
 /** Applies `field` to the key hairs of `wisps`; returns how many key hairs moved. */
 export function applyKeyField(groom: Groom, wisps: ArrayLike<number>, field: KeyField): number {
   const keys = groom.model.keys, ko = keys.offsets();
-  const kp = keys.positions();
+  const kp = keys.positionsForWrite();
   const segment = groom.params.length / groom.params.segments;
   const buffers = groom.prepared.buffers;
   let moved = 0;

@@ -7,7 +7,7 @@
 import type { HeadMesh } from '../core/head-mesh.ts';
 import type { HairArea } from '../core/hair-area.ts';
 import { regionOf } from '../core/hair-area.ts';
-import type { Vec3 } from '../core/growth-direction.ts';
+import type { Vec3 } from '../core/vec3.ts';
 
 /** Per head triangle: its region, or -1 where no hair grows. */
 export function regionPerTriangle(head: HeadMesh, area: HairArea): Int8Array {

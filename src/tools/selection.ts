@@ -6,7 +6,7 @@
  * never selected.
  */
 import { REGION_NAMES } from '../core/hair-area.ts';
-import type { Vec3 } from '../core/growth-direction.ts';
+import type { Vec3 } from '../core/vec3.ts';
 import type { Groom } from './groom.ts';
 
 export type RegionName = typeof REGION_NAMES[number];

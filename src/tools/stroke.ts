@@ -24,7 +24,6 @@ import { circularBrushField } from './circular-brush.ts';
 import { fluffField } from './fluffing.ts';
 
 export type StrokeTool = Exclude<ToolName, 'braid'>;
-export const STROKE_TOOLS: readonly StrokeTool[] = ['comb', 'scissors', 'curler', 'dryer', 'brush', 'fluff'];
 
 /** A stroke tool with its parameters, the selection it may touch, and whether its mirror image (across x = 0) applies too. */
 export type StrokeSettings = {

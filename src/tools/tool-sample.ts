@@ -5,7 +5,7 @@
  * direction); scissors: the blade (sweep) or the cutting plane's normal (plane);
  * curler: the side the hair wraps toward; dryer: the nozzle; circular brush: the barrel axis.
  */
-import type { Vec3 } from '../core/growth-direction.ts';
+import type { Vec3 } from '../core/vec3.ts';
 
 export interface ToolSample {
   position: Vec3;

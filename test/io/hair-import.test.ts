@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { strandsInHeadFrame } from '../../src/io/hair-import.ts';
 import { StrandFileError } from '../../src/io/strand-data.ts';
-import { COIF_AXES } from '../../src/io/axes.ts';
+import { COIF_AXES } from '../../src/core/axes.ts';
 
 describe('strands into the head frame', () => {
   const data = { points: new Float32Array([0, 0, 0, 0, 1, 0, 0, 0, 0, 1e37, 0, 0]), offsets: new Uint32Array([0, 2, 4]) };

@@ -5,7 +5,7 @@ import { parseStyleDocument } from '../../src/style/read-style.ts';
 import type { Operation } from '../../src/style/operation.ts';
 import { defaultToolParams } from '../../src/tools/tool-params.ts';
 import { resolveParams } from '../../src/core/params.ts';
-import type { Vec3 } from '../../src/core/growth-direction.ts';
+import type { Vec3 } from '../../src/core/vec3.ts';
 import { regrowWisps } from '../../src/core/strand-regrowth.ts';
 import { expectSameHair, firstDifference, mannequinPrepared, RESOLUTION, snapshot } from '../tools/fixtures.ts';
 

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { Stroke } from '../../src/tools/stroke.ts';
 import { defaultToolParams } from '../../src/tools/tool-params.ts';
 import { curlStep } from '../../src/tools/curler.ts';
-import type { Vec3 } from '../../src/core/growth-direction.ts';
+import type { Vec3 } from '../../src/core/vec3.ts';
 import { headGroom, keyNode, keySegments, snapshot, straightGroom } from './fixtures.ts';
 
 const X = 60;

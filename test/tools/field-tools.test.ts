@@ -5,7 +5,7 @@ import { dryerField } from '../../src/tools/dryer.ts';
 import { vortexField } from '../../src/tools/circular-brush.ts';
 import { noiseVector } from '../../src/tools/fluffing.ts';
 import { isInside } from '../../src/core/contour-buffers.ts';
-import type { Vec3 } from '../../src/core/growth-direction.ts';
+import type { Vec3 } from '../../src/core/vec3.ts';
 import { firstDifference, headGroom, keyNode, keySegments, snapshot, straightGroom } from './fixtures.ts';
 
 const X = 60;

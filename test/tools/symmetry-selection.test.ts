@@ -5,7 +5,7 @@ import { mirrorSelection, selectedWisps, selectionMask } from '../../src/tools/s
 import { mirrorSample, type ToolSample } from '../../src/tools/tool-sample.ts';
 import { applyOperation } from '../../src/style/operation.ts';
 import { REGION_NAMES } from '../../src/core/hair-area.ts';
-import type { Vec3 } from '../../src/core/growth-direction.ts';
+import type { Vec3 } from '../../src/core/vec3.ts';
 import { firstDifference, headGroom, snapshot, straightGroom } from './fixtures.ts';
 
 /** Wisps in mirror pairs far in front of the head: wisp 2k at +x, 2k + 1 at -x. */
