@@ -4,7 +4,7 @@
  * camera; presets for the viewport (fluid) and for final images. Every value
  * from outside goes through `resolveRenderSettings`, which names a bad field.
  */
-import type { Vec3 } from '../core/growth-direction.ts';
+import type { Vec3 } from '../core/vec3.ts';
 
 export type Rgb = [number, number, number];
 
