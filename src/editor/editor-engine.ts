@@ -1,0 +1,253 @@
+/**
+ * The editor's engine, DOM-free: the current head and the style session on it,
+ * the scalp being drafted, the selection shown and the live stroke. It answers
+ * the app's requests (src/app/editor-protocol.ts) one at a time, in order: every
+ * request either completes or leaves all of it as it was (a bad file, a head
+ * that fails to load, a failing stroke), and every change is answered with the
+ * new hair, the history and, once the change is whole, the style document.
+ */
+import { createMannequin } from '../core/mannequin.ts';
+import { measureLandmarks } from '../core/head-frame.ts';
+import { prepareHead, type PreparedHead } from '../core/hair-model.ts';
+import { DEFAULT_PARAMS, resolveParams } from '../core/params.ts';
+import { HeadFileError, parseHeadFile } from '../io/head-file.ts';
+import { exportGroom } from '../io/groom-export.ts';
+import { StyleSession, type ImportedHair, type LiveStroke } from '../style/style-session.ts';
+import { selectionStroke } from '../tools/selection-stroke.ts';
+import type { ToWorker } from '../app/editor-protocol.ts';
+import { RequestQueue } from './request-queue.ts';
+import { ScalpDraft } from './scalp-draft.ts';
+import { sendFlags, sendHair, sendHead, sendScalp, sendStrokeHair, type Send, type View } from './hair-messages.ts';
+import { prepareFor, readHair, startImported, startSession, type Started } from './session-start.ts';
+
+/** A stroke in progress: time spent applying its samples (ms), and how many. */
+interface Stroke { live: LiveStroke; tool: string; ms: number; samples: number }
+
+export class EditorEngine {
+  private readonly mannequin = createMannequin();
+  private readonly reference = measureLandmarks(this.mannequin.positions);
+  /** The head as proposed, before the session's own scalp edit (that is in its document). */
+  private prepared: PreparedHead | null = null;
+  private headFile: string | undefined;
+  /** The strand file the current style starts from, in the head frame; null for grown hair. */
+  private hairFile: ImportedHair | null = null;
+  private current: StyleSession | null = null;
+  private stroke: Stroke | null = null;
+  private view: View = { selection: undefined, isolate: null };
+  private readonly scalp = new ScalpDraft();
+  private readonly queue = new RequestQueue();
+  /** A stroke's samples are answered once the samples queued behind them are applied too. */
+  private readonly sampleHair = this.queue.defer(() => this.sendSampleHair(), (err) => this.fail('strokeSample', err));
+  /** The hair regrown from the drafted scalp, once the dabs queued behind the first are drafted too. */
+  private readonly regrowth = this.queue.defer(() => this.regrowScalp(), (err) => this.scalpFailed(err));
+
+  constructor(private readonly send: Send) {}
+
+  /** The current session (null before the first head). */
+  get session(): StyleSession | null { return this.current; }
+
+  /** Handles `msg` after the requests before it; resolves once its effect is whole (a failure is reported as an error message). */
+  request(msg: ToWorker): Promise<void> {
+    return this.queue.push(() => this.handle(msg), (err) => {
+      // A failed sample rolls its whole stroke back.
+      if (msg.type === 'strokeSample') this.endStroke(false);
+      this.fail(msg.type, err);
+    });
+  }
+
+  private fail(during: ToWorker['type'], err: unknown): void {
+    this.send({ type: 'error', during, message: (err as Error).message ?? String(err) });
+  }
+
+  private async handle(msg: ToWorker): Promise<void> {
+    // Whatever reads or replaces the session first takes the pending regrowth, so none comes between a dab and its regrowth.
+    if (msg.type !== 'scalpPaint' && msg.type !== 'scalpGrowth' && msg.type !== 'select') this.regrowth.flush();
+    const t = performance.now(), ms = () => performance.now() - t;
+    switch (msg.type) {
+      case 'init': {
+        const hair = msg.hair ? await readHair(msg.hair, this.reference) : null;
+        const next = startSession(prepareHead(this.mannequin, msg.params.collisionResolution), undefined, msg.params, msg.style, hair);
+        this.replace(next, undefined, hair, msg.style ? 'restore' : 'grow', t, true);
+        return;
+      }
+      case 'loadHead': {
+        const head = await parseHeadFile(msg.name, msg.bytes, this.reference);
+        let next;
+        try {
+          next = startSession(prepareHead(head, msg.params.collisionResolution), msg.name, msg.params, msg.style, msg.hair ? await readHair(msg.hair, this.reference) : null);
+        } catch (err) {
+          throw msg.style ? err : new HeadFileError(msg.name, (err as Error).message);
+        }
+        this.replace(next, msg.name, next.session.imported ?? null, msg.style ? 'restore' : 'grow', t, true);
+        return;
+      }
+      case 'importHair': {
+        const p = this.requirePrepared();
+        const hair = await readHair(msg.hair, this.reference);
+        this.replace(startImported(p, this.headFile, msg.params, hair), this.headFile, hair, 'import', t);
+        return;
+      }
+      case 'new':
+        this.replace(startSession(this.requirePrepared(), this.headFile, msg.params), this.headFile, null, 'new', t);
+        return;
+      case 'open': {
+        const next = startSession(this.requirePrepared(), this.headFile, DEFAULT_PARAMS, msg.style, this.hairFile);
+        // A style on grown hair leaves the imported file behind.
+        this.replace(next, this.headFile, next.session.imported ?? null, 'open', t);
+        return;
+      }
+      case 'params': {
+        const checked = resolveParams(msg.params as unknown as Record<string, unknown>);
+        this.endStroke(true);
+        const s = this.requireSession();
+        const ready = prepareFor(this.requirePrepared(), checked);
+        this.current = StyleSession.replay(ready, { ...s.document(), params: checked }, {}, s.imported);
+        this.prepared = ready;
+        this.sendHair('params', ms());
+        return;
+      }
+      case 'strokeBegin':
+        this.endStroke(true);
+        this.stroke = { live: this.requireSession().beginStroke(msg.settings), tool: msg.settings.tool, ms: 0, samples: 0 };
+        return;
+      case 'strokeSample': {
+        const stroke = this.stroke;
+        if (!stroke) return;
+        stroke.live.add(msg.sample);
+        stroke.ms += ms();
+        stroke.samples++;
+        this.sampleHair.schedule();
+        return;
+      }
+      case 'strokeEnd':
+        this.endStroke(msg.commit);
+        return;
+      case 'apply':
+        this.endStroke(true);
+        this.requireSession().apply(msg.operation);
+        this.sendHair(msg.operation.tool, ms());
+        return;
+      case 'applyToSelection': {
+        this.endStroke(true);
+        const s = this.requireSession();
+        s.apply(selectionStroke(s.groom, msg.settings));
+        this.sendHair(msg.settings.tool, ms());
+        return;
+      }
+      case 'undo':
+      case 'redo': {
+        this.endStroke(true);
+        const s = this.requireSession();
+        if (msg.type === 'undo' ? s.undo() : s.redo()) this.sendHair(msg.type, ms());
+        return;
+      }
+      case 'goto': {
+        this.endStroke(true);
+        const s = this.requireSession();
+        let moved = false;
+        while (s.operations.length > msg.done && s.undo()) moved = true;
+        while (s.operations.length < msg.done && s.redo()) moved = true;
+        if (moved) this.sendHair('history', ms());
+        return;
+      }
+      case 'scalpPaint': {
+        this.endStroke(true);
+        const s = this.requireSession();
+        if (this.scalp.paint(s, msg.mode, msg.centre, msg.radius, msg.region)) this.scalpDrafted(s);
+        return;
+      }
+      case 'scalpGrowth': {
+        this.endStroke(true);
+        const s = this.requireSession();
+        this.scalp.lean(s, msg.region, msg.dir);
+        this.scalpDrafted(s);
+        return;
+      }
+      case 'scalpReset': {
+        this.endStroke(true);
+        const s = this.requireSession();
+        this.current = StyleSession.replay(this.requirePrepared(), { ...s.document(), scalp: undefined }, {}, s.imported);
+        this.scalp.clear();
+        this.sendScalp(this.current);
+        this.sendHair('scalp', ms());
+        return;
+      }
+      case 'export': {
+        this.endStroke(true);
+        const files = exportGroom(this.requireSession().model, this.requirePrepared().head, msg.base, msg.options);
+        this.send({ type: 'exported', files, ms: ms() }, files.map((f) => f.bytes.buffer as ArrayBuffer));
+        return;
+      }
+      case 'select':
+        this.view = { selection: msg.selection, isolate: msg.isolate };
+        if (this.current) sendFlags(this.send, this.current, this.view);
+        return;
+    }
+  }
+
+  /** A new session, from a new head (`head`: sent to the app) or on this one; its scalp is what the next edit starts from. */
+  private replace(next: Started, headFile: string | undefined, hair: ImportedHair | null, cause: string, t: number, head = false): void {
+    if (head) sendHead(this.send, next.prepared);
+    this.endStroke(false);
+    // A regrowth still waiting was for the session being replaced.
+    this.regrowth.drop();
+    this.prepared = next.prepared;
+    this.current = next.session;
+    this.headFile = headFile;
+    this.hairFile = hair;
+    this.scalp.clear();
+    this.sendScalp(next.session);
+    this.sendHair(cause, performance.now() - t);
+  }
+
+  private scalpDrafted(s: StyleSession): void {
+    this.sendScalp(s);
+    this.regrowth.schedule();
+  }
+
+  private regrowScalp(): void {
+    const s = this.requireSession(), t = performance.now();
+    this.current = s.withScalp(this.scalp.edit(s));
+    this.sendHair('scalp', performance.now() - t);
+  }
+
+  /** The session keeps the scalp it had; the overlay goes back to it. */
+  private scalpFailed(err: unknown): void {
+    this.scalp.clear();
+    if (this.current) this.sendScalp(this.current);
+    this.fail('scalpPaint', err);
+  }
+
+  private sendSampleHair(): void {
+    const stroke = this.stroke;
+    if (stroke) sendStrokeHair(this.send, this.requireSession(), this.view, stroke.ms / stroke.samples, stroke.tool === 'scissors');
+  }
+
+  private endStroke(commit: boolean): void {
+    this.sampleHair.drop();
+    const stroke = this.stroke;
+    this.stroke = null;
+    if (!stroke) return;
+    if (commit) stroke.live.end(); else stroke.live.cancel();
+    this.sendHair(commit ? 'stroke' : 'cancel', stroke.ms / Math.max(1, stroke.samples));
+  }
+
+  private sendScalp(s: StyleSession): void {
+    const { area, growth } = this.scalp.current(s);
+    sendScalp(this.send, area, growth);
+  }
+
+  private sendHair(cause: string, ms: number, whole = true): void {
+    if (this.current) sendHair(this.send, this.current, this.view, cause, ms, whole);
+  }
+
+  private requirePrepared(): PreparedHead {
+    if (!this.prepared) throw new Error('no head loaded yet');
+    return this.prepared;
+  }
+
+  private requireSession(): StyleSession {
+    if (!this.current) throw new Error('no hair yet');
+    return this.current;
+  }
+}

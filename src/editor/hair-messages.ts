@@ -1,0 +1,99 @@
+/**
+ * What the engine tells the app about the head, the scalp and the hair, as
+ * messages with the buffers they hand over (copies: the engine keeps its own).
+ */
+import type { PreparedHead } from '../core/hair-model.ts';
+import type { GrowthDirections } from '../core/growth-direction.ts';
+import type { HairArea } from '../core/hair-area.ts';
+import { REGION_NAMES } from '../core/hair-area.ts';
+import { STRAND_HIDDEN, STRAND_LOCKED, STRAND_SELECTED } from '../core/strand-flags.ts';
+import { writeStyleDocument } from '../style/style-document.ts';
+import type { StyleSession } from '../style/style-session.ts';
+import { operationLabel } from '../style/operation-label.ts';
+import { selectionMask, type RegionName, type SelectionSpec } from '../tools/selection.ts';
+import type { FromWorker } from '../app/editor-protocol.ts';
+
+/** Where the engine's messages go; `transfer`: buffers the message hands over. */
+export type Send = (message: FromWorker, transfer?: ArrayBuffer[]) => void;
+
+/** The selection highlighted and the region shown alone (null: all). */
+export interface View { selection: SelectionSpec | undefined; isolate: RegionName | null }
+
+export function sendHead(send: Send, { head }: PreparedHead): void {
+  const positions = head.positions.slice(), normals = head.normals.slice(), indices = head.indices.slice();
+  send({ type: 'head', name: head.name, positions, normals, indices }, [positions.buffer, normals.buffer, indices.buffer]);
+}
+
+export function sendScalp(send: Send, area: HairArea, growth: GrowthDirections): void {
+  const triangles = area.triangles.slice(), regions = area.regions.slice();
+  send({ type: 'scalp', triangles, regions, growth: structuredClone(growth) }, [triangles.buffer, regions.buffer]);
+}
+
+/** Per strand, the flags of core/strand-flags.ts for `view`. */
+export function strandFlags(s: StyleSession, view: View): Uint8Array<ArrayBuffer> {
+  const { model } = s, wo = model.wispOffsets;
+  const flags = new Uint8Array(model.strands.strandCount);
+  let mask: Uint8Array | null;
+  try {
+    mask = view.selection ? selectionMask(s.groom, view.selection) : null;
+  } catch {
+    // A selection naming a set that an undo removed selects nothing.
+    mask = new Uint8Array(wo.length - 1);
+  }
+  const shown = view.isolate === null ? -1 : REGION_NAMES.indexOf(view.isolate);
+  for (let w = 0; w + 1 < wo.length; w++) {
+    const hidden = shown >= 0 && model.region[wo[w]] !== shown;
+    const f = (mask && mask[w] ? STRAND_SELECTED : 0) | (s.groom.locked[w] ? STRAND_LOCKED : 0) | (hidden ? STRAND_HIDDEN : 0);
+    if (f) flags.fill(f, wo[w], wo[w + 1]);
+  }
+  return flags;
+}
+
+export function sendFlags(send: Send, s: StyleSession, view: View): void {
+  const flags = strandFlags(s, view);
+  send({ type: 'flags', flags }, [flags.buffer]);
+}
+
+/** The whole hair; `ms`: what the change took; `whole`: the change is done (the document goes with it, for autosave). */
+export function sendHair(send: Send, s: StyleSession, view: View, cause: string, ms: number, whole = true): void {
+  const model = s.model;
+  const points = model.strands.positions().slice(), offsets = model.strands.offsets().slice();
+  const keyPoints = model.keys.positions().slice(), keyOffsets = model.keys.offsets().slice(), wispOffsets = model.wispOffsets.slice();
+  const flags = strandFlags(s, view);
+  const done = s.operations.map(operationLabel);
+  send({
+    type: 'hair', points, offsets, keyPoints, keyOffsets, wispOffsets, flags, params: { ...s.params }, imported: !!s.imported,
+    history: { done, undone: s.history.redoOperations().map(operationLabel), fixed: done.length - s.history.undoCount },
+    ...(whole ? { document: writeStyleDocument(s.document()) } : {}),
+    cause, ms,
+  }, [points.buffer, offsets.buffer, keyPoints.buffer, keyOffsets.buffer, wispOffsets.buffer, flags.buffer]);
+}
+
+/**
+ * The hair during a stroke: only the strands of the wisps the stroke has touched
+ * (a copy of 2 million points and their upload per sample would be most of its
+ * cost); the whole hair where the stroke changes the strand layout (`layoutChanges`: the scissors).
+ */
+export function sendStrokeHair(send: Send, s: StyleSession, view: View, ms: number, layoutChanges: boolean): void {
+  const record = s.groom.record;
+  if (!record || layoutChanges) { sendHair(send, s, view, 'stroke sample', ms, false); return; }
+  const model = s.model, so = model.strands.offsets(), wo = model.wispOffsets, sp = model.strands.positions();
+  const wisps = [...record.wisps].sort((a, b) => a - b);
+  const ranges: number[] = [];
+  let total = 0;
+  for (const w of wisps) {
+    const first = wo[w], count = wo[w + 1] - wo[w];
+    const last = ranges.length - 2;
+    if (last >= 0 && ranges[last] + ranges[last + 1] === first) ranges[last + 1] += count; else ranges.push(first, count);
+    total += so[wo[w + 1]] - so[first];
+  }
+  const points = new Float32Array(total * 3);
+  let at = 0;
+  for (let k = 0; k < ranges.length; k += 2) {
+    const a = so[ranges[k]] * 3, b = so[ranges[k] + ranges[k + 1]] * 3;
+    points.set(sp.subarray(a, b), at);
+    at += b - a;
+  }
+  const strands = Uint32Array.from(ranges), keyPoints = model.keys.positions().slice();
+  send({ type: 'hairPatch', strands, points, keyPoints, ms }, [strands.buffer, points.buffer, keyPoints.buffer]);
+}

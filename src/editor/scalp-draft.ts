@@ -1,0 +1,52 @@
+/**
+ * The scalp being edited (the hair area per head triangle, the growth
+ * directions) ahead of the hair regrown from it: dabs land here at once, and
+ * the session takes the draft when the hair regrows (see ScalpEdit).
+ */
+import { REGION_NAMES } from '../core/hair-area.ts';
+import type { HairArea } from '../core/hair-area.ts';
+import { validateGrowthDirections, type GrowthDirections } from '../core/growth-direction.ts';
+import type { Vec3 } from '../core/vec3.ts';
+import type { ScalpEdit } from '../style/style-document.ts';
+import type { StyleSession } from '../style/style-session.ts';
+import { hairAreaOf, paintScalp, regionPerTriangle } from '../tools/scalp-paint.ts';
+
+export class ScalpDraft {
+  /** Per head triangle (see paintScalp); null until the first dab since the draft was cleared. */
+  private area: Int8Array | null = null;
+  private growth: GrowthDirections | null = null;
+
+  /** Back to the session's own scalp. */
+  clear(): void {
+    this.area = null;
+    this.growth = null;
+  }
+
+  /** A dab of the scalp brush (head frame, cm); whether it changed anything. */
+  paint(s: StyleSession, mode: 'add' | 'remove' | 'region', centre: Vec3, radius: number, region?: number): boolean {
+    this.area ??= regionPerTriangle(s.prepared.head, s.prepared.hairArea);
+    return paintScalp(s.prepared.head, this.area, mode, centre, radius, region) > 0;
+  }
+
+  /** Region `region` leans toward `dir` (head frame); a bad one throws and leaves the draft as it was. */
+  lean(s: StyleSession, region: number, dir: Vec3): void {
+    if (!(region >= 0 && region < REGION_NAMES.length)) throw new Error(`no region ${region}`);
+    const next = structuredClone(this.growth ?? s.prepared.directions);
+    next.regions[region] = { dir, weight: 0.9 };
+    validateGrowthDirections(next);
+    if (!(Math.hypot(...dir) > 0)) throw new Error('a growth direction must not be zero');
+    this.growth = next;
+  }
+
+  /** The hair area and growth as drafted on `s`'s scalp. */
+  current(s: StyleSession): { area: HairArea; growth: GrowthDirections } {
+    return { area: this.area ? hairAreaOf(this.area) : s.prepared.hairArea, growth: this.growth ?? s.prepared.directions };
+  }
+
+  /** The draft as the session's scalp edit; throws where no hair would grow. */
+  edit(s: StyleSession): ScalpEdit {
+    const area = hairAreaOf(this.area ?? regionPerTriangle(s.prepared.head, s.prepared.hairArea));
+    if (!area.triangles.length) throw new Error('the hair area is empty: paint some scalp in');
+    return { area: { triangles: Array.from(area.triangles), regions: Array.from(area.regions) }, growth: this.growth ?? s.prepared.directions };
+  }
+}

@@ -1,0 +1,158 @@
+import { describe, expect, it } from 'vitest';
+import { EditorEngine } from '../../src/editor/editor-engine.ts';
+import type { FromWorker, HairMessage, HairPatchMessage, ScalpMessage, ToWorker } from '../../src/app/editor-protocol.ts';
+import { resolveParams } from '../../src/core/params.ts';
+import type { Vec3 } from '../../src/core/vec3.ts';
+import type { Operation } from '../../src/style/operation.ts';
+import { defaultToolParams } from '../../src/tools/tool-params.ts';
+import type { StrokeSettings } from '../../src/tools/stroke.ts';
+import { firstDifference, RESOLUTION } from '../tools/fixtures.ts';
+
+const PARAMS = resolveParams({ density: 12, wispSize: 8, length: 24, segments: 16, collisionResolution: RESOLUTION });
+const line = (from: Vec3, to: Vec3, n: number, direction: Vec3 = [0, 0, 1]) =>
+  Array.from({ length: n + 1 }, (_, k) => ({ position: from.map((v, i) => v + (to[i] - v) * k / n) as Vec3, direction }));
+const COMB: StrokeSettings = { tool: 'comb', params: defaultToolParams('comb'), symmetry: false };
+const combOp = (from: Vec3, to: Vec3): Operation => ({ ...COMB, path: line(from, to, 6) } as Operation);
+/** A dab that leaves the crown bare. */
+const BARE: ToWorker = { type: 'scalpPaint', mode: 'remove', centre: [0, 12, 2], radius: 4 };
+
+/** An engine on the mannequin, and every message it sent. */
+async function started() {
+  const out: FromWorker[] = [];
+  const engine = new EditorEngine((m) => out.push(m));
+  await engine.request({ type: 'init', params: PARAMS });
+  return { engine, out };
+}
+const of = <T extends FromWorker['type']>(out: FromWorker[], type: T) => out.filter((m): m is Extract<FromWorker, { type: T }> => m.type === type);
+const lastHair = (out: FromWorker[]) => of(out, 'hair').at(-1)!;
+const samePoints = (a: HairMessage, b: HairMessage) => firstDifference(a.points, b.points) === -1 && firstDifference(a.offsets, b.offsets) === -1;
+
+describe('editor engine', () => {
+  it('answers requests in order, each once its hair is sent, a failed one with its error', async () => {
+    const out: FromWorker[] = [];
+    const engine = new EditorEngine((m) => out.push(m));
+    const requests: ToWorker[] = [
+      { type: 'new', params: PARAMS },
+      { type: 'init', params: PARAMS },
+      { type: 'apply', operation: combOp([5, 12, 4], [8, -2, -4]) },
+      { type: 'apply', operation: combOp([-5, 12, 4], [-8, -2, -4]) },
+      { type: 'undo' },
+      { type: 'redo' },
+      { type: 'goto', done: 0 },
+    ];
+    const answered: [number, string[]][] = [];
+    await Promise.all(requests.map((r, i) => engine.request(r).then(() => answered.push([i, out.map((m) => m.type === 'hair' ? m.cause : m.type)]))));
+    expect(answered.map(([i]) => i)).toEqual([0, 1, 2, 3, 4, 5, 6]);
+    // The first failed (no head yet), the rest each sent its hair; each is answered only once its own messages are out.
+    const sent = ['error', 'head', 'scalp', 'grow', 'comb', 'comb', 'undo', 'redo', 'history'];
+    expect(answered.at(-1)![1]).toEqual(sent);
+    const through = [1, 4, 5, 6, 7, 8, 9];
+    answered.forEach(([i, at]) => expect(at.length, `request ${i}`).toBeGreaterThanOrEqual(through[i]));
+    expect(of(out, 'error')[0]).toMatchObject({ during: 'new', message: 'no head loaded yet' });
+    expect(lastHair(out).history).toEqual({ done: [], undone: ['Comb', 'Comb'], fixed: 0 });
+  });
+
+  it('coalesces the samples that come while one is applied, to the hair of applying them all', async () => {
+    const samples = line([5, 12, 4], [9, -4, -6], 24);
+    // One at a time: every sample answered with its own patch.
+    const one = await started();
+    await one.engine.request({ type: 'strokeBegin', settings: COMB });
+    for (const sample of samples) await one.engine.request({ type: 'strokeSample', sample });
+    await one.engine.request({ type: 'strokeEnd', commit: true });
+    expect(of(one.out, 'hairPatch')).toHaveLength(samples.length);
+    // All at once: the samples queued behind the first join its answer.
+    const all = await started();
+    const answers = [all.engine.request({ type: 'strokeBegin', settings: COMB }), ...samples.map((sample) => all.engine.request({ type: 'strokeSample', sample }))];
+    await Promise.all(answers);
+    const patches = of(all.out, 'hairPatch');
+    expect(patches.length).toBeGreaterThan(0);
+    expect(patches.length).toBeLessThan(samples.length / 4);
+    // The last patch already holds the hair of every sample.
+    const last: HairPatchMessage = patches.at(-1)!, oneLast = of(one.out, 'hairPatch').at(-1)!;
+    expect(firstDifference(last.points, oneLast.points)).toBe(-1);
+    expect(firstDifference(last.strands, oneLast.strands)).toBe(-1);
+    await all.engine.request({ type: 'strokeEnd', commit: true });
+    const a = lastHair(all.out), b = lastHair(one.out);
+    expect(a.cause).toBe('stroke');
+    expect(samePoints(a, b)).toBe(true);
+    expect(a.document).toBe(b.document);
+  });
+
+  it('leaves the session, the selection and the scalp as they were when a request fails, and says why', async () => {
+    const { engine, out } = await started();
+    await engine.request({ type: 'apply', operation: combOp([5, 12, 4], [8, -2, -4]) });
+    await engine.request({ type: 'select', selection: { regions: ['fringe left'] }, isolate: 'fringe left' });
+    await engine.request({ type: 'scalpGrowth', region: 0, dir: [1, 0.2, 0] });
+    const session = engine.session!, document = lastHair(out).document!, flags = of(out, 'flags').at(-1)!.flags;
+    const scalp = of(out, 'scalp').at(-1)!;
+    expect(lastHair(out).cause).toBe('scalp');
+    const failing: [ToWorker, RegExp][] = [
+      [{ type: 'open', style: { name: 'broken.coif.json', text: '{"format": "coif-style", "version": 3' } }, /broken\.coif\.json/],
+      [{ type: 'open', style: { name: 'other.coif.json', text: document.replace(/"vertices": */, '$&1') } }, /made on head "mannequin" \(118500 vertices/],
+      [{ type: 'loadHead', name: 'bad.obj', bytes: new TextEncoder().encode('v 0 0 nope\nf 1 2 3\n').buffer, params: PARAMS }, /bad\.obj/],
+      [{ type: 'params', params: { ...PARAMS, density: -3 } }, /density/],
+      [{ type: 'scalpGrowth', region: 0, dir: [0, 0, 0] }, /zero/],
+      [{ type: 'scalpGrowth', region: 17, dir: [1, 0, 0] }, /region 17/],
+      [{ type: 'apply', operation: { ...combOp([0, 0, 0], [1, 1, 1]), params: { radius: -1 } } as Operation }, /radius/],
+    ];
+    for (const [request, reason] of failing) {
+      const sent = out.length;
+      await engine.request(request);
+      expect(out.slice(sent).map((m) => m.type), request.type).toEqual(['error']);
+      expect(out.at(-1)).toMatchObject({ type: 'error', during: request.type, message: expect.stringMatching(reason) });
+      expect(engine.session).toBe(session);
+    }
+    // The same hair, groom and scalp; the selection as chosen; the draft as it was (the next edit starts from it).
+    expect(session.document()).toEqual(JSON.parse(JSON.stringify(session.document())));
+    await engine.request({ type: 'undo' });
+    await engine.request({ type: 'redo' });
+    expect(lastHair(out).document).toBe(document);
+    expect(firstDifference(lastHair(out).flags, flags)).toBe(-1);
+    await engine.request({ type: 'scalpGrowth', region: 1, dir: [0, 0.3, 1] });
+    const after: ScalpMessage = of(out, 'scalp').at(-1)!;
+    expect(after.growth.regions[0]).toEqual(scalp.growth.regions[0]);
+    expect(firstDifference(after.triangles, scalp.triangles)).toBe(-1);
+  });
+
+  it('settles a scalp dab only once the hair has regrown from it, the dabs queued with it joining that regrowth', async () => {
+    const { engine, out } = await started();
+    const sent = out.length;
+    const causesAt: string[][] = [];
+    const dabs = [BARE, { ...BARE, centre: [1, 12, 0] as Vec3 }, { ...BARE, centre: [-1, 12, 0] as Vec3 }];
+    await Promise.all(dabs.map((d) => engine.request(d).then(() => causesAt.push(out.slice(sent).map((m) => m.type === 'hair' ? m.cause : m.type)))));
+    // Each dab's scalp at once, one regrowth for the three, and every answer after it.
+    const expected = ['scalp', 'scalp', 'scalp', 'scalp'];
+    for (const causes of causesAt) expect(causes).toEqual(expected);
+    expect(lastHair(out).document).toContain('"scalp"');
+    // A dab that changes nothing regrows nothing, and is answered at once.
+    const quiet = out.length;
+    await engine.request({ ...BARE, centre: [0, 60, 0], radius: 1 });
+    expect(out.length).toBe(quiet);
+  });
+
+  it('undoes and redoes across a scalp edit, keeping the edited scalp', async () => {
+    const { engine, out } = await started();
+    await engine.request({ type: 'apply', operation: combOp([5, 12, 4], [8, -2, -4]) });
+    await engine.request(BARE);
+    const regrown = lastHair(out);
+    expect(regrown.history.done).toEqual(['Comb']);
+    await engine.request({ type: 'apply', operation: combOp([-5, 12, 4], [-8, -2, -4]) });
+    const combed = lastHair(out);
+    await engine.request({ type: 'undo' });
+    expect(samePoints(lastHair(out), regrown)).toBe(true);
+    expect(lastHair(out).document).toBe(regrown.document);
+    await engine.request({ type: 'undo' });
+    const bare = lastHair(out);
+    expect(bare.history).toEqual({ done: [], undone: ['Comb', 'Comb'], fixed: 0 });
+    // The edited scalp stays: the hair is what that scalp grows with no operation.
+    const grown: FromWorker[] = [];
+    const replayed = new EditorEngine((m) => grown.push(m));
+    await replayed.request({ type: 'init', params: PARAMS, style: { name: 'bare.coif.json', text: bare.document! } });
+    expect(lastHair(grown).cause).toBe('restore');
+    expect(samePoints(lastHair(grown), bare)).toBe(true);
+    expect(bare.points.length).toBeLessThan(of(out, 'hair')[0].points.length);
+    await engine.request({ type: 'goto', done: 2 });
+    expect(samePoints(lastHair(out), combed)).toBe(true);
+    expect(lastHair(out).document).toBe(combed.document);
+  });
+});
