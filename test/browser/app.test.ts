@@ -5,6 +5,7 @@ import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { startApp, waitForHair, type AppHarness } from './app-harness.ts';
 import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
+import { DEFAULT_PARAMS } from '../../src/core/params.ts';
 
 const OUT = 'test-output';
 type CoifState = { strands: number; nodes: number; head: string; error: string; busy: boolean; params: { density: number } };
@@ -95,7 +96,7 @@ describe('the viewer', () => {
     const after = await state(page);
     expect(after.strands).toBeLessThan(before.strands * 0.2);
     expect(after.params.density).toBe(10);
-    await page.evaluate(() => (window as unknown as { coif: { setParams(p: object): void } }).coif.setParams({ density: 136 }));
+    await page.evaluate((p) => (window as unknown as { coif: { setParams(p: object): void } }).coif.setParams(p), { density: DEFAULT_PARAMS.density });
     await page.waitForFunction((n) => (window as unknown as { coif: { state(): CoifState } }).coif.state().strands === n, before.strands, { timeout: 60_000 });
     await waitForHair(page);
   });

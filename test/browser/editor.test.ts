@@ -6,6 +6,7 @@
  */
 import { mkdirSync, readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
 import { drag, quiet, screenOf, settle, state, stats, type Coif, type Stats } from './page-steps.ts';
@@ -285,7 +286,13 @@ describe('a styling session', () => {
     await page.waitForTimeout(500);
     await settle(page);
     const rendered = await page.locator('#viewport canvas').screenshot({ path: `${OUT}/editor-9-rendered.png` });
-    expect(rendered.equals(quick)).toBe(false);
+    // The renderer's shading, not a stray pixel: much of the hair looks different.
+    const a = PNG.sync.read(quick), b = PNG.sync.read(rendered);
+    let changed = 0;
+    for (let i = 0; i < a.data.length; i += 4) {
+      if (Math.max(Math.abs(a.data[i] - b.data[i]), Math.abs(a.data[i + 1] - b.data[i + 1]), Math.abs(a.data[i + 2] - b.data[i + 2])) > 24) changed++;
+    }
+    expect(changed / (a.width * a.height)).toBeGreaterThan(0.05);
     await page.keyboard.press('z');
     expect((await state(page)).shading).toBe('quick');
     expect((page as Page & { errors: string[] }).errors).toEqual([]);

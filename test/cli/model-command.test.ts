@@ -6,6 +6,7 @@ import { coif, fails, failureLine } from './run-coif.ts';
 import { writeObjHair } from './fixture-hair.ts';
 import { writeScalpedStyle } from './fixture-style.ts';
 import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
+import { DEFAULT_PARAMS } from '../../src/core/params.ts';
 
 describe('coif model', () => {
   it('grows hair on the mannequin and prints its statistics as JSON', async () => {
@@ -13,7 +14,7 @@ describe('coif model', () => {
     const stats = JSON.parse(stdout);
     expect(stats.head).toBe('mannequin');
     expect(Math.abs(stats.strands - 5000)).toBeLessThanOrEqual(1);
-    expect(stats.nodes).toBe(stats.strands * 25);
+    expect(stats.nodes).toBe(stats.strands * (DEFAULT_PARAMS.segments + 1));
     expect(stats.keyHairs).toBeGreaterThan(100);
     expect(stats.nodesInside / stats.nodesChecked).toBeLessThan(0.001);
     for (const stage of ['head', 'contourBuffers', 'growthMap', 'keyHairs', 'strands', 'model']) expect(stats.ms[stage]).toBeGreaterThan(0);

@@ -138,9 +138,9 @@ describe('modeling stage on the mannequin', () => {
   });
 
   it('keeps key hair segment lengths exact', () => {
-    const p = model.keys.positions(), d = params.length / params.segments;
+    const p = model.keys.positions(), d = params.length / params.segments, n = params.segments + 1;
     for (let s = 0; s < model.keys.strandCount; s++) {
-      for (let i = s * 25 + 1; i < (s + 1) * 25; i++) {
+      for (let i = s * n + 1; i < (s + 1) * n; i++) {
         const len = Math.hypot(p[i * 3] - p[i * 3 - 3], p[i * 3 + 1] - p[i * 3 - 2], p[i * 3 + 2] - p[i * 3 - 1]);
         expect(Math.abs(len - d) / d).toBeLessThan(1e-5);
       }
@@ -148,9 +148,9 @@ describe('modeling stage on the mannequin', () => {
   });
 
   it('hangs hair down: tips are lower than roots on average', () => {
-    const p = model.strands.positions();
+    const p = model.strands.positions(), o = model.strands.offsets();
     let drop = 0;
-    for (let s = 0; s < model.strands.strandCount; s++) drop += p[s * 25 * 3 + 1] - p[(s * 25 + 24) * 3 + 1];
+    for (let s = 0; s < model.strands.strandCount; s++) drop += p[o[s] * 3 + 1] - p[(o[s + 1] - 1) * 3 + 1];
     expect(drop / model.strands.strandCount).toBeGreaterThan(8);
   });
 

@@ -19,6 +19,15 @@ describe('parameters', () => {
     const p = resolveParams({ seed: '42' });
     expect(p.seed).toBe(42);
     expect(p.length).toBe(DEFAULT_PARAMS.length);
-    for (const [k, r] of Object.entries(PARAM_RANGES)) expect(r.min).toBeLessThan(r.max + (k ? 0 : 1));
+  });
+
+  it('takes the ends of each range and refuses just past them', () => {
+    for (const [name, r] of Object.entries(PARAM_RANGES)) {
+      const step = r.integer ? 1 : 1e-6 * Math.max(1, Math.abs(r.max - r.min));
+      expect(resolveParams({ [name]: r.min })[name as keyof typeof DEFAULT_PARAMS]).toBe(r.min);
+      expect(resolveParams({ [name]: r.max })[name as keyof typeof DEFAULT_PARAMS]).toBe(r.max);
+      expect(() => resolveParams({ [name]: r.min - step }), name).toThrow(ParamError);
+      expect(() => resolveParams({ [name]: r.max + step }), name).toThrow(ParamError);
+    }
   });
 });

@@ -40,7 +40,6 @@ describe('reading style documents', () => {
     expect(again).toEqual(doc);
     // Read as version 1, written as the current version.
     expect(JSON.parse(writeStyleDocument(doc)).version).toBe(STYLE_VERSION);
-    expect(STYLE_VERSION).toBe(3);
   });
 
   it('reads the imported hair a version 3 document starts from, and refuses a bad one naming the field', () => {

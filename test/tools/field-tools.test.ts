@@ -75,15 +75,13 @@ describe('comb', () => {
 
   it('combs the same whether the stroke is sampled every centimetre or seldom', () => {
     const from: Vec3 = [X - 3, -6, -5], to: Vec3 = [X + 3, -8, 4];
-    const length = Math.hypot(6, 2, 9);
     const comb = (samples: number) => {
       const g = straightGroom(row(7), { perWisp: 2 });
       const stroke = new Stroke(g, { tool: 'comb', params: { ...defaultToolParams('comb'), radius: 2 }, symmetry: false });
       for (let k = 0; k <= samples; k++) stroke.add(sample(from.map((v, i) => v + (to[i] - v) * k / samples) as Vec3));
       return g.model.strands.positions();
     };
-    // 11 samples 1 cm apart; then only the two ends, which the comb splits into the same 1 cm pieces.
-    expect(length).toBe(11);
+    // 11 samples 1 cm apart (the path is 11 cm long); then only the two ends, which the comb splits into the same 1 cm pieces.
     const dense = comb(11), sparse = comb(1);
     expect(firstDifference(dense, sparse)).toBe(-1);
     expect(firstDifference(dense, straightGroom(row(7), { perWisp: 2 }).model.strands.positions())).toBeGreaterThanOrEqual(0);
