@@ -38,16 +38,16 @@ export class RequestQueue {
 export class DeferredWork {
   private timer: ReturnType<typeof setTimeout> | null = null;
   private settle: (() => void) | null = null;
-  settled: Promise<void> = Promise.resolve();
+  private done: Promise<void> = Promise.resolve();
 
   constructor(private readonly run: () => void, private readonly failed: (err: unknown) => void, private readonly enqueue: (f: () => void) => void) {}
 
-  get pending(): boolean { return this.timer !== null; }
+  get settled(): Promise<void> { return this.done; }
 
   /** Asks for the work to run soon; nothing more while it is already pending. */
   schedule(): void {
     if (this.timer) return;
-    this.settled = new Promise<void>((resolve) => { this.settle = resolve; });
+    this.done = new Promise<void>((resolve) => { this.settle = resolve; });
     this.timer = setTimeout(() => this.enqueue(() => this.flush()), 0);
   }
 
