@@ -30,7 +30,7 @@ import { attachShortcuts } from './shortcuts.ts';
 import { el } from './ui-kit.ts';
 import type { FromWorker, HairFileText, HairMessage, HistoryState, ScalpMessage, ToWorker } from './editor-protocol.ts';
 import { REGION_NAMES } from '../core/hair-area.ts';
-import { STRAND_LOCKED, STRAND_SELECTED } from '../core/strand-flags.ts';
+import { hairHooks } from './coif-hooks.ts';
 
 const $ = (id: string) => document.getElementById(id)!;
 const viewport = new Viewport($('viewport'));
@@ -460,60 +460,19 @@ attachShortcuts({
 
 const started = keeper.start();
 
-/** Hooks for tests and scripting: the same engine the UI drives. */
-(window as unknown as { coif: unknown }).coif = {
+window.coif = {
   state: () => ({
     frames: viewport.frames, hairFrames: viewport.hairFrames, busy: busy() || !hair, strands: hair ? hair.offsets.length - 1 : 0,
     nodes: hair ? hair.points.length / 3 : 0, head: headName, error: lastError, params: { ...params }, history, tool: tools.tool,
     symmetry: tools.symmetry, shading: viewport.shading, radius: reach(), fullFrameMs: viewport.fullMs,
     unsaved: isUnsaved(), autosave: keeper.state(),
   }),
-  /** Per strand: tip position (x, y, z) and polyline length, flattened; and strands selected and locked. */
-  strandStats(): { tips: number[]; lengths: number[]; selected: number; locked: number } {
-    if (!hair) return { tips: [], lengths: [], selected: 0, locked: 0 };
-    const { points: p, offsets: o } = hair, tips: number[] = [], lengths: number[] = [];
-    for (let i = 0; i + 1 < o.length; i++) {
-      let len = 0;
-      for (let k = o[i] + 1; k < o[i + 1]; k++) len += Math.hypot(p[k * 3] - p[k * 3 - 3], p[k * 3 + 1] - p[k * 3 - 2], p[k * 3 + 2] - p[k * 3 - 1]);
-      const t = (o[i + 1] - 1) * 3;
-      tips.push(p[t], p[t + 1], p[t + 2]);
-      lengths.push(len);
-    }
-    let selected = 0, locked = 0;
-    for (const f of viewport.strandFlags ?? []) { if (f & STRAND_SELECTED) selected++; if (f & STRAND_LOCKED) locked++; }
-    return { tips, lengths, selected, locked };
-  },
-  /** Per strand, the flags shown (src/core/strand-flags.ts). */
-  viewportFlags: () => Array.from(viewport.strandFlags ?? []),
-  /** Points of strand i, as [x, y, z] triples. */
-  strand(i: number): number[][] {
-    if (!hair) return [];
-    const out: number[][] = [];
-    for (let k = hair.offsets[i]; k < hair.offsets[i + 1]; k++) out.push([hair.points[k * 3], hair.points[k * 3 + 1], hair.points[k * 3 + 2]]);
-    return out;
-  },
-  /** The hair node nearest a head-frame point (the outermost hair there, for aiming a test's pointer). */
-  nearestNode(x: number, y: number, z: number): number[] {
-    if (!hair) return [];
-    const p = hair.points;
-    let best = Infinity, at = 0;
-    for (let i = 0; i < p.length; i += 3) {
-      const d = (p[i] - x) ** 2 + (p[i + 1] - y) ** 2 + (p[i + 2] - z) ** 2;
-      if (d < best) { best = d; at = i; }
-    }
-    return [p[at], p[at + 1], p[at + 2]];
-  },
-  /** Where a head-frame point appears on the page (client pixels). */
-  project(x: number, y: number, z: number): [number, number] {
-    const p = viewport.headToWorld(new Vector3(x, y, z)).project(viewport.camera), r = viewport.renderer.domElement.getBoundingClientRect();
-    return [r.left + ((p.x + 1) / 2) * r.width, r.top + ((1 - p.y) / 2) * r.height];
-  },
+  ...hairHooks(() => hair, viewport),
   setHairVisible,
   loadHead,
   loadStyle: openStyle,
-  setCamera(x: number, y: number, z: number) { viewport.camera.position.set(x, y, z); viewport.controls.update(); viewport.invalidate(); },
-  setParams(p: Partial<ModelParams>) { Object.assign(params, p); post({ type: 'params', params: { ...params } }); },
-  /** The style document as saved (JSON text). */
+  setCamera(x, y, z) { viewport.camera.position.set(x, y, z); viewport.controls.update(); viewport.invalidate(); },
+  setParams(p) { Object.assign(params, p); post({ type: 'params', params: { ...params } }); },
   document: () => hair?.document ?? null,
   ...input.hooks,
 };

@@ -58,7 +58,7 @@ export async function startApp(): Promise<AppHarness> {
 /** Waits until hair is grown and at least one frame with it have been drawn. */
 export async function waitForHair(page: Page, timeout = 120_000): Promise<void> {
   await page.waitForFunction(() => {
-    const s = (window as unknown as { coif?: { state(): { busy: boolean; hairFrames: number } } }).coif?.state();
+    const s = window.coif?.state();
     return !!s && !s.busy && s.hairFrames >= 1;
   }, undefined, { timeout, polling: 200 });
 }

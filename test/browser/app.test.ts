@@ -4,12 +4,11 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { startApp, waitForHair, type AppHarness } from './app-harness.ts';
+import { state } from './page-steps.ts';
 import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
 import { DEFAULT_PARAMS } from '../../src/core/params.ts';
 
 const OUT = 'test-output';
-type CoifState = { strands: number; nodes: number; head: string; error: string; busy: boolean; params: { density: number } };
-const state = (page: Page) => page.evaluate(() => (window as unknown as { coif: { state(): CoifState } }).coif.state());
 
 /** Pixels that differ by more than `threshold` in any channel, inside the canvas. */
 function countDifferent(a: Buffer, b: Buffer, threshold = 24): number {
@@ -71,10 +70,10 @@ describe('the viewer', () => {
 
   it('draws hair pixels that the bald head does not have', async () => {
     const withHair = await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer.png` });
-    await page.evaluate(() => (window as unknown as { coif: { setHairVisible(v: boolean): void } }).coif.setHairVisible(false));
+    await page.evaluate(() => window.coif.setHairVisible(false));
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     const bald = await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer-bald.png` });
-    await page.evaluate(() => (window as unknown as { coif: { setHairVisible(v: boolean): void } }).coif.setHairVisible(true));
+    await page.evaluate(() => window.coif.setHairVisible(true));
     const png = PNG.sync.read(withHair);
     expect(countDifferent(withHair, bald)).toBeGreaterThan(png.width * png.height * 0.05);
     // The crown, found as the topmost skin of the bald head, is covered with hair only when hair is shown.
@@ -90,19 +89,19 @@ describe('the viewer', () => {
     const box = (await page.locator('#param-density').boundingBox())!;
     await page.mouse.click(box.x + 2, box.y + box.height / 2);
     await page.waitForFunction((n) => {
-      const s = (window as unknown as { coif: { state(): CoifState } }).coif.state();
+      const s = window.coif.state();
       return !s.busy && s.strands !== n;
     }, before.strands, { timeout: 60_000 });
     const after = await state(page);
     expect(after.strands).toBeLessThan(before.strands * 0.2);
     expect(after.params.density).toBe(10);
-    await page.evaluate((p) => (window as unknown as { coif: { setParams(p: object): void } }).coif.setParams(p), { density: DEFAULT_PARAMS.density });
-    await page.waitForFunction((n) => (window as unknown as { coif: { state(): CoifState } }).coif.state().strands === n, before.strands, { timeout: 60_000 });
+    await page.evaluate((p) => window.coif.setParams(p), { density: DEFAULT_PARAMS.density });
+    await page.waitForFunction((n) => window.coif.state().strands === n, before.strands, { timeout: 60_000 });
     await waitForHair(page);
   });
 
   it('shows the hair of a style document, and refuses a broken one naming the field', async () => {
-    const loadStyle = (name: string, text: string) => page.evaluate(([n, t]) => (window as unknown as { coif: { loadStyle(n: string, t: string): void } }).coif.loadStyle(n, t), [name, text]);
+    const loadStyle = (name: string, text: string) => page.evaluate(([n, t]) => window.coif.loadStyle(n, t), [name, text]);
     const plain = await page.locator('#viewport canvas').screenshot();
     const text = readFileSync('examples/braid.coif.json', 'utf8');
     const doc = JSON.parse(text);
@@ -120,7 +119,7 @@ describe('the viewer', () => {
     await page.waitForFunction(() => document.getElementById('message')!.textContent !== '', undefined, { timeout: 30_000 });
     expect(await page.textContent('#message')).toBe('operations[1].params.strength: must be between 0 and 1 (got 7) (in bad.coif.json)');
     expect((await state(page)).nodes).toBe(s.nodes);
-    await page.evaluate(() => (window as unknown as { coif: { setParams(p: object): void } }).coif.setParams({}));
+    await page.evaluate(() => window.coif.setParams({}));
     await waitForHair(page);
   });
 
@@ -161,7 +160,7 @@ describe('the viewer', () => {
 
   it.skipIf(!hasShared)('loads the lee-perry-smith head and grows hair on it', async () => {
     await page.setInputFiles('#head-file', { name: 'LeePerrySmith.glb', mimeType: 'model/gltf-binary', buffer: readFileSync(LEE_PERRY_SMITH) });
-    await page.waitForFunction(() => (window as unknown as { coif: { state(): CoifState } }).coif.state().head === 'LeePerrySmith.glb', undefined, { timeout: 60_000 });
+    await page.waitForFunction(() => window.coif.state().head === 'LeePerrySmith.glb', undefined, { timeout: 60_000 });
     await waitForHair(page);
     const s = await state(page);
     expect(s.strands).toBeGreaterThan(40_000);
@@ -169,7 +168,7 @@ describe('the viewer', () => {
     await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer-lee-perry-smith.png` });
     // The head file is kept with the work: a reload restores the hair on it.
     await page.reload();
-    await page.waitForFunction(() => (window as unknown as { coif: { state(): CoifState } }).coif.state().head === 'LeePerrySmith.glb', undefined, { timeout: 60_000 });
+    await page.waitForFunction(() => window.coif.state().head === 'LeePerrySmith.glb', undefined, { timeout: 60_000 });
     await waitForHair(page);
     expect((await state(page)).strands).toBe(s.strands);
   });

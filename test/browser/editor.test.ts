@@ -9,7 +9,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { drag, quiet, screenOf, settle, state, stats, type Coif, type Stats } from './page-steps.ts';
+import { drag, quiet, screenOf, settle, state, stats, type Stats } from './page-steps.ts';
 
 const OUT = 'test-output';
 const shot = (page: Page, name: string) => page.screenshot({ path: `${OUT}/editor-${name}.png` });
@@ -125,7 +125,7 @@ describe('a styling session', () => {
     await drag(page, [6, 12, 10], [12, 2, 14], 6);
     const combed = await stats(page);
     // Locked strands kept their tips, bit for bit; others under the comb moved.
-    const flags = await page.evaluate(() => (window as unknown as { coif: { viewportFlags(): number[] } }).coif.viewportFlags());
+    const flags = await page.evaluate(() => window.coif.viewportFlags());
     let lockedMoved = 0, lockedCount = 0;
     for (let s = 0; s < flags.length; s++) {
       if (!(flags[s] & 2)) continue;
@@ -146,7 +146,7 @@ describe('a styling session', () => {
     await page.keyboard.press('8');
     await page.click('#braid-apply');
     await settle(page);
-    await page.evaluate(() => (window as unknown as { coif: { setCamera(x: number, y: number, z: number): void } }).coif.setCamera(-20, 10, -80));
+    await page.evaluate(() => window.coif.setCamera(-20, 10, -80));
     await settle(page);
     await shot(page, '6-braid');
     expect((await state(page)).history.done.at(-1)).toMatch(/^Braid/);
@@ -175,7 +175,7 @@ describe('a styling session', () => {
     const fresh = await app.open();
     await settle(fresh);
     await fresh.setInputFiles('#open-file', { name: 'style.coif.json', mimeType: 'application/json', buffer: Buffer.from(saved) });
-    await fresh.waitForFunction(() => (window as unknown as { coif: Coif }).coif.state().history.done.length === 7, undefined, { timeout: 120_000 });
+    await fresh.waitForFunction(() => window.coif.state().history.done.length === 7, undefined, { timeout: 120_000 });
     await settle(fresh);
     expect((await stats(fresh)).tips).toEqual((await stats(page)).tips);
     await fresh.close();
@@ -200,7 +200,7 @@ describe('a styling session', () => {
     expect((await state(page)).tool).toBe('scalp');
     // A growth drag on the left fringe, toward the head's left: that region's hair leans there.
     await page.click('#scalp-mode sl-radio-button[value="growth"]');
-    const from = await page.evaluate(() => (window as unknown as { coif: Coif }).coif.project(3, 10, 7));
+    const from = await page.evaluate(() => window.coif.project(3, 10, 7));
     await page.mouse.move(from[0], from[1]);
     await page.mouse.down();
     for (let k = 1; k <= 5; k++) await page.mouse.move(from[0] + 12 * k, from[1]);
@@ -213,8 +213,8 @@ describe('a styling session', () => {
     expect((await state(page)).history.done).toEqual(before.history.done);
     // Paint a stripe over the top bare.
     await page.click('#scalp-mode sl-radio-button[value="remove"]');
-    const a = await page.evaluate(() => (window as unknown as { coif: Coif }).coif.project(-3, 11, 4));
-    const b = await page.evaluate(() => (window as unknown as { coif: Coif }).coif.project(3, 11, 4));
+    const a = await page.evaluate(() => window.coif.project(-3, 11, 4));
+    const b = await page.evaluate(() => window.coif.project(3, 11, 4));
     await page.mouse.move(a[0], a[1]);
     await page.mouse.down();
     for (let k = 1; k <= 8; k++) await page.mouse.move(a[0] + ((b[0] - a[0]) * k) / 8, a[1] + ((b[1] - a[1]) * k) / 8);
@@ -236,12 +236,12 @@ describe('a styling session', () => {
   });
 
   it('isolates a region: only its hair is shown, and a stroke reaches only it', async () => {
-    const flags = () => page.evaluate(() => (window as unknown as { coif: { viewportFlags(): number[] } }).coif.viewportFlags());
+    const flags = () => page.evaluate(() => window.coif.viewportFlags());
     await page.keyboard.press('2');
     await page.locator('#isolate').scrollIntoViewIfNeeded();
     await page.click('#isolate');
     await page.click('#isolate sl-option[value="side-left"]');
-    await page.waitForFunction(() => (window as unknown as { coif: { viewportFlags(): number[] } }).coif.viewportFlags().some((f) => f & 4));
+    await page.waitForFunction(() => window.coif.viewportFlags().some((f) => f & 4));
     await settle(page);
     await shot(page, '11b-isolated');
     const shown = (await flags()).filter((f) => !(f & 4)).length;
@@ -262,7 +262,7 @@ describe('a styling session', () => {
     await page.keyboard.press('Control+z');
     await settle(page);
     await page.click('#isolate [part~="clear-button"]');
-    await page.waitForFunction(() => !(window as unknown as { coif: { viewportFlags(): number[] } }).coif.viewportFlags().some((f) => f & 4));
+    await page.waitForFunction(() => !window.coif.viewportFlags().some((f) => f & 4));
   });
 
   it('answers the keyboard: tools, brush size, symmetry, rendered shading', async () => {

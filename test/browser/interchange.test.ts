@@ -88,7 +88,7 @@ describe('exporting from the app', () => {
     }
     await page.locator('#import-made-on').setInputFiles(join(PEER, 'Bangs_head.ply'));
     await page.locator('#import').click();
-    await page.waitForFunction(() => (window as unknown as { coif: { state(): { strands: number } } }).coif.state().strands === 100, undefined, { timeout: 60_000 });
+    await page.waitForFunction(() => window.coif.state().strands === 100, undefined, { timeout: 60_000 });
     await settle(page);
     await page.screenshot({ path: `${OUT}/import-1-bangs.png` });
     expect((await state(page)).strands).toBe(100);
@@ -97,12 +97,12 @@ describe('exporting from the app', () => {
     // Four strands a wisp: 25 key hairs.
     expect(await page.locator('#status-text').textContent()).toContain('100 strands · 25 key hairs');
     // Upright: rooted on the crown (7.6 cm up on average), hanging down from it (y up).
-    const ends = await page.evaluate(() => Array.from({ length: 100 }, (_, i) => { const s = (window as unknown as { coif: { strand(i: number): number[][] } }).coif.strand(i); return [s[0], s[s.length - 1]]; }));
+    const ends = await page.evaluate(() => Array.from({ length: 100 }, (_, i) => { const s = window.coif.strand(i); return [s[0], s[s.length - 1]]; }));
     const mean = (k: number, end: number) => ends.reduce((a, e) => a + e[end][k], 0) / ends.length;
     expect(mean(1, 0)).toBeGreaterThan(5);
     expect(mean(1, 1)).toBeLessThan(mean(1, 0) - 3);
     // Through the imported hair: from the hair nearest the front of the head, down and to the side.
-    const front = await page.evaluate(() => (window as unknown as { coif: { nearestNode(x: number, y: number, z: number): number[] } }).coif.nearestNode(0, 8, 14));
+    const front = await page.evaluate(() => window.coif.nearestNode(0, 8, 14));
     await drag(page, front as [number, number, number], [front[0] + 5, front[1] - 4, front[2]], 8);
     await page.screenshot({ path: `${OUT}/import-2-combed.png` });
     const after = await stats(page);

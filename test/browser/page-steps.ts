@@ -3,38 +3,28 @@ import type { Page } from 'playwright-core';
 import { waitForHair } from './app-harness.ts';
 
 export type Vec = [number, number, number];
-export interface Stats { tips: number[]; lengths: number[]; selected: number; locked: number }
-export interface State { busy: boolean; strands: number; nodes: number; error: string; tool: string; symmetry: boolean; shading: string; radius: number; history: { done: string[]; undone: string[] } }
-/** window.coif, the app's hooks (see src/app/main.ts), as far as the tests use them. */
-export type Coif = {
-  state(): State; strandStats(): Stats; nearestNode(x: number, y: number, z: number): Vec; project(x: number, y: number, z: number): [number, number];
-  document(): string | null;
-  headPose(): { yaw: number; pitch: number; roll: number; q: number[] };
-  pairing(): { code: string | null; phoneUrls: string[] };
-  enterXr(mode?: string): Promise<void>;
-  xrActive(): boolean;
-};
+export type { CoifHooks as Coif, CoifState as State, StrandStats as Stats } from '../../src/app/coif-hooks.ts';
 
-export const state = (page: Page) => page.evaluate(() => (window as unknown as { coif: Coif }).coif.state());
-export const stats = (page: Page) => page.evaluate(() => (window as unknown as { coif: Coif }).coif.strandStats());
-export const headPose = (page: Page) => page.evaluate(() => (window as unknown as { coif: Coif }).coif.headPose());
+export const state = (page: Page) => page.evaluate(() => window.coif.state());
+export const stats = (page: Page) => page.evaluate(() => window.coif.strandStats());
+export const headPose = (page: Page) => page.evaluate(() => window.coif.headPose());
 
 /** Waits until the editor has answered everything and drawn the hair. */
 export async function settle(page: Page): Promise<void> {
-  await page.waitForFunction(() => !(window as unknown as { coif: Coif }).coif.state().busy, undefined, { timeout: 120_000, polling: 100 });
+  await page.waitForFunction(() => !window.coif.state().busy, undefined, { timeout: 120_000, polling: 100 });
   await waitForHair(page);
 }
 
 /** Waits until the editor has answered everything, with the hair hidden (the scalp tool). */
 export async function quiet(page: Page): Promise<void> {
-  await page.waitForFunction(() => !(window as unknown as { coif: Coif }).coif.state().busy, undefined, { timeout: 120_000, polling: 100 });
+  await page.waitForFunction(() => !window.coif.state().busy, undefined, { timeout: 120_000, polling: 100 });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 }
 
 /** Where on the page the outermost hair nearest a head-frame point shows. */
 export function screenOf(page: Page, p: Vec): Promise<[number, number]> {
   return page.evaluate(([x, y, z]) => {
-    const c = (window as unknown as { coif: Coif }).coif;
+    const c = window.coif;
     const n = c.nearestNode(x, y, z);
     return c.project(n[0], n[1], n[2]);
   }, p);

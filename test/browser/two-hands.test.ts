@@ -13,15 +13,15 @@ import type { Page } from 'playwright-core';
 import { Quaternion, Vector3 } from 'three';
 import { WebSocket } from 'ws';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { drag, headPose, settle, state, stats, type Coif, type Stats } from './page-steps.ts';
+import { drag, headPose, settle, state, stats, type Stats } from './page-steps.ts';
 import { orientationLooking } from '../../src/input/pose.ts';
 import type { ToolSample } from '../../src/tools/tool-sample.ts';
 
 const OUT = 'test-output';
 const shot = (page: Page, name: string) => page.screenshot({ path: `${OUT}/two-hands-${name}.png` });
 const coif = (page: Page) => ({
-  code: () => page.evaluate(() => (window as unknown as { coif: Coif }).coif.pairing().code),
-  lastOperation: () => page.evaluate(() => JSON.parse((window as unknown as { coif: Coif }).coif.document()!).operations.at(-1)),
+  code: () => page.evaluate(() => window.coif.pairing().code),
+  lastOperation: () => page.evaluate(() => JSON.parse(window.coif.document()!).operations.at(-1)),
 });
 const wait = (ms: number) => new Promise((r) => setTimeout(r, ms));
 
@@ -56,7 +56,7 @@ describe('two-handed styling', () => {
     page = await app.open('?xr=emulate');
     await settle(page);
     grown = await stats(page);
-    await page.waitForFunction(() => !!(window as unknown as { coif: Coif }).coif.pairing().code, undefined, { timeout: 10_000 });
+    await page.waitForFunction(() => !!window.coif.pairing().code, undefined, { timeout: 10_000 });
   });
   afterAll(async () => { await app?.close(); });
 
@@ -85,7 +85,7 @@ describe('two-handed styling', () => {
     // The first pose keeps the head where it is; then it turns with the sensor.
     rig.head(new Quaternion());
     rig.head(yaw(40));
-    await page.waitForFunction(() => Math.abs((window as unknown as { coif: Coif }).coif.headPose().yaw - 40) < 0.01, undefined, { timeout: 5000 });
+    await page.waitForFunction(() => Math.abs(window.coif.headPose().yaw - 40) < 0.01, undefined, { timeout: 5000 });
     expect(await page.locator('#head-pose').textContent()).toContain('Turned 40°');
   });
 
@@ -199,7 +199,7 @@ describe('two-handed styling', () => {
     await orient(10);
     await wait(50);
     await orient(40);
-    await page.waitForFunction(() => Math.abs((window as unknown as { coif: Coif }).coif.headPose().yaw - 30) < 0.01, undefined, { timeout: 5000 });
+    await page.waitForFunction(() => Math.abs(window.coif.headPose().yaw - 30) < 0.01, undefined, { timeout: 5000 });
     expect(Math.abs((await headPose(page)).pitch)).toBeLessThan(0.01);
     await phone.close();
     await page.waitForFunction(() => document.querySelector('#devices')?.textContent === 'No device paired', undefined, { timeout: 5000 });
@@ -208,7 +208,7 @@ describe('two-handed styling', () => {
   it('styles in WebXR: the left grip turns the head, the right trigger combs', async () => {
     await page.locator('#calibrate').click();
     await page.locator('#enter-vr').click();
-    await page.waitForFunction(() => (window as unknown as { coif: Coif }).coif.xrActive(), undefined, { timeout: 10_000 });
+    await page.waitForFunction(() => window.coif.xrActive(), undefined, { timeout: 10_000 });
     type Device = { controllers: Record<'left' | 'right', { position: { set(x: number, y: number, z: number): void }; quaternion: { set(x: number, y: number, z: number, w: number): void }; updateButtonValue(id: string, v: number): void }> };
     const xr = <T>(fn: (d: Device, arg: T) => void, arg: T) => page.evaluate(([f, a]) => new Function('d', 'a', `(${f})(d, a)`)((window as unknown as { xrDevice: Device }).xrDevice, a), [fn.toString(), arg] as const);
     // Grip with the left hand and turn it 30° about the vertical.
@@ -223,7 +223,7 @@ describe('two-handed styling', () => {
     const before = await stats(page), done = (await state(page)).history.done;
     // The right controller sweeps through the hair in front of the head with the trigger held.
     const start = await page.evaluate(() => {
-      const n = (window as unknown as { coif: Coif }).coif.nearestNode(0, 14, 12);
+      const n = window.coif.nearestNode(0, 14, 12);
       return n;
     });
     // The head sits at (0, 1.35, -0.45) m, life size, turned 30°.
@@ -238,7 +238,7 @@ describe('two-handed styling', () => {
     await xr((d) => d.controllers.right.updateButtonValue('trigger', 0), 0);
     await wait(300);
     await shot(page, '3-webxr');
-    await page.waitForFunction(() => !(window as unknown as { coif: Coif }).coif.state().busy, undefined, { timeout: 60_000 });
+    await page.waitForFunction(() => !window.coif.state().busy, undefined, { timeout: 60_000 });
     expect((await state(page)).history.done).toEqual([...done, 'Comb']);
     expect(maxTipDifference(before, await stats(page))).toBeGreaterThan(0.5);
     expect((page as Page & { errors: string[] }).errors).toEqual([]);

@@ -8,13 +8,10 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { settle, state, type State } from './page-steps.ts';
+import { settle, state } from './page-steps.ts';
 import { hasShared, PEER } from '../shared-assets.ts';
 import { join } from 'node:path';
 
-interface KeeperState { writer: boolean; paused: string | null; failing: string | null; failures: number; unrestored: number }
-type AppState = State & { unsaved: boolean; autosave: KeeperState; params: Record<string, number> };
-const appState = (page: Page) => state(page) as Promise<AppState>;
 
 /** A record of the app's autosave store (IndexedDB "coif", store "autosave"), or every key with `key` undefined. */
 function readStore(page: Page, key?: string): Promise<unknown> {
@@ -43,7 +40,7 @@ function writeStore(page: Page, records: Record<string, unknown>, remove: string
     open.onerror = () => reject(open.error);
   }), [records, remove] as const);
 }
-const setParams = (page: Page, p: object) => page.evaluate((q) => (window as unknown as { coif: { setParams(p: object): void } }).coif.setParams(q), p);
+const setParams = (page: Page, p: object) => page.evaluate((q) => window.coif.setParams(q), p);
 const savedStyle = async (page: Page) => ((await readStore(page, 'style')) as { style: string } | undefined)?.style;
 const notices = (page: Page, title: string) => page.locator('sl-alert[open]', { hasText: title });
 
@@ -75,7 +72,7 @@ describe('never losing work', () => {
 
     const notice = notices(page, 'could not be restored').first();
     await expect.poll(() => notice.textContent()).toContain('storage no longer holds its strand file bangs.hair');
-    expect((await appState(page)).autosave).toMatchObject({ writer: true, paused: null, unrestored: 1 });
+    expect((await state(page)).autosave).toMatchObject({ writer: true, paused: null, unrestored: 1 });
     // Every piece is offered: the style as it was saved, and the head file, byte for byte.
     const fetched = (name: string) => notice.locator(`a[download="${name}"]`).evaluate(async (a) => [...new Uint8Array(await (await fetch((a as HTMLAnchorElement).href)).arrayBuffer())]);
     expect(new TextDecoder().decode(new Uint8Array(await fetched('unrestored.coif.json')))).toBe(style);
@@ -101,7 +98,7 @@ describe('never losing work', () => {
     await settle(page);
     await page.locator('#hair-file').setInputFiles(join(PEER, 'Bangs_100.hair'));
     await page.locator('#import').click();
-    await page.waitForFunction(() => (window as unknown as { coif: { state(): { strands: number } } }).coif.state().strands === 100, undefined, { timeout: 60_000 });
+    await page.waitForFunction(() => window.coif.state().strands === 100, undefined, { timeout: 60_000 });
     await settle(page);
     const style = await savedStyle(page);
     expect(await readStore(page, 'hair')).toMatchObject({ name: 'Bangs_100.hair' });
@@ -126,7 +123,7 @@ describe('never losing work', () => {
     await expect.poll(() => notice.count()).toBe(1);
     expect(await notice.locator('a[download="Bangs_100.hair"]').count()).toBe(1);
     await notice.locator('#unrestored-retry').click();
-    await page.waitForFunction(() => (window as unknown as { coif: { state(): { strands: number } } }).coif.state().strands === 100, undefined, { timeout: 60_000 });
+    await page.waitForFunction(() => window.coif.state().strands === 100, undefined, { timeout: 60_000 });
     await settle(page);
     await expect.poll(async () => ((await readStore(page)) as string[]).filter((k) => k.startsWith('unrestored:'))).toEqual([]);
     expect(await savedStyle(page)).toBe(style);
@@ -135,7 +132,7 @@ describe('never losing work', () => {
     await page.reload();
     await settle(page);
     await expect.poll(() => notices(page, 'Your work is back').count()).toBe(1);
-    expect((await appState(page)).strands).toBe(100);
+    expect((await state(page)).strands).toBe(100);
     expect((page as Page & { errors: string[] }).errors).toEqual([]);
     await page.close();
   });
@@ -155,7 +152,7 @@ describe('never losing work', () => {
     await page.reload();
     await settle(page);
     await expect.poll(() => notices(page, 'could not be read').count()).toBe(1);
-    expect((await appState(page)).autosave.paused).toContain('The database is broken.');
+    expect((await state(page)).autosave.paused).toContain('The database is broken.');
     await setParams(page, { density: 12 });
     await settle(page);
     expect(await savedStyle(page)).toBe(style);
@@ -164,7 +161,7 @@ describe('never losing work', () => {
     await page.reload();
     await settle(page);
     await expect.poll(() => notices(page, 'Your work is back').count()).toBe(1);
-    expect((await appState(page)).params).toMatchObject({ density: 10 });
+    expect((await state(page)).params).toMatchObject({ density: 10 });
     await page.close();
   });
 
@@ -187,7 +184,7 @@ describe('never losing work', () => {
     expect(await failed.textContent()).toContain('The quota has been exceeded.');
     await setParams(page, { density: 12 });
     await settle(page);
-    await expect.poll(async () => (await appState(page)).autosave.failures).toBe(2);
+    await expect.poll(async () => (await state(page)).autosave.failures).toBe(2);
     expect(await failed.count()).toBe(1);
     expect(await failed.textContent()).toContain('2 saves in a row');
     expect(await page.locator('#status-text').textContent()).toContain('autosave failing');
@@ -197,7 +194,7 @@ describe('never losing work', () => {
     await settle(page);
     await expect.poll(() => failed.count()).toBe(0);
     expect(await notices(page, 'Autosave works again').count()).toBe(1);
-    expect((await appState(page)).autosave.failing).toBeNull();
+    expect((await state(page)).autosave.failing).toBeNull();
     expect(JSON.parse((await savedStyle(page))!).params.density).toBe(14);
 
     // A failure after that is a new one: reported again.
@@ -217,7 +214,7 @@ describe('never losing work', () => {
     const second = await app.open('', first);
     await settle(second);
     await expect.poll(() => notices(second, 'Coif is open in another tab').count()).toBe(1);
-    expect((await appState(second)).autosave.writer).toBe(false);
+    expect((await state(second)).autosave.writer).toBe(false);
     expect(await second.locator('#status-text').textContent()).toContain('not autosaved (another tab)');
     // The second tab's work does not overwrite the first's.
     await setParams(second, { density: 12 });
@@ -226,8 +223,8 @@ describe('never losing work', () => {
 
     await notices(second, 'Coif is open in another tab').locator('#autosave-here').click();
     await expect.poll(() => notices(first, 'Another tab autosaves now').count()).toBe(1);
-    expect((await appState(first)).autosave.writer).toBe(false);
-    expect((await appState(second)).autosave.writer).toBe(true);
+    expect((await state(first)).autosave.writer).toBe(false);
+    expect((await state(second)).autosave.writer).toBe(true);
     await expect.poll(async () => JSON.parse((await savedStyle(second))!).params.density).toBe(12);
     // The first tab now leaves the slot alone.
     await setParams(first, { density: 18 });
@@ -240,10 +237,10 @@ describe('never losing work', () => {
   it('asks before unsaved work is replaced, and not once it is saved', async () => {
     const page = await app.open();
     await settle(page);
-    expect((await appState(page)).unsaved).toBe(false);
+    expect((await state(page)).unsaved).toBe(false);
     await setParams(page, { density: 10 });
     await settle(page);
-    expect((await appState(page)).unsaved).toBe(true);
+    expect((await state(page)).unsaved).toBe(true);
     const dialog = page.locator('#unsaved-dialog');
     const menu = async (value: string) => {
       await page.locator('#file-menu sl-button').click();
@@ -256,20 +253,20 @@ describe('never losing work', () => {
     expect(await dialog.textContent()).toContain('not saved to a file');
     await page.locator('#unsaved-cancel').click();
     await settle(page);
-    expect((await appState(page)).params).toMatchObject({ density: 10 });
+    expect((await state(page)).params).toMatchObject({ density: 10 });
     // A dropped or opened style file asks too.
-    await page.setInputFiles('#open-file', { name: 'other.coif.json', mimeType: 'application/json', buffer: Buffer.from((await page.evaluate(() => (window as unknown as { coif: { document(): string } }).coif.document())).replace('"density": 10', '"density": 8')) });
+    await page.setInputFiles('#open-file', { name: 'other.coif.json', mimeType: 'application/json', buffer: Buffer.from((await page.evaluate(() => window.coif.document()))!.replace('"density": 10', '"density": 8')) });
     await expect.poll(() => dialog.getAttribute('open')).toBe('');
     await page.keyboard.press('Escape');
     await expect.poll(() => dialog.getAttribute('open')).toBeNull();
     await settle(page);
-    expect((await appState(page)).params).toMatchObject({ density: 10 });
+    expect((await state(page)).params).toMatchObject({ density: 10 });
     // Discard: the mannequin's fresh hair replaces it.
     await menu('mannequin');
     await page.locator('#unsaved-discard').click();
     await settle(page);
-    expect((await appState(page)).params).toMatchObject({ density: 10 });
-    expect((await appState(page)).unsaved).toBe(false);
+    expect((await state(page)).params).toMatchObject({ density: 10 });
+    expect((await state(page)).unsaved).toBe(false);
 
     // Saved with Ctrl+S, nothing is asked.
     await setParams(page, { density: 16 });
@@ -277,7 +274,7 @@ describe('never losing work', () => {
     const download = page.waitForEvent('download');
     await page.keyboard.press('Control+s');
     await download;
-    expect((await appState(page)).unsaved).toBe(false);
+    expect((await state(page)).unsaved).toBe(false);
     await menu('new');
     await settle(page);
     expect(await dialog.getAttribute('open')).toBeNull();
