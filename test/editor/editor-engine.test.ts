@@ -6,6 +6,7 @@ import type { Vec3 } from '../../src/core/vec3.ts';
 import type { Operation } from '../../src/style/operation.ts';
 import { defaultToolParams } from '../../src/tools/tool-params.ts';
 import type { StrokeSettings } from '../../src/tools/stroke.ts';
+import { COIF_AXES } from '../../src/core/axes.ts';
 import { firstDifference, RESOLUTION } from '../tools/fixtures.ts';
 
 const PARAMS = resolveParams({ density: 12, wispSize: 8, length: 24, segments: 16, collisionResolution: RESOLUTION });
@@ -112,6 +113,22 @@ describe('editor engine', () => {
     const after: ScalpMessage = of(out, 'scalp').at(-1)!;
     expect(after.growth.regions[0]).toEqual(scalp.growth.regions[0]);
     expect(firstDifference(after.triangles, scalp.triangles)).toBe(-1);
+  });
+
+  it('keeps the imported hair a style starts from when New fails', async () => {
+    const { engine, out } = await started();
+    await engine.request({ type: 'export', base: 'grown', options: { format: 'hair', curves: 'strands', head: 'none', units: 'cm', up: 'y' } });
+    const [file] = of(out, 'exported')[0].files;
+    await engine.request({ type: 'importHair', hair: { name: file.name, bytes: file.bytes.slice().buffer, units: 'cm', axes: COIF_AXES }, params: PARAMS });
+    await engine.request({ type: 'apply', operation: combOp([5, 12, 4], [8, -2, -4]) });
+    const styled = lastHair(out);
+    expect(styled.imported).toBe(true);
+    await engine.request({ type: 'new', params: { ...PARAMS, length: -1 } });
+    expect(out.at(-1)).toMatchObject({ type: 'error', during: 'new', message: expect.stringMatching(/length/) });
+    // Opening the style again finds the hair it starts from.
+    await engine.request({ type: 'open', style: { name: 'styled.coif.json', text: styled.document! } });
+    expect(lastHair(out)).toMatchObject({ cause: 'open', imported: true, document: styled.document });
+    expect(samePoints(lastHair(out), styled)).toBe(true);
   });
 
   it('settles a scalp dab only once the hair has regrown from it, the dabs queued with it joining that regrowth', async () => {
