@@ -67,7 +67,8 @@ export class EditorEngine {
       case 'init': {
         const hair = msg.hair ? await readHair(msg.hair, this.reference) : null;
         const next = startSession(prepareHead(this.mannequin, msg.params.collisionResolution), undefined, msg.params, msg.style, hair);
-        this.replace(next, undefined, hair, msg.style ? 'restore' : 'grow', t, true);
+        sendHead(this.send, next.prepared);
+        this.replace(next, undefined, hair, msg.style ? 'restore' : 'grow', t);
         return;
       }
       case 'loadHead': {
@@ -78,7 +79,8 @@ export class EditorEngine {
         } catch (err) {
           throw msg.style ? err : new HeadFileError(msg.name, (err as Error).message);
         }
-        this.replace(next, msg.name, next.session.imported ?? null, msg.style ? 'restore' : 'grow', t, true);
+        sendHead(this.send, next.prepared);
+        this.replace(next, msg.name, next.session.imported ?? null, msg.style ? 'restore' : 'grow', t);
         return;
       }
       case 'importHair': {
@@ -185,9 +187,8 @@ export class EditorEngine {
     }
   }
 
-  /** A new session, from a new head (`head`: sent to the app) or on this one; its scalp is what the next edit starts from. */
-  private replace(next: Started, headFile: string | undefined, hair: ImportedHair | null, cause: string, t: number, head = false): void {
-    if (head) sendHead(this.send, next.prepared);
+  /** A new session (`t`: when the request began); its scalp is what the next edit starts from. */
+  private replace(next: Started, headFile: string | undefined, hair: ImportedHair | null, cause: string, t: number): void {
     this.endStroke(false);
     // A regrowth still waiting was for the session being replaced.
     this.regrowth.drop();
