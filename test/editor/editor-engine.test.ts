@@ -7,6 +7,7 @@ import type { Operation } from '../../src/style/operation.ts';
 import { defaultToolParams } from '../../src/tools/tool-params.ts';
 import type { StrokeSettings } from '../../src/tools/stroke.ts';
 import { COIF_AXES } from '../../src/core/axes.ts';
+import { writeStyleDocument } from '../../src/style/style-document.ts';
 import { firstDifference, RESOLUTION } from '../tools/fixtures.ts';
 
 const PARAMS = resolveParams({ density: 12, wispSize: 8, length: 24, segments: 16, collisionResolution: RESOLUTION });
@@ -104,7 +105,7 @@ describe('editor engine', () => {
       expect(engine.session).toBe(session);
     }
     // The same hair, groom and scalp; the selection as chosen; the draft as it was (the next edit starts from it).
-    expect(session.document()).toEqual(JSON.parse(JSON.stringify(session.document())));
+    expect(writeStyleDocument(session.document())).toBe(document);
     await engine.request({ type: 'undo' });
     await engine.request({ type: 'redo' });
     expect(lastHair(out).document).toBe(document);
