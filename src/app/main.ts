@@ -376,7 +376,7 @@ const renderDialog = createRenderDialog(async (choice, progress) => {
   // The view draws quick lines meanwhile: its rendered shading shares the renderer's light maps.
   viewport.finalRendering = true;
   try {
-    return await viewport.hairRenderer.renderAsync(settings, (pass, n) => progress(pass, n));
+    return await viewport.syncHairRenderer().renderAsync(settings, (pass, n) => progress(pass, n));
   } finally {
     viewport.finalRendering = false;
     viewport.invalidate();

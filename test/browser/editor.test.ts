@@ -9,7 +9,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { drag, quiet, screenOf, settle, state, stats, type Stats } from './page-steps.ts';
+import { drag, quiet, screenOf, settle, state, stats, type Stats, type Vec } from './page-steps.ts';
 
 const OUT = 'test-output';
 const shot = (page: Page, name: string) => page.screenshot({ path: `${OUT}/editor-${name}.png` });
@@ -247,9 +247,18 @@ describe('a styling session', () => {
     const shown = (await flags()).filter((f) => !(f & 4)).length;
     expect(shown).toBeGreaterThan(1000);
     expect(shown).toBeLessThan((await flags()).length * 0.3);
-    // A comb across the whole head changes the isolated region only.
+    // A comb across the whole head changes the isolated region only; pressed on its hair, as hidden hair is not picked.
     const before = await stats(page);
-    await drag(page, [16, 6, 6], [-16, 6, 6], 10);
+    const start = await page.evaluate(([x, y, z]) => {
+      const c = window.coif, f = c.viewportFlags();
+      let best = Infinity, at = [x, y, z];
+      for (let s = 0; s < f.length; s++) {
+        if (f[s] & 4) continue;
+        for (const q of c.strand(s)) { const d = (q[0] - x) ** 2 + (q[1] - y) ** 2 + (q[2] - z) ** 2; if (d < best) { best = d; at = q; } }
+      }
+      return at as Vec;
+    }, [16, 6, 6] as Vec);
+    await drag(page, start, [-16, 6, 6], 10);
     const after = await stats(page);
     const f = await flags();
     let movedHidden = 0, movedShown = 0;

@@ -1,0 +1,120 @@
+/**
+ * The hair as the view draws it: the strands as shaded lines (with their flags,
+ * wisp tints and levels of detail) and the key hairs, in the head frame (cm),
+ * and what the picker needs of them: the key hairs' nodes and which wisps are hidden.
+ */
+import { BufferAttribute, BufferGeometry, type Color, type Group, LineBasicMaterial, LineSegments } from 'three';
+import { createHairLines, createHairMaterial, moveHairGeometry, patchHairGeometry, setStrandFlags, setWispTints } from '../../render/hair-lines.ts';
+import { STRAND_HIDDEN, STRAND_SELECTED } from '../../core/strand-flags.ts';
+import type { RenderSettings } from '../../render/render-settings.ts';
+import type { HairMessage, HairPatchMessage } from '../editor-protocol.ts';
+
+export class HairDrawables {
+  private readonly material = createHairMaterial();
+  private readonly keyMaterial = new LineBasicMaterial({ color: 0x7fd4ff, depthTest: false, transparent: true, opacity: 0.85 });
+  private lines: LineSegments | null = null;
+  private keys: LineSegments | null = null;
+  private offsets: Uint32Array = new Uint32Array(1);
+  private wispOffsets: Uint32Array = new Uint32Array(1);
+  /** Key hair w (one per wisp): nodes keyOffsets[w] .. keyOffsets[w + 1] - 1 of keyPoints (xyz, head frame). */
+  keyPoints: Float32Array = new Float32Array(0);
+  keyOffsets: Uint32Array = new Uint32Array(1);
+  /** Per wisp: 1 where its strands are hidden (another region isolated), so its key hair is not picked. */
+  hiddenWisps: Uint8Array = new Uint8Array(0);
+  /** The strand flags shown (src/core/strand-flags.ts). */
+  flags: Uint8Array | null = null;
+  /** Some strands are selected or hidden: shown in quick shading, which draws the flags. */
+  flagged = false;
+  keyHairsVisible = false;
+
+  constructor(private readonly parent: Group) {}
+
+  get loaded(): boolean { return this.lines !== null; }
+
+  /** The whole hair; the buffers are kept where the strand layout is the same. */
+  set(msg: HairMessage): void {
+    const lines = this.lines;
+    if (lines && sameArray(this.offsets, msg.offsets)) {
+      moveHairGeometry(lines.geometry, msg.points, msg.offsets);
+    } else {
+      if (lines) { this.parent.remove(lines); lines.geometry.dispose(); }
+      this.lines = createHairLines(msg.points, msg.offsets, this.material);
+      this.parent.add(this.lines);
+      this.offsets = msg.offsets;
+    }
+    this.wispOffsets = msg.wispOffsets;
+    setWispTints(this.lines!.geometry, msg.offsets, msg.wispOffsets);
+    this.setFlags(msg.flags);
+    this.setKeyHairs(msg.keyPoints, msg.keyOffsets);
+  }
+
+  /** Some strands moved during a stroke (see patchHairGeometry); `hair` is the message they are patched into too. */
+  patch(hair: HairMessage, msg: HairPatchMessage): void {
+    if (!this.lines) return;
+    patchHairGeometry(this.lines.geometry, this.offsets, hair.points, msg.strands, msg.points);
+    hair.keyPoints = msg.keyPoints;
+    this.setKeyHairs(msg.keyPoints, hair.keyOffsets);
+  }
+
+  setFlags(flags: Uint8Array): void {
+    this.flags = flags;
+    this.hiddenWisps = hiddenWisps(flags, this.wispOffsets);
+    this.flagged = flags.some((f) => (f & (STRAND_SELECTED | STRAND_HIDDEN)) !== 0);
+    if (this.lines) setStrandFlags(this.lines.geometry, this.offsets, flags);
+  }
+
+  /** Shows the strands, all of them or (`stride` > 1) every stride-th (see LOD_STRIDES), or hides them. */
+  show(visible: boolean, stride = 1): void {
+    if (!this.lines) return;
+    this.lines.visible = visible;
+    const counts = this.lines.geometry.userData.lodCount as Record<number, number>;
+    this.lines.geometry.setDrawRange(0, stride > 1 ? counts[stride] : Infinity);
+  }
+
+  setKeyHairsVisible(v: boolean): void {
+    this.keyHairsVisible = v;
+    if (this.keys) this.keys.visible = v;
+  }
+
+  /** The quick lines' colour: the display average of root and tip (linear light). */
+  setColour(base: RenderSettings['hairBase'], tip: RenderSettings['hairTip']): void {
+    const mid = base.map((b, i) => ((b + tip[i]) / 2) ** (1 / 2.2) * 1.6) as [number, number, number];
+    (this.material.uniforms.color.value as Color).setRGB(...mid);
+  }
+
+  get wispColours(): boolean { return this.material.uniforms.showWisps.value === 1; }
+  set wispColours(v: boolean) { this.material.uniforms.showWisps.value = v ? 1 : 0; }
+
+  /** The drawables the rendered shading keeps on top of its image. */
+  get overlays(): (LineSegments | null)[] { return [this.keys]; }
+
+  private setKeyHairs(points: Float32Array, offsets: Uint32Array): void {
+    this.keyPoints = points;
+    this.keyOffsets = offsets;
+    if (this.keys) { this.parent.remove(this.keys); this.keys.geometry.dispose(); }
+    const g = new BufferGeometry();
+    g.setAttribute('position', new BufferAttribute(points, 3));
+    const index = new Uint32Array(2 * (offsets[offsets.length - 1] - (offsets.length - 1)));
+    let k = 0;
+    for (let s = 0; s + 1 < offsets.length; s++) for (let i = offsets[s]; i + 1 < offsets[s + 1]; i++) { index[k++] = i; index[k++] = i + 1; }
+    g.setIndex(new BufferAttribute(index, 1));
+    this.keys = new LineSegments(g, this.keyMaterial);
+    this.keys.renderOrder = 2;
+    this.keys.frustumCulled = false;
+    this.keys.visible = this.keyHairsVisible;
+    this.parent.add(this.keys);
+  }
+}
+
+/** Per wisp (strands wispOffsets[w] .. wispOffsets[w + 1] - 1): 1 where its strands are hidden; a wisp's strands share their flags. */
+export function hiddenWisps(flags: Uint8Array, wispOffsets: Uint32Array): Uint8Array {
+  const out = new Uint8Array(Math.max(0, wispOffsets.length - 1));
+  for (let w = 0; w < out.length; w++) if (wispOffsets[w] < wispOffsets[w + 1] && flags[wispOffsets[w]] & STRAND_HIDDEN) out[w] = 1;
+  return out;
+}
+
+function sameArray(a: Uint32Array, b: Uint32Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
