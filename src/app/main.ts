@@ -5,35 +5,37 @@
  */
 import './ui-kit.ts';
 import type { SlMenuItem } from '@shoelace-style/shoelace';
-import { MOUSE, TOUCH, Vector3 } from 'three';
+import { MOUSE, TOUCH } from 'three';
 import { DEFAULT_PARAMS, type ModelParams } from '../core/params.ts';
 import { defaultToolParams, TOOL_NAMES, TOOL_PARAMS, type ParamSpec } from '../tools/tool-params.ts';
 import type { StrokeSettings, StrokeTool } from '../tools/stroke.ts';
-import type { ToolSample } from '../tools/tool-sample.ts';
 import type { Operation } from '../style/operation.ts';
 import { FINAL, INTERACTIVE, LIGHT_PRESETS, resolveRenderSettings } from '../render/render-settings.ts';
 import { Viewport } from './viewport.ts';
 import { createInputDevices } from './input-devices.ts';
-import type { HeadPoint, ToolMode, ToolTarget } from '../input/tool-driver.ts';
 import { createToolPanel, selectionOf, type EditorTools } from './tool-panel.ts';
 import { createParamPanel, type HairColour } from './param-panel.ts';
 import { createHistoryPanel } from './history-panel.ts';
 import { createRenderDialog } from './render-dialog.ts';
 import { createExportDialog } from './export-dialog.ts';
 import { isHairTool, TOOLBAR, type AppTool } from './toolbar-tools.ts';
-import type { HeadFile } from './autosave.ts';
+import { createToolTargets } from './tool-targets.ts';
+import { createViewActions } from './view-actions.ts';
 import { createWorkKeeper } from './work-keeper.ts';
 import { createUnsavedGuard } from './unsaved-guard.ts';
 import { notify } from './notice.ts';
+import { copyHairFile, LoadedFiles } from './loaded-files.ts';
+import { attachFileInputs, isHairFile } from './file-inputs.ts';
 import { createImportDialog } from './import-dialog.ts';
 import { attachShortcuts } from './shortcuts.ts';
 import { el } from './ui-kit.ts';
-import type { FromWorker, HairFileText, HairMessage, HistoryState, ScalpMessage, ToWorker } from './editor-protocol.ts';
-import { REGION_NAMES } from '../core/hair-area.ts';
+import type { FromWorker, HairMessage, HistoryState, ScalpMessage, ToWorker } from './editor-protocol.ts';
 import { hairHooks } from './coif-hooks.ts';
 
 const $ = (id: string) => document.getElementById(id)!;
 const viewport = new Viewport($('viewport'));
+const view = createViewActions(viewport);
+const setHairVisible = view.setHairVisible;
 
 // ---- state
 const params: ModelParams = { ...DEFAULT_PARAMS };
@@ -46,12 +48,6 @@ const tools: EditorTools = {
   scalp: { mode: 'add', region: 'auto', radius: 1.5 },
 };
 let headName = 'mannequin';
-/** The loaded head file (kept for autosave); undefined for the mannequin. */
-let headFile: HeadFile | undefined;
-let pendingHead: HeadFile | undefined;
-/** The strand file the style starts from (kept for autosave), and one on its way to the worker. */
-let hairFile: HairFileText | undefined;
-let pendingHair: HairFileText | undefined;
 let hair: HairMessage | null = null;
 let history: HistoryState = { done: [], undone: [], fixed: 0 };
 let lastOp = '';
@@ -61,19 +57,6 @@ let sent = 0, done = 0;
 let cleanDocument = '';
 let hairBeforeScalp = true;
 let scalp: ScalpMessage | null = null;
-
-/** The region of a head triangle, or -1 where no hair grows. */
-function regionAt(face: number | undefined): number {
-  if (!scalp || face === undefined) return -1;
-  const t = scalp.triangles;
-  let lo = 0, hi = t.length - 1;
-  while (lo <= hi) {
-    const mid = (lo + hi) >> 1;
-    if (t[mid] === face) return scalp.regions[mid];
-    if (t[mid] < face) lo = mid + 1; else hi = mid - 1;
-  }
-  return -1;
-}
 
 // ---- the worker
 const worker = new Worker(new URL('./editor-worker.ts', import.meta.url), { type: 'module' });
@@ -90,20 +73,10 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
     case 'head':
       viewport.setHead(msg);
       headName = msg.name;
-      if (headFile !== pendingHead) {
-        headFile = pendingHead;
-        keeper.saveHead(headFile);
-      }
+      files.headArrived();
       break;
     case 'hair':
-      // An import keeps its strand file (saved once); hair that is not imported (fresh, a head, a grown style opened) lets it go.
-      if ((msg.cause === 'import' || msg.cause === 'restore') && hairFile !== pendingHair) {
-        hairFile = pendingHair;
-        keeper.saveHair(hairFile);
-      } else if (!msg.imported && hairFile) {
-        hairFile = undefined;
-        keeper.saveHair(undefined);
-      }
+      files.hairArrived(msg.cause, msg.imported);
       hair = msg;
       viewport.setHair(msg);
       history = msg.history;
@@ -121,7 +94,7 @@ worker.onmessage = (e: MessageEvent<FromWorker>) => {
         cleanDocument = keeper.restoredSavedToFile ? msg.document ?? '' : '';
         keeper.restored(msg.history.done.length);
       }
-      if (msg.document) keeper.saveStyle(msg.document, msg.history.done.length, headFile?.name, hairFile?.name, msg.document === cleanDocument);
+      if (msg.document) keeper.saveStyle(msg.document, msg.history.done.length, files.head?.name, files.hair?.name, msg.document === cleanDocument);
       break;
     case 'hairPatch':
       if (hair) viewport.patchHair(hair, msg);
@@ -151,14 +124,9 @@ worker.onerror = (e) => failed('init', `the editor worker failed: ${e.message}`)
 function failed(during: ToWorker['type'], message: string): void {
   lastError = message;
   $('message').textContent = message;
-  if (during === 'init' || during === 'loadHead') {
-    // The worker kept the hair it had: so do the files kept with it.
-    pendingHead = headFile;
-    pendingHair = hairFile;
-    // The saved work cannot be replayed (made by another version, a file gone, the worker crashed): it is kept aside.
-    if (keeper.restoreFailed(message)) return;
-  }
-  if (during === 'importHair') pendingHair = hairFile;
+  if (during === 'init' || during === 'loadHead' || during === 'importHair') files.failed();
+  // The saved work cannot be replayed (made by another version, a file gone, the worker crashed): it is kept aside.
+  if ((during === 'init' || during === 'loadHead') && keeper.restoreFailed(message)) return;
   // The panel goes back to the parameters the hair was grown with.
   if (during === 'params' && hair) { paramPanel.show(hair.params); Object.assign(params, hair.params); }
   const what: Partial<Record<ToWorker['type'], string>> = {
@@ -172,22 +140,20 @@ function failed(during: ToWorker['type'], message: string): void {
 const keeper = createWorkKeeper({
   notify,
   startFresh() {
-    pendingHead = pendingHair = undefined;
+    files.fresh();
     post({ type: 'init', params: { ...params } });
   },
   restore(saved, stored) {
     const style = { name: 'autosave', text: saved.style };
-    const hairText = saved.hair ? { hair: { ...saved.hair, bytes: saved.hair.bytes.slice(0), ...(saved.hair.madeOn ? { madeOn: { ...saved.hair.madeOn, bytes: saved.hair.madeOn.bytes.slice(0) } } : {}) } } : {};
-    pendingHair = saved.hair;
-    pendingHead = saved.head;
-    // Already stored: the head and hair messages must not write them again.
-    if (stored) { hairFile = saved.hair; headFile = saved.head; }
+    const hairText = saved.hair ? { hair: copyHairFile(saved.hair) } : {};
+    files.restoring(saved.head, saved.hair, stored);
     if (saved.head) post({ type: 'loadHead', name: saved.head.name, bytes: saved.head.bytes.slice(0), params: { ...params }, style, ...hairText });
     else post({ type: 'init', params: { ...params }, style, ...hairText });
   },
-  current: () => ({ style: hair?.document, operations: history.done.length, head: headFile, hair: hairFile, savedToFile: !!hair?.document && hair.document === cleanDocument }),
+  current: () => ({ style: hair?.document, operations: history.done.length, head: files.head, hair: files.hair, savedToFile: !!hair?.document && hair.document === cleanDocument }),
   mayReplace: (what) => mayReplace(what),
 });
+const files = new LoadedFiles({ head: (h) => keeper.saveHead(h), hair: (h) => keeper.saveHair(h) });
 const isUnsaved = () => keeper.restoring || (!!hair?.document && hair.document !== cleanDocument);
 const askUnsaved = createUnsavedGuard(isUnsaved, saveStyle);
 /** Whether the user lets `what` replace the current work; nothing replaces it before the saved work is claimed. */
@@ -257,60 +223,19 @@ function apply(operation: Operation): void {
 }
 
 // ---- gestures
-/** The active tool's reach, cm: the brush cursor's radius. */
-function reach(): number {
-  if (tools.tool === 'select') return tools.selectRadius;
-  if (tools.tool === 'scalp') return tools.scalp.radius;
-  if (tools.tool === 'braid') return tools.params.braid.width as number;
-  return isHairTool(tools.tool) ? Number(tools.params[tools.tool].radius) : 0;
-}
-/** What the apply button does with the tool chosen now. */
-function toolMode(): ToolMode {
-  const t = tools.tool;
-  if (t === 'select') return { kind: 'paint' };
-  if (t === 'scalp') return tools.scalp.mode === 'growth' ? { kind: 'growth' } : { kind: 'paint' };
-  if (isHairTool(t) && t !== 'braid') return { kind: 'stroke', tool: t };
-  return { kind: 'none' };
-}
-function paintSelection(c: Vector3): void {
-  const last = tools.spots.at(-1);
-  if (last && c.distanceTo(new Vector3(...last.centre)) < tools.selectRadius / 2) return;
-  tools.spots.push({ centre: [c.x, c.y, c.z], radius: tools.selectRadius });
-  $('select-spots').textContent = `${tools.spots.length} painted spots`;
-  sendSelection();
-}
-/** Every device's tool comes down to these (see src/input/tool-driver.ts). */
-const toolTarget: ToolTarget = {
-  mode: toolMode,
-  beginStroke: (tool) => post({ type: 'strokeBegin', settings: strokeSettings(tool) }),
-  sample: (s: ToolSample) => post({ type: 'strokeSample', sample: s }),
-  endStroke: (commit) => post({ type: 'strokeEnd', commit }),
-  growthDrag: (from: HeadPoint, to, finished) => {
-    if (!finished) { viewport.showArrow(from.point, to); return; }
-    const region = regionAt(from.face);
-    const dir = to.clone().sub(from.point);
-    if (region < 0 || dir.length() < 0.3) return;
-    post({ type: 'scalpGrowth', region, dir: [dir.x, dir.y, dir.z] });
-  },
-  paint: (at) => {
-    if (tools.tool !== 'scalp') { paintSelection(at.point); return; }
-    const { mode, region, radius } = tools.scalp;
-    if (mode === 'growth') return;
-    post({ type: 'scalpPaint', mode, centre: [at.point.x, at.point.y, at.point.z], radius, ...(region === 'auto' ? {} : { region: REGION_NAMES.indexOf(region) }) });
-  },
-  idle: () => viewport.showArrow(null),
-};
-/** A tracked tool's select button paints the selection, whichever tool is chosen. */
-const selectTarget: ToolTarget = { ...toolTarget, mode: () => ({ kind: 'paint' }), paint: (at) => paintSelection(at.point) };
-const input = createInputDevices(viewport, $('devices-panel'), { apply: toolTarget, select: selectTarget, reach, notify });
+const targets = createToolTargets({
+  tools, viewport, post, strokeSettings, scalp: () => scalp,
+  selectionPainted: () => { $('select-spots').textContent = `${tools.spots.length} painted spots`; sendSelection(); },
+});
+const reach = targets.reach;
+const input = createInputDevices(viewport, $('devices-panel'), { apply: targets.apply, select: targets.select, reach, notify });
 
 // ---- files
 function openStyle(name: string, text: string): void {
   post({ type: 'open', style: { name, text } });
 }
 function loadHead(name: string, bytes: ArrayBuffer): void {
-  pendingHead = { name, bytes: bytes.slice(0) };
-  pendingHair = undefined;
+  files.headSent({ name, bytes: bytes.slice(0) });
   post({ type: 'loadHead', name, bytes, params: { ...params } }, [bytes]);
 }
 function saveStyle(): void {
@@ -319,17 +244,9 @@ function saveStyle(): void {
   a.click();
   setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
   cleanDocument = hair.document;
-  keeper.saveStyle(hair.document, history.done.length, headFile?.name, hairFile?.name, true);
+  keeper.saveStyle(hair.document, history.done.length, files.head?.name, files.hair?.name, true);
 }
-/** A strand file rather than a head: by its extension, and for PLY and OBJ (both can be either) by what it holds. */
-function isHairFile(name: string, bytes: ArrayBuffer): boolean {
-  if (/\.(hair|data|abc|usda)$/i.test(name)) return true;
-  const head = new TextDecoder('latin1').decode(bytes.slice(0, 4096));
-  if (/\.ply$/i.test(name)) return /element strand/.test(head);
-  if (/\.obj$/i.test(name)) return !/^f /m.test(new TextDecoder('latin1').decode(bytes)) && /^l /m.test(new TextDecoder('latin1').decode(bytes));
-  return false;
-}
-async function openFile(file: File, asHair = false): Promise<void> {
+async function openFile(file: File, asHair: boolean): Promise<void> {
   const bytes = await file.arrayBuffer();
   await started;
   // The import dialog is the question itself: it says when the current style is not saved.
@@ -339,32 +256,10 @@ async function openFile(file: File, asHair = false): Promise<void> {
   else openStyle(file.name, new TextDecoder().decode(bytes));
 }
 const importDialog = createImportDialog((h, wispSize) => {
-  pendingHair = { ...h, bytes: h.bytes.slice(0), ...(h.madeOn ? { madeOn: { ...h.madeOn, bytes: h.madeOn.bytes.slice(0) } } : {}) };
+  files.hairSent(copyHairFile(h));
   post({ type: 'importHair', hair: h, params: { ...params, wispSize } }, [h.bytes]);
 });
-const hairInput = $('hair-file') as HTMLInputElement;
-hairInput.addEventListener('change', async () => {
-  const file = hairInput.files?.[0];
-  hairInput.value = '';
-  if (file) await openFile(file, true);
-});
-const openInput = $('open-file') as HTMLInputElement, headInput = $('head-file') as HTMLInputElement;
-for (const input of [openInput, headInput]) {
-  input.addEventListener('change', async () => {
-    const file = input.files?.[0];
-    input.value = '';
-    if (file) await openFile(file);
-  });
-}
-const dropHint = $('drop-hint');
-window.addEventListener('dragover', (e) => { e.preventDefault(); dropHint.hidden = false; });
-window.addEventListener('dragleave', (e) => { if (!e.relatedTarget) dropHint.hidden = true; });
-window.addEventListener('drop', async (e) => {
-  e.preventDefault();
-  dropHint.hidden = true;
-  const file = e.dataTransfer?.files[0];
-  if (file) await openFile(file);
-});
+const pickers = attachFileInputs(openFile);
 
 // ---- render
 const renderDialog = createRenderDialog(async (choice, progress) => {
@@ -390,28 +285,23 @@ const exportDialog = createExportDialog((options) => post({ type: 'export', base
 const actions = {
   new: async () => {
     if (!(await mayReplace('A new style'))) return;
-    pendingHair = undefined;
+    files.freshOnThisHead();
     post({ type: 'new', params: { ...params } });
   },
-  open: () => openInput.click(),
+  open: pickers.open,
   save: saveStyle,
-  'load-head': () => headInput.click(),
-  'import-hair': () => hairInput.click(),
+  'load-head': pickers.head,
+  'import-hair': pickers.hair,
   mannequin: async () => {
     if (!(await mayReplace('The mannequin'))) return;
-    pendingHead = pendingHair = undefined;
+    files.fresh();
     post({ type: 'init', params: { ...params } });
   },
   render: () => renderDialog.open(),
   export: () => exportDialog.open(),
   undo: () => post({ type: 'undo' }),
   redo: () => post({ type: 'redo' }),
-  rendered: () => setShading(viewport.shading === 'quick'),
-  keys: () => setKeyHairs(!viewport.keyHairsVisible),
-  hair: () => setHairVisible(!viewport.hairVisible),
-  wisps: () => { viewport.setWispColours(!viewport.wispColours); menuItem('wisps').checked = viewport.wispColours; },
-  front: () => viewFrom(0, 0, 1), back: () => viewFrom(0, 0, -1), side: () => viewFrom(1, 0, 0), top: () => viewFrom(0, 1, 0.001),
-  home: () => { viewport.camera.position.set(42, 10, 78); viewport.controls.target.set(0, -3, 0); viewport.controls.update(); },
+  ...view.menu,
 };
 for (const id of ['file-menu', 'edit-menu', 'view-menu']) {
   $(id).addEventListener('sl-select', (e) => {
@@ -422,17 +312,6 @@ for (const id of ['file-menu', 'edit-menu', 'view-menu']) {
 $('undo').addEventListener('click', actions.undo);
 $('redo').addEventListener('click', actions.redo);
 $('render-open').addEventListener('click', actions.render);
-
-function menuItem(value: string): SlMenuItem { return document.querySelector(`#view-menu sl-menu-item[value="${value}"]`) as SlMenuItem; }
-viewport.onShading = (s) => { menuItem('rendered').checked = s === 'rendered'; };
-function setShading(rendered: boolean): void { viewport.setShading(rendered ? 'rendered' : 'quick'); menuItem('rendered').checked = rendered; }
-function setKeyHairs(v: boolean): void { viewport.setKeyHairsVisible(v); menuItem('keys').checked = v; }
-function setHairVisible(v: boolean): void { viewport.setHairVisible(v); menuItem('hair').checked = v; }
-function viewFrom(x: number, y: number, z: number): void {
-  const c = viewport.controls, d = viewport.camera.position.distanceTo(c.target);
-  viewport.camera.position.copy(c.target).addScaledVector(new Vector3(x, y, z).normalize(), d);
-  c.update();
-}
 
 attachShortcuts({
   ...actions,
@@ -448,14 +327,7 @@ attachShortcuts({
     toolPanel.refresh();
   },
   symmetry: () => { tools.symmetry = !tools.symmetry; toolPanel.refresh(); sendSelection(); },
-  orbit: (dx, dy) => {
-    const c = viewport.controls, offset = viewport.camera.position.clone().sub(c.target);
-    offset.applyAxisAngle(new Vector3(0, 1, 0), dx);
-    const right = new Vector3().crossVectors(new Vector3(0, 1, 0), offset).normalize();
-    offset.applyAxisAngle(right, dy);
-    viewport.camera.position.copy(c.target).add(offset);
-    c.update();
-  },
+  orbit: view.orbit,
 });
 
 const started = keeper.start();

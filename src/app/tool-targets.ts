@@ -1,0 +1,82 @@
+/**
+ * What every device's tool does in the editor (see src/input/tool-driver.ts):
+ * the active tool's reach and mode, strokes sent to the editor, the selection
+ * painted on the scalp, scalp paint and growth drags.
+ */
+import { Vector3 } from 'three';
+import { REGION_NAMES } from '../core/hair-area.ts';
+import type { StrokeSettings, StrokeTool } from '../tools/stroke.ts';
+import type { HeadPoint, ToolMode, ToolTarget } from '../input/tool-driver.ts';
+import type { EditorTools } from './tool-panel.ts';
+import { isHairTool } from './toolbar-tools.ts';
+import type { ScalpMessage, ToWorker } from './editor-protocol.ts';
+import type { Viewport } from './viewport.ts';
+
+export interface ToolTargetHost {
+  tools: EditorTools;
+  viewport: Viewport;
+  post(msg: ToWorker): void;
+  strokeSettings(tool: StrokeTool): StrokeSettings;
+  /** The hair area as the editor has it now, or null before it answers. */
+  scalp(): ScalpMessage | null;
+  /** A spot was painted onto the selection. */
+  selectionPainted(): void;
+}
+
+/** The region of head triangle `face` on `scalp`, or -1 where no hair grows. */
+export function regionAt(scalp: ScalpMessage | null, face: number | undefined): number {
+  if (!scalp || face === undefined) return -1;
+  const t = scalp.triangles;
+  let lo = 0, hi = t.length - 1;
+  while (lo <= hi) {
+    const mid = (lo + hi) >> 1;
+    if (t[mid] === face) return scalp.regions[mid];
+    if (t[mid] < face) lo = mid + 1; else hi = mid - 1;
+  }
+  return -1;
+}
+
+/** The apply button's target, and the select button's (it paints the selection, whichever tool is chosen); with the tool's reach. */
+export function createToolTargets(host: ToolTargetHost): { apply: ToolTarget; select: ToolTarget; reach(): number } {
+  const { tools, viewport, post } = host;
+  const reach = (): number => {
+    if (tools.tool === 'select') return tools.selectRadius;
+    if (tools.tool === 'scalp') return tools.scalp.radius;
+    if (tools.tool === 'braid') return tools.params.braid.width as number;
+    return isHairTool(tools.tool) ? Number(tools.params[tools.tool].radius) : 0;
+  };
+  const mode = (): ToolMode => {
+    const t = tools.tool;
+    if (t === 'select') return { kind: 'paint' };
+    if (t === 'scalp') return tools.scalp.mode === 'growth' ? { kind: 'growth' } : { kind: 'paint' };
+    if (isHairTool(t) && t !== 'braid') return { kind: 'stroke', tool: t };
+    return { kind: 'none' };
+  };
+  const paintSelection = (c: Vector3): void => {
+    const last = tools.spots.at(-1);
+    if (last && c.distanceTo(new Vector3(...last.centre)) < tools.selectRadius / 2) return;
+    tools.spots.push({ centre: [c.x, c.y, c.z], radius: tools.selectRadius });
+    host.selectionPainted();
+  };
+  const apply: ToolTarget = {
+    mode,
+    beginStroke: (tool) => post({ type: 'strokeBegin', settings: host.strokeSettings(tool) }),
+    sample: (s) => post({ type: 'strokeSample', sample: s }),
+    endStroke: (commit) => post({ type: 'strokeEnd', commit }),
+    growthDrag: (from: HeadPoint, to, finished) => {
+      if (!finished) { viewport.showArrow(from.point, to); return; }
+      const region = regionAt(host.scalp(), from.face);
+      const dir = to.clone().sub(from.point);
+      if (region < 0 || dir.length() < 0.3) return;
+      post({ type: 'scalpGrowth', region, dir: [dir.x, dir.y, dir.z] });
+    },
+    paint: (at) => {
+      if (tools.tool !== 'scalp') { paintSelection(at.point); return; }
+      const { mode: how, region, radius } = tools.scalp;
+      if (how === 'growth') return;
+      post({ type: 'scalpPaint', mode: how, centre: [at.point.x, at.point.y, at.point.z], radius, ...(region === 'auto' ? {} : { region: REGION_NAMES.indexOf(region) }) });
+    },
+    idle: () => viewport.showArrow(null),
+  };
+  return { apply, select: { ...apply, mode: () => ({ kind: 'paint' }), paint: (at) => paintSelection(at.point) }, reach };
+}
