@@ -6,7 +6,7 @@
  * hair in one record) until the user downloads or discards it.
  */
 import { createStore, del, entries, get, set } from 'idb-keyval';
-import type { HairFileText } from './editor-protocol.ts';
+import type { HairFileText } from '../editor/editor-protocol.ts';
 
 export interface HeadFile { name: string; bytes: ArrayBuffer }
 

@@ -5,7 +5,7 @@
 import { Vector3 } from 'three';
 import type { ModelParams } from '../core/params.ts';
 import { STRAND_LOCKED, STRAND_SELECTED } from '../core/strand-flags.ts';
-import type { HairMessage, HistoryState } from './editor-protocol.ts';
+import type { HairMessage, HistoryState } from '../editor/editor-protocol.ts';
 import type { KeeperState } from './work-keeper.ts';
 import type { AppTool } from './toolbar-tools.ts';
 import type { Viewport } from './viewport.ts';

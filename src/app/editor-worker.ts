@@ -4,7 +4,7 @@
  * each is answered `done` once its effect is whole, in the order they came.
  */
 import { EditorEngine } from '../editor/editor-engine.ts';
-import type { FromWorker, ToWorker } from './editor-protocol.ts';
+import type { FromWorker, ToWorker } from '../editor/editor-protocol.ts';
 
 const scope = self as unknown as { postMessage(m: FromWorker, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToWorker>) => void) | null };
 const engine = new EditorEngine((message, transfer) => scope.postMessage(message, transfer));

@@ -2,7 +2,7 @@
  * The history: the grown hair, then every operation in order; redoable ones
  * follow, dimmed. Clicking one steps back (or forward) to just after it.
  */
-import type { HistoryState } from './editor-protocol.ts';
+import type { HistoryState } from '../editor/editor-protocol.ts';
 import { el } from './ui-kit.ts';
 
 export function createHistoryPanel(root: HTMLElement, goto: (done: number) => void): { show(h: HistoryState): void } {

@@ -4,7 +4,7 @@
  * it becomes the start of a fresh style on the current head.
  */
 import type { SlDialog, SlInput } from '@shoelace-style/shoelace';
-import type { HairFileText } from './editor-protocol.ts';
+import type { HairFileText } from '../editor/editor-protocol.ts';
 import { el, labelledSelect } from './ui-kit.ts';
 import { axesFrom, SIGNED_AXES } from '../core/axes.ts';
 

@@ -6,7 +6,7 @@
  * files kept with the current work stay as they were).
  */
 import type { HeadFile } from './autosave.ts';
-import type { HairFileText } from './editor-protocol.ts';
+import type { HairFileText } from '../editor/editor-protocol.ts';
 
 /** A copy that may be sent (transferred) to the worker while this one is kept. */
 export function copyHairFile(h: HairFileText): HairFileText {

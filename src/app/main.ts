@@ -29,7 +29,7 @@ import { attachFileInputs, isHairFile } from './file-inputs.ts';
 import { createImportDialog } from './import-dialog.ts';
 import { attachShortcuts } from './shortcuts.ts';
 import { el } from './ui-kit.ts';
-import type { FromWorker, HairMessage, HistoryState, ScalpMessage, ToWorker } from './editor-protocol.ts';
+import type { FromWorker, HairMessage, HistoryState, ScalpMessage, ToWorker } from '../editor/editor-protocol.ts';
 import { hairHooks } from './coif-hooks.ts';
 
 const $ = (id: string) => document.getElementById(id)!;

@@ -9,7 +9,7 @@ import type { StrokeSettings, StrokeTool } from '../tools/stroke.ts';
 import type { HeadPoint, ToolMode, ToolTarget } from '../input/tool-driver.ts';
 import type { EditorTools } from './tool-panel.ts';
 import { isHairTool } from './toolbar-tools.ts';
-import type { ScalpMessage, ToWorker } from './editor-protocol.ts';
+import type { ScalpMessage, ToWorker } from '../editor/editor-protocol.ts';
 import type { Viewport } from './viewport.ts';
 
 export interface ToolTargetHost {

@@ -13,7 +13,7 @@ import {
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { HairRenderer } from '../render/hair-renderer.ts';
 import { INTERACTIVE, resolveRenderSettings, type RenderSettings } from '../render/render-settings.ts';
-import type { HairMessage, HairPatchMessage, HeadMessage } from './editor-protocol.ts';
+import type { HairMessage, HairPatchMessage, HeadMessage } from '../editor/editor-protocol.ts';
 import type { Pick, PointerView } from '../input/mouse-tool.ts';
 import type { HeadSurface } from '../input/six-dof-tool.ts';
 import type { HeadPoint } from '../input/tool-driver.ts';

@@ -18,7 +18,7 @@ import {
 } from './autosave.ts';
 import { claimAutosave } from './autosave-tab.ts';
 import { downloadLink, noticeButton, type Notify } from './notice.ts';
-import type { HairFileText } from './editor-protocol.ts';
+import type { HairFileText } from '../editor/editor-protocol.ts';
 
 /** The work as it is now, for the writes a tab makes when it takes the slot over. */
 export interface CurrentWork { style?: string; operations: number; head?: HeadFile; hair?: HairFileText; savedToFile: boolean }

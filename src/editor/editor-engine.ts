@@ -1,7 +1,7 @@
 /**
  * The editor's engine, DOM-free: the current head and the style session on it,
  * the scalp being drafted, the selection shown and the live stroke. It answers
- * the app's requests (src/app/editor-protocol.ts) one at a time, in order: every
+ * the app's requests (editor-protocol.ts) one at a time, in order: every
  * request either completes or leaves all of it as it was (a bad file, a head
  * that fails to load, a failing stroke), and every change is answered with the
  * new hair, the history and, once the change is whole, the style document.
@@ -14,7 +14,7 @@ import { HeadFileError, parseHeadFile } from '../io/head-file.ts';
 import { exportGroom } from '../io/groom-export.ts';
 import { StyleSession, type ImportedHair, type LiveStroke } from '../style/style-session.ts';
 import { selectionStroke } from '../tools/selection-stroke.ts';
-import type { ToWorker } from '../app/editor-protocol.ts';
+import type { ToWorker } from './editor-protocol.ts';
 import { RequestQueue } from './request-queue.ts';
 import { ScalpDraft } from './scalp-draft.ts';
 import { sendFlags, sendHair, sendHead, sendScalp, sendStrokeHair, type Send, type View } from './hair-messages.ts';

@@ -11,7 +11,7 @@ import { writeStyleDocument } from '../style/style-document.ts';
 import type { StyleSession } from '../style/style-session.ts';
 import { operationLabel } from '../style/operation-label.ts';
 import { selectionMask, type RegionName, type SelectionSpec } from '../tools/selection.ts';
-import type { FromWorker } from '../app/editor-protocol.ts';
+import type { FromWorker } from './editor-protocol.ts';
 
 /** Where the engine's messages go; `transfer`: buffers the message hands over. */
 export type Send = (message: FromWorker, transfer?: ArrayBuffer[]) => void;

@@ -11,7 +11,7 @@ import { readStrandFile, strandsInHeadFrame } from '../io/hair-import.ts';
 import { parseStyleDocument, StyleError } from '../style/read-style.ts';
 import { headReference } from '../style/style-document.ts';
 import { StyleSession, type ImportedHair } from '../style/style-session.ts';
-import type { HairFileText, StyleText } from '../app/editor-protocol.ts';
+import type { HairFileText, StyleText } from './editor-protocol.ts';
 
 /** A session and the head it was prepared on. */
 export interface Started { prepared: PreparedHead; session: StyleSession }

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { EditorEngine } from '../../src/editor/editor-engine.ts';
-import type { FromWorker, HairMessage, HairPatchMessage, ScalpMessage, ToWorker } from '../../src/app/editor-protocol.ts';
+import type { FromWorker, HairMessage, HairPatchMessage, ScalpMessage, ToWorker } from '../../src/editor/editor-protocol.ts';
 import { resolveParams } from '../../src/core/params.ts';
 import type { Vec3 } from '../../src/core/vec3.ts';
 import type { Operation } from '../../src/style/operation.ts';

@@ -7,7 +7,7 @@ import { BufferAttribute, BufferGeometry, type Color, type Group, LineBasicMater
 import { createHairLines, createHairMaterial, moveHairGeometry, patchHairGeometry, setStrandFlags, setWispTints } from '../../render/hair-lines.ts';
 import { STRAND_HIDDEN, STRAND_SELECTED } from '../../core/strand-flags.ts';
 import type { RenderSettings } from '../../render/render-settings.ts';
-import type { HairMessage, HairPatchMessage } from '../editor-protocol.ts';
+import type { HairMessage, HairPatchMessage } from '../../editor/editor-protocol.ts';
 
 export class HairDrawables {
   private readonly material = createHairMaterial();

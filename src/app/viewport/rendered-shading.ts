@@ -8,7 +8,7 @@ import { DirectionalLight, type Group, type Object3D, type PerspectiveCamera, ty
 import { HairRenderer } from '../../render/hair-renderer.ts';
 import type { RenderSettings } from '../../render/render-settings.ts';
 import type { HeadMesh } from '../../core/head-mesh.ts';
-import type { HairMessage } from '../editor-protocol.ts';
+import type { HairMessage } from '../../editor/editor-protocol.ts';
 
 export class RenderedShading {
   private readonly renderer: HairRenderer;

@@ -3,7 +3,7 @@ import { Group, Vector3 } from 'three';
 import { HairDrawables, hiddenWisps } from '../../../src/app/viewport/hair-drawables.ts';
 import { nearestKeyHair } from '../../../src/app/viewport/picker.ts';
 import { STRAND_HIDDEN, STRAND_SELECTED } from '../../../src/core/strand-flags.ts';
-import type { HairMessage } from '../../../src/app/editor-protocol.ts';
+import type { HairMessage } from '../../../src/editor/editor-protocol.ts';
 
 const H = STRAND_HIDDEN;
 
