@@ -220,6 +220,15 @@ async function ownRelay(limits: Partial<PairingLimits> = {}) {
     async close() { r.close(); s.closeAllConnections(); await new Promise((ok) => s.close(ok)); },
   };
 }
+/** Runs `test` against a relay of its own (with `limits`), closed after it whatever happens. */
+async function withOwnRelay(limits: Partial<PairingLimits>, test: (relay: { base: string }) => Promise<void>): Promise<void> {
+  const relay = await ownRelay(limits);
+  try {
+    await test(relay);
+  } finally {
+    await relay.close();
+  }
+}
 const other = (code: string, by = 1) => String((Number(code) + by) % 10 ** CODE_DIGITS).padStart(CODE_DIGITS, '0');
 /** Sends a hello and resolves with what came of it: "welcome", the reason it was refused, or "waiting" (no answer yet) after `ms`. */
 async function pairWith(device: Awaited<ReturnType<typeof open>>, code: string, name = 'device', ms = 3000): Promise<string> {
@@ -235,8 +244,7 @@ async function pairWith(device: Awaited<ReturnType<typeof open>>, code: string, 
 
 describe('pairing', () => {
   it('pairs one device with a code, then gives the app the next', async () => {
-    const relay = await ownRelay();
-    try {
+    await withOwnRelay({}, async (relay) => {
       const host = await open('?host', relay.base);
       const { code } = await host.next('code') as { code: string };
       expect(await pairWith(await open('', relay.base), code, 'Phone')).toBe('welcome');
@@ -246,15 +254,12 @@ describe('pairing', () => {
       expect(await pairWith(await open('', relay.base), code, 'Other')).toBe('wrong pairing code');
       expect(await pairWith(await open('', relay.base), next, 'Other')).toBe('welcome');
       host.ws.close();
-    } finally {
-      await relay.close();
-    }
+    });
   });
 
   it('replaces a code that has paired nothing for a while', async () => {
     expect(CODE_LIFETIME_MS).toBeLessThanOrEqual(10 * 60_000);
-    const relay = await ownRelay({ codeLifetimeMs: 300 });
-    try {
+    await withOwnRelay({ codeLifetimeMs: 300 }, async (relay) => {
       const host = await open('?host', relay.base);
       const { code } = await host.next('code') as { code: string };
       const next = (await host.next('code', 1000)).code as string;
@@ -262,14 +267,11 @@ describe('pairing', () => {
       expect(await pairWith(await open('', relay.base), code)).toBe('wrong pairing code');
       expect(await pairWith(await open('', relay.base), next)).toBe('welcome');
       host.ws.close();
-    } finally {
-      await relay.close();
-    }
+    });
   });
 
   it('lets a device that lost its connection pair again with its spent code, from its address only, unless the app dropped it', async () => {
-    const relay = await ownRelay();
-    try {
+    await withOwnRelay({}, async (relay) => {
       const host = await open('?host', relay.base);
       const { code } = await host.next('code') as { code: string };
       const rig = await open('', relay.base);
@@ -290,14 +292,11 @@ describe('pairing', () => {
       expect(await host.next('device')).toMatchObject({ device, state: 'gone' });
       expect(await pairWith(await open('', relay.base), code, 'Rig')).toBe('wrong pairing code');
       host.ws.close();
-    } finally {
-      await relay.close();
-    }
+    });
   });
 
   it('drops only the app\'s own devices', async () => {
-    const relay = await ownRelay();
-    try {
+    await withOwnRelay({}, async (relay) => {
       const a = await open('?host', relay.base), b = await open('?host', relay.base);
       const { code } = await a.next('code') as { code: string };
       const device = await open('', relay.base);
@@ -309,9 +308,7 @@ describe('pairing', () => {
       await settle();
       expect(device.ws.readyState).toBe(WebSocket.OPEN);
       a.ws.close(); b.ws.close();
-    } finally {
-      await relay.close();
-    }
+    });
   });
 });
 
@@ -320,8 +317,7 @@ describe('the relay against guessing', () => {
     // The real limits: guessing one code of a million at this rate takes months.
     const days = 10 ** CODE_DIGITS / WRONG_CODES_PER_MINUTE / 60 / 24;
     expect(days).toBeGreaterThan(100);
-    const relay = await ownRelay();
-    try {
+    await withOwnRelay({}, async (relay) => {
       const host = await open('?host', relay.base);
       const { code } = await host.next('code') as { code: string };
       // Twenty addresses, five guesses each, as fast as they are answered.
@@ -341,15 +337,12 @@ describe('the relay against guessing', () => {
       expect(answered).toBeGreaterThan(0);
       expect(answered).toBeLessThanOrEqual(WRONG_CODES_PER_MINUTE + Math.ceil((WRONG_CODES_PER_MINUTE * seconds) / 60));
       host.ws.close();
-    } finally {
-      await relay.close();
-    }
+    });
   });
 
   it('under a flood of wrong codes, lets the right code through, keeps the code, and leaves paired devices alone', async () => {
     // Ten wrong codes a second, so the test is short; the turns are what is tested.
-    const relay = await ownRelay({ wrongCodesPerMinute: 600, wrongCodesBurst: 2 });
-    try {
+    await withOwnRelay({ wrongCodesPerMinute: 600, wrongCodesBurst: 2 }, async (relay) => {
       const host = await open('?host', relay.base);
       let { code } = await host.next('code') as { code: string };
       const phone = await open('', relay.base);
@@ -383,9 +376,7 @@ describe('the relay against guessing', () => {
       // The code changed only because the tracker paired with it, not because of the guesses.
       expect(host.got.filter((m) => m.type === 'code').length).toBe(1);
       host.ws.close();
-    } finally {
-      await relay.close();
-    }
+    });
   });
 });
 
@@ -394,8 +385,7 @@ describe('a right code waiting its turn', () => {
   const slow = { wrongCodesPerMinute: 60, wrongCodesBurst: 1 };
 
   it('still pairs when the user asks for a new code while it waits, and pairs one device only', async () => {
-    const relay = await ownRelay(slow);
-    try {
+    await withOwnRelay(slow, async (relay) => {
       const host = await open('?host', relay.base);
       const { code } = await host.next('code') as { code: string };
       expect(await pairWith(await open('', relay.base, '127.0.0.2'), other(code), 'guess')).toBe('wrong pairing code');
@@ -409,14 +399,11 @@ describe('a right code waiting its turn', () => {
       // The code shown paired nothing yet: it stays, and pairs.
       expect(await pairWith(await open('', relay.base), next, 'Third')).toBe('welcome');
       host.ws.close();
-    } finally {
-      await relay.close();
-    }
+    });
   });
 
   it('still pairs when its code is replaced for its age while it waits', async () => {
-    const relay = await ownRelay({ ...slow, codeLifetimeMs: 400 });
-    try {
+    await withOwnRelay({ ...slow, codeLifetimeMs: 400 }, async (relay) => {
       const host = await open('?host', relay.base);
       const { code } = await host.next('code') as { code: string };
       expect(await pairWith(await open('', relay.base, '127.0.0.2'), other(code), 'guess')).toBe('wrong pairing code');
@@ -424,9 +411,7 @@ describe('a right code waiting its turn', () => {
       expect((await host.next('code', 1000)).code).not.toBe(code);
       expect(await device).toBe('welcome');
       host.ws.close();
-    } finally {
-      await relay.close();
-    }
+    });
   });
 });
 
@@ -466,15 +451,20 @@ describe('the relay under a flood', () => {
   });
 });
 
+/** An app and a raw device paired with it (the device answers no close frame). */
+async function pairedRawDevice(base: string) {
+  const host = await open('?host', base);
+  const { code } = await host.next('code') as { code: string };
+  const rig = await rawDevice(base);
+  rig.send({ type: 'hello', code, name: 'Rig' });
+  await rig.until(() => rig.state.got.some((m) => m.type === 'welcome'), 'welcome');
+  return { host, rig };
+}
+
 describe('devices the relay closes', () => {
   it('passes on nothing from a dropped device, tells the app at once, and cuts it if it ignores the close', async () => {
-    const relay = await ownRelay();
-    try {
-      const host = await open('?host', relay.base);
-      const { code } = await host.next('code') as { code: string };
-      const rig = await rawDevice(relay.base);
-      rig.send({ type: 'hello', code, name: 'Rig' });
-      await rig.until(() => rig.state.got.some((m) => m.type === 'welcome'), 'welcome');
+    await withOwnRelay({}, async (relay) => {
+      const { host, rig } = await pairedRawDevice(relay.base);
       const { device } = await host.next('device') as { device: string };
       host.send({ type: 'drop', device });
       await rig.until(() => rig.state.closeCode !== 0, 'close frame');
@@ -484,19 +474,12 @@ describe('devices the relay closes', () => {
       await rig.until(() => rig.state.ended, 'end of the connection');
       expect(host.got.filter((m) => m.type === 'pose')).toEqual([]);
       host.ws.close();
-    } finally {
-      await relay.close();
-    }
+    });
   });
 
   it('passes on nothing from a device closed for flooding, and tells the app at once', async () => {
-    const relay = await ownRelay();
-    try {
-      const host = await open('?host', relay.base);
-      const { code } = await host.next('code') as { code: string };
-      const rig = await rawDevice(relay.base);
-      rig.send({ type: 'hello', code, name: 'Rig' });
-      await rig.until(() => rig.state.got.some((m) => m.type === 'welcome'), 'welcome');
+    await withOwnRelay({}, async (relay) => {
+      const { host, rig } = await pairedRawDevice(relay.base);
       await host.next('device');
       for (const t0 = Date.now(); !rig.state.closeCode && Date.now() - t0 < 10_000; await settle(10)) for (let i = 0; i < 200; i++) rig.send(pose(i));
       expect(rig.state.closeCode).toBe(CLOSE.tooFast);
@@ -508,8 +491,6 @@ describe('devices the relay closes', () => {
       await rig.until(() => rig.state.ended, 'end of the connection');
       expect(host.got.filter((m) => m.type === 'pose').length).toBe(before);
       host.ws.close();
-    } finally {
-      await relay.close();
-    }
+    });
   });
 });
