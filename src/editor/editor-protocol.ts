@@ -96,12 +96,14 @@ export interface HairMessage {
 
 /**
  * New positions for some strands during a stroke, the strand layout unchanged:
- * strand ranges as (first, count) pairs and their points, one after another.
+ * strand ranges as (first, count) pairs and their points, one after another;
+ * and the same for the key hairs of the wisps they belong to (key hair w is wisp w's).
  */
 export interface HairPatchMessage {
   type: 'hairPatch';
   strands: Uint32Array;
   points: Float32Array;
+  wisps: Uint32Array;
   keyPoints: Float32Array;
   ms: number;
 }

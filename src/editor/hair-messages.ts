@@ -77,23 +77,37 @@ export function sendHair(send: Send, s: StyleSession, view: View, cause: string,
 export function sendStrokeHair(send: Send, s: StyleSession, view: View, ms: number, layoutChanges: boolean): void {
   const record = s.groom.record;
   if (!record || layoutChanges) { sendHair(send, s, view, 'stroke sample', ms, false); return; }
-  const model = s.model, so = model.strands.offsets(), wo = model.wispOffsets, sp = model.strands.positions();
+  const model = s.model, wo = model.wispOffsets;
   const wisps = [...record.wisps].sort((a, b) => a - b);
-  const ranges: number[] = [];
-  let total = 0;
-  for (const w of wisps) {
-    const first = wo[w], count = wo[w + 1] - wo[w];
-    const last = ranges.length - 2;
-    if (last >= 0 && ranges[last] + ranges[last + 1] === first) ranges[last + 1] += count; else ranges.push(first, count);
-    total += so[wo[w + 1]] - so[first];
+  const wispRanges = runsOf(wisps);
+  // A run of wisps is a run of their strands.
+  const strandRanges = new Uint32Array(wispRanges.length);
+  for (let k = 0; k < wispRanges.length; k += 2) { strandRanges[k] = wo[wispRanges[k]]; strandRanges[k + 1] = wo[wispRanges[k] + wispRanges[k + 1]] - wo[wispRanges[k]]; }
+  const points = pointsOf(model.strands.positions(), model.strands.offsets(), strandRanges);
+  const keyPoints = pointsOf(model.keys.positions(), model.keys.offsets(), wispRanges);
+  send({ type: 'hairPatch', strands: strandRanges, points, wisps: wispRanges, keyPoints, ms }, [strandRanges.buffer, points.buffer, wispRanges.buffer, keyPoints.buffer]);
+}
+
+/** Ascending indices as (first, count) runs. */
+function runsOf(sorted: number[]): Uint32Array<ArrayBuffer> {
+  const runs: number[] = [];
+  for (const i of sorted) {
+    const last = runs.length - 2;
+    if (last >= 0 && runs[last] + runs[last + 1] === i) runs[last + 1]++; else runs.push(i, 1);
   }
-  const points = new Float32Array(total * 3);
+  return Uint32Array.from(runs);
+}
+
+/** The points of polylines in (first, count) runs, one after another. */
+function pointsOf(all: Float32Array, offsets: Uint32Array, runs: Uint32Array): Float32Array<ArrayBuffer> {
+  let total = 0;
+  for (let k = 0; k < runs.length; k += 2) total += offsets[runs[k] + runs[k + 1]] - offsets[runs[k]];
+  const out = new Float32Array(total * 3);
   let at = 0;
-  for (let k = 0; k < ranges.length; k += 2) {
-    const a = so[ranges[k]] * 3, b = so[ranges[k] + ranges[k + 1]] * 3;
-    points.set(sp.subarray(a, b), at);
+  for (let k = 0; k < runs.length; k += 2) {
+    const a = offsets[runs[k]] * 3, b = offsets[runs[k] + runs[k + 1]] * 3;
+    out.set(all.subarray(a, b), at);
     at += b - a;
   }
-  const strands = Uint32Array.from(ranges), keyPoints = model.keys.positions().slice();
-  send({ type: 'hairPatch', strands, points, keyPoints, ms }, [strands.buffer, points.buffer, keyPoints.buffer]);
+  return out;
 }

@@ -73,6 +73,15 @@ describe('editor engine', () => {
     const last: HairPatchMessage = patches.at(-1)!, oneLast = of(one.out, 'hairPatch').at(-1)!;
     expect(firstDifference(last.points, oneLast.points)).toBe(-1);
     expect(firstDifference(last.strands, oneLast.strands)).toBe(-1);
+    // Only the touched wisps' key hairs travel, and they are the ones the whole hair then shows.
+    expect(firstDifference(last.keyPoints, oneLast.keyPoints)).toBe(-1);
+    const whole = lastHair(one.out);
+    expect(last.keyPoints.length).toBeLessThan(whole.keyPoints.length / 2);
+    for (let k = 0, at = 0; k < last.wisps.length; k += 2) {
+      const a = whole.keyOffsets[last.wisps[k]] * 3, b = whole.keyOffsets[last.wisps[k] + last.wisps[k + 1]] * 3;
+      expect(firstDifference(last.keyPoints.subarray(at, at + b - a), whole.keyPoints.subarray(a, b))).toBe(-1);
+      at += b - a;
+    }
     await all.engine.request({ type: 'strokeEnd', commit: true });
     const a = lastHair(all.out), b = lastHair(one.out);
     expect(a.cause).toBe('stroke');

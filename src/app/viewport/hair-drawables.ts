@@ -52,8 +52,21 @@ export class HairDrawables {
   patch(hair: HairMessage, msg: HairPatchMessage): void {
     if (!this.lines) return;
     patchHairGeometry(this.lines.geometry, this.offsets, hair.points, msg.strands, msg.points);
-    hair.keyPoints = msg.keyPoints;
-    this.setKeyHairs(msg.keyPoints, hair.keyOffsets);
+    this.patchKeyHairs(msg.wisps, msg.keyPoints);
+  }
+
+  /** The key hairs of some wisps moved: their points are written over, in place, and only those are uploaded. */
+  private patchKeyHairs(wisps: Uint32Array, points: Float32Array): void {
+    const kp = this.keyPoints, ko = this.keyOffsets;
+    const position = this.keys?.geometry.getAttribute('position') as BufferAttribute | undefined;
+    let at = 0;
+    for (let k = 0; k < wisps.length; k += 2) {
+      const a = ko[wisps[k]] * 3, b = ko[wisps[k] + wisps[k + 1]] * 3;
+      kp.set(points.subarray(at, at + b - a), a);
+      position?.addUpdateRange(a, b - a);
+      at += b - a;
+    }
+    if (position) position.needsUpdate = true;
   }
 
   setFlags(flags: Uint8Array): void {
