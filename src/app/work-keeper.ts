@@ -37,7 +37,11 @@ export interface WorkKeeperHost {
   mayReplace(what: string): Promise<boolean>;
 }
 
-export interface KeeperState { writer: boolean; paused: string | null; failing: string | null; failures: number; unrestored: number }
+export interface KeeperState {
+  writer: boolean; paused: string | null; failing: string | null; failures: number; unrestored: number;
+  /** Writes not yet answered by storage: a reload now may lose them. */
+  writing: number;
+}
 
 type WriteKind = 'style' | 'head' | 'hair' | 'set aside';
 
@@ -62,9 +66,11 @@ export function createWorkKeeper(host: WorkKeeperHost) {
   let restoring: { work: SavedWork; kept?: UnrestoredWork } | null = null;
   const kept = new Map<string, SlAlert>();
   let tabAlert: SlAlert | null = null;
+  let writing = 0;
 
   function wrote(kind: WriteKind, write: Promise<void>): Promise<void> {
-    return write.then(() => {
+    writing++;
+    return write.finally(() => { writing--; }).then(() => {
       if (!failed.delete(kind) || failed.size || !warning) return;
       void warning.alert.hide();
       warning = null;
@@ -86,7 +92,7 @@ export function createWorkKeeper(host: WorkKeeperHost) {
       throw e;
     });
   }
-  const writing = () => writer && paused === null;
+  const mayWrite = () => writer && paused === null;
 
   /** Everything this tab has, written again: resolves once all of it is stored. */
   function writeAll(): Promise<unknown> {
@@ -197,11 +203,11 @@ export function createWorkKeeper(host: WorkKeeperHost) {
     /** The saved style was the one restored: it counts as saved to a file if it was then. */
     get restoredSavedToFile(): boolean { return restoring?.work.savedToFile ?? false; },
     saveStyle(style: string, operations: number, head: string | undefined, hair: string | undefined, savedToFile: boolean): void {
-      if (writing()) wrote('style', autosaveStyle(style, operations, head, hair, savedToFile)).catch(() => undefined);
+      if (mayWrite()) wrote('style', autosaveStyle(style, operations, head, hair, savedToFile)).catch(() => undefined);
     },
-    saveHead(head: HeadFile | undefined): void { if (writing()) wrote('head', autosaveHead(head)).catch(() => undefined); },
-    saveHair(hair: HairFileText | undefined): void { if (writing()) wrote('hair', autosaveHair(hair)).catch(() => undefined); },
-    state: (): KeeperState => ({ writer, paused, failing: [...failed.values()].at(-1) ?? null, failures: warning?.count ?? 0, unrestored: kept.size }),
+    saveHead(head: HeadFile | undefined): void { if (mayWrite()) wrote('head', autosaveHead(head)).catch(() => undefined); },
+    saveHair(hair: HairFileText | undefined): void { if (mayWrite()) wrote('hair', autosaveHair(hair)).catch(() => undefined); },
+    state: (): KeeperState => ({ writer, paused, failing: [...failed.values()].at(-1) ?? null, failures: warning?.count ?? 0, unrestored: kept.size, writing }),
     /** A few words for the status bar while the work is not being kept. */
     status(): string {
       if (!writer) return starting ? '' : 'not autosaved (another tab)';

@@ -4,7 +4,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { startApp, waitForHair, type AppHarness } from './app-harness.ts';
-import { state } from './page-steps.ts';
+import { reloadSaved, state } from './page-steps.ts';
 import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
 import { DEFAULT_PARAMS } from '../../src/core/params.ts';
 
@@ -167,7 +167,7 @@ describe('the viewer', () => {
     expect(await page.textContent('#message')).toBe('');
     await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer-lee-perry-smith.png` });
     // The head file is kept with the work: a reload restores the hair on it.
-    await page.reload();
+    await reloadSaved(page);
     await page.waitForFunction(() => window.coif.state().head === 'LeePerrySmith.glb', undefined, { timeout: 60_000 });
     await waitForHair(page);
     expect((await state(page)).strands).toBe(s.strands);

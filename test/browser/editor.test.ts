@@ -9,7 +9,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { drag, quiet, screenOf, settle, state, stats, type Stats, type Vec } from './page-steps.ts';
+import { drag, quiet, reloadSaved, screenOf, settle, state, stats, type Stats, type Vec } from './page-steps.ts';
 
 const OUT = 'test-output';
 const shot = (page: Page, name: string) => page.screenshot({ path: `${OUT}/editor-${name}.png` });
@@ -162,7 +162,7 @@ describe('a styling session', () => {
     const doc = JSON.parse(saved);
     expect(doc.format).toBe('coif-style');
     expect(doc.operations.map((o: { tool: string }) => o.tool)).toEqual(['comb', 'scissors', 'curler', 'lock', 'comb', 'lock', 'braid']);
-    await page.reload();
+    await reloadSaved(page);
     await settle(page);
     await shot(page, '7-restored');
     await expect.poll(() => page.locator('sl-alert[variant="primary"]').first().textContent()).toContain('Your work is back');

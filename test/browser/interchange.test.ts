@@ -7,7 +7,7 @@ import { mkdirSync, readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { drag, settle, state, stats } from './page-steps.ts';
+import { drag, reloadSaved, settle, state, stats } from './page-steps.ts';
 import { hasShared, PEER } from '../shared-assets.ts';
 import { join } from 'node:path';
 import { readUsdCurves } from '../../src/io/usd-curves.ts';
@@ -111,7 +111,7 @@ describe('exporting from the app', () => {
     expect(moved).toBeGreaterThan(3);
     expect((await state(page)).history.done).toEqual(['Comb']);
     // The autosave keeps the strand file: a reload brings back the combed imported hair.
-    await page.reload();
+    await reloadSaved(page);
     await settle(page);
     expect((await state(page)).strands).toBe(100);
     expect((await state(page)).history.done).toEqual(['Comb']);

@@ -9,6 +9,12 @@ export const state = (page: Page) => page.evaluate(() => window.coif.state());
 export const stats = (page: Page) => page.evaluate(() => window.coif.strandStats());
 export const headPose = (page: Page) => page.evaluate(() => window.coif.headPose());
 
+/** Reloads the page once everything autosaved is stored (as a user's reload after the save has landed). */
+export async function reloadSaved(page: Page): Promise<void> {
+  await page.waitForFunction(() => window.coif.state().autosave.writing === 0, undefined, { timeout: 30_000, polling: 50 });
+  await page.reload();
+}
+
 /** Waits until the editor has answered everything and drawn the hair. */
 export async function settle(page: Page): Promise<void> {
   await page.waitForFunction(() => !window.coif.state().busy, undefined, { timeout: 120_000, polling: 100 });

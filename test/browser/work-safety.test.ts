@@ -8,7 +8,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { settle, state } from './page-steps.ts';
+import { reloadSaved, settle, state } from './page-steps.ts';
 import { hasShared, PEER } from '../shared-assets.ts';
 import { join } from 'node:path';
 
@@ -129,7 +129,7 @@ describe('never losing work', () => {
     expect(await savedStyle(page)).toBe(style);
     expect(await readStore(page, 'hair')).toMatchObject({ name: 'Bangs_100.hair' });
     // And a reload brings it back from the slot.
-    await page.reload();
+    await reloadSaved(page);
     await settle(page);
     await expect.poll(() => notices(page, 'Your work is back').count()).toBe(1);
     expect((await state(page)).strands).toBe(100);
