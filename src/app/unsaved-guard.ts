@@ -20,13 +20,22 @@ export function createUnsavedGuard(isUnsaved: () => boolean, save: () => void): 
   discard.addEventListener('click', () => close(true));
   keep.addEventListener('click', () => close(false));
   // Escape, the close button or a click outside keep the work.
-  dialog.addEventListener('sl-hide', (e) => { if (e.target === dialog) { answer?.(false); answer = null; } });
-
-  return (what) => {
-    if (!isUnsaved()) return Promise.resolve(true);
+  dialog.addEventListener('sl-hide', (e) => {
+    if (e.target !== dialog) return;
     answer?.(false);
+    answer = null;
+    // Shoelace loses a show() that comes while it still animates the hide: the next question waits for it.
+    hidden = new Promise((done) => dialog.addEventListener('sl-after-hide', () => done(), { once: true }));
+  });
+  let hidden = Promise.resolve();
+
+  return async (what) => {
+    if (!isUnsaved()) return true;
+    answer?.(false);
+    await hidden;
     text.textContent = `${what} replaces your current style, which is not saved to a file.`;
+    const given = new Promise<boolean>((resolve) => { answer = resolve; });
     void dialog.show();
-    return new Promise((resolve) => { answer = resolve; });
+    return given;
   };
 }
