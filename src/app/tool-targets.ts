@@ -9,6 +9,7 @@ import type { StrokeSettings, StrokeTool } from '../tools/stroke.ts';
 import type { HeadPoint, ToolMode, ToolTarget } from '../input/tool-driver.ts';
 import type { EditorTools } from './tool-panel.ts';
 import { isHairTool } from './toolbar-tools.ts';
+import { TOOL_PARAMS, type ParamSpec } from '../tools/tool-params.ts';
 import type { ScalpMessage, ToWorker } from '../editor/editor-protocol.ts';
 import type { Viewport } from './viewport.ts';
 
@@ -34,6 +35,18 @@ export function regionAt(scalp: ScalpMessage | null, face: number | undefined): 
     if (t[mid] < face) lo = mid + 1; else hi = mid - 1;
   }
   return -1;
+}
+
+/** Scales the active tool's reach by `factor` within its limits; false where the tool has none. */
+export function scaleReach(tools: EditorTools, factor: number): boolean {
+  const clamp = (v: number, min: number, max: number) => Math.min(max, Math.max(min, v));
+  if (tools.tool === 'select') tools.selectRadius = clamp(tools.selectRadius * factor, 0.5, 10);
+  else if (tools.tool === 'scalp') tools.scalp.radius = clamp(tools.scalp.radius * factor, 0.3, 8);
+  else if (isHairTool(tools.tool) && 'radius' in TOOL_PARAMS[tools.tool]) {
+    const p = tools.params[tools.tool], spec = (TOOL_PARAMS[tools.tool] as Record<string, ParamSpec>).radius as ParamSpec & { kind: 'number' };
+    p.radius = clamp(Number(p.radius) * factor, spec.min, spec.max);
+  } else return false;
+  return true;
 }
 
 /** The apply button's target, and the select button's (it paints the selection, whichever tool is chosen); with the tool's reach. */
