@@ -9,8 +9,8 @@ import { UsageError } from './usage-error.ts';
 import { densityForHairs, parseHairs, refuseHairsOnImported } from './param-options.ts';
 import { createMannequin } from '../core/mannequin.ts';
 import { detectHairArea, hairAreaCm2 } from '../core/hair-area.ts';
-import { FINAL, LIGHT_PRESETS, rgbFromHex, type RenderSettings, type Rgb } from '../render/render-settings.ts';
-import type { Vec3 } from '../core/vec3.ts';
+import { FINAL, LIGHT_PRESETS } from '../render/render-settings.ts';
+import { lookSettings } from './render-options.ts';
 import { loadImportedHair, loadStyle } from './load-head.ts';
 import { requireChromium } from './find-chromium.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';
@@ -37,37 +37,6 @@ function integer(v: string | undefined, name: string, min: number, max: number, 
   const n = Number(v);
   if (!Number.isInteger(n) || n < min || n > max) throw new UsageError(`--${name} must be an integer between ${min} and ${max} (got "${v}")`);
   return n;
-}
-
-function colour(v: string | undefined, name: string): Rgb | undefined {
-  if (v === undefined) return undefined;
-  const c = rgbFromHex(v);
-  if (!c) throw new UsageError(`--${name} must be a colour written #rrggbb (got "${v}")`);
-  return c;
-}
-
-function point(v: string | undefined, name: string): Vec3 | undefined {
-  if (v === undefined) return undefined;
-  const n = v.split(',').map(Number);
-  if (n.length !== 3 || !n.every(Number.isFinite)) throw new UsageError(`--${name} must be three numbers X,Y,Z in cm (got "${v}")`);
-  return n as Vec3;
-}
-
-/** The colours and camera given on the command line, as render settings. */
-function lookSettings(values: Record<string, string | boolean | undefined>): Partial<RenderSettings> {
-  const str = (k: string) => values[k] as string | undefined;
-  const out: Partial<RenderSettings> = {};
-  const set = <K extends keyof RenderSettings>(k: K, v: RenderSettings[K] | undefined) => { if (v !== undefined) out[k] = v; };
-  set('hairBase', colour(str('hair-color'), 'hair-color'));
-  set('hairTip', colour(str('tip-color'), 'tip-color') ?? out.hairBase);
-  set('specular', colour(str('specular'), 'specular'));
-  // The background is given to the renderer as a display colour, not as light.
-  set('background', colour(str('background'), 'background')?.map((v) => v ** (1 / 2.2)) as Rgb | undefined);
-  const position = point(str('camera'), 'camera'), target = point(str('target'), 'target');
-  const fov = str('fov') === undefined ? undefined : Number(str('fov'));
-  if (fov !== undefined && !(fov >= 1 && fov <= 170)) throw new UsageError(`--fov must be a number of degrees between 1 and 170 (got "${str('fov')}")`);
-  if (position || target || fov !== undefined) out.camera = { ...FINAL.camera, ...(position ? { position } : {}), ...(target ? { target } : {}), ...(fov !== undefined ? { fov } : {}) };
-  return out;
 }
 
 export async function renderCommand(argv: string[], print: (line: string) => void, progress: (line: string) => void): Promise<void> {
