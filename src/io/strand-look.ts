@@ -1,0 +1,64 @@
+/**
+ * The hair's look as physically based renderers take it (Chiang 2016;
+ * Blender's Principled Hair BSDF, Chiang model): melanin, redness, roughness,
+ * radial roughness, cuticle tilt and IOR, each strand's own where they vary.
+ * Settings without these fields take Blender's defaults (Blender 5.0's node),
+ * except melanin: without it the hair is its colour (the renderer then takes
+ * the absorption from the colour, as Blender's Direct Coloring does).
+ */
+import { hashUniform } from '../core/random.ts';
+
+export interface HairLook {
+  /** Melanin concentration in [0, 1] (0 white, 1 black; undefined: the hair is its colour) and its redness (pheomelanin share) in [0, 1]. */
+  melanin?: number;
+  redness: number;
+  /** Longitudinal and azimuthal roughness in [0, 1]. */
+  roughness: number;
+  radialRoughness: number;
+  /** Tilt of the cuticle scales, degrees (Blender's Offset). */
+  cuticleTilt: number;
+  ior: number;
+  /** Per-strand spread in [0, 1], as Blender's Random Color and Random Roughness. */
+  melaninVariation: number;
+  roughnessVariation: number;
+}
+
+export const HAIR_LOOK_DEFAULTS: Readonly<Required<HairLook>> = {
+  melanin: 0.8, redness: 1, roughness: 0.3, radialRoughness: 0.3, cuticleTilt: 2, ior: 1.55, melaninVariation: 0, roughnessVariation: 0,
+};
+
+/** The look fields of `settings` (render settings, which may not have them yet), the defaults for those it lacks. */
+export function hairLook(settings: Partial<Record<keyof HairLook, unknown>>): HairLook {
+  const out: HairLook = { ...HAIR_LOOK_DEFAULTS, melanin: undefined };
+  for (const k of Object.keys(HAIR_LOOK_DEFAULTS) as (keyof HairLook)[]) {
+    const v = settings[k];
+    if (typeof v === 'number') out[k] = v;
+  }
+  return out;
+}
+
+/** A value for every strand (an array) or one for all (a number). */
+export type PerStrand = number | Float32Array;
+
+export interface StrandLook { melanin?: PerStrand; redness: number; roughness: PerStrand; radialRoughness: PerStrand; cuticleTilt: number; ior: number }
+
+const LOOK_STAGE = 0x100c;
+
+/**
+ * The look of `count` strands: where a variation is set, each strand's melanin (or
+ * both roughnesses) times 1 + (2r - 1) variation, clamped to [0, 1], with r the
+ * strand's uniform number from `seed`, as Cycles varies them by its Random input.
+ */
+export function strandLook(look: HairLook, count: number, seed: number): StrandLook {
+  const varied = (value: number, variation: number): PerStrand => {
+    if (variation === 0) return value;
+    const out = new Float32Array(count);
+    for (let s = 0; s < count; s++) out[s] = Math.min(1, Math.max(0, value * (1 + (2 * hashUniform(seed, LOOK_STAGE, s, 0) - 1) * variation)));
+    return out;
+  };
+  return {
+    melanin: look.melanin === undefined ? undefined : varied(look.melanin, look.melaninVariation), redness: look.redness,
+    roughness: varied(look.roughness, look.roughnessVariation), radialRoughness: varied(look.radialRoughness, look.roughnessVariation),
+    cuticleTilt: look.cuticleTilt, ior: look.ior,
+  };
+}
