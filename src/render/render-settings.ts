@@ -1,8 +1,18 @@
 /**
  * What a render looks like and how it is made: image size and supersampling
- * filter, hair colour and Goldman's reflect/transmit, up to four lights, the
- * camera; presets for the viewport (fluid) and for final images. Every value
- * from outside goes through `resolveRenderSettings`, which names a bad field.
+ * filter, hair colour and Goldman's reflect/transmit (the WebGL engine), the
+ * fibre's melanin, roughness, cuticle tilt and IOR (the physically based
+ * shading of hair-bsdf.ts), up to four lights, the camera; presets for the
+ * viewport (fluid) and for final images. Every value from outside goes
+ * through `resolveRenderSettings`, which names a bad field.
+ *
+ * Colour or melanin: with `melanin` the hair is that melanin (Blender's
+ * Principled Hair "Melanin" and "Melanin Redness"); without it, `hairBase` and
+ * `hairTip` are the colours of the hair at the root and tip, converted to
+ * absorption by Chiang's inversion. The presets give no melanin, and a request
+ * that gives a colour but no melanin is a colour even over a base with melanin,
+ * so old requests (hairBase / hairTip / specular) look as they asked. `specular`
+ * tints the physical highlight by its ratio to PHYSICAL_SPECULAR.
  */
 import type { Vec3 } from '../core/vec3.ts';
 
@@ -25,7 +35,25 @@ export interface RenderSettings {
   hairBase: Rgb;
   hairTip: Rgb;
   specular: Rgb;
+  /** Kajiya-Kay's highlight exponent (the WebGL engine; the physical shading has `roughness`). */
   shininess: number;
+  /** Eumelanin at the root, 0..1 as Blender's "Melanin"; absent: the hair is `hairBase` to `hairTip`. */
+  melanin?: number;
+  /** Melanin at the tip (needs `melanin`; absent: the same as the root). */
+  tipMelanin?: number;
+  /** Share of the melanin that is pheomelanin, 0..1 (Blender's "Melanin Redness"). */
+  redness: number;
+  /** Longitudinal roughness of the fibre, 0..1 (Blender's "Roughness"). */
+  roughness: number;
+  /** Azimuthal roughness, 0..1 (Blender's "Radial Roughness"). */
+  radialRoughness: number;
+  /** Tilt of the cuticle scales, degrees (Blender's "Offset"): moves the highlight toward the root. */
+  cuticleTilt: number;
+  /** Index of refraction of the fibre. */
+  ior: number;
+  /** Per-strand randomness of melanin and of roughness, 0..1 (Blender's "Random Color" and "Random Roughness"). */
+  melaninVariation: number;
+  roughnessVariation: number;
   /** Goldman's directional attenuation: light reflected from the front, transmitted from behind. */
   reflect: number;
   transmit: number;
@@ -67,8 +95,13 @@ export const LIGHT_PRESETS: Record<string, RenderLight[]> = {
   key: [{ direction: [-0.5, 0.8, 0.6], color: [1, 1, 1], intensity: 1.3, shadows: true }],
 };
 
+/** The `specular` that means the physical highlight: others tint it by their ratio to this, channel by channel. */
+export const PHYSICAL_SPECULAR: Rgb = [0.35, 0.32, 0.3];
+
 const BASE: Omit<RenderSettings, 'width' | 'height' | 'filter' | 'subdivisions' | 'shadowSize' | 'detail' | 'strandWidth'> = {
-  hairBase: [0.045, 0.024, 0.012], hairTip: [0.1, 0.06, 0.032], specular: [0.35, 0.32, 0.3], shininess: 60,
+  hairBase: [0.045, 0.024, 0.012], hairTip: [0.1, 0.06, 0.032], specular: PHYSICAL_SPECULAR, shininess: 60,
+  // Blender's defaults, with a little variation between strands.
+  redness: 0, roughness: 0.3, radialRoughness: 0.3, cuticleTilt: 2, ior: 1.55, melaninVariation: 0.1, roughnessVariation: 0.1,
   reflect: 1, transmit: 0.8, strandOpacity: 0.25, tipWidth: 0.35, shadows: true,
   lights: LIGHT_PRESETS.studio, background: [0.16, 0.17, 0.2],
   camera: { position: [42, 4, 78], target: [0, -3, 0], fov: 35 },
@@ -115,12 +148,29 @@ const triple = (v: unknown, field: string, min: number, max: number): [number, n
 /** Merges `input` over `base` and checks every field; throws RenderSettingsError naming the first bad one. */
 export function resolveRenderSettings(input: Partial<RenderSettings>, base: RenderSettings = FINAL): RenderSettings {
   const s = { ...base, ...input, camera: { ...base.camera, ...input.camera } };
+  // A colour asked for without melanin is the hair's colour, whatever melanin the base has.
+  if (input.melanin === undefined && (input.hairBase !== undefined || input.hairTip !== undefined)) {
+    delete s.melanin;
+    delete s.tipMelanin;
+  }
   num(s.width, 'width', 1, 8192, true);
   num(s.height, 'height', 1, 8192, true);
   if (![1, 2, 4].includes(s.filter)) throw new RenderSettingsError('filter', `must be 1, 2 or 4 (got ${JSON.stringify(s.filter)})`);
   if (s.width * s.filter > 16384 || s.height * s.filter > 16384) throw new RenderSettingsError('filter', `size × filter must stay within 16384 pixels a side (got ${s.width * s.filter} × ${s.height * s.filter})`);
   for (const k of ['hairBase', 'hairTip', 'specular', 'background'] as const) triple(s[k], k, 0, 1);
   num(s.shininess, 'shininess', 1, 1000);
+  if (s.melanin !== undefined) num(s.melanin, 'melanin', 0, 1);
+  if (s.tipMelanin !== undefined) {
+    if (s.melanin === undefined) throw new RenderSettingsError('tipMelanin', 'needs melanin (the root\'s) beside it');
+    num(s.tipMelanin, 'tipMelanin', 0, 1);
+  }
+  num(s.redness, 'redness', 0, 1);
+  num(s.roughness, 'roughness', 0, 1);
+  num(s.radialRoughness, 'radialRoughness', 0, 1);
+  num(s.cuticleTilt, 'cuticleTilt', -20, 20);
+  num(s.ior, 'ior', 1.01, 3);
+  num(s.melaninVariation, 'melaninVariation', 0, 1);
+  num(s.roughnessVariation, 'roughnessVariation', 0, 1);
   num(s.reflect, 'reflect', 0, 1);
   num(s.transmit, 'transmit', 0, 1);
   num(s.strandOpacity, 'strandOpacity', 0, 1);

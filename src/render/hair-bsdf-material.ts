@@ -1,0 +1,239 @@
+/**
+ * What a hair fibre is made of, for the physically based shading in
+ * hair-bsdf.ts: absorption from melanin or from a colour (Chiang et al. 2016,
+ * with the constants of Blender Cycles' Principled Hair BSDF), the uniform
+ * `HairShading` that a renderer uploads (its WGSL struct, its byte layout and
+ * `packHairShading`), and `strandMaterial`, which gives each strand its own
+ * seeded melanin and roughness and mixes the colour from root to tip. Every
+ * function has a WGSL twin in `HAIR_MATERIAL_WGSL` with the same numbers, so
+ * Node tests check the maths the GPU runs.
+ *
+ * Absorption `sigma_a` is per unit fibre radius (the path through a fibre
+ * through its axis is 2), as in pbrt-v3 and Cycles.
+ */
+import type { Rgb, RenderSettings } from './render-settings.ts';
+import { PHYSICAL_SPECULAR } from './render-settings.ts';
+
+/** A strand's optical parameters, as `hairShade` takes them. */
+export interface HairMaterial {
+  /** sigma_a per unit fibre radius, linear RGB. */
+  absorption: Rgb;
+  /** Longitudinal roughness, 0..1 (Blender's "Roughness"). */
+  roughness: number;
+  /** Azimuthal roughness, 0..1 (Blender's "Radial Roughness"). */
+  radialRoughness: number;
+  /** Tilt of the cuticle scales, radians (Blender's "Offset", 2 degrees by default). */
+  cuticleTilt: number;
+  /** Index of refraction of the fibre (1.55 for keratin). */
+  ior: number;
+  /** Tint of the R lobe (the white highlight): 1, 1, 1 is the physical one; it carries the old `specular` setting. */
+  specularTint: Rgb;
+}
+
+/**
+ * The uniform a renderer uploads once per frame. Melanin mixes from root to
+ * tip and varies per strand as Blender's "Melanin" and "Random Color" do:
+ * the absorption of a strand at `along` is `pigment * q`, with
+ * `q = -ln(max(1 - m, 1e-4))` and m the strand's melanin there.
+ */
+export interface HairShading {
+  /** Absorption per unit of melanin quantity q at the root (sigma_a = q * pigment). */
+  rootPigment: Rgb;
+  /** Melanin at the root, 0..1 (Blender's perceptual "Melanin"). */
+  rootMelanin: number;
+  tipPigment: Rgb;
+  tipMelanin: number;
+  specularTint: Rgb;
+  roughness: number;
+  radialRoughness: number;
+  /** Radians. */
+  cuticleTilt: number;
+  ior: number;
+  /** Blender's "Random Color": each strand's melanin is scaled by a factor in 1 +- this. */
+  melaninVariation: number;
+  /** Blender's "Random Roughness": both roughnesses of a strand are scaled by a factor in 1 +- this. */
+  roughnessVariation: number;
+}
+
+/** Cycles' absorption of eumelanin and pheomelanin per unit concentration (bsdf_principled_hair_sigma_from_concentration). */
+export const EUMELANIN_ABSORPTION: Rgb = [0.506, 0.841, 1.653];
+export const PHEOMELANIN_ABSORPTION: Rgb = [0.343, 0.733, 1.924];
+
+/** sigma_a of eumelanin and pheomelanin concentrations (Cycles' units, 0..infinity), per unit fibre radius. */
+export function absorptionFromMelanin(eumelanin: number, pheomelanin: number): Rgb {
+  return [0, 1, 2].map((k) => eumelanin * EUMELANIN_ABSORPTION[k] + pheomelanin * PHEOMELANIN_ABSORPTION[k]) as Rgb;
+}
+
+/** Blender's "Melanin" (0..1, perceptually even) as a melanin quantity 0..9.2, which "Melanin Redness" splits into eu- and pheomelanin. */
+export function melaninQuantity(melanin: number): number {
+  return -Math.log(Math.max(1 - melanin, 1e-4));
+}
+
+/** The eumelanin and pheomelanin concentrations of Blender's Melanin and Melanin Redness (0..1 each). */
+export function melaninConcentrations(melanin: number, redness: number): { eumelanin: number; pheomelanin: number } {
+  const q = melaninQuantity(melanin);
+  return { eumelanin: q * (1 - redness), pheomelanin: q * redness };
+}
+
+/** Chiang 2016 eq. 9: how the radial roughness b sets the colour of a mass of fibres of a given absorption. */
+export function chiangColourFactor(radialRoughness: number): number {
+  const b = radialRoughness;
+  return 5.969 + b * (-0.215 + b * (2.532 + b * (-10.73 + b * (5.574 + b * 0.245))));
+}
+
+/** sigma_a that makes a mass of fibres look `rgb` (linear, 0..1; Chiang's inversion, as Cycles' "Direct Coloring"). */
+export function absorptionFromColor(rgb: Rgb, radialRoughness: number): Rgb {
+  const f = chiangColourFactor(radialRoughness);
+  return rgb.map((c) => (Math.log(Math.min(1, Math.max(c, 1e-4))) / f) ** 2) as Rgb;
+}
+
+/** The colour of a mass of fibres of absorption `sigma` (the inverse of absorptionFromColor). */
+export function colorFromAbsorption(sigma: Rgb, radialRoughness: number): Rgb {
+  const f = chiangColourFactor(radialRoughness);
+  return sigma.map((s) => Math.exp(-Math.sqrt(s) * f)) as Rgb;
+}
+
+const LUMINANCE: Rgb = [0.2126, 0.7152, 0.0722];
+const dot3 = (a: Rgb, b: Rgb) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+
+/**
+ * A colour as melanin and pigment: its absorption is taken as that of the
+ * eumelanin quantity with the same luminance-weighted absorption, so the
+ * per-strand melanin variation acts on a colour as it would on that melanin.
+ */
+function pigmentOfColour(rgb: Rgb, radialRoughness: number): { pigment: Rgb; melanin: number } {
+  const sigma = absorptionFromColor(rgb, radialRoughness);
+  const q = dot3(sigma, LUMINANCE) / dot3(EUMELANIN_ABSORPTION, LUMINANCE);
+  return q > 0 ? { pigment: sigma.map((s) => s / q) as Rgb, melanin: 1 - Math.exp(-q) } : { pigment: [0, 0, 0], melanin: 0 };
+}
+
+function pigmentOfMelanin(redness: number): Rgb {
+  return [0, 1, 2].map((k) => (1 - redness) * EUMELANIN_ABSORPTION[k] + redness * PHEOMELANIN_ABSORPTION[k]) as Rgb;
+}
+
+/**
+ * The shading uniform of resolved render settings. With `melanin`, the hair
+ * is that melanin and redness (and `tipMelanin` at the tip); without it, the
+ * old colours `hairBase` and `hairTip` are converted by Chiang's inversion at
+ * the settings' radial roughness. `specular` tints the R lobe relative to
+ * PHYSICAL_SPECULAR (the default), channel by channel.
+ */
+export function hairShadingFromSettings(s: RenderSettings): HairShading {
+  const root = s.melanin !== undefined ? { pigment: pigmentOfMelanin(s.redness), melanin: s.melanin } : pigmentOfColour(s.hairBase, s.radialRoughness);
+  const tip = s.melanin !== undefined ? { pigment: root.pigment, melanin: s.tipMelanin ?? s.melanin } : pigmentOfColour(s.hairTip, s.radialRoughness);
+  return {
+    rootPigment: root.pigment, rootMelanin: root.melanin, tipPigment: tip.pigment, tipMelanin: tip.melanin,
+    specularTint: s.specular.map((c, k) => c / PHYSICAL_SPECULAR[k]) as Rgb,
+    roughness: s.roughness, radialRoughness: s.radialRoughness, cuticleTilt: (s.cuticleTilt * Math.PI) / 180, ior: s.ior,
+    melaninVariation: s.melaninVariation, roughnessVariation: s.roughnessVariation,
+  };
+}
+
+/**
+ * Byte offsets of HairShading's fields in the uniform buffer, by WGSL's
+ * rules: a vec3f is aligned to 16 bytes and takes 12, so each vec3f is
+ * followed by an f32 in its last 4 bytes; the struct's size rounds up to 16.
+ */
+export const HAIR_SHADING_LAYOUT: Readonly<Record<keyof HairShading, number>> = {
+  rootPigment: 0, rootMelanin: 12, tipPigment: 16, tipMelanin: 28, specularTint: 32, roughness: 44,
+  radialRoughness: 48, cuticleTilt: 52, ior: 56, melaninVariation: 60, roughnessVariation: 64,
+};
+export const HAIR_SHADING_BYTES = 80;
+
+/** HairShading as the bytes of its WGSL uniform struct (HAIR_SHADING_BYTES long; the padding is zero). */
+export function packHairShading(u: HairShading): Float32Array<ArrayBuffer> {
+  const out = new Float32Array(HAIR_SHADING_BYTES / 4);
+  for (const key of Object.keys(HAIR_SHADING_LAYOUT) as (keyof HairShading)[]) {
+    const v = u[key];
+    out.set(typeof v === 'number' ? [v] : v, HAIR_SHADING_LAYOUT[key] / 4);
+  }
+  return out;
+}
+
+const bits = new DataView(new ArrayBuffer(4));
+
+/** PCG hash (Jarzynski and Olano 2020), in 32-bit unsigned arithmetic as WGSL's u32. */
+function hairHash(v: number): number {
+  const state = (Math.imul(v, 747796405) + 2891336453) >>> 0;
+  const word = Math.imul(((state >>> ((state >>> 28) + 4)) ^ state) >>> 0, 277803737) >>> 0;
+  return ((word >>> 22) ^ word) >>> 0;
+}
+
+const clamp = (x: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, x));
+const mix = (a: number, b: number, t: number) => a + (b - a) * t;
+
+/**
+ * The material of one strand at `along` (0 root .. 1 tip). `seed` is any
+ * number that stays with the strand (its index, say): its f32 bits are
+ * hashed, so the GPU and this mirror draw the same variation.
+ */
+export function strandMaterial(u: HairShading, seed: number, along: number): HairMaterial {
+  bits.setFloat32(0, seed, true);
+  const h1 = hairHash(bits.getUint32(0, true));
+  const h2 = hairHash(h1);
+  const r1 = (h1 >>> 8) / 16777216, r2 = (h2 >>> 8) / 16777216;
+  const a = clamp(along, 0, 1);
+  const m = clamp(mix(u.rootMelanin, u.tipMelanin, a) * (1 + 2 * (r1 - 0.5) * u.melaninVariation), 0, 1);
+  const q = melaninQuantity(m);
+  const rough = 1 + 2 * (r2 - 0.5) * u.roughnessVariation;
+  return {
+    absorption: [0, 1, 2].map((k) => mix(u.rootPigment[k], u.tipPigment[k], a) * q) as Rgb,
+    roughness: clamp(u.roughness * rough, 0, 1), radialRoughness: clamp(u.radialRoughness * rough, 0, 1),
+    cuticleTilt: u.cuticleTilt, ior: u.ior, specularTint: [...u.specularTint],
+  };
+}
+
+/** The WGSL twin of this file: the structs, the hash and strandMaterial. */
+export const HAIR_MATERIAL_WGSL = /* wgsl */ `
+// Fields as HairMaterial in hair-bsdf-material.ts: absorption sigma_a per unit
+// fibre radius; roughness and radialRoughness 0..1; cuticleTilt in radians;
+// ior; specularTint the R lobe's tint (1 = physical).
+struct HairMaterial {
+  absorption: vec3f,
+  roughness: f32,
+  radialRoughness: f32,
+  cuticleTilt: f32,
+  ior: f32,
+  specularTint: vec3f,
+}
+
+// The uniform: packHairShading writes it (HAIR_SHADING_LAYOUT gives the offsets).
+struct HairShading {
+  rootPigment: vec3f,
+  rootMelanin: f32,
+  tipPigment: vec3f,
+  tipMelanin: f32,
+  specularTint: vec3f,
+  roughness: f32,
+  radialRoughness: f32,
+  cuticleTilt: f32,
+  ior: f32,
+  melaninVariation: f32,
+  roughnessVariation: f32,
+}
+
+fn hairHash(v: u32) -> u32 {
+  let state = v * 747796405u + 2891336453u;
+  let word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+  return (word >> 22u) ^ word;
+}
+
+fn strandMaterial(u: HairShading, seed: f32, along: f32) -> HairMaterial {
+  let h1 = hairHash(bitcast<u32>(seed));
+  let h2 = hairHash(h1);
+  let r1 = f32(h1 >> 8u) / 16777216.0;
+  let r2 = f32(h2 >> 8u) / 16777216.0;
+  let a = clamp(along, 0.0, 1.0);
+  let m = clamp(mix(u.rootMelanin, u.tipMelanin, a) * (1.0 + 2.0 * (r1 - 0.5) * u.melaninVariation), 0.0, 1.0);
+  let q = -log(max(1.0 - m, 1e-4));
+  let rough = 1.0 + 2.0 * (r2 - 0.5) * u.roughnessVariation;
+  return HairMaterial(
+    mix(u.rootPigment, u.tipPigment, a) * q,
+    clamp(u.roughness * rough, 0.0, 1.0),
+    clamp(u.radialRoughness * rough, 0.0, 1.0),
+    u.cuticleTilt,
+    u.ior,
+    u.specularTint,
+  );
+}
+`;
