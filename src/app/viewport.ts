@@ -137,7 +137,7 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
   patchHair(hair: HairMessage, msg: HairPatchMessage): void {
     if (!this.hair.loaded) return;
     this.hair.patch(hair, msg);
-    this.rendered.hairChanged(hair);
+    this.rendered.patch(hair, msg);
     this.invalidate();
   }
 

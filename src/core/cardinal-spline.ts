@@ -25,6 +25,11 @@ export function cardinalPoint(
   return out;
 }
 
+/** Points of a strand of `n` control points once resampled with `subdivisions` points a segment. */
+function subdividedLength(n: number, subdivisions: number): number {
+  return n < 2 ? n : (n - 1) * subdivisions + 1;
+}
+
 /**
  * Resamples polylines (points + strand offsets) into smooth curves with
  * `subdivisions` points per original segment; the ends are clamped by
@@ -35,23 +40,32 @@ export function subdivideCardinal(
 ): { points: Float32Array; offsets: Uint32Array } {
   const strandCount = offsets.length - 1;
   const outOffsets = new Uint32Array(strandCount + 1);
-  for (let s = 0; s < strandCount; s++) {
-    const n = offsets[s + 1] - offsets[s];
-    outOffsets[s + 1] = outOffsets[s] + (n < 2 ? n : (n - 1) * subdivisions + 1);
-  }
+  for (let s = 0; s < strandCount; s++) outOffsets[s + 1] = outOffsets[s] + subdividedLength(offsets[s + 1] - offsets[s], subdivisions);
   const out = new Float32Array(outOffsets[strandCount] * 3);
-  for (let s = 0; s < strandCount; s++) {
+  subdivideStrands(out, 0, points, offsets, 0, strandCount, subdivisions, tension);
+  return { points: out, offsets: outOffsets };
+}
+
+/**
+ * Strands s0 .. s1 - 1 resampled as subdivideCardinal does, written into `out`
+ * from point `at` on (one after another); returns the point after the last one
+ * written. A changed strand is resampled again in place, without the others.
+ */
+export function subdivideStrands(
+  out: Float32Array, at: number, points: Float32Array, offsets: Uint32Array, s0: number, s1: number, subdivisions: number, tension = 0,
+): number {
+  let o = at;
+  for (let s = s0; s < s1; s++) {
     const first = offsets[s], last = offsets[s + 1] - 1;
-    let o = outOffsets[s];
     if (last - first < 1) {
-      if (last === first) out.set(points.subarray(first * 3, first * 3 + 3), o * 3);
+      if (last === first) out.set(points.subarray(first * 3, first * 3 + 3), o++ * 3);
       continue;
     }
     for (let i = first; i < last; i++) {
       const i0 = i > first ? i - 1 : first, i3 = i + 2 <= last ? i + 2 : last;
       for (let k = 0; k < subdivisions; k++) cardinalPoint(out, o++, points, i0, i, i + 1, i3, k / subdivisions, tension);
     }
-    out.set(points.subarray(last * 3, last * 3 + 3), o * 3);
+    out.set(points.subarray(last * 3, last * 3 + 3), o++ * 3);
   }
-  return { points: out, offsets: outOffsets };
+  return o;
 }

@@ -144,20 +144,32 @@ export function moveHairGeometry(g: BufferGeometry, points: Float32Array, offset
  * points) and the geometry; only those ranges are uploaded.
  */
 export function patchHairGeometry(g: BufferGeometry, offsets: Uint32Array, all: Float32Array, strands: Uint32Array, points: Float32Array): void {
-  const position = g.getAttribute('position') as BufferAttribute, tangent = g.getAttribute('tangent') as BufferAttribute;
-  const pos = position.array as Float32Array;
+  const pos = g.getAttribute('position').array as Float32Array;
   let at = 0;
   for (let k = 0; k < strands.length; k += 2) {
     const s0 = strands[k], s1 = s0 + strands[k + 1], a = offsets[s0] * 3, n = offsets[s1] * 3 - a;
     all.set(points.subarray(at, at + n), a);
     if (pos !== all) pos.set(points.subarray(at, at + n), a);
     at += n;
-    strandFrames(pos, offsets, tangent.array as Float32Array, g.getAttribute('along').array as Float32Array, s0, s1);
-    position.addUpdateRange(a, n);
-    tangent.addUpdateRange(a, n);
+    strandsMoved(g, offsets, s0, s1);
   }
+}
+
+/**
+ * Strands s0 .. s1 - 1 of `g` (its points split by `offsets`) were written over
+ * in its position array: their tangents are made again and only their ranges
+ * uploaded; the bounds are stale (three makes them again where it needs them).
+ */
+export function strandsMoved(g: BufferGeometry, offsets: Uint32Array, s0: number, s1: number): void {
+  const position = g.getAttribute('position') as BufferAttribute, tangent = g.getAttribute('tangent') as BufferAttribute;
+  strandFrames(position.array as Float32Array, offsets, tangent.array as Float32Array, g.getAttribute('along').array as Float32Array, s0, s1);
+  const a = offsets[s0] * 3, n = offsets[s1] * 3 - a;
+  position.addUpdateRange(a, n);
+  tangent.addUpdateRange(a, n);
   position.needsUpdate = true;
   tangent.needsUpdate = true;
+  g.boundingBox = null;
+  g.boundingSphere = null;
 }
 
 /**

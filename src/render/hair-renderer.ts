@@ -16,8 +16,8 @@ import {
   Vector3, WebGLRenderTarget, type WebGLRenderer, Box3, HalfFloatType, NearestFilter, PlaneGeometry, OrthographicCamera,
 } from 'three';
 import type { HeadMesh } from '../core/head-mesh.ts';
-import { subdivideCardinal } from '../core/cardinal-spline.ts';
-import { buildHairGeometry } from './hair-lines.ts';
+import { subdivideCardinal, subdivideStrands } from '../core/cardinal-spline.ts';
+import { buildHairGeometry, strandsMoved } from './hair-lines.ts';
 import { createHeadObject } from './head-view.ts';
 import { bindLightMaps, depthOnly, draw, LightMaps, transmittanceChunk } from './light-maps.ts';
 import { RenderSettingsError, type RenderSettings } from './render-settings.ts';
@@ -42,13 +42,20 @@ const SURFACE_BIAS = 0.004;
 
 export class HairRenderer {
   private head: Mesh | null = null;
+  /** The hair as drawn (see hairFor), its strands' points split by `hairOffsets`. */
   private hair: LineSegments | null = null;
+  private hairOffsets: Uint32Array = new Uint32Array(1);
+  /** The renderer's own copy of the hair: setHair takes the arrays, patchHair writes into them. */
   private hairSource: { points: Float32Array; offsets: Uint32Array } | null = null;
   private hairSubdivisions = 0;
   private hairStride = 0;
   /** The hair as the lights see it: straight segments, every `mapStride`-th strand. */
   private mapHair: LineSegments | null = null;
+  private mapOffsets: Uint32Array = new Uint32Array(1);
   private mapStride = 1;
+  /** Per strand of the source, 1 where it was patched since `hair` (or `mapHair`) last had it. */
+  private hairDirty = new Uint8Array(0);
+  private mapDirty = new Uint8Array(0);
   private maps: LightMaps[] = [];
   /** Bumped when the head or the hair changes: light maps made before are stale. */
   private sceneVersion = 0;
@@ -66,12 +73,45 @@ export class HairRenderer {
     this.head.frustumCulled = false;
   }
 
+  /** New hair (head frame, cm), kept as it is (not copied): its geometry is made again at the next draw. */
   setHair(points: Float32Array, offsets: Uint32Array): void {
     this.sceneVersion++;
     this.hairSource = { points, offsets };
     this.hairSubdivisions = 0;
     this.mapHair?.geometry.dispose();
     this.mapHair = null;
+    this.hairDirty = new Uint8Array(offsets.length - 1);
+    this.mapDirty = new Uint8Array(offsets.length - 1);
+  }
+
+  /**
+   * Some strands moved, the layout unchanged (a stroke's sample): `strands` is
+   * (first strand, count) runs, `points` their points one after another. They are
+   * written into the renderer's hair now; the next draw subdivides and uploads
+   * only them and redraws the light maps. Refused whole, the hair unchanged, if
+   * the runs do not fit the hair or `points` is not their size.
+   */
+  patchHair(strands: Uint32Array, points: Float32Array): void {
+    const source = this.hairSource;
+    if (!source) throw new Error('hair patch: the renderer has no hair to patch');
+    const { offsets } = source, count = offsets.length - 1;
+    if (strands.length % 2 !== 0) throw new Error(`hair patch: strands has ${strands.length} numbers, not (first, count) pairs`);
+    let n = 0;
+    for (let k = 0; k < strands.length; k += 2) {
+      if (strands[k] + strands[k + 1] > count) throw new Error(`hair patch: strands run ${k / 2} (${strands[k]}, ${strands[k + 1]}) goes past the hair's ${count} strands`);
+      n += offsets[strands[k] + strands[k + 1]] - offsets[strands[k]];
+    }
+    if (points.length !== n * 3) throw new Error(`hair patch: points has ${points.length / 3} points, the strands patched have ${n}`);
+    let at = 0;
+    for (let k = 0; k < strands.length; k += 2) {
+      const s0 = strands[k], s1 = s0 + strands[k + 1], a = offsets[s0] * 3, b = offsets[s1] * 3;
+      source.points.set(points.subarray(at, at + b - a), a);
+      at += b - a;
+      this.hairDirty.fill(1, s0, s1);
+      this.mapDirty.fill(1, s0, s1);
+    }
+    // The hair moved: the light maps are drawn again (from the patched map hair).
+    this.sceneVersion++;
   }
 
   /** Renders one image; `sync` waits for each pass so that its time is its own (for benchmarks). */
@@ -213,10 +253,15 @@ export class HairRenderer {
   /** The hair as drawn: every `stride`-th strand (level of detail), as Cardinal splines of `subdivisions` points a segment. */
   private hairFor(subdivisions: number, stride: number): LineSegments | null {
     if (!this.hairSource) return null;
-    if (this.hair && this.hairSubdivisions === subdivisions && this.hairStride === stride) return this.hair;
+    if (this.hair && this.hairSubdivisions === subdivisions && this.hairStride === stride) {
+      patchSubset(this.hair, this.hairOffsets, this.hairSource, this.hairDirty, stride, subdivisions);
+      return this.hair;
+    }
     this.hair?.geometry.dispose();
+    this.hairDirty.fill(0);
     const subset = everyNth(this.hairSource.points, this.hairSource.offsets, stride);
     const { points, offsets } = subdivisions > 1 ? subdivideCardinal(subset.points, subset.offsets, subdivisions) : subset;
+    this.hairOffsets = offsets;
     const g = buildHairGeometry(points, offsets);
     // A random number per strand, for its sub-pixel coverage.
     const seed = new Float32Array(points.length / 3);
@@ -234,10 +279,16 @@ export class HairRenderer {
    * drawn from a regular subset with each strand's opacity scaled up to match.
    */
   private lightHair(): LineSegments | null {
-    if (this.mapHair || !this.hairSource) return this.mapHair;
+    if (!this.hairSource) return this.mapHair;
+    if (this.mapHair) {
+      patchSubset(this.mapHair, this.mapOffsets, this.hairSource, this.mapDirty, this.mapStride, 1);
+      return this.mapHair;
+    }
     const { points, offsets } = this.hairSource;
+    this.mapDirty.fill(0);
     this.mapStride = Math.max(1, Math.round((offsets.length - 1) / MAP_STRANDS));
     const subset = everyNth(points, offsets, this.mapStride);
+    this.mapOffsets = subset.offsets;
     this.mapHair = new LineSegments(buildHairGeometry(subset.points, subset.offsets));
     this.mapHair.frustumCulled = false;
     return this.mapHair;
@@ -277,6 +328,30 @@ function everyNth(points: Float32Array, offsets: Uint32Array, n: number): { poin
   const pts = new Float32Array(off[count] * 3);
   for (let k = 0; k < count; k++) pts.set(points.subarray(offsets[k * n] * 3, offsets[k * n + 1] * 3), off[k] * 3);
   return { points: pts, offsets: off };
+}
+
+/**
+ * Writes the strands marked in `dirty` (source numbering) into `lines`, made
+ * from every `stride`-th strand of `source` resampled with `subdivisions`
+ * points a segment (its strands split by `offsets`), as hairFor would make
+ * them; strands off the stride are not drawn there. Clears the marks.
+ */
+function patchSubset(lines: LineSegments, offsets: Uint32Array, source: { points: Float32Array; offsets: Uint32Array }, dirty: Uint8Array, stride: number, subdivisions: number): void {
+  const g = lines.geometry, pos = g.getAttribute('position').array as Float32Array;
+  const src = source.points, so = source.offsets;
+  // Runs of dirty strands on the stride are runs of the subset too: one upload range each.
+  for (let j = 0, count = offsets.length - 1; j < count; j++) {
+    if (!dirty[j * stride]) continue;
+    const j0 = j;
+    for (; j < count && dirty[j * stride]; j++) {
+      const s = j * stride;
+      if (subdivisions > 1) subdivideStrands(pos, offsets[j], src, so, s, s + 1, subdivisions);
+      // With every strand drawn as it is, the geometry holds the source array itself.
+      else if (pos !== src) pos.set(src.subarray(so[s] * 3, so[s + 1] * 3), offsets[j] * 3);
+    }
+    strandsMoved(g, offsets, j0, j);
+  }
+  dirty.fill(0);
 }
 
 function flipRows(p: Uint8Array, w: number, h: number): Uint8Array {

@@ -1,19 +1,23 @@
 /**
  * The rendered shading: the final renderer's interactive image of the view, with
  * the view's overlays (cursor, key hairs, scalp, tool) drawn on top. The
- * renderer keeps its own copy of the hair; during a stroke it is given the hair
- * only when it draws (sync), as copying and rebuilding per sample would cost the stroke its pace.
+ * renderer keeps its own copy of the hair; during a stroke it is given the
+ * strands that moved (the stroke's patches) only when it draws (sync), and
+ * subdivides and uploads only those.
  */
 import { DirectionalLight, type Group, type Object3D, type PerspectiveCamera, type Scene, type WebGLRenderer } from 'three';
 import { HairRenderer } from '../../render/hair-renderer.ts';
 import type { RenderSettings } from '../../render/render-settings.ts';
 import type { HeadMesh } from '../../core/head-mesh.ts';
-import type { HairMessage } from '../../editor/editor-protocol.ts';
+import type { HairMessage, HairPatchMessage } from '../../editor/editor-protocol.ts';
 
 export class RenderedShading {
   private readonly renderer: HairRenderer;
-  /** The hair the renderer has not been given yet. */
-  private pending: HairMessage | null = null;
+  /** Patches the renderer has not been given yet, oldest first, and their points (floats). */
+  private pending: HairPatchMessage[] = [];
+  private pendingFloats = 0;
+  /** Patched more than the whole hair holds (a long stroke in quick shading): the renderer is given this whole hair instead. */
+  private whole: HairMessage | null = null;
 
   constructor(private readonly gl: WebGLRenderer) {
     this.renderer = new HairRenderer(gl);
@@ -23,17 +27,32 @@ export class RenderedShading {
 
   /** New hair, given to the renderer now (a copy: the view's buffers change under it). */
   setHair(points: Float32Array, offsets: Uint32Array): void {
-    this.pending = null;
+    this.dropPending();
     this.renderer.setHair(points.slice(), offsets);
   }
 
-  /** `hair` changed in place (a stroke's patch): the renderer gets it at its next sync. */
-  hairChanged(hair: HairMessage): void { this.pending = hair; }
+  /** Some strands of `hair` moved (a stroke's patch, already written into `hair`): the renderer gets them at its next sync. */
+  patch(hair: HairMessage, msg: HairPatchMessage): void {
+    if (this.whole) return;
+    this.pending.push(msg);
+    this.pendingFloats += msg.points.length;
+    // Kept patches never hold more than the hair itself.
+    if (this.pendingFloats > hair.points.length) { this.dropPending(); this.whole = hair; }
+  }
 
   /** Gives the renderer the hair as it is now, and returns it (for a final render on the view's canvas). */
   sync(): HairRenderer {
-    if (this.pending) this.setHair(this.pending.points, this.pending.offsets);
+    // The layout is the renderer's: the whole hair as one patch is written into its copy, its buffers kept.
+    if (this.whole) this.renderer.patchHair(Uint32Array.of(0, this.whole.offsets.length - 1), this.whole.points);
+    for (const p of this.pending) this.renderer.patchHair(p.strands, p.points);
+    this.dropPending();
     return this.renderer;
+  }
+
+  private dropPending(): void {
+    this.pending = [];
+    this.pendingFloats = 0;
+    this.whole = null;
   }
 
   /** Draws the interactive image of `settings`, then `overlays` (and the lights) of the scene over it. */
