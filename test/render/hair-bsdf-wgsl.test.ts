@@ -61,7 +61,7 @@ async function runOnGpu(page: Page, code: string, uniform: number[], cases: numb
     const module = device.createShaderModule({ code });
     const errors = (await module.getCompilationInfo()).messages.filter((m) => m.type === 'error').map((m) => `${m.lineNum}:${m.linePos} ${m.message}`);
     const pipeline = device.createComputePipeline({ layout: 'auto', compute: { module, entryPoint: 'main' } });
-    const buffer = (data: Float32Array, usage: number) => {
+    const buffer = (data: Float32Array<ArrayBuffer>, usage: number) => {
       const b = device.createBuffer({ size: data.byteLength, usage: usage | GPUBufferUsage.COPY_DST });
       device.queue.writeBuffer(b, 0, data);
       return b;
