@@ -37,7 +37,7 @@ export const EXPORT_USAGE = `usage: coif export STYLE.coif.json -o FILE [--forma
   --hairs N      regrow with about N strands (the groom kept), for a lighter file
   --scene FILE   instead of -o: one USD stage of what coif render draws: the hair (its colour and melanin, roughness,
                  radialRoughness, cuticleTilt and ior as primvars), the head, the camera and a DistantLight per light;
-                 --lights, the colours, --camera, --target and --fov as coif render takes them; --size the image, WxH (default 512x512)`;
+                 --lights, --hair-color, --tip-color, --camera, --target and --fov as coif render takes them; --size the image, WxH (default 512x512)`;
 
 export async function exportCommand(argv: string[], print: (line: string) => void, warn: (line: string) => void): Promise<void> {
   let values, positionals;
@@ -123,6 +123,8 @@ async function exportSceneCommand(values: ExportValues, styleFile: string, print
   if (values.up !== 'y' && values.up !== 'z') throw new UsageError(`--up must be y or z (got "${values.up}")`);
   if (!((values.units as string) in METERS_PER_UNIT)) throw new UsageError(`--units must be cm, m or mm (got "${values.units}")`);
   if (values.guides && values.all) throw new UsageError('--guides and --all: give one');
+  const unused = ['specular', 'background'].filter((k) => values[k] !== undefined);
+  if (unused.length) throw new UsageError(`${unused.map((k) => `--${k}`).join(', ')}: a scene has no highlight colour nor backdrop (the other renderer's hair shader and world give them)`);
   const hairs = parseHairs(values.hairs as string | undefined);
   const lights = lightPreset(values.lights as string | undefined);
   const settings = resolveRenderSettings({ ...(lights ? { lights } : {}), ...lookSettings(values), ...imageSize(values.size as string | undefined) });

@@ -41,6 +41,7 @@ describe('coif export --scene', () => {
       [['--head-out', 'glb'], /--head-out: the scene holds the head; leave it out/],
       [['--format', 'abc'], /--format: a scene is USD \(got "abc"\)/],
       [['-o', join(dir, 'x.usda')], /-o and --scene: give one/],
+      [['--specular', '#ffffff', '--background', '#000000'], /--specular, --background: a scene has no highlight colour nor backdrop/],
     ];
     for (const [args, message] of cases) {
       const r = await fails('export', STYLE, '--scene', out, ...args);
