@@ -99,6 +99,7 @@ function longitudinal(width: number, sinL: number, sinV: number, shift: number):
   const x = sinL + sinV - shift;
   return Math.exp((-0.5 * x * x) / (width * width)) / (Math.sqrt(2 * Math.PI) * width * Math.sqrt(lobeMass(width, sinL, shift) * lobeMass(width, sinV, shift)));
 }
+
 const clamp = (x: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, x));
 const fresnel = (f0: number, cos: number) => f0 + (1 - f0) * (1 - clamp(cos, 0, 1)) ** 5;
 /**
@@ -149,13 +150,12 @@ export function hairLobes(T: Vec3, L: Vec3, V: Vec3, m: HairMaterial, lightTrans
   const wrap = clamp(0.5 + (0.5 * dot(Vp, L)) / Math.sqrt(Math.max(dot(Vp, Vp), 1e-8)), 0, 1);
   const diffuse = (wrap + (Math.sqrt(1 - sinL * sinL) - wrap) * 0.33) / Math.PI;
   const logT = Math.log(Math.max(lightTransmittance, 1e-6));
-  const lobe = (k: number): [number, number, number, number] => {
-    const s = sigma[k];
-    const af = (1 - f0) ** 2 * Math.exp(-2 * s);
-    return [r * m.specularTint[k], tt * Math.exp(-s * pathTT), trt * Math.exp((-s * 3.2) / cosT), Math.exp(-Math.sqrt(s) * colourFactor) * diffuse * Math.exp((1 - af) * logT)];
+  return {
+    r: m.specularTint.map((t) => r * t) as Rgb,
+    tt: sigma.map((s) => tt * Math.exp(-s * pathTT)) as Rgb,
+    trt: sigma.map((s) => trt * Math.exp((-s * 3.2) / cosT)) as Rgb,
+    ms: sigma.map((s) => Math.exp(-Math.sqrt(s) * colourFactor) * diffuse * Math.exp((1 - (1 - f0) ** 2 * Math.exp(-2 * s)) * logT)) as Rgb,
   };
-  const c = [lobe(0), lobe(1), lobe(2)];
-  return { r: [c[0][0], c[1][0], c[2][0]], tt: [c[0][1], c[1][1], c[2][1]], trt: [c[0][2], c[1][2], c[2][2]], ms: [c[0][3], c[1][3], c[2][3]] };
 }
 
 /**
