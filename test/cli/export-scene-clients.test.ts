@@ -99,6 +99,16 @@ describe.skipIf(!PYTHON)('the scene stage in usd-core and Blender', () => {
     expect(b.meshes).toEqual([expect.objectContaining({ name: 'Head' })]);
   });
 
+  it('Blender turns a stage written y up in cm (the defaults) into its z-up metres, the camera and lights with it', async () => {
+    const yUp = join(dir, 'y-up.usda');
+    await coif('export', 'examples/braid.coif.json', '--scene', yUp, '--hairs', '1500', '--lights', 'backlit', '--camera', camera.join(','), '--target', target.join(','));
+    const b = await check('check_scene_blender.py', yUp);
+    const [cam] = b.cameras;
+    expect(angle(cam.view, view)).toBeLessThan(1e-3);
+    cam.location.forEach((v: number, i: number) => expect(v).toBeCloseTo(zUp(camera)[i] / 100, 5));
+    b.lights.forEach((l: { toward: V }, i: number) => expect(angle(l.toward, zUp(LIGHT_PRESETS.backlit[i].direction))).toBeLessThan(1e-3));
+  });
+
   it('carries a melanin varied per strand to usd-core and into Blender as a curve attribute', async () => {
     const head = createMannequin();
     const { model } = growHair(prepareHead(head, 48), resolveParams({ density: 2 }));
