@@ -100,8 +100,8 @@ export const PHYSICAL_SPECULAR: Rgb = [0.35, 0.32, 0.3];
 
 const BASE: Omit<RenderSettings, 'width' | 'height' | 'filter' | 'subdivisions' | 'shadowSize' | 'detail' | 'strandWidth'> = {
   hairBase: [0.045, 0.024, 0.012], hairTip: [0.1, 0.06, 0.032], specular: PHYSICAL_SPECULAR, shininess: 60,
-  // Blender's defaults, with a little variation between strands.
-  redness: 0, roughness: 0.3, radialRoughness: 0.3, cuticleTilt: 2, ior: 1.55, melaninVariation: 0.1, roughnessVariation: 0.1,
+  // Blender's Principled Hair defaults for the fibre, with a little variation between strands (Blender's is none).
+  redness: 1, roughness: 0.3, radialRoughness: 0.3, cuticleTilt: 2, ior: 1.55, melaninVariation: 0.1, roughnessVariation: 0.1,
   reflect: 1, transmit: 0.8, strandOpacity: 0.25, tipWidth: 0.35, shadows: true,
   lights: LIGHT_PRESETS.studio, background: [0.16, 0.17, 0.2],
   camera: { position: [42, 4, 78], target: [0, -3, 0], fov: 35 },

@@ -237,6 +237,7 @@ describe('the render settings of the physical shading', () => {
     const d = hairShadingFromSettings(resolveRenderSettings({}));
     expect(d.specularTint).toEqual([1, 1, 1]);
     expect([d.roughness, d.radialRoughness, d.cuticleTilt, d.ior]).toEqual([0.3, 0.3, 2 * DEG, 1.55]);
+    expect(resolveRenderSettings({ melanin: 0.8 }).redness).toBe(1); // Blender's Melanin Redness
   });
 
   it('with melanin, the hair is that melanin and redness, root to tip', () => {
