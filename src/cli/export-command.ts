@@ -56,6 +56,9 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
   }
   if (values.help) { print(EXPORT_USAGE); return; }
   if (positionals.length !== 1) throw new UsageError(`give one style document (got ${positionals.length})`);
+  if (values.up !== 'y' && values.up !== 'z') throw new UsageError(`--up must be y or z (got "${values.up}")`);
+  if (!(values.units in METERS_PER_UNIT)) throw new UsageError(`--units must be cm, m or mm (got "${values.units}")`);
+  if (values.guides && values.all) throw new UsageError('--guides and --all: give one');
   if (values.scene !== undefined) return exportSceneCommand(values, positionals[0], print, warn);
   const lookGiven = ['size', ...Object.keys(LOOK_OPTIONS)].filter((k) => values[k as keyof typeof values] !== undefined);
   if (lookGiven.length) throw new UsageError(`${lookGiven.map((k) => `--${k}`).join(', ')}: only a scene (--scene FILE.usda) has a camera, lights and a look`);
@@ -63,9 +66,6 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
   const ext = extname(out).toLowerCase();
   const format = (values.format ?? Object.entries(EXPORT_FORMATS).find(([, e]) => e === ext)?.[0]) as ExportFormat | undefined;
   if (!format || !(format in EXPORT_FORMATS)) throw new UsageError(values.format ? `--format must be one of ${Object.keys(EXPORT_FORMATS).join(', ')} (got "${values.format}")` : `-o ${out}: the extension names no format (${Object.values(EXPORT_FORMATS).join(', ')}); give --format`);
-  if (values.up !== 'y' && values.up !== 'z') throw new UsageError(`--up must be y or z (got "${values.up}")`);
-  if (!(values.units in METERS_PER_UNIT)) throw new UsageError(`--units must be cm, m or mm (got "${values.units}")`);
-  if (values.guides && values.all) throw new UsageError('--guides and --all: give one');
   const headOut = values['head-out'] ?? 'obj';
   if (!['obj', 'glb', 'none'].includes(headOut)) throw new UsageError(`--head-out must be obj, glb or none (got "${headOut}")`);
   const hairs = parseHairs(values.hairs);
@@ -120,9 +120,6 @@ async function exportSceneCommand(values: ExportValues, styleFile: string, print
   if (values['head-out'] !== undefined) throw new UsageError('--head-out: the scene holds the head; leave it out');
   if (values.format !== undefined && values.format !== 'usd') throw new UsageError(`--format: a scene is USD (got "${values.format}")`);
   if (extname(out).toLowerCase() !== '.usda') throw new UsageError(`--scene ${out}: a scene is written as USD text, FILE.usda`);
-  if (values.up !== 'y' && values.up !== 'z') throw new UsageError(`--up must be y or z (got "${values.up}")`);
-  if (!((values.units as string) in METERS_PER_UNIT)) throw new UsageError(`--units must be cm, m or mm (got "${values.units}")`);
-  if (values.guides && values.all) throw new UsageError('--guides and --all: give one');
   const unused = ['specular', 'background'].filter((k) => values[k] !== undefined);
   if (unused.length) throw new UsageError(`${unused.map((k) => `--${k}`).join(', ')}: a scene has no highlight colour nor backdrop (the other renderer's hair shader and world give them)`);
   const hairs = parseHairs(values.hairs as string | undefined);
@@ -145,5 +142,5 @@ async function exportSceneCommand(values: ExportValues, styleFile: string, print
     units: values.units as Units, up: values.up as UpAxis, curves: values.guides ? 'guides' : values.all ? 'all' : 'strands', seed: params.seed,
   });
   await writeOutput(out, bytes);
-  (await isStdout(out) ? warn : print)(`exported the scene to ${out} (${bytes.length.toLocaleString('en')} bytes): ${session.model.strands.strandCount} strands, the head, the camera and ${settings.lights.length} lights (${values.units}, ${values.up} up)`);
+  (await isStdout(out) ? warn : print)(`exported the scene to ${out} (${bytes.length.toLocaleString('en')} bytes): ${session.model.strands.strandCount} strands, the head, the camera and ${settings.lights.length} light${settings.lights.length === 1 ? '' : 's'} (${values.units}, ${values.up} up)`);
 }

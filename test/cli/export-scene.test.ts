@@ -16,7 +16,7 @@ describe('coif export --scene', () => {
   it('writes one camera where --camera, --target and --fov put it, and the lights of --lights', async () => {
     const out = join(dir, 'key.usda');
     const { stdout } = await coif('export', STYLE, '--scene', out, '--hairs', '1500', '--lights', 'key', '--camera', '0,10,60', '--target', '0,10,0', '--fov', '40', '--size', '640x480');
-    expect(stdout).toMatch(/^exported the scene to .*key\.usda \([\d,]+ bytes\): \d+ strands, the head, the camera and 1 lights \(cm, y up\)$/m);
+    expect(stdout).toMatch(/^exported the scene to .*key\.usda \([\d,]+ bytes\): \d+ strands, the head, the camera and 1 light \(cm, y up\)$/m);
     const t = readFileSync(out, 'utf8');
     expect(t.match(/def Camera /g)).toHaveLength(1);
     expect(t.match(/def DistantLight /g)).toHaveLength(1);
