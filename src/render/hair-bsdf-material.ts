@@ -4,9 +4,10 @@
  * with the constants of Blender Cycles' Principled Hair BSDF), the uniform
  * `HairShading` that a renderer uploads (its WGSL struct, its byte layout and
  * `packHairShading`), and `strandMaterial`, which gives each strand its own
- * seeded melanin and roughness and mixes the colour from root to tip. Every
- * function has a WGSL twin in `HAIR_MATERIAL_WGSL` with the same numbers, so
- * Node tests check the maths the GPU runs.
+ * seeded melanin and roughness and mixes the colour from root to tip. The
+ * structs and strandMaterial have WGSL twins in `HAIR_MATERIAL_WGSL` with the
+ * same numbers, so Node tests check the maths the GPU runs; the absorption
+ * functions run on the CPU, once per settings.
  *
  * Absorption `sigma_a` is per unit fibre radius (the path through a fibre
  * through its axis is 2), as in pbrt-v3 and Cycles.

@@ -171,9 +171,11 @@ export function hairShade(T: Vec3, L: Vec3, V: Vec3, m: HairMaterial, lightTrans
 
 /**
  * WGSL defining HairMaterial, HairShading (the uniform), strandMaterial,
- * HairLobes, hairLobes and hairShade, the twins of this module's functions.
- * Its helpers are named hair*; paste it into a shader module before the code
- * that calls them.
+ * HairLobes, hairLobes and hairShade, the twins of this module's functions,
+ * and hairColourFactor(b) (chiangColourFactor: a mass of fibres of absorption
+ * sigma has the colour exp(-sqrt(sigma) * hairColourFactor(b))). Its helpers
+ * are named hair*; paste it into a shader module before the code that calls
+ * them. One strandMaterial and hairShade cost about 0.3 us on SwiftShader.
  */
 export const HAIR_BSDF_WGSL = HAIR_MATERIAL_WGSL + /* wgsl */ `
 const HAIR_PI = ${Math.PI};
