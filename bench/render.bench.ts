@@ -4,15 +4,18 @@
  * in headless Chromium (WebGL2; SwiftShader on the CPU here, the GPU where there
  * is one: set COIF_GPU=1 to leave the GPU flags to Chromium). Then the
  * interactive preset at 82,571 hairs, 1280x720, as the view orbits (light maps
- * kept from the frame before). Final frames redraw their maps. One JSON object per line:
+ * kept from the frame before), and a comb stroke's sample there (patched hair,
+ * light maps redrawn). Final frames redraw their maps. One JSON object per line:
  * case, ms (median frame), per-pass medians, and the paper's seconds.
  * Run: npm run bench:render
  */
 import { openRenderPage } from '../src/cli/render-page-host.ts';
 import { requireChromium } from '../src/cli/find-chromium.ts';
 import type { RenderRequest } from '../src/render/render-request.ts';
+import type { CombResult } from './rendered-shading-page.ts';
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 3);
+const COMB_SAMPLES = Number(process.env.BENCH_RUNS ?? 7);
 const PAPER_S: Record<string, number> = { '82571 2': 75, '82571 4': 120, '144360 2': 95, '144360 4': 140 };
 const median = (xs: number[]) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
 const emit = (o: Record<string, unknown>) => process.stdout.write(JSON.stringify(o) + '\n');
@@ -46,6 +49,15 @@ try {
       passes: Object.fromEntries(Object.entries(passes).map(([k, v]) => [k, Math.round(median(v))])),
       ...(paper ? { paperS: PAPER_S[paper] } : {}),
     });
+  }
+  // A comb stroke in the view's rendered shading: each sample's patch, then the frame that shows it (bench/rendered-shading-page.ts).
+  const combCase = 'interactive 1280x720, comb stroke sample in rendered shading';
+  if (combCase.includes(process.env.BENCH_ONLY ?? '')) {
+    const page = await host.page.context().browser()!.newPage();
+    await page.goto(new URL('bench/rendered-shading.html', host.page.url()).href);
+    await page.waitForFunction(() => (window as unknown as { coifCombReady?: boolean }).coifCombReady, undefined, { timeout: 300_000 });
+    const r = await page.evaluate((n) => (window as unknown as { coifComb: { comb(n: number): CombResult } }).coifComb.comb(n), COMB_SAMPLES);
+    emit({ case: combCase, ms: Math.round(median(r.ms)), runs: r.ms.length, strands: r.strands, patchedStrands: r.patched });
   }
 } finally {
   await host.close();
