@@ -5,8 +5,7 @@
  * and so does not run in Node, where `coif export` does.
  */
 import type { HeadMesh } from '../core/head-mesh.ts';
-
-const num = (v: number) => Number(v.toPrecision(9)).toString();
+import { floatText as num } from './float-text.ts';
 
 export function writeHeadObj(head: HeadMesh): Uint8Array {
   const p = head.positions, n = head.normals, idx = head.indices;

@@ -5,16 +5,14 @@
  * skips the rest. Units are the file's own.
  */
 import { checkStrandData, MAX_POINTS, StrandFileError, type StrandData } from './strand-data.ts';
+import { floatText } from './float-text.ts';
 import { decodeText, grown, Words } from './text-words.ts';
-
-/** Float32 precision kept exactly in text: 9 significant digits round-trip any float32. */
-const digits = (v: number) => Number(v.toPrecision(9)).toString();
 
 export function writeObjCurves(d: StrandData, comment = 'Coif strands'): Uint8Array {
   checkStrandData(d);
   const out: string[] = [`# ${comment}: ${d.offsets.length - 1} strands, ${d.points.length / 3} points`, 'o hair'];
   const p = d.points;
-  for (let i = 0; i < p.length; i += 3) out.push(`v ${digits(p[i])} ${digits(p[i + 1])} ${digits(p[i + 2])}`);
+  for (let i = 0; i < p.length; i += 3) out.push(`v ${floatText(p[i])} ${floatText(p[i + 1])} ${floatText(p[i + 2])}`);
   for (let s = 0; s + 1 < d.offsets.length; s++) {
     const ids: number[] = [];
     for (let k = d.offsets[s]; k < d.offsets[s + 1]; k++) ids.push(k + 1);
