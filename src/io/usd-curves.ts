@@ -5,21 +5,28 @@
  * tip), extent, and per-curve primvars rootUV (texCoord2f), region and wisp
  * (int), with displayColor per point where the strands have colours. The
  * stage's metersPerUnit and upAxis say the units and the up axis. Reading
- * takes the BasisCurves prims of a file in this form.
+ * takes the BasisCurves prims of a file in this form. usd-scene.ts writes
+ * the same prims into its stage with UsdText and writeCurvesPrim.
  */
+import { floatText as num } from './float-text.ts';
 import { checkStrandData, MAX_POINTS, StrandFileError, type StrandData } from './strand-data.ts';
 import { decodeText, isListSeparator, isSpace, Words } from './text-words.ts';
 
 export interface UsdCurves { name: string; data: StrandData; guide: boolean }
 
-/** 9 significant digits: any float32 comes back exactly. */
-const num = (v: number) => Number(v.toPrecision(9)).toString();
+/**
+ * An extra float primvar of a curves prim (`primvars:` is added to the name):
+ * one number for all its curves (constant) or one a curve (uniform).
+ */
+export interface CurvesPrimvar { name: string; value: number | ArrayLike<number> }
+
+const PRIM_NAME = /^[A-Za-z_][A-Za-z0-9_]*$/;
 
 /**
- * Text written out a megabyte at a time: a groom's arrays run to hundreds of
+ * USD text written out a megabyte at a time: a groom's arrays run to hundreds of
  * megabytes of text, which as one string (and its pieces) would take several times that.
  */
-class TextChunks {
+export class UsdText {
   private readonly encoder = new TextEncoder();
   private readonly chunks: Uint8Array[] = [];
   private text = '';
@@ -30,6 +37,8 @@ class TextChunks {
   }
 
   line(s: string): void { this.add(s + '\n'); }
+
+  lines(lines: readonly string[]): void { for (const l of lines) this.line(l); }
 
   /** `[(a, b, c), ...]`, n numbers a tuple. */
   tuples(a: ArrayLike<number>, n: number): void {
@@ -48,6 +57,15 @@ class TextChunks {
     this.add(']');
   }
 
+  /** `decl = value (interpolation = "...")` at `indent`, `write` writing the value. */
+  primvar(indent: string, decl: string, interpolation: string, write: () => void): void {
+    this.add(`${indent}${decl} = `);
+    write();
+    this.line(' (');
+    this.line(`${indent}    interpolation = "${interpolation}"`);
+    this.line(`${indent})`);
+  }
+
   bytes(): Uint8Array {
     this.flush();
     const out = new Uint8Array(this.chunks.reduce((n, c) => n + c.length, 0));
@@ -62,43 +80,53 @@ class TextChunks {
   }
 }
 
-export function writeUsdCurves(sets: UsdCurves[], options: { metersPerUnit: number; upAxis: 'Y' | 'Z' }): Uint8Array {
-  const out = new TextChunks();
-  for (const l of ['#usda 1.0', '(', '    defaultPrim = "Groom"', '    doc = "Written by Coif"', `    metersPerUnit = ${options.metersPerUnit}`, `    upAxis = "${options.upAxis}"`, ')', '',
-    'def Xform "Groom" (', '    kind = "component"', ')', '{']) out.line(l);
-  const primvar = (decl: string, interpolation: string, write: () => void) => {
-    out.add(`        ${decl} = `);
-    write();
-    out.line(' (');
-    out.line(`            interpolation = "${interpolation}"`);
-    out.line('        )');
-  };
-  for (const { name, data: d, guide } of sets) {
-    checkStrandData(d);
-    if (!/^[A-Za-z_][A-Za-z0-9_]*$/.test(name)) throw new Error(`USD: "${name}" is not a prim name`);
-    const n = d.offsets.length - 1;
-    const counts = Array.from({ length: n }, (_, i) => d.offsets[i + 1] - d.offsets[i]);
-    const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-    for (let i = 0; i < d.points.length; i++) { lo[i % 3] = Math.min(lo[i % 3], d.points[i]); hi[i % 3] = Math.max(hi[i % 3], d.points[i]); }
-    // The extent holds the curves' width too, as UsdGeom computes it.
-    let pad = 0;
-    if (d.widths) for (const w of d.widths) pad = Math.max(pad, w / 2);
-    const extent = d.points.length ? [...lo.map((v) => v - pad), ...hi.map((v) => v + pad)] : [0, 0, 0, 0, 0, 0];
-    out.line(`    def BasisCurves "${name}"`);
-    out.line('    {');
-    if (guide) out.line('        uniform token purpose = "guide"');
-    out.line('        uniform token type = "linear"');
-    out.line('        uniform token wrap = "nonperiodic"');
-    out.add('        int[] curveVertexCounts = '); out.list(counts, String); out.line('');
-    out.add('        point3f[] points = '); out.tuples(d.points, 3); out.line('');
-    out.add('        float3[] extent = '); out.tuples(extent, 3); out.line('');
-    if (d.widths) primvar('float[] widths', 'vertex', () => out.list(d.widths!));
-    if (d.rootUV) primvar('texCoord2f[] primvars:rootUV', 'uniform', () => out.tuples(d.rootUV!, 2));
-    if (d.regions) primvar('int[] primvars:region', 'uniform', () => out.list(d.regions!, String));
-    if (d.wisps) primvar('int[] primvars:wisp', 'uniform', () => out.list(d.wisps!, String));
-    if (d.colors) primvar('color3f[] primvars:displayColor', 'vertex', () => out.tuples(d.colors!, 3));
-    out.line('    }');
+/**
+ * One BasisCurves prim at `indent` (its attributes one level deeper): the curves of `set`
+ * with their widths, extent and per-curve primvars, then `primvars` after them.
+ * Throws where the strands are malformed, a name is not a prim's or a primvar's,
+ * or a per-curve primvar does not hold one value a curve.
+ */
+export function writeCurvesPrim(out: UsdText, { name, data: d, guide }: UsdCurves, indent: string, primvars: readonly CurvesPrimvar[] = []): void {
+  checkStrandData(d);
+  if (!PRIM_NAME.test(name)) throw new Error(`USD: "${name}" is not a prim name`);
+  const n = d.offsets.length - 1;
+  for (const p of primvars) {
+    if (!PRIM_NAME.test(p.name)) throw new Error(`USD: "${p.name}" is not a primvar name`);
+    if (typeof p.value !== 'number' && p.value.length !== n) throw new Error(`USD: primvar ${p.name} of ${name} holds ${p.value.length} values for ${n} curves`);
   }
+  const counts = Array.from({ length: n }, (_, i) => d.offsets[i + 1] - d.offsets[i]);
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < d.points.length; i++) { lo[i % 3] = Math.min(lo[i % 3], d.points[i]); hi[i % 3] = Math.max(hi[i % 3], d.points[i]); }
+  // The extent holds the curves' width too, as UsdGeom computes it.
+  let pad = 0;
+  if (d.widths) for (const w of d.widths) pad = Math.max(pad, w / 2);
+  const extent = d.points.length ? [...lo.map((v) => v - pad), ...hi.map((v) => v + pad)] : [0, 0, 0, 0, 0, 0];
+  const at = indent + '    ';
+  out.line(`${indent}def BasisCurves "${name}"`);
+  out.line(`${indent}{`);
+  if (guide) out.line(`${at}uniform token purpose = "guide"`);
+  out.line(`${at}uniform token type = "linear"`);
+  out.line(`${at}uniform token wrap = "nonperiodic"`);
+  out.add(`${at}int[] curveVertexCounts = `); out.list(counts, String); out.line('');
+  out.add(`${at}point3f[] points = `); out.tuples(d.points, 3); out.line('');
+  out.add(`${at}float3[] extent = `); out.tuples(extent, 3); out.line('');
+  if (d.widths) out.primvar(at, 'float[] widths', 'vertex', () => out.list(d.widths!));
+  if (d.rootUV) out.primvar(at, 'texCoord2f[] primvars:rootUV', 'uniform', () => out.tuples(d.rootUV!, 2));
+  if (d.regions) out.primvar(at, 'int[] primvars:region', 'uniform', () => out.list(d.regions!, String));
+  if (d.wisps) out.primvar(at, 'int[] primvars:wisp', 'uniform', () => out.list(d.wisps!, String));
+  if (d.colors) out.primvar(at, 'color3f[] primvars:displayColor', 'vertex', () => out.tuples(d.colors!, 3));
+  for (const { name: pv, value } of primvars) {
+    if (typeof value === 'number') out.primvar(at, `float primvars:${pv}`, 'constant', () => out.add(num(value)));
+    else out.primvar(at, `float[] primvars:${pv}`, 'uniform', () => out.list(value));
+  }
+  out.line(`${indent}}`);
+}
+
+export function writeUsdCurves(sets: UsdCurves[], options: { metersPerUnit: number; upAxis: 'Y' | 'Z' }): Uint8Array {
+  const out = new UsdText();
+  out.lines(['#usda 1.0', '(', '    defaultPrim = "Groom"', '    doc = "Written by Coif"', `    metersPerUnit = ${options.metersPerUnit}`, `    upAxis = "${options.upAxis}"`, ')', '',
+    'def Xform "Groom" (', '    kind = "component"', ')', '{']);
+  for (const set of sets) writeCurvesPrim(out, set, '    ');
   out.line('}');
   return out.bytes();
 }

@@ -4,16 +4,13 @@
  * hair's look as primvars, the head as a Mesh with normals, a Camera and one
  * DistantLight per light, and RenderSettings naming the camera and the image
  * size. Everything is given in the stage's frame (its units and up axis).
- *
- * The groom's prims are usd-curves.ts's text, kept under a class (which is not
- * drawn) and referenced by /Scene/Groom, where the look primvars are added over
- * them: one writer of curves, and the stage stays one file.
+ * The curves are usd-curves.ts's prims, with the look primvars added to them.
  */
 import type { HeadMesh } from '../core/head-mesh.ts';
 import type { Vec3 } from '../core/vec3.ts';
 import { floatText as num } from './float-text.ts';
 import type { PerStrand, StrandLook } from './strand-look.ts';
-import { writeUsdCurves, type UsdCurves } from './usd-curves.ts';
+import { UsdText, writeCurvesPrim, type CurvesPrimvar, type UsdCurves } from './usd-curves.ts';
 
 export interface SceneCamera {
   position: Vec3;
@@ -75,49 +72,36 @@ function lightAxes(direction: Vec3): Rows {
 }
 
 const tuple = (v: ArrayLike<number>) => `(${Array.from(v, num).join(', ')})`;
-const tuples = (a: ArrayLike<number>, n: number) => {
-  const out: string[] = [];
-  for (let i = 0; i < a.length; i += n) {
-    let t = '(';
-    for (let k = 0; k < n; k++) t += (k ? ', ' : '') + num(a[i + k]);
-    out.push(t + ')');
-  }
-  return `[${out.join(', ')}]`;
-};
 const transform = ([x, y, z]: Rows, at: Vec3) => [
   `matrix4d xformOp:transform = ( ${[[...x, 0], [...y, 0], [...z, 0], [...at, 1]].map(tuple).join(', ')} )`,
   'uniform token[] xformOpOrder = ["xformOp:transform"]',
 ];
 const indent = (lines: string[], by: string) => lines.map((l) => (l ? by + l : l));
 
-/** The primvars of a set of curves: constant where one value holds for all, else one per curve. */
-function lookPrimvars(look: StrandLook): string[] {
-  const primvar = (name: string, v: PerStrand) => typeof v === 'number'
-    ? [`float primvars:${name} = ${num(v)} (`, '    interpolation = "constant"', ')']
-    : [`float[] primvars:${name} = [${Array.from(v, num).join(', ')}] (`, '    interpolation = "uniform"', ')'];
+/** The look as primvars of a set of curves: constant where one value holds for all, else one per curve. */
+function lookPrimvars(look: StrandLook): CurvesPrimvar[] {
+  const pv = (name: string, value: PerStrand): CurvesPrimvar => ({ name, value });
   return [
     // Without melanin the hair is its displayColor.
-    ...(look.melanin === undefined ? [] : [...primvar('melanin', look.melanin), ...primvar('melaninRedness', look.redness)]), ...primvar('roughness', look.roughness),
-    ...primvar('radialRoughness', look.radialRoughness), ...primvar('cuticleTilt', look.cuticleTilt), ...primvar('ior', look.ior),
+    ...(look.melanin === undefined ? [] : [pv('melanin', look.melanin), pv('melaninRedness', look.redness)]), pv('roughness', look.roughness),
+    pv('radialRoughness', look.radialRoughness), pv('cuticleTilt', look.cuticleTilt), pv('ior', look.ior),
   ];
 }
 
-function headPrim(head: HeadMesh): string[] {
+function writeHead(out: UsdText, head: HeadMesh, at: string): void {
   const p = head.positions, lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < p.length; i++) { lo[i % 3] = Math.min(lo[i % 3], p[i]); hi[i % 3] = Math.max(hi[i % 3], p[i]); }
-  return [
-    'def Mesh "Head"', '{',
+  const body = at + '    ';
+  out.lines([`${at}def Mesh "Head"`, `${at}{`,
     // A scan is already as fine as it is meant to be: no subdivision surface.
-    '    uniform token subdivisionScheme = "none"',
-    `    int[] faceVertexCounts = [${new Array(head.indices.length / 3).fill('3').join(', ')}]`,
-    `    int[] faceVertexIndices = [${head.indices.join(', ')}]`,
-    `    point3f[] points = ${tuples(p, 3)}`,
-    `    normal3f[] normals = ${tuples(head.normals, 3)} (`, '        interpolation = "vertex"', '    )',
-    `    float3[] extent = ${p.length ? tuples([...lo, ...hi], 3) : '[(0, 0, 0), (0, 0, 0)]'}`,
-    '}',
-  ];
+    `${body}uniform token subdivisionScheme = "none"`]);
+  out.add(`${body}int[] faceVertexCounts = `); out.list(new Uint8Array(head.indices.length / 3).fill(3), String); out.line('');
+  out.add(`${body}int[] faceVertexIndices = `); out.list(head.indices, String); out.line('');
+  out.add(`${body}point3f[] points = `); out.tuples(p, 3); out.line('');
+  out.primvar(body, 'normal3f[] normals', 'vertex', () => out.tuples(head.normals, 3));
+  out.add(`${body}float3[] extent = `); out.tuples(p.length ? [...lo, ...hi] : [0, 0, 0, 0, 0, 0], 3); out.line('');
+  out.line(`${at}}`);
 }
-
 /** The camera, its focal length and apertures in tenths of a stage unit, as UsdGeomCamera has them. */
 function cameraPrim(c: SceneCamera, metersPerUnit: number): string[] {
   const aperture = APERTURE_MM / (100 * metersPerUnit);
@@ -155,35 +139,24 @@ function lightPrims(lights: SceneLight[], camera: SceneCamera): string[] {
 
 export function writeUsdScene(scene: UsdScene, options: { metersPerUnit: number; upAxis: 'Y' | 'Z' }): Uint8Array {
   if (scene.looks.length !== scene.curves.length) throw new Error(`USD scene: ${scene.looks.length} looks for ${scene.curves.length} sets of curves`);
-  const groom = writeUsdCurves(scene.curves, options);
-  const groomAt = new TextDecoder().decode(groom.subarray(0, 1024)).indexOf('def Xform "Groom"');
-  if (groomAt < 0) throw new Error('USD scene: the curves writer wrote no Groom prim');
-  const before = [
+  const out = new UsdText();
+  out.lines([
     '#usda 1.0', '(', '    defaultPrim = "Scene"', '    doc = "Written by Coif: the hair, the head, the camera and the lights"',
     `    metersPerUnit = ${options.metersPerUnit}`, `    upAxis = "${options.upAxis}"`, '    renderSettingsPrimPath = "/Render/Settings"', ')', '',
-    'class "Sources" (', '    doc = "The groom, referenced by /Scene/Groom (a class is not drawn)"', ')', '{', '',
-  ];
-  const after = [
-    '}', '',
     'def Xform "Scene" (', '    kind = "assembly"', ')', '{',
-    ...indent([
-      'def Xform "Groom" (', '    prepend references = </Sources/Groom>', ')', '{',
-      ...indent(scene.curves.flatMap(({ name }, i) => [`over "${name}"`, '{', ...indent(lookPrimvars(scene.looks[i]), '    '), '}']), '    '),
-      '}', '',
-      ...headPrim(scene.head), '',
-      ...cameraPrim(scene.camera, options.metersPerUnit), '',
-      'def Scope "Lights"', '{', ...indent(lightPrims(scene.lights, scene.camera), '    '), '}',
-    ], '    '),
+    '    def Xform "Groom" (', '        kind = "component"', '    )', '    {',
+  ]);
+  scene.curves.forEach((c, i) => writeCurvesPrim(out, c, '        ', lookPrimvars(scene.looks[i])));
+  out.lines(['    }', '']);
+  writeHead(out, scene.head, '    ');
+  out.lines([
+    ...indent(['', ...cameraPrim(scene.camera, options.metersPerUnit), '', 'def Scope "Lights"', '{', ...indent(lightPrims(scene.lights, scene.camera), '    '), '}'], '    '),
     '}', '',
     'def Scope "Render"', '{',
     '    def RenderSettings "Settings"', '    {',
     '        rel camera = </Scene/Camera>',
     `        uniform int2 resolution = (${scene.resolution[0]}, ${scene.resolution[1]})`,
     '    }', '}', '',
-  ];
-  const text = (lines: string[]) => new TextEncoder().encode(lines.join('\n') + '\n');
-  const head = text(before), body = groom.subarray(groomAt), tail = text(after);
-  const out = new Uint8Array(head.length + body.length + tail.length);
-  out.set(head, 0); out.set(body, head.length); out.set(tail, head.length + body.length);
-  return out;
+  ]);
+  return out.bytes();
 }

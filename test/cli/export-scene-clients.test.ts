@@ -67,7 +67,7 @@ describe.skipIf(!PYTHON)('the scene stage in usd-core and Blender', () => {
       l.color.forEach((c, k) => expect(c).toBeCloseTo(lights[i].color[k], 6));
       expect([l.normalize, l.shadow]).toEqual([true, lights[i].shadows]);
     });
-    // The hair is drawn once: the class holding the groom's prims is not traversed.
+    // One curves prim: the hair is drawn once.
     expect(s.curves).toHaveLength(1);
     const [hair] = s.curves;
     expect(hair).toMatchObject({ path: '/Scene/Groom/Strands', purpose: 'default' });

@@ -1,13 +1,13 @@
 /**
  * The scene stage's text (usd-scene.ts, scene-export.ts): one camera framed as
  * asked, one DistantLight per light turned toward it, the groom's curves with
- * the look primvars over them, the head with normals; and the per-strand look.
+ * the look primvars added to them, the head with normals; and the per-strand look.
  * Opening it in usd-core and Blender is test/cli/export-scene-clients.test.ts.
  */
 import { describe, expect, it } from 'vitest';
 import { cameraAxes, writeUsdScene, type UsdScene } from '../../src/io/usd-scene.ts';
 import { hairLook, HAIR_LOOK_DEFAULTS, strandLook } from '../../src/io/strand-look.ts';
-import { readUsdCurves } from '../../src/io/usd-curves.ts';
+import { readUsdCurves, UsdText, writeCurvesPrim, writeUsdCurves } from '../../src/io/usd-curves.ts';
 import { exportScene } from '../../src/io/scene-export.ts';
 import { createMannequin } from '../../src/core/mannequin.ts';
 import { growHair, prepareHead } from '../../src/core/hair-model.ts';
@@ -79,13 +79,21 @@ describe('the USD scene stage', () => {
     });
   });
 
-  it('holds the curves once, under a class that /Scene/Groom references, with the look primvars over them', () => {
+  it('holds the curves once, in /Scene/Groom, as usd-curves writes them with the look primvars added', () => {
     expect(t.match(/def BasisCurves /g)).toHaveLength(1);
-    expect(t).toMatch(/^class "Sources"[^]*def BasisCurves "Strands"[^]*^}\n\ndef Xform "Scene"/m);
-    expect(t).toContain('prepend references = </Sources/Groom>');
-    const over = /over "Strands"\n\s*\{([^}]*)\}/.exec(t)![1];
+    // No class, over or reference: the prims are where they are drawn.
+    expect(t).not.toMatch(/^\s*(class|over) |references/m);
+    const groom = prim(t, 'Xform', 'Groom'), curves = prim(groom, 'BasisCurves', 'Strands');
+    expect(prim(t, 'Xform', 'Scene')).toContain(groom);
+    expect(groom).toMatch(/^ {4}def Xform "Groom" \(\n {8}kind = "component"\n {4}\)\n {4}\{\n {8}def BasisCurves "Strands"\n/);
+    // The prim of `coif export`'s curves, four spaces deeper, then the look.
+    const alone = prim(new TextDecoder().decode(writeUsdCurves(tinyScene([]).curves, { metersPerUnit: 0.01, upAxis: 'Y' })), 'BasisCurves', 'Strands');
+    const shifted = alone.replace(/^(?=.)/gm, '    '), close = shifted.lastIndexOf('\n') + 1, end = curves.lastIndexOf('\n') + 1;
+    expect(curves.slice(0, close)).toBe(shifted.slice(0, close));
+    expect(curves.slice(end)).toBe(shifted.slice(close));
+    const look = curves.slice(close, end);
     for (const [name, v] of [['melanin', 0.8], ['melaninRedness', 1], ['roughness', 0.3], ['radialRoughness', 0.3], ['cuticleTilt', 2], ['ior', 1.55]] as const) {
-      expect(over).toMatch(new RegExp(`float primvars:${name} = ${v} \\(\\s*interpolation = "constant"`));
+      expect(look).toMatch(new RegExp(`^ {12}float primvars:${name} = ${v} \\(\\n {16}interpolation = "constant"\\n {12}\\)$`, 'm'));
     }
     // Our own reader finds the curves too, so `coif import` takes a scene.
     const [read] = readUsdCurves(new TextEncoder().encode(t), 'scene.usda');
@@ -93,9 +101,15 @@ describe('the USD scene stage', () => {
   });
 
   it('writes a varied melanin as one value per curve', () => {
-    const over = /over "Strands"\n\s*\{([^}]*)\}/.exec(text(tinyScene(lights, 0.5)))![1];
-    const m = /float\[\] primvars:melanin = \[([^\]]*)\] \(\s*interpolation = "uniform"/.exec(over)!;
+    const curves = prim(text(tinyScene(lights, 0.5)), 'BasisCurves', 'Strands');
+    const m = /float\[\] primvars:melanin = \[([^\]]*)\] \(\s*interpolation = "uniform"/.exec(curves)!;
     expect(m[1].split(',').map(Number)).toHaveLength(2);
+  });
+
+  it('refuses a per-curve primvar that does not hold one value a curve, or a bad primvar name', () => {
+    const curves = tinyScene([]).curves[0];
+    expect(() => writeCurvesPrim(new UsdText(), curves, '', [{ name: 'melanin', value: [0.1, 0.2, 0.3] }])).toThrow('primvar melanin of Strands holds 3 values for 2 curves');
+    expect(() => writeCurvesPrim(new UsdText(), curves, '', [{ name: 'a b', value: 1 }])).toThrow('"a b" is not a primvar name');
   });
 
   it('writes the head as a mesh of triangles with vertex normals and no subdivision', () => {
@@ -171,6 +185,6 @@ describe('exportScene', () => {
     const { colors, offsets } = sets[0].data;
     close(Array.from(colors!.subarray(0, 3)), settings.hairBase);
     close(Array.from(colors!.subarray(offsets[1] * 3 - 3, offsets[1] * 3)), settings.hairTip);
-    expect(new TextDecoder().decode(t)).toMatch(/over "Guides"/);
+    expect(prim(new TextDecoder().decode(t), 'BasisCurves', 'Guides')).toContain('float primvars:roughness = ');
   });
 });
