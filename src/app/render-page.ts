@@ -1,7 +1,8 @@
 /**
  * A page that only renders: `coif render` and the render tests drive it in
  * headless Chromium through `window.coifRender.render(request)`, which grows the
- * hair (or replays a style document) on the mannequin and returns the image.
+ * hair (or replays a style document) on the mannequin and returns the image,
+ * drawn by the engine asked for: WebGPU splatting or the WebGL2 rasteriser.
  */
 import { WebGLRenderer } from 'three';
 import { createMannequin } from '../core/mannequin.ts';
@@ -10,20 +11,67 @@ import { growHair, prepareHead, type HairModel } from '../core/hair-model.ts';
 import { resolveParams } from '../core/params.ts';
 import { parseStyleDocument } from '../style/read-style.ts';
 import { StyleSession } from '../style/style-session.ts';
-import { HairRenderer } from '../render/hair-renderer.ts';
-import { FINAL, INTERACTIVE, LIGHT_PRESETS, RenderSettingsError, resolveRenderSettings } from '../render/render-settings.ts';
+import { HairRenderer, type RenderResult } from '../render/hair-renderer.ts';
+import { WebGpuHairRenderer } from '../render/webgpu/webgpu-renderer.ts';
+import { requestRenderDevice } from '../render/webgpu/gpu-device.ts';
+import { FINAL, INTERACTIVE, LIGHT_PRESETS, RenderSettingsError, resolveRenderSettings, type RenderSettings } from '../render/render-settings.ts';
 import type { RenderRequest } from '../render/render-request.ts';
+import type { HeadMesh } from '../core/head-mesh.ts';
 
+/** What an engine is to this page: the two renderers behind one face. */
+interface Engine {
+  name: 'webgpu' | 'webgl';
+  setHead(head: HeadMesh | null): void;
+  setHair(points: Float32Array, offsets: Uint32Array): void;
+  invalidateLightMaps(): void;
+  render(settings: RenderSettings, sync: boolean): Promise<RenderResult>;
+  /** The scene it holds: hair key and head shown. */
+  shown: string;
+}
 
-const gl = new WebGLRenderer({ antialias: false });
-const renderer = new HairRenderer(gl);
 const mannequin = createMannequin();
-renderer.setHead(mannequin);
 let prepared = prepareHead(mannequin, 256);
 let loaded = '';
 let model: HairModel | null = null;
+let strands: { points: Float32Array; offsets: Uint32Array } = { points: new Float32Array(0), offsets: new Uint32Array(1) };
 
-function hairFor(req: RenderRequest): HairModel {
+let webgl: Engine | null = null;
+function webglEngine(): Engine {
+  if (webgl) return webgl;
+  const renderer = new HairRenderer(new WebGLRenderer({ antialias: false }));
+  webgl = {
+    name: 'webgl', shown: '',
+    setHead: (h) => renderer.setHead(h), setHair: (p, o) => renderer.setHair(p, o), invalidateLightMaps: () => renderer.invalidateLightMaps(),
+    render: async (s, sync) => renderer.render(s, sync),
+  };
+  return webgl;
+}
+
+/** The WebGPU engine, or null with the reason where the browser gives no adapter. */
+let webgpu: Promise<Engine | string> | null = null;
+function webgpuEngine(): Promise<Engine | string> {
+  webgpu ??= requestRenderDevice().then((device) => {
+    if (!device) return 'this browser gives no WebGPU adapter';
+    const renderer = new WebGpuHairRenderer(device);
+    const engine: Engine = {
+      name: 'webgpu', shown: '',
+      setHead: (h) => renderer.setHead(h), setHair: (p, o) => renderer.setHair(p, o), invalidateLightMaps: () => renderer.invalidateLightMaps(),
+      render: (s, sync) => renderer.render(s, sync),
+    };
+    // A lost device (a crashed GPU process) is gone for good: the next request starts again.
+    void device.lost.then(() => { webgpu = null; });
+    return engine;
+  }, (e: Error) => `WebGPU did not start: ${e.message}`);
+  return webgpu;
+}
+
+function hairFor(req: RenderRequest): HairModel | null {
+  if (req.strands) {
+    strands = { points: new Float32Array(fromBase64(req.strands.points).buffer), offsets: new Uint32Array(fromBase64(req.strands.offsets).buffer) };
+    loaded = `strands ${req.strands.points.length} ${hashText(req.strands.points)}`;
+    model = null;
+    return null;
+  }
   const key = JSON.stringify([req.hairs, req.style?.name, req.style?.text, req.imported?.points.length]);
   if (model && key === loaded) return model;
   if (req.style) {
@@ -38,8 +86,15 @@ function hairFor(req: RenderRequest): HairModel {
     model = growHair(prepared, params).model;
   }
   loaded = key;
-  renderer.setHair(model.strands.positions(), model.strands.offsets());
+  strands = { points: model.strands.positions(), offsets: model.strands.offsets() };
   return model;
+}
+
+/** A short fingerprint of a long text (test scenes are told apart by it). */
+function hashText(text: string): number {
+  let h = 2166136261;
+  for (let i = 0; i < text.length; i++) h = Math.imul(h ^ text.charCodeAt(i), 16777619);
+  return h >>> 0;
 }
 
 /** Pores per cm² for about `hairs` strands, within the density's range. */
@@ -59,8 +114,20 @@ function toBase64(bytes: Uint8Array): string {
   return btoa(s);
 }
 
+/** Draws the page's scene with `engine`, giving it the hair and head first where it holds another. */
+async function drawWith(engine: Engine, req: RenderRequest, settings: RenderSettings): Promise<RenderResult> {
+  const shown = `${loaded} ${req.noHead ? 'no head' : 'head'} ${req.bald ? 'bald' : 'hair'}`;
+  if (engine.shown !== shown) {
+    engine.setHead(req.noHead ? null : mannequin);
+    engine.setHair(req.bald ? new Float32Array(0) : strands.points, req.bald ? new Uint32Array(1) : strands.offsets);
+    engine.shown = shown;
+  }
+  if (req.freshMaps) engine.invalidateLightMaps();
+  return engine.render(settings, req.timePasses ?? false);
+}
+
 (window as unknown as { coifRender: unknown }).coifRender = {
-  render(req: RenderRequest) {
+  async render(req: RenderRequest) {
     const base = req.preset === 'interactive' ? INTERACTIVE : FINAL;
     if (req.lights !== undefined && !(req.lights in LIGHT_PRESETS)) {
       throw new RenderSettingsError('lights', `unknown preset "${req.lights}" (presets: ${Object.keys(LIGHT_PRESETS).join(', ')})`);
@@ -69,17 +136,30 @@ function toBase64(bytes: Uint8Array): string {
     const t = performance.now();
     const m = hairFor(req);
     const modelMs = performance.now() - t;
-    if (req.bald) renderer.setHair(new Float32Array(0), new Uint32Array(1));
-    if (req.freshMaps) renderer.invalidateLightMaps();
-    let image;
-    try {
-      image = renderer.render(settings, req.timePasses ?? false);
-    } finally {
-      if (req.bald) renderer.setHair(m.strands.positions(), m.strands.offsets());
+    const notices: string[] = [];
+    const wanted = req.engine ?? 'webgl';
+    let image: RenderResult | null = null;
+    let engine: Engine = webglEngine();
+    if (wanted !== 'webgl') {
+      const gpu = await webgpuEngine();
+      if (typeof gpu === 'string') {
+        notices.push(`${gpu}: drawing with WebGL2`);
+      } else {
+        try {
+          image = await drawWith(gpu, req, settings);
+          engine = gpu;
+        } catch (e) {
+          // A bad setting is the user's to fix, whichever engine draws.
+          if (e instanceof RenderSettingsError) throw e;
+          notices.push(`the WebGPU engine failed (${(e as Error).message}): drawing with WebGL2`);
+          gpu.shown = '';
+        }
+      }
     }
+    image ??= await drawWith(engine, req, settings);
     return {
-      width: image.width, height: image.height, pixels: toBase64(image.pixels), passes: image.passes,
-      strands: m.strands.strandCount, segments: m.strands.pointCount - m.strands.strandCount, modelMs,
+      width: image.width, height: image.height, pixels: toBase64(image.pixels), passes: image.passes, engine: engine.name, notices,
+      strands: m ? m.strands.strandCount : strands.offsets.length - 1, segments: m ? m.strands.pointCount - m.strands.strandCount : strands.points.length / 3 - (strands.offsets.length - 1), modelMs,
     };
   },
 };

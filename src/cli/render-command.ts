@@ -1,6 +1,6 @@
 /**
  * `coif render`: renders the default hairstyle, or a style document's, with the
- * app's own WebGL2 renderer in headless Chromium (playwright-core) and writes a PNG.
+ * app's own renderers (WebGPU splatting or WebGL2) in headless Chromium (playwright-core) and writes a PNG.
  * The render page is served from the sources by Vite, so no build step is needed.
  */
 import { parseArgs } from 'node:util';
@@ -15,21 +15,25 @@ import { loadImportedHair, loadStyle } from './load-head.ts';
 import { requireChromium } from './find-chromium.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';
 import { checkOutputs, isStdout, styleInputs, writeOutput } from './output-files.ts';
-import type { RenderRequest } from '../render/render-request.ts';
+import type { RenderEngine, RenderRequest } from '../render/render-request.ts';
 
-export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--size N] [--filter 1|2|4] [--hairs N] [--lights PRESET]
+const ENGINES: RenderEngine[] = ['auto', 'webgpu', 'webgl'];
+
+export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--size N] [--filter 1|2|4] [--hairs N] [--lights PRESET] [--engine E]
        [--hair-color HEX] [--tip-color HEX] [--specular HEX] [--background HEX] [--camera X,Y,Z] [--target X,Y,Z] [--fov DEG] [--json]
   -o, --out FILE    the PNG to write
   --size N          width and height in pixels (default 512)
   --filter F        supersampling: the hair is drawn at F x the size (1, 2 or 4; default 4)
   --hairs N         about N strands on the mannequin (the density range times its hair area; default: the style's or the default density)
   --lights PRESET   ${Object.keys(LIGHT_PRESETS).join(', ')} (default studio)
+  --engine E        webgpu (strands splatted in compute at their real width), webgl (the WebGL2 rasteriser) or
+                    auto: WebGPU where the browser gives an adapter (default); an engine that fails hands over to WebGL2 with a notice
   --hair-color HEX  hair colour at the root, #rrggbb (display colour); --tip-color at the tip
   --specular HEX    colour of the highlight; --background HEX the backdrop
   --camera X,Y,Z    camera position, head frame in cm (default ${FINAL.camera.position.join(',')}); --target X,Y,Z where it looks
   --fov DEG         vertical field of view (default ${FINAL.camera.fov})
   --json            print one JSON object at the end
-  Chromium: CHROMIUM_PATH, or /usr/bin/chromium (or Chrome) where installed; WebGL2 runs on the CPU unless COIF_GPU=1`;
+  Chromium: CHROMIUM_PATH, or /usr/bin/chromium (or Chrome) where installed; WebGPU and WebGL2 run on the CPU unless COIF_GPU=1`;
 
 
 function integer(v: string | undefined, name: string, min: number, max: number, fallback: number): number {
@@ -48,7 +52,7 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
         out: { type: 'string', short: 'o' }, size: { type: 'string' }, filter: { type: 'string' }, hairs: { type: 'string' },
         lights: { type: 'string' }, json: { type: 'boolean' }, help: { type: 'boolean', short: 'h' },
         'hair-color': { type: 'string' }, 'tip-color': { type: 'string' }, specular: { type: 'string' }, background: { type: 'string' },
-        camera: { type: 'string' }, target: { type: 'string' }, fov: { type: 'string' },
+        camera: { type: 'string' }, target: { type: 'string' }, fov: { type: 'string' }, engine: { type: 'string' },
       },
       strict: true, allowPositionals: true,
     }));
@@ -68,6 +72,8 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
     densityForHairs(hairs, hairAreaCm2(mannequin, detectHairArea(mannequin)));
   }
   if (values.lights !== undefined && !(values.lights in LIGHT_PRESETS)) throw new UsageError(`--lights must be one of ${Object.keys(LIGHT_PRESETS).join(', ')} (got "${values.lights}")`);
+  const engine = values.engine ?? 'auto';
+  if (!ENGINES.includes(engine as RenderEngine)) throw new UsageError(`--engine must be one of ${ENGINES.join(', ')} (got "${engine}")`);
   const look = lookSettings(values);
   const styleFile = positionals[0];
   const loaded = styleFile ? await loadStyle(styleFile) : undefined;
@@ -86,16 +92,17 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
     // A style on imported hair brings its strands along: the page cannot read files.
     const hair = doc ? await loadImportedHair(doc.hair, styleFile) : undefined;
     const imported = hair ? { points: Buffer.from(hair.strands.points.buffer).toString('base64'), offsets: Buffer.from(hair.strands.offsets.buffer).toString('base64') } : undefined;
-    const request: RenderRequest = { preset: 'final', lights: values.lights, hairs, style, imported, settings: { ...look, width: size, height: size, filter: filter as 1 | 2 | 4 } };
+    const request: RenderRequest = { preset: 'final', engine: engine as RenderEngine, lights: values.lights, hairs, style, imported, settings: { ...look, width: size, height: size, filter: filter as 1 | 2 | 4 } };
     const result = await host.render(request);
+    for (const notice of result.notices) progress(`notice: ${notice}`);
     const png = new PNG({ width: result.width, height: result.height });
     png.data = Buffer.from(result.pixels, 'base64');
     await writeOutput(values.out, PNG.sync.write(png));
     const ms = performance.now() - t0;
-    const stats = { out: values.out, width: result.width, height: result.height, filter, strands: result.strands, segments: result.segments, modelMs: Math.round(result.modelMs), passes: result.passes.map((p) => ({ pass: p.pass, ms: Math.round(p.ms) })), ms: Math.round(ms) };
+    const stats = { out: values.out, engine: result.engine, width: result.width, height: result.height, filter, strands: result.strands, segments: result.segments, modelMs: Math.round(result.modelMs), passes: result.passes.map((p) => ({ pass: p.pass, ms: Math.round(p.ms) })), ms: Math.round(ms) };
     const say = await isStdout(values.out) ? progress : print;
     if (values.json) say(JSON.stringify(stats));
-    else say(`wrote ${values.out}: ${result.width}×${result.height}, ${result.strands.toLocaleString('en')} strands, ${(ms / 1000).toFixed(1)} s`);
+    else say(`wrote ${values.out}: ${result.width}×${result.height}, ${result.strands.toLocaleString('en')} strands, ${result.engine === 'webgpu' ? 'WebGPU' : 'WebGL2'}, ${(ms / 1000).toFixed(1)} s`);
   } finally {
     await host.close();
   }

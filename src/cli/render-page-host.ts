@@ -15,6 +15,8 @@ export interface RenderReply {
   width: number; height: number; pixels: string;
   passes: { pass: string; ms: number }[];
   strands: number; segments: number; modelMs: number;
+  /** The engine that drew, and why it is not the one asked for (if so). */
+  engine: 'webgpu' | 'webgl'; notices: string[];
 }
 
 const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
@@ -24,8 +26,11 @@ export async function openRenderPage(chromiumPath: string) {
   const server = await createServer({ root: ROOT, configFile: resolve(ROOT, 'vite.config.ts'), logLevel: 'silent', server: { port: 0, host: '127.0.0.1', hmr: false } });
   await server.listen();
   const { chromium } = await import('playwright-core');
-  // WebGL2 on the CPU (SwiftShader) everywhere; COIF_GPU=1 lets Chromium use the GPU where there is one.
-  const args = process.env.COIF_GPU === '1' ? ['--ignore-gpu-blocklist', '--enable-gpu'] : ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'];
+  // WebGL2 and WebGPU on the CPU (SwiftShader) everywhere; COIF_GPU=1 lets Chromium use the GPU where there is one.
+  // (WebGPU is still behind a flag on Linux; without Vulkan on SwiftShader its device is lost at the first frame.)
+  const args = process.env.COIF_GPU === '1'
+    ? ['--ignore-gpu-blocklist', '--enable-gpu', '--enable-unsafe-webgpu']
+    : ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--enable-unsafe-webgpu', '--use-webgpu-adapter=swiftshader', '--use-vulkan=swiftshader', '--enable-features=Vulkan'];
   const browser = await chromium.launch({ executablePath: chromiumPath, args })
     .catch(async (e: Error) => { await server.close(); throw new RenderError(`Chromium at ${chromiumPath} did not start: ${e.message.split('\n')[0]}`); });
   const close = async () => {

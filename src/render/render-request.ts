@@ -1,6 +1,9 @@
 /** What the render page (src/app/render-page.ts) is asked to draw, by `coif render`, the benchmark and the tests. */
 import type { RenderSettings } from './render-settings.ts';
 
+/** The render engines: WebGPU compute splatting, the WebGL2 rasteriser, or WebGPU where the browser gives an adapter. */
+export type RenderEngine = 'webgpu' | 'webgl' | 'auto';
+
 export interface RenderRequest {
   preset?: 'final' | 'interactive';
   lights?: string;
@@ -16,4 +19,10 @@ export interface RenderRequest {
   bald?: boolean;
   /** Redraw the light maps even if the scene and lights are unchanged (a first frame). */
   freshMaps?: boolean;
+  /** Which engine draws (default webgl, as before engines could be chosen); one that fails hands over to the other with a notice. */
+  engine?: RenderEngine;
+  /** Strands to draw as they are (head frame, cm, as `imported`), instead of grown hair: test scenes. */
+  strands?: { points: string; offsets: string };
+  /** Leave the head out (a test scene of hair alone). */
+  noHead?: boolean;
 }

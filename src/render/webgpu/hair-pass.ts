@@ -1,0 +1,139 @@
+/**
+ * The hair seen from the camera, in two compute passes:
+ *  1. shade: a thread per point shades it (tangent from its neighbours, the
+ *     hair BSDF for its strand's material, every light through its deep
+ *     opacity map) into a colour per point;
+ *  2. splat: a thread per segment walks its pixels at the sample size (output
+ *     size x filter), hidden behind the head's depth, and adds its colour and
+ *     coverage to the pixel's weighted blended OIT sums (McGuire and Bavoil
+ *     2013) in fixed-point atomics: sum(c a w), sum(a w) and sum(-ln(1 - a)).
+ *     Integer sums do not depend on the order the threads run in, so the same
+ *     input gives the same pixels bit for bit.
+ */
+import { bufferWith, compileShader, flatIndex, workgroups } from './gpu-device.ts';
+import { TRANSMITTANCE_WGSL, transmittanceBindings, type DeepOpacityMaps } from './deep-opacity-maps.ts';
+import { HAIR_SHADING_WGSL } from './hair-shading-wgsl.ts';
+import { SCENE_WGSL } from './scene-uniforms.ts';
+import { SPLAT_VIEW_WGSL, SPLAT_WALK_WGSL, SPLAT_WORKGROUP } from './strand-splat-wgsl.ts';
+import type { PackedStrands } from './strand-buffers.ts';
+
+export interface GpuStrands { points: GPUBuffer; strandOf: GPUBuffer; pointCount: number; strandCount: number }
+
+export function uploadStrands(device: GPUDevice, s: PackedStrands): GpuStrands {
+  return {
+    points: bufferWith(device, s.points, GPUBufferUsage.STORAGE, 'hair points'),
+    strandOf: bufferWith(device, s.strandOf, GPUBufferUsage.STORAGE, 'hair strand of point'),
+    pointCount: s.pointCount, strandCount: s.strandCount,
+  };
+}
+
+/** u32 sums per sample: r, g, b (times a w), a w, and the optical depth -ln(1 - a). */
+export const OIT_SUMS = 5;
+/** Fixed-point scales: colour and weight sums, optical depth. */
+export const WEIGHT_SCALE = 1 << 20;
+export const DEPTH_SCALE = 1 << 16;
+/** The OIT weight halves every this many cm behind the nearest hair: the front strands give the colour. */
+const WEIGHT_HALVING_CM = 1.5;
+const SHADE_WORKGROUP = 64;
+
+const SHADE_WGSL = /* wgsl */ `
+${SCENE_WGSL}
+@group(0) @binding(0) var<uniform> scene: Scene;
+@group(0) @binding(1) var<storage, read> points: array<vec4f>;
+@group(0) @binding(2) var<storage, read> strandOf: array<u32>;
+@group(0) @binding(3) var<storage, read_write> colors: array<vec2u>;
+${transmittanceBindings(4)}
+@group(0) @binding(7) var<uniform> hairShading: HairShading;
+${TRANSMITTANCE_WGSL}
+${HAIR_SHADING_WGSL}
+${flatIndex(SHADE_WORKGROUP)}
+@compute @workgroup_size(${SHADE_WORKGROUP}) fn main(@builtin(global_invocation_id) g: vec3u, @builtin(num_workgroups) n: vec3u) {
+  let i = flatIndex(g, n);
+  let count = arrayLength(&strandOf);
+  if (i >= count) { return; }
+  let p = points[i];
+  let s = strandOf[i];
+  var prev = i;
+  var next = i;
+  if (i > 0u && strandOf[i - 1u] == s) { prev = i - 1u; }
+  if (i + 1u < count && strandOf[i + 1u] == s) { next = i + 1u; }
+  let d = points[next].xyz - points[prev].xyz;
+  let T = select(vec3f(0.0, 1.0, 0.0), normalize(d), dot(d, d) > 1e-20);
+  let E = normalize(scene.camPos.xyz - p.xyz);
+  let c = clamp(shadeHair(T, E, p.w, f32(s), p.xyz), vec3f(0.0), vec3f(64.0));
+  colors[i] = vec2u(pack2x16float(c.rg), pack2x16float(vec2f(c.b, 0.0)));
+}
+`;
+
+const SPLAT_WGSL = /* wgsl */ `
+${SPLAT_VIEW_WGSL}
+@group(0) @binding(0) var<uniform> view: SplatView;
+@group(0) @binding(1) var<storage, read> points: array<vec4f>;
+@group(0) @binding(2) var<storage, read> strandOf: array<u32>;
+@group(0) @binding(3) var<storage, read> colors: array<vec2u>;
+@group(0) @binding(4) var headDepth: texture_depth_2d;
+@group(0) @binding(5) var<storage, read_write> sums: array<atomic<u32>>;
+var<private> color0: vec3f;
+var<private> color1: vec3f;
+fn plot(p: vec2i, coverage: f32, z: f32, clipW: f32, t: f32) {
+  if (z < 0.0 || z > 1.0 || z >= textureLoad(headDepth, p, 0)) { return; }
+  let a = min(coverage, 0.999);
+  let w = clamp(exp2(-(clipW - view.params.w) / ${WEIGHT_HALVING_CM}), 1.0 / 256.0, 1.0);
+  let c = mix(color0, color1, t) * (a * w * ${WEIGHT_SCALE}.0);
+  let i = (u32(p.y) * view.size.x + u32(p.x)) * ${OIT_SUMS}u;
+  atomicAdd(&sums[i], u32(c.r + 0.5));
+  atomicAdd(&sums[i + 1u], u32(c.g + 0.5));
+  atomicAdd(&sums[i + 2u], u32(c.b + 0.5));
+  atomicAdd(&sums[i + 3u], max(1u, u32(a * w * ${WEIGHT_SCALE}.0 + 0.5)));
+  atomicAdd(&sums[i + 4u], u32(-log(1.0 - a) * ${DEPTH_SCALE}.0 + 0.5));
+}
+fn unpackColor(c: vec2u) -> vec3f { return vec3f(unpack2x16float(c.x), unpack2x16float(c.y).x); }
+${SPLAT_WALK_WGSL}
+@compute @workgroup_size(${SPLAT_WORKGROUP}) fn main(@builtin(global_invocation_id) g: vec3u, @builtin(num_workgroups) n: vec3u) {
+  let i = flatIndex(g, n);
+  if (!segmentAt(i)) { return; }
+  color0 = unpackColor(colors[i]);
+  color1 = unpackColor(colors[i + 1u]);
+  walkSegment(points[i], points[i + 1u]);
+}
+`;
+
+export class HairPass {
+  private readonly shadePipeline: GPUComputePipeline;
+  private readonly splatPipeline: GPUComputePipeline;
+  private colors: GPUBuffer | null = null;
+
+  constructor(private readonly device: GPUDevice) {
+    this.shadePipeline = device.createComputePipeline({ label: 'hair shade', layout: 'auto', compute: { module: compileShader(device, 'hair shade', SHADE_WGSL), entryPoint: 'main' } });
+    this.splatPipeline = device.createComputePipeline({ label: 'hair splat', layout: 'auto', compute: { module: compileShader(device, 'hair splat', SPLAT_WGSL), entryPoint: 'main' } });
+  }
+
+  /** Shades `hair` and splats it into `sums` (cleared here), behind `headDepth` (sample size). */
+  record(encoder: GPUCommandEncoder, hair: GpuStrands, scene: GPUBuffer, shading: GPUBuffer, maps: DeepOpacityMaps, splatView: GPUBuffer, headDepth: GPUTextureView, sums: GPUBuffer): void {
+    const device = this.device;
+    encoder.clearBuffer(sums);
+    if (hair.pointCount < 2) return;
+    if (!this.colors || this.colors.size < hair.pointCount * 8) {
+      this.colors?.destroy();
+      this.colors = device.createBuffer({ label: 'hair colours', size: hair.pointCount * 8, usage: GPUBufferUsage.STORAGE });
+    }
+    const geometry = [{ binding: 1, resource: { buffer: hair.points } }, { binding: 2, resource: { buffer: hair.strandOf } }, { binding: 3, resource: { buffer: this.colors } }];
+    let pass = encoder.beginComputePass({ label: 'hair shade' });
+    pass.setPipeline(this.shadePipeline);
+    pass.setBindGroup(0, device.createBindGroup({ layout: this.shadePipeline.getBindGroupLayout(0), entries: [{ binding: 0, resource: { buffer: scene } }, ...geometry, ...maps.entries(4), { binding: 7, resource: { buffer: shading } }] }));
+    pass.dispatchWorkgroups(...workgroups(hair.pointCount, SHADE_WORKGROUP));
+    pass.end();
+    pass = encoder.beginComputePass({ label: 'hair splat' });
+    pass.setPipeline(this.splatPipeline);
+    pass.setBindGroup(0, device.createBindGroup({
+      layout: this.splatPipeline.getBindGroupLayout(0),
+      entries: [{ binding: 0, resource: { buffer: splatView } }, ...geometry, { binding: 4, resource: headDepth }, { binding: 5, resource: { buffer: sums } }],
+    }));
+    pass.dispatchWorkgroups(...workgroups(hair.pointCount, SPLAT_WORKGROUP));
+    pass.end();
+  }
+
+  destroy(): void {
+    this.colors?.destroy();
+  }
+}

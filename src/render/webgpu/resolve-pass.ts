@@ -1,0 +1,58 @@
+/**
+ * The last pass, a thread per output pixel: each of its filter x filter samples
+ * resolves its OIT sums (colour = sum(c a w) / sum(a w), coverage = 1 -
+ * exp(-sum(-ln(1 - a)))) over the head's colour; the samples are averaged as
+ * light, and the pixel goes out through the display curve as RGBA8, rows from the top.
+ */
+import { compileShader } from './gpu-device.ts';
+import { DEPTH_SCALE, OIT_SUMS } from './hair-pass.ts';
+
+/** Linear light to display, as the WebGL engine: an exposure curve that never clips, then sRGB gamma. */
+export const DISPLAY_WGSL = 'fn display(c: vec3f) -> vec3f { return pow(1.0 - exp(-1.3 * max(c, vec3f(0.0))), vec3f(1.0 / 2.2)); }';
+
+/** The inverse of the display curve for one channel: the light that shows as display colour `c`. */
+export function undisplay(c: number): number {
+  return -Math.log(1 - Math.min(0.999, c) ** 2.2) / 1.3;
+}
+
+const RESOLVE_WGSL = /* wgsl */ `
+@group(0) @binding(0) var<uniform> size: vec4u;   // output width, height, filter
+@group(0) @binding(1) var<storage, read> sums: array<u32>;
+@group(0) @binding(2) var head: texture_2d<f32>;
+@group(0) @binding(3) var<storage, read_write> pixels: array<u32>;
+${DISPLAY_WGSL}
+@compute @workgroup_size(8, 8) fn main(@builtin(global_invocation_id) g: vec3u) {
+  if (g.x >= size.x || g.y >= size.y) { return; }
+  let f = size.z;
+  let under = textureLoad(head, vec2u(g.xy), 0).rgb;
+  var sum = vec3f(0.0);
+  for (var y = 0u; y < f; y++) {
+    for (var x = 0u; x < f; x++) {
+      let i = ((g.y * f + y) * size.x * f + g.x * f + x) * ${OIT_SUMS}u;
+      let alpha = 1.0 - exp(-f32(sums[i + 4u]) / ${DEPTH_SCALE}.0);
+      let weight = max(f32(sums[i + 3u]), 1.0);
+      let hair = vec3f(f32(sums[i]), f32(sums[i + 1u]), f32(sums[i + 2u])) / weight;
+      sum += hair * alpha + under * (1.0 - alpha);
+    }
+  }
+  pixels[g.y * size.x + g.x] = pack4x8unorm(vec4f(display(sum / f32(f * f)), 1.0));
+}
+`;
+
+export class ResolvePass {
+  private readonly pipeline: GPUComputePipeline;
+  constructor(private readonly device: GPUDevice) {
+    this.pipeline = device.createComputePipeline({ label: 'resolve', layout: 'auto', compute: { module: compileShader(device, 'resolve', RESOLVE_WGSL), entryPoint: 'main' } });
+  }
+
+  record(encoder: GPUCommandEncoder, size: GPUBuffer, sums: GPUBuffer, head: GPUTextureView, pixels: GPUBuffer, width: number, height: number): void {
+    const pass = encoder.beginComputePass({ label: 'resolve' });
+    pass.setPipeline(this.pipeline);
+    pass.setBindGroup(0, this.device.createBindGroup({
+      layout: this.pipeline.getBindGroupLayout(0),
+      entries: [{ binding: 0, resource: { buffer: size } }, { binding: 1, resource: { buffer: sums } }, { binding: 2, resource: head }, { binding: 3, resource: { buffer: pixels } }],
+    }));
+    pass.dispatchWorkgroups(Math.ceil(width / 8), Math.ceil(height / 8));
+    pass.end();
+  }
+}

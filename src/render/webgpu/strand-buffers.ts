@@ -1,0 +1,59 @@
+/**
+ * The hair as the WebGPU engine draws it: every `stride`-th strand (level of
+ * detail), resampled as Cardinal splines, packed into flat buffers:
+ * `points` xyz (cm, head frame) and `along` (0 at the root, 1 at the tip) per
+ * point, and the strand each point belongs to (a segment joins point i and
+ * i + 1 where both are of one strand).
+ */
+import { subdivideStrands } from '../../core/cardinal-spline.ts';
+
+export interface PackedStrands {
+  /** x, y, z, along per point. */
+  points: Float32Array;
+  /** The index (in the source) of each point's strand. */
+  strandOf: Uint32Array;
+  pointCount: number;
+  strandCount: number;
+}
+
+export function packStrands(points: Float32Array, offsets: Uint32Array, subdivisions: number, stride: number): PackedStrands {
+  const sourceStrands = offsets.length - 1;
+  let total = 0, strands = 0;
+  for (let s = 0; s < sourceStrands; s += stride) {
+    const n = offsets[s + 1] - offsets[s];
+    total += n < 2 ? n : (n - 1) * subdivisions + 1;
+    strands++;
+  }
+  const xyz = new Float32Array(total * 3);
+  const strandOf = new Uint32Array(total);
+  let at = 0;
+  for (let s = 0; s < sourceStrands; s += stride) {
+    const next = subdivideStrands(xyz, at, points, offsets, s, s + 1, subdivisions);
+    strandOf.fill(s, at, next);
+    at = next;
+  }
+  const packed = new Float32Array(total * 4);
+  for (let i = 0; i < total;) {
+    let j = i;
+    while (j + 1 < total && strandOf[j + 1] === strandOf[i]) j++;
+    for (let k = i; k <= j; k++) {
+      packed.set(xyz.subarray(k * 3, k * 3 + 3), k * 4);
+      packed[k * 4 + 3] = j > i ? (k - i) / (j - i) : 0;
+    }
+    i = j + 1;
+  }
+  return { points: packed, strandOf, pointCount: total, strandCount: strands };
+}
+
+/** The sphere around the bounding box of point sets (xyz every `stride` floats), cm: [cx, cy, cz, r]; r = 30 around the origin when empty. */
+export function boundingSphere(sets: { data: Float32Array; stride: number }[]): [number, number, number, number] {
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (const { data, stride } of sets) {
+    for (let i = 0; i + 2 < data.length; i += stride) {
+      for (let k = 0; k < 3; k++) { const v = data[i + k]; if (v < lo[k]) lo[k] = v; if (v > hi[k]) hi[k] = v; }
+    }
+  }
+  if (!(lo[0] <= hi[0])) return [0, 0, 0, 30];
+  const c = [0, 1, 2].map((k) => (lo[k] + hi[k]) / 2);
+  return [c[0], c[1], c[2], Math.hypot(hi[0] - c[0], hi[1] - c[1], hi[2] - c[2])];
+}
