@@ -45,7 +45,7 @@ export class HairRenderer {
   /** The hair as drawn (see hairFor), its strands' points split by `hairOffsets`. */
   private hair: LineSegments | null = null;
   private hairOffsets: Uint32Array = new Uint32Array(1);
-  /** The renderer's own copy of the hair: setHair takes the arrays, patchHair writes into them. */
+  /** The renderer's own copy of the hair, written by setHair and patchHair. */
   private hairSource: { points: Float32Array; offsets: Uint32Array } | null = null;
   private hairSubdivisions = 0;
   private hairStride = 0;
@@ -73,10 +73,19 @@ export class HairRenderer {
     this.head.frustumCulled = false;
   }
 
-  /** New hair (head frame, cm), kept as it is (not copied): its geometry is made again at the next draw. */
+  /**
+   * The hair (head frame, cm), copied. In the strand layout the renderer has (a
+   * stroke's end, an undo), only the strands that differ are written, and resampled
+   * at the next draw as patchHair's; a new layout's geometry is made again then.
+   */
   setHair(points: Float32Array, offsets: Uint32Array): void {
+    const source = this.hairSource;
+    if (source && sameArray(source.offsets, offsets) && points.length === source.points.length) {
+      if (copyChanged(source.points, points, offsets, this.hairDirty, this.mapDirty)) this.sceneVersion++;
+      return;
+    }
     this.sceneVersion++;
-    this.hairSource = { points, offsets };
+    this.hairSource = { points: points.slice(), offsets: offsets.slice() };
     this.hairSubdivisions = 0;
     this.mapHair?.geometry.dispose();
     this.mapHair = null;
@@ -328,6 +337,28 @@ function everyNth(points: Float32Array, offsets: Uint32Array, n: number): { poin
   const pts = new Float32Array(off[count] * 3);
   for (let k = 0; k < count; k++) pts.set(points.subarray(offsets[k * n] * 3, offsets[k * n + 1] * 3), off[k] * 3);
   return { points: pts, offsets: off };
+}
+
+function sameArray(a: Uint32Array, b: Uint32Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
+/** Copies the strands of `from` whose bits differ from `into` (same layout), marking them in `dirty` and `mapDirty`; true if any did. */
+function copyChanged(into: Float32Array, from: Float32Array, offsets: Uint32Array, dirty: Uint8Array, mapDirty: Uint8Array): boolean {
+  const a = new Uint32Array(into.buffer, into.byteOffset, into.length), b = new Uint32Array(from.buffer, from.byteOffset, from.length);
+  let any = false;
+  for (let s = 0; s + 1 < offsets.length; s++) {
+    const i0 = offsets[s] * 3, i1 = offsets[s + 1] * 3;
+    let i = i0;
+    while (i < i1 && a[i] === b[i]) i++;
+    if (i === i1) continue;
+    into.set(from.subarray(i0, i1), i0);
+    dirty[s] = mapDirty[s] = 1;
+    any = true;
+  }
+  return any;
 }
 
 /**

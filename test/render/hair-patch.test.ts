@@ -51,6 +51,14 @@ describe('the renderer, patched', () => {
     expect(r.patchedVsFresh).toBe(0);
   });
 
+  it('takes the whole hair again in the same layout as the strands that differ', async () => {
+    const r = await page.evaluate((q) => (window as unknown as { coifPatch: { replaced(c: PatchCase): { patchedVsFresh: number; unpatchedVsFresh: number; givenVsOriginal: number } } }).coifPatch.replaced(q),
+      { strands: STRANDS, subdivisions: 2, detail: 1 / 3, runs: RUNS });
+    expect(r.givenVsOriginal).toBe(0);
+    expect(r.unpatchedVsFresh).toBeGreaterThan(160 * 160 * 0.02);
+    expect(r.patchedVsFresh).toBe(0);
+  });
+
   // A patch of one of these runs each, 800 strands on average: 3 are given as they are; of 30, those kept would
   // hold more than the hair's 20,000 strands after 25, and the whole hair is given instead.
   const STROKE = [301, 700, 9_000, 1, 15_003, 2_500, 19_999, 1];

@@ -150,5 +150,34 @@ function shading(c: ShadingCase): { patchedVsFresh: number; unpatchedVsFresh: nu
   return { patchedVsFresh: differing(image, want), unpatchedVsFresh: differing(unpatched, want) };
 }
 
-(window as unknown as { coifPatch: unknown }).coifPatch = { run, shading };
+/**
+ * The whole hair again in the same layout (a stroke's end, an undo): the strands
+ * that differ are taken, and giving it again unchanged changes nothing. The
+ * renderer keeps copies: the caller's arrays are scribbled on after each setHair.
+ */
+function replaced(c: PatchCase): { patchedVsFresh: number; unpatchedVsFresh: number; givenVsOriginal: number } {
+  const settings = settingsOf(c.subdivisions, c.detail);
+  const h = hair(c.strands);
+  const given = h.points.slice();
+  const r = renderer(given, h.offsets);
+  given.fill(100);
+  const unpatched = r.render(settings).pixels;
+  const original = renderer(h.points, h.offsets);
+  const givenVsOriginal = differing(unpatched, original.render(settings).pixels);
+  original.dispose();
+  const target = moved(h, c.runs, 1);
+  r.setHair(target, h.offsets);
+  const again = target.slice();
+  target.fill(100);
+  r.render(settings);
+  r.setHair(again, h.offsets);
+  const image = r.render(settings).pixels;
+  r.dispose();
+  const fresh = renderer(again, h.offsets);
+  const want = fresh.render(settings).pixels;
+  fresh.dispose();
+  return { patchedVsFresh: differing(image, want), unpatchedVsFresh: differing(unpatched, want), givenVsOriginal };
+}
+
+(window as unknown as { coifPatch: unknown }).coifPatch = { run, shading, replaced };
 (window as unknown as { coifPatchReady: boolean }).coifPatchReady = true;

@@ -25,10 +25,10 @@ export class RenderedShading {
 
   setHead(head: HeadMesh): void { this.renderer.setHead(head); }
 
-  /** New hair, given to the renderer now (a copy: the view's buffers change under it). */
+  /** New hair, given to the renderer now (it copies it: the view's buffers change under it). */
   setHair(points: Float32Array, offsets: Uint32Array): void {
     this.dropPending();
-    this.renderer.setHair(points.slice(), offsets);
+    this.renderer.setHair(points, offsets);
   }
 
   /** Some strands of `hair` moved (a stroke's patch, already written into `hair`): the renderer gets them at its next sync. */
@@ -42,8 +42,8 @@ export class RenderedShading {
 
   /** Gives the renderer the hair as it is now, and returns it (for a final render on the view's canvas). */
   sync(): HairRenderer {
-    // The layout is the renderer's: the whole hair as one patch is written into its copy, its buffers kept.
-    if (this.whole) this.renderer.patchHair(Uint32Array.of(0, this.whole.offsets.length - 1), this.whole.points);
+    // The layout is the renderer's: it takes the strands that differ.
+    if (this.whole) this.renderer.setHair(this.whole.points, this.whole.offsets);
     for (const p of this.pending) this.renderer.patchHair(p.strands, p.points);
     this.dropPending();
     return this.renderer;
