@@ -99,7 +99,7 @@ async function replay(styleFile: string, doc: StyleDocument, headFile: string | 
   const prepared = prepareHead(head, doc.params.collisionResolution);
   const params = hairs === undefined ? doc.params : resolveParams({ density: densityForHairs(hairs, styleHairAreaCm2(prepared, doc)) }, doc.params);
   const session = StyleSession.replay(prepared, { ...doc, params, head: otherHead ? headReference(head) : doc.head }, { limit: 1, strandBudget: 0 }, await loadImportedHair(doc.hair, styleFile));
-  return { session, head, params };
+  return { session, head };
 }
 
 type ExportValues = Record<string, string | boolean | undefined>;
@@ -137,9 +137,9 @@ async function exportSceneCommand(values: ExportValues, styleFile: string, print
   const head = values.head as string | undefined;
   const inputs = [...styleInputs(styleFile, doc), ...(head ? [{ file: head, what: 'the head' }] : [])];
   await checkOutputs([{ file: out }], inputs);
-  const { session, head: mesh, params } = await replay(styleFile, doc, head ?? headFile, head !== undefined, hairs);
+  const { session, head: mesh } = await replay(styleFile, doc, head ?? headFile, head !== undefined, hairs);
   const bytes = exportScene(session.model, mesh, settings, {
-    units: values.units as Units, up: values.up as UpAxis, curves: values.guides ? 'guides' : values.all ? 'all' : 'strands', seed: params.seed,
+    units: values.units as Units, up: values.up as UpAxis, curves: values.guides ? 'guides' : values.all ? 'all' : 'strands',
   });
   await writeOutput(out, bytes);
   (await isStdout(out) ? warn : print)(`exported the scene to ${out} (${bytes.length.toLocaleString('en')} bytes): ${session.model.strands.strandCount} strands, the head, the camera and ${settings.lights.length} light${settings.lights.length === 1 ? '' : 's'} (${values.units}, ${values.up} up)`);

@@ -24,8 +24,6 @@ export interface SceneSettings extends Partial<Record<keyof HairLook, unknown>> 
 export interface SceneExportOptions extends ExportFrame {
   /** The strands, the guides (one key hair per wisp, purpose "guide"), or both. */
   curves: 'strands' | 'guides' | 'all';
-  /** The seed of each strand's variation of the look. */
-  seed: number;
 }
 
 /** The near and far planes of the renderer's camera, cm. */
@@ -57,7 +55,7 @@ export function exportScene(model: HairModel, head: HeadMesh, settings: SceneSet
   const look = hairLook(settings);
   const cm = 0.01 / METERS_PER_UNIT[o.units], cam = settings.camera;
   return writeUsdScene({
-    curves, looks: curves.map((c) => strandLook(look, c.data.offsets.length - 1, o.seed)),
+    curves, looks: curves.map((c) => strandLook(look, c.data.offsets.length - 1)),
     head: exportHead(head, frame),
     camera: {
       position: inFrame(cam.position, frame), target: inFrame(cam.target, frame), up: inFrame(cam.up ?? [0, 1, 0], frame),

@@ -6,7 +6,7 @@
  * except melanin: without it the hair is its colour (the renderer then takes
  * the absorption from the colour, as Blender's Direct Coloring does).
  */
-import { hashUniform } from '../core/random.ts';
+import { strandVaried, type StrandVaried } from '../core/strand-variation.ts';
 
 export interface HairLook {
   /** Melanin concentration in [0, 1] (0 white, 1 black; undefined: the hair is its colour) and its redness (pheomelanin share) in [0, 1]. */
@@ -42,23 +42,22 @@ export type PerStrand = number | Float32Array;
 
 export interface StrandLook { melanin?: PerStrand; redness: number; roughness: PerStrand; radialRoughness: PerStrand; cuticleTilt: number; ior: number }
 
-const LOOK_STAGE = 0x100c;
-
 /**
  * The look of `count` strands: where a variation is set, each strand's melanin (or
- * both roughnesses) times 1 + (2r - 1) variation, clamped to [0, 1], with r the
- * strand's uniform number from `seed`, as Cycles varies them by its Random input.
+ * both roughnesses) varied as the renderer's strandMaterial varies it for that
+ * strand, its seed the strand's index (strandVaried), so curve i carries what the
+ * engine draws strand i with.
  */
-export function strandLook(look: HairLook, count: number, seed: number): StrandLook {
-  const varied = (value: number, variation: number): PerStrand => {
+export function strandLook(look: HairLook, count: number): StrandLook {
+  const varied = (value: number, variation: number, what: StrandVaried): PerStrand => {
     if (variation === 0) return value;
     const out = new Float32Array(count);
-    for (let s = 0; s < count; s++) out[s] = Math.min(1, Math.max(0, value * (1 + (2 * hashUniform(seed, LOOK_STAGE, s, 0) - 1) * variation)));
+    for (let s = 0; s < count; s++) out[s] = strandVaried(value, variation, s, what);
     return out;
   };
   return {
-    melanin: look.melanin === undefined ? undefined : varied(look.melanin, look.melaninVariation), redness: look.redness,
-    roughness: varied(look.roughness, look.roughnessVariation), radialRoughness: varied(look.radialRoughness, look.roughnessVariation),
+    melanin: look.melanin === undefined ? undefined : varied(look.melanin, look.melaninVariation, 'melanin'), redness: look.redness,
+    roughness: varied(look.roughness, look.roughnessVariation, 'roughness'), radialRoughness: varied(look.radialRoughness, look.roughnessVariation, 'roughness'),
     cuticleTilt: look.cuticleTilt, ior: look.ior,
   };
 }

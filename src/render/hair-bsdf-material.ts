@@ -12,6 +12,7 @@
  * Absorption `sigma_a` is per unit fibre radius (the path through a fibre
  * through its axis is 2), as in pbrt-v3 and Cycles.
  */
+import { strandVaried } from '../core/strand-variation.ts';
 import type { Rgb, RenderSettings } from './render-settings.ts';
 import { PHYSICAL_SPECULAR } from './render-settings.ts';
 
@@ -151,35 +152,24 @@ export function packHairShading(u: HairShading): Float32Array<ArrayBuffer> {
   return out;
 }
 
-const bits = new DataView(new ArrayBuffer(4));
-
-/** PCG hash (Jarzynski and Olano 2020), in 32-bit unsigned arithmetic as WGSL's u32. */
-function hairHash(v: number): number {
-  const state = (Math.imul(v, 747796405) + 2891336453) >>> 0;
-  const word = Math.imul(((state >>> ((state >>> 28) + 4)) ^ state) >>> 0, 277803737) >>> 0;
-  return ((word >>> 22) ^ word) >>> 0;
-}
-
 const clamp = (x: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, x));
 const mix = (a: number, b: number, t: number) => a + (b - a) * t;
 
 /**
- * The material of one strand at `along` (0 root .. 1 tip). `seed` is any
- * number that stays with the strand (its index, say): its f32 bits are
- * hashed, so the GPU and this mirror draw the same variation.
+ * The material of one strand at `along` (0 root .. 1 tip). `seed` is the
+ * strand's index in the whole groom, as `coif export --scene` numbers its
+ * curves, never in the share of strands a level of detail draws: its variation
+ * (src/core/strand-variation.ts) is then the exported strand's, and the WGSL
+ * twin hashes the same f32 bits.
  */
 export function strandMaterial(u: HairShading, seed: number, along: number): HairMaterial {
-  bits.setFloat32(0, seed, true);
-  const h1 = hairHash(bits.getUint32(0, true));
-  const h2 = hairHash(h1);
-  const r1 = (h1 >>> 8) / 16777216, r2 = (h2 >>> 8) / 16777216;
   const a = clamp(along, 0, 1);
-  const m = clamp(mix(u.rootMelanin, u.tipMelanin, a) * (1 + 2 * (r1 - 0.5) * u.melaninVariation), 0, 1);
+  const m = strandVaried(mix(u.rootMelanin, u.tipMelanin, a), u.melaninVariation, seed, 'melanin');
   const q = melaninQuantity(m);
-  const rough = 1 + 2 * (r2 - 0.5) * u.roughnessVariation;
   return {
     absorption: [0, 1, 2].map((k) => mix(u.rootPigment[k], u.tipPigment[k], a) * q) as Rgb,
-    roughness: clamp(u.roughness * rough, 0, 1), radialRoughness: clamp(u.radialRoughness * rough, 0, 1),
+    roughness: strandVaried(u.roughness, u.roughnessVariation, seed, 'roughness'),
+    radialRoughness: strandVaried(u.radialRoughness, u.roughnessVariation, seed, 'roughness'),
     cuticleTilt: u.cuticleTilt, ior: u.ior, specularTint: [...u.specularTint],
   };
 }
@@ -213,6 +203,7 @@ struct HairShading {
   roughnessVariation: f32,
 }
 
+// hairHash and the variation below are pcgHash and strandVaried of src/core/strand-variation.ts.
 fn hairHash(v: u32) -> u32 {
   let state = v * 747796405u + 2891336453u;
   let word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;

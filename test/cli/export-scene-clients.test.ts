@@ -116,7 +116,7 @@ describe.skipIf(!PYTHON)('the scene stage in usd-core and Blender', () => {
     writeFileSync(file, exportScene(model, head, {
       width: 256, height: 256, hairBase: [0.1, 0.05, 0.02], hairTip: [0.3, 0.2, 0.1], melanin: 0.3, melaninVariation: 0.2, roughness: 0.4,
       lights: [{ direction: [0, 0.25, -1] as Vec3, color: [1, 1, 1], intensity: 1, shadows: true }], camera: { position: [0, 0, 80], target: [0, 0, 0], fov: 30 },
-    }, { units: 'cm', up: 'y', curves: 'strands', seed: 1 }));
+    }, { units: 'cm', up: 'y', curves: 'strands' }));
     const [hair] = (await check('check_scene_usd.py', file)).curves;
     const strands = model.strands.strandCount;
     expect(hair.primvars.melanin).toMatchObject({ interpolation: 'uniform', count: strands });

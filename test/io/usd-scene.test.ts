@@ -13,6 +13,8 @@ import { createMannequin } from '../../src/core/mannequin.ts';
 import { growHair, prepareHead } from '../../src/core/hair-model.ts';
 import { resolveParams } from '../../src/core/params.ts';
 import type { Vec3 } from '../../src/core/vec3.ts';
+import { hairShadingFromSettings, melaninQuantity, strandMaterial } from '../../src/render/hair-bsdf.ts';
+import { resolveRenderSettings } from '../../src/render/render-settings.ts';
 
 const unit = (v: number[]) => { const l = Math.hypot(...v); return v.map((x) => x / l); };
 const close = (a: number[], b: number[], eps = 1e-6) => a.forEach((v, i) => expect(Math.abs(v - b[i]), `${a} vs ${b}`).toBeLessThan(eps));
@@ -22,7 +24,7 @@ function tinyScene(lights: UsdScene['lights'], melaninVariation = 0): UsdScene {
   const data = { points: Float32Array.from([0, 0, 0, 0, 1, 0, 0, 2, 0, 1, 0, 0, 1, 1, 0]), offsets: Uint32Array.from([0, 3, 5]), widths: new Float32Array(5).fill(0.008) };
   return {
     curves: [{ name: 'Strands', data, guide: false }],
-    looks: [strandLook({ ...HAIR_LOOK_DEFAULTS, melaninVariation }, 2, 1)],
+    looks: [strandLook({ ...HAIR_LOOK_DEFAULTS, melaninVariation }, 2)],
     head: { name: 'tri', positions: Float32Array.from([0, 0, 0, 1, 0, 0, 0, 1, 0]), normals: Float32Array.from([0, 0, 1, 0, 0, 1, 0, 0, 1]), indices: Uint32Array.from([0, 1, 2]) },
     camera: { position: [42, 4, 78], target: [0, -3, 0], up: [0, 1, 0], fov: 35, aspect: 4 / 3, clip: [1, 2000] },
     lights, resolution: [640, 480],
@@ -130,13 +132,13 @@ describe('the hair look', () => {
   it('takes the settings\' fields and Blender\'s defaults for the rest; without melanin the hair is its colour', () => {
     expect(hairLook({ roughness: 0.5, melanin: 0.2 })).toEqual({ ...HAIR_LOOK_DEFAULTS, roughness: 0.5, melanin: 0.2 });
     expect(hairLook({}).melanin).toBeUndefined();
-    expect(strandLook(hairLook({}), 3, 1).melanin).toBeUndefined();
-    expect(text({ ...tinyScene([{ direction: [0, 1, 0], color: [1, 1, 1], intensity: 1, shadows: true }]), looks: [strandLook(hairLook({}), 2, 1)] })).not.toContain('primvars:melanin');
+    expect(strandLook(hairLook({}), 3).melanin).toBeUndefined();
+    expect(text({ ...tinyScene([{ direction: [0, 1, 0], color: [1, 1, 1], intensity: 1, shadows: true }]), looks: [strandLook(hairLook({}), 2)] })).not.toContain('primvars:melanin');
   });
 
-  it('varies melanin and both roughnesses per strand within 1 ± the variation, from the seed', () => {
+  it('varies melanin and both roughnesses per strand within 1 ± the variation, the same on every export', () => {
     const look = { ...HAIR_LOOK_DEFAULTS, melanin: 0.5, melaninVariation: 0.2, roughnessVariation: 0.4 };
-    const a = strandLook(look, 2000, 7), b = strandLook(look, 2000, 7), c = strandLook(look, 2000, 8);
+    const a = strandLook(look, 2000), b = strandLook(look, 2000);
     const m = a.melanin as Float32Array, r = a.roughness as Float32Array, rr = a.radialRoughness as Float32Array;
     expect(Math.min(...m)).toBeGreaterThanOrEqual(Math.fround(0.4));
     expect(Math.max(...m)).toBeLessThanOrEqual(Math.fround(0.6));
@@ -147,12 +149,11 @@ describe('the hair look', () => {
     // One factor a strand for both roughnesses, as Cycles' Random Roughness.
     close(Array.from(rr), Array.from(r));
     expect(b.melanin).toEqual(a.melanin);
-    expect(c.melanin).not.toEqual(a.melanin);
-    expect(strandLook({ ...look, melaninVariation: 0 }, 5, 7).melanin).toBe(0.5);
+    expect(strandLook({ ...look, melaninVariation: 0 }, 5).melanin).toBe(0.5);
   });
 
   it('clamps a varied value to [0, 1]', () => {
-    const m = strandLook({ ...HAIR_LOOK_DEFAULTS, melanin: 0.95, melaninVariation: 1 }, 500, 3).melanin as Float32Array;
+    const m = strandLook({ ...HAIR_LOOK_DEFAULTS, melanin: 0.95, melaninVariation: 1 }, 500).melanin as Float32Array;
     expect(Math.max(...m)).toBe(1);
   });
 });
@@ -168,7 +169,7 @@ describe('exportScene', () => {
   };
 
   it('turns the camera and lights with the hair into a z-up frame, in its units', () => {
-    const t = new TextDecoder().decode(exportScene(model, head, settings, { units: 'm', up: 'z', curves: 'strands', seed: 1 }));
+    const t = new TextDecoder().decode(exportScene(model, head, settings, { units: 'm', up: 'z', curves: 'strands' }));
     expect(t).toMatch(/metersPerUnit = 1\n\s*upAxis = "Z"/);
     const [, , z, at] = matrix(prim(t, 'Camera', 'Camera'));
     // Head frame (x, y, z) cm is (x, -z, y) m with z up.
@@ -179,12 +180,27 @@ describe('exportScene', () => {
   });
 
   it('colours each strand from the root\'s colour to the tip\'s', () => {
-    const t = new TextEncoder().encode(new TextDecoder().decode(exportScene(model, head, settings, { units: 'cm', up: 'y', curves: 'all', seed: 1 })));
+    const t = new TextEncoder().encode(new TextDecoder().decode(exportScene(model, head, settings, { units: 'cm', up: 'y', curves: 'all' })));
     const sets = readUsdCurves(t, 'scene.usda');
     expect(sets.map((s) => s.name)).toEqual(['Strands', 'Guides']);
     const { colors, offsets } = sets[0].data;
     close(Array.from(colors!.subarray(0, 3)), settings.hairBase);
     close(Array.from(colors!.subarray(offsets[1] * 3 - 3, offsets[1] * 3)), settings.hairTip);
     expect(prim(new TextDecoder().decode(t), 'BasisCurves', 'Guides')).toContain('float primvars:roughness = ');
+  });
+
+  it('gives curve i the melanin and roughnesses the renderer\'s strandMaterial gives strand i (seed i)', () => {
+    const render = resolveRenderSettings({ melanin: 0.5, melaninVariation: 0.6, roughness: 0.35, radialRoughness: 0.25, roughnessVariation: 0.5 });
+    const curves = prim(new TextDecoder().decode(exportScene(model, head, render, { units: 'cm', up: 'y', curves: 'strands' })), 'BasisCurves', 'Strands');
+    const values = (name: string) => new RegExp(`float\\[\\] primvars:${name} = \\[([^\\]]*)\\]`).exec(curves)![1].split(', ').map(Number);
+    const melanin = values('melanin'), roughness = values('roughness'), radial = values('radialRoughness');
+    const shading = hairShadingFromSettings(render), n = model.strands.strandCount;
+    expect(melanin).toHaveLength(n);
+    for (const i of [0, 1, 2, 37, 500, n - 1]) {
+      const m = strandMaterial(shading, i, 0);
+      // The text's 9 digits give back the float32 exactly: the renderer's number, rounded to a float32.
+      expect([roughness[i], radial[i]].map(Math.fround)).toEqual([Math.fround(m.roughness), Math.fround(m.radialRoughness)]);
+      m.absorption.forEach((a, k) => expect(shading.rootPigment[k] * melaninQuantity(melanin[i]) / a).toBeCloseTo(1, 6));
+    }
   });
 });
