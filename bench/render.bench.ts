@@ -52,12 +52,40 @@ try {
   }
   // A comb stroke in the view's rendered shading: each sample's patch, then the frame that shows it (bench/rendered-shading-page.ts).
   const combCase = 'interactive 1280x720, comb stroke sample in rendered shading';
+  // BENCH_ONLY=comb runs both of its rows.
   if (combCase.includes(process.env.BENCH_ONLY ?? '')) {
     const page = await host.page.context().browser()!.newPage();
     await page.goto(new URL('bench/rendered-shading.html', host.page.url()).href);
     await page.waitForFunction(() => (window as unknown as { coifCombReady?: boolean }).coifCombReady, undefined, { timeout: 300_000 });
     const r = await page.evaluate((n) => (window as unknown as { coifComb: { comb(n: number): CombResult } }).coifComb.comb(n), COMB_SAMPLES);
     emit({ case: combCase, ms: Math.round(median(r.ms)), runs: r.ms.length, strands: r.strands, patchedStrands: r.patched });
+    emit({ case: 'interactive 1280x720, comb stroke end in rendered shading (the whole hair again)', ms: Math.round(median(r.endMs)), runs: r.endMs.length, strands: r.strands, changedStrands: r.patched });
+  }
+  // The two engines in one run (timings on a shared machine compare only within a run): the default groom's
+  // final frame (80,100 strands, studio lights, 512x512, 4x4, fresh light maps) and the interactive preset.
+  const engineCases: [string, RenderRequest][] = [
+    ['final default groom 512x512 filter 4x4', { preset: 'final', freshMaps: true, settings: { width: 512, height: 512, filter: 4 } }],
+    ['interactive 82571 hairs 1280x720', { preset: 'interactive', hairs: 82_571 }],
+  ];
+  for (const [name, request] of engineCases) {
+    for (const engine of ['webgpu', 'webgl'] as const) {
+      const label = `${name}, ${engine}`;
+      if (!label.includes(process.env.BENCH_ONLY ?? '')) continue;
+      await host.render({ ...request, engine, timePasses: true });
+      const frames: number[] = [];
+      const passes: Record<string, number[]> = {};
+      let reply;
+      for (let r = 0; r < RUNS; r++) {
+        const t = performance.now();
+        reply = await host.render({ ...request, engine, timePasses: true });
+        frames.push(performance.now() - t);
+        for (const p of reply.passes) (passes[p.pass] ??= []).push(p.ms);
+      }
+      emit({
+        case: label, engine: reply!.engine, notices: reply!.notices, ms: Math.round(median(frames)), runs: RUNS, strands: reply!.strands,
+        passes: Object.fromEntries(Object.entries(passes).map(([k, v]) => [k, Math.round(median(v))])),
+      });
+    }
   }
 } finally {
   await host.close();

@@ -16,7 +16,8 @@ import type { HairMessage, HairPatchMessage } from '../src/editor/editor-protoco
 const RADIUS = 3;
 const FROM = new Vector3(-6, 16, 8), TO = new Vector3(8, 10, -6);
 
-export interface CombResult { strands: number; patched: number; ms: number[] }
+/** Per sample, and per stroke end (the whole hair again, the stroke's strands changed in it), ms. */
+export interface CombResult { strands: number; patched: number; ms: number[]; endMs: number[] }
 
 const W = 1280, H = 720;
 const gl = new WebGLRenderer({ antialias: false });
@@ -46,8 +47,8 @@ function comb(samples: number): CombResult {
   // The first frame builds the geometry and compiles the shaders.
   frame(rendered);
   const touched = new Uint8Array(wo.length - 1);
-  const brush = new Vector3(), ms: number[] = [];
-  let patched = 0;
+  const brush = new Vector3(), ms: number[] = [], endMs: number[] = [];
+  let patched = 0, strokeRuns: number[] = [];
   for (let k = 1; k <= samples; k++) {
     brush.lerpVectors(FROM, TO, k / samples);
     for (let w = 0; w < touched.length; w++) {
@@ -72,14 +73,25 @@ function comb(samples: number): CombResult {
         points.set(view.points.subarray(i * 3, i * 3 + 3), at);
       }
     }
+    strokeRuns = runs;
     patched = runs.reduce((s, v, r) => (r % 2 ? s + v : s), 0);
     const t = performance.now();
     rendered.patch(view, { type: 'hairPatch', strands: Uint32Array.from(runs), points } as HairPatchMessage);
     frame(rendered);
     ms.push(performance.now() - t);
   }
+  // Strokes ending: the whole hair, as the editor sends it then, with the stroke's strands moved once more.
+  for (let k = 0; k < samples; k++) {
+    for (let r = 0; r < strokeRuns.length; r += 2) {
+      for (let i = offsets[strokeRuns[r]]; i < offsets[strokeRuns[r] + strokeRuns[r + 1]]; i++) view.points[i * 3 + 1] += 0.01 * (i - offsets[strokeRuns[r]]);
+    }
+    const t = performance.now();
+    rendered.setHair(view.points, offsets);
+    frame(rendered);
+    endMs.push(performance.now() - t);
+  }
   rendered.sync().dispose();
-  return { strands: offsets.length - 1, patched, ms };
+  return { strands: offsets.length - 1, patched, ms, endMs };
 }
 
 (window as unknown as { coifComb: unknown }).coifComb = { comb };
