@@ -5,12 +5,12 @@
  * in the Python of .venv-clients (npm run setup:clients) or COIF_PYTHON;
  * without one they skip with a notice, and under CI=true that fails.
  */
-import { existsSync, mkdtempSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { execFile } from 'node:child_process';
 import { promisify } from 'node:util';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { describe, expect, it } from 'vitest';
+import { afterAll, describe, expect, it } from 'vitest';
 import { coif } from '../cli/run-coif.ts';
 import { undisplay } from '../../src/render/webgpu/resolve-pass.ts';
 
@@ -23,6 +23,9 @@ if (!PYTHON) {
 const python = async (...args: string[]) => JSON.parse((await run(PYTHON, args, { timeout: 120_000, maxBuffer: 1 << 26 })).stdout.trim().split('\n').at(-1)!);
 
 describe.skipIf(!PYTHON)('bench:realism\'s pieces', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'coif-realism-test-'));
+  afterAll(() => rmSync(dir, { recursive: true, force: true }));
+
   it('displays light through the curve our renderers end with, and undoes it for the backdrop as they do', async () => {
     const shown = [0.02, 0.2, 0.5, 0.8, 0.95];
     // Our renderers' light for each display value, shown back through the Python curve.
@@ -37,7 +40,6 @@ describe.skipIf(!PYTHON)('bench:realism\'s pieces', () => {
   });
 
   it('masks the hair of a Cycles render: some of the frame, not all of it, and the mask check refuses either', async () => {
-    const dir = mkdtempSync(join(tmpdir(), 'coif-realism-'));
     const scene = join(dir, 'scene.usda'), look = join(dir, 'look.json');
     await coif('export', 'examples/braid.coif.json', '--scene', scene, '--hairs', '6000', '--size', '64x64', '--up', 'z', '--units', 'm');
     writeFileSync(look, JSON.stringify({ width: 64, height: 64, background: [0.16, 0.17, 0.2], cuticleTilt: 2, ior: 1.55, redness: 1, melaninVariation: 0.1, roughness: 0.3, radialRoughness: 0.3 }));
