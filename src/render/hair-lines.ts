@@ -172,6 +172,13 @@ export function strandsMoved(g: BufferGeometry, offsets: Uint32Array, s0: number
   g.boundingSphere = null;
 }
 
+/** Two strand offset arrays split the points alike: buffers made for one hold the other. */
+export function sameLayout(a: Uint32Array, b: Uint32Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
 /**
  * Per-strand flags (src/core/strand-flags.ts) onto every point of the strand.
  * Floats, not bytes: a 1-byte vertex attribute is unaligned for ANGLE, which then

@@ -17,7 +17,7 @@ import {
 } from 'three';
 import type { HeadMesh } from '../core/head-mesh.ts';
 import { subdivideCardinal, subdivideStrands } from '../core/cardinal-spline.ts';
-import { buildHairGeometry, strandsMoved } from './hair-lines.ts';
+import { buildHairGeometry, sameLayout, strandsMoved } from './hair-lines.ts';
 import { createHeadObject } from './head-view.ts';
 import { bindLightMaps, depthOnly, draw, LightMaps, transmittanceChunk } from './light-maps.ts';
 import { RenderSettingsError, type RenderSettings } from './render-settings.ts';
@@ -80,7 +80,7 @@ export class HairRenderer {
    */
   setHair(points: Float32Array, offsets: Uint32Array): void {
     const source = this.hairSource;
-    if (source && sameArray(source.offsets, offsets) && points.length === source.points.length) {
+    if (source && sameLayout(source.offsets, offsets) && points.length === source.points.length) {
       if (copyChanged(source.points, points, offsets, this.hairDirty, this.mapDirty)) this.sceneVersion++;
       return;
     }
@@ -337,12 +337,6 @@ function everyNth(points: Float32Array, offsets: Uint32Array, n: number): { poin
   const pts = new Float32Array(off[count] * 3);
   for (let k = 0; k < count; k++) pts.set(points.subarray(offsets[k * n] * 3, offsets[k * n + 1] * 3), off[k] * 3);
   return { points: pts, offsets: off };
-}
-
-function sameArray(a: Uint32Array, b: Uint32Array): boolean {
-  if (a.length !== b.length) return false;
-  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
-  return true;
 }
 
 /** Copies the strands of `from` whose bits differ from `into` (same layout), marking them in `dirty` and `mapDirty`; true if any did. */
