@@ -4,7 +4,7 @@
  * and what the picker needs of them: the key hairs' nodes and which wisps are hidden.
  */
 import { BufferAttribute, BufferGeometry, type Color, type Group, LineBasicMaterial, LineSegments } from 'three';
-import { createHairLines, createHairMaterial, moveHairGeometry, patchHairGeometry, setStrandFlags, setWispTints } from '../../render/hair-lines.ts';
+import { createHairLines, createHairMaterial, moveHairGeometry, patchHairGeometry, sameLayout, setStrandFlags, setWispTints } from '../../render/hair-lines.ts';
 import { STRAND_HIDDEN, STRAND_SELECTED } from '../../core/strand-flags.ts';
 import type { RenderSettings } from '../../render/render-settings.ts';
 import type { HairMessage, HairPatchMessage } from '../../editor/editor-protocol.ts';
@@ -34,7 +34,7 @@ export class HairDrawables {
   /** The whole hair; the buffers are kept where the strand layout is the same. */
   set(msg: HairMessage): void {
     const lines = this.lines;
-    if (lines && sameArray(this.offsets, msg.offsets)) {
+    if (lines && sameLayout(this.offsets, msg.offsets)) {
       moveHairGeometry(lines.geometry, msg.points, msg.offsets);
     } else {
       if (lines) { this.parent.remove(lines); lines.geometry.dispose(); }
@@ -124,10 +124,4 @@ export function hiddenWisps(flags: Uint8Array, wispOffsets: Uint32Array): Uint8A
   const out = new Uint8Array(Math.max(0, wispOffsets.length - 1));
   for (let w = 0; w < out.length; w++) if (wispOffsets[w] < wispOffsets[w + 1] && flags[wispOffsets[w]] & STRAND_HIDDEN) out[w] = 1;
   return out;
-}
-
-function sameArray(a: Uint32Array, b: Uint32Array): boolean {
-  if (a.length !== b.length) return false;
-  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
-  return true;
 }
