@@ -61,16 +61,16 @@ try {
 }
 
 /** Runs a child to its end; a failure ends the bench with the last lines it printed. */
-async function child(what: string, file: string, args: string[]): Promise<string> {
+async function child(what: string, file: string, args: string[]): Promise<{ stdout: string; stderr: string }> {
   try {
-    return (await run(file, args, { maxBuffer: 1 << 28 })).stdout;
+    return await run(file, args, { maxBuffer: 1 << 28 });
   } catch (e) {
     const err = e as { stderr?: string; stdout?: string; message: string };
     return fail(`${what} failed: ${(err.stderr || err.stdout || err.message).trim().split('\n').slice(-8).join('\n')}`);
   }
 }
 /** The JSON objects among a child's output lines (Blender prints its own lines beside them). */
-const jsonLines = (out: string) => out.split('\n').filter((l) => l.startsWith('{')).map((l) => JSON.parse(l) as Record<string, unknown>);
+const jsonLines = ({ stdout }: { stdout: string }) => stdout.split('\n').filter((l) => l.startsWith('{')).map((l) => JSON.parse(l) as Record<string, unknown>);
 
 const work = mkdtempSync(join(tmpdir(), 'coif-realism-'));
 const coif = (...args: string[]) => child(`coif ${args[0]}`, process.execPath, ['bin/coif.mjs', ...args]);
@@ -92,15 +92,17 @@ for (const [style, colours] of Object.entries(STYLES)) {
     roughness: settings.roughness, radialRoughness: settings.radialRoughness,
   }));
 
-  const ours: { engine: string; png: string; ms: number; commandMs: number; strands: number }[] = [];
+  const ours: { asked: string | undefined; engine: string; png: string; ms: number; commandMs: number; strands: number; notices: string[] }[] = [];
   for (const engine of engines) {
     const png = join(dir, `ours-${engine ?? 'default'}.png`);
     const t0 = performance.now();
     const out = await coif('render', STYLE, '-o', png, '--size', String(setup.size), ...lookArgs, ...(engine ? ['--engine', engine] : []), '--json');
     const commandMs = performance.now() - t0;
     const stats = jsonLines(out).at(-1) as { engine: string; strands: number; passes: { ms: number }[] };
+    // An engine that failed and handed over says so: the line must show which engine drew the image, and why.
+    const notices = out.stderr.split('\n').filter((l) => l.startsWith('notice: ')).map((l) => l.slice('notice: '.length));
     // The frame: its passes, without Chromium's start and the hair's growth.
-    ours.push({ engine: stats.engine, png, ms: stats.passes.reduce((s, p) => s + p.ms, 0), commandMs: Math.round(commandMs), strands: stats.strands });
+    ours.push({ asked: engine, engine: stats.engine, png, ms: stats.passes.reduce((s, p) => s + p.ms, 0), commandMs: Math.round(commandMs), strands: stats.strands, notices });
   }
 
   const cycles = jsonLines(await child('Cycles', PYTHON, [join(SCRIPTS, 'cycles_render.py'), scene, lookFile, dir, setup.spp.join(','), '--mask'])) as { spp: number; ms: number }[];
@@ -108,7 +110,10 @@ for (const [style, colours] of Object.entries(STYLES)) {
   const cyclesMs = new Map(cycles.map((c) => [c.spp, c.ms]));
 
   for (const [i, o] of ours.entries()) {
-    const side = quick ? join(dir, `realism-${style}-${o.engine}.png`) : join('docs', ours.length > 1 ? `realism-${style}-${o.engine}.png` : `realism-${style}.png`);
+    // Each engine asked for its own image where several are; `auto` names what it chose.
+    const name = `ours (${o.engine}${o.asked && o.asked !== o.engine ? `, asked for ${o.asked}` : ''})`;
+    const file = ours.length > 1 ? `realism-${style}-${o.asked}.png` : `realism-${style}.png`;
+    const side = quick ? join(dir, file) : join('docs', file);
     const others = i === 0 ? setup.spp.slice(0, -1).map(String) : [];
     const rows = jsonLines(await child('FLIP', PYTHON, [join(SCRIPTS, 'compare.py'), o.png, dir, String(referenceSpp), side, ...others]));
     const flip = (image: string) => {
@@ -116,7 +121,7 @@ for (const [style, colours] of Object.entries(STYLES)) {
       return { flip: row.flip, flipHair: row.flipHair };
     };
     const { flip: f, flipHair } = flip('ours');
-    emit({ case: `${style}: ours (${o.engine})`, ms: o.ms, timing: 'single run', commandMs: o.commandMs, strands: o.strands, size: setup.size, flip: f, flipHair, sideBySide: side });
+    emit({ case: `${style}: ${name}`, ms: o.ms, timing: 'single run', commandMs: o.commandMs, strands: o.strands, size: setup.size, flip: f, flipHair, sideBySide: side, ...(o.notices.length ? { notices: o.notices } : {}) });
     if (i === 0) {
       for (const spp of setup.spp.slice(0, -1)) {
         emit({ case: `${style}: cycles ${spp} spp`, ms: cyclesMs.get(spp), timing: 'single run', spp, ...flip(`cycles-${spp}`) });
@@ -124,7 +129,7 @@ for (const [style, colours] of Object.entries(STYLES)) {
       emit({ case: `${style}: cycles ${referenceSpp} spp (reference)`, ms: cyclesMs.get(referenceSpp), timing: 'single run', spp: referenceSpp, hairShare: rows.find((r) => 'maskShare' in r)?.maskShare });
     }
     const middle = setup.spp[1];
-    emit({ case: `${style}: ours (${o.engine}) vs cycles ${middle} spp`, ms: o.ms, cyclesMs: cyclesMs.get(middle), speedup: Math.round((cyclesMs.get(middle)! / o.ms) * 100) / 100 });
+    emit({ case: `${style}: ${name} vs cycles ${middle} spp`, ms: o.ms, cyclesMs: cyclesMs.get(middle), speedup: Math.round((cyclesMs.get(middle)! / o.ms) * 100) / 100 });
   }
 }
 emit({ case: 'work folder', dir: work });
