@@ -4,9 +4,12 @@
  *     hair BSDF for its strand's material, every light through its deep
  *     opacity map) into a colour per point;
  *  2. splat: a thread per segment walks its pixels at the sample size (output
- *     size x filter), hidden behind the head's depth, and adds its colour and
- *     coverage to the pixel's weighted blended OIT sums (McGuire and Bavoil
- *     2013) in fixed-point atomics: sum(c a w), sum(a w) and sum(-ln(1 - a)).
+ *     size x filter), hidden behind the head's depth, and adds its coverage to
+ *     the sample's optical depth sum(-ln(1 - a)) and its colour to the output
+ *     pixel's weighted blended OIT sums (McGuire and Bavoil 2013) sum(c a w)
+ *     and sum(a w), in fixed-point atomics. A thread sums its run of samples in
+ *     one output pixel before it adds them there: the atomics are the splat's
+ *     cost, and colour varies little within a pixel while coverage does.
  *     Integer sums do not depend on the order the threads run in, so the same
  *     input gives the same pixels bit for bit.
  */
@@ -27,10 +30,13 @@ export function uploadStrands(device: GPUDevice, s: PackedStrands): GpuStrands {
   };
 }
 
-/** u32 sums per sample: r, g, b (times a w), a w, and the optical depth -ln(1 - a). */
-export const OIT_SUMS = 5;
-/** Fixed-point scales: colour and weight sums, optical depth. */
-export const WEIGHT_SCALE = 1 << 20;
+/**
+ * The OIT sums, u32: the optical depth per sample (S = output x filter), then
+ * r, g, b (times a w) and a w per output pixel. Their bytes for an image.
+ */
+export const oitBytes = (width: number, height: number, filter: number) => (width * height * filter * filter + width * height * 4) * 4;
+/** Fixed-point scales: colour and weight sums (a pixel's sum(c a w) stays under 2^32 / this), optical depth. */
+export const WEIGHT_SCALE = 1 << 18;
 export const DEPTH_SCALE = 1 << 16;
 /** The OIT weight halves every this many cm behind the nearest hair: the front strands give the colour. */
 const WEIGHT_HALVING_CM = 1.5;
@@ -75,17 +81,29 @@ ${SPLAT_VIEW_WGSL}
 @group(0) @binding(5) var<storage, read_write> sums: array<atomic<u32>>;
 var<private> color0: vec3f;
 var<private> color1: vec3f;
+const NONE = 0xffffffffu;
+/** The output pixel whose colour sums this thread is gathering, and them. */
+var<private> pending = NONE;
+var<private> pendingSum = vec4f(0.0);
+fn flush() {
+  if (pending == NONE) { return; }
+  let i = view.size.x * view.size.y + pending * 4u;
+  atomicAdd(&sums[i], u32(pendingSum.r + 0.5));
+  atomicAdd(&sums[i + 1u], u32(pendingSum.g + 0.5));
+  atomicAdd(&sums[i + 2u], u32(pendingSum.b + 0.5));
+  atomicAdd(&sums[i + 3u], max(1u, u32(pendingSum.a + 0.5)));
+  pending = NONE;
+  pendingSum = vec4f(0.0);
+}
 fn plot(p: vec2i, coverage: f32, z: f32, clipW: f32, t: f32) {
   if (z < 0.0 || z > 1.0 || z >= textureLoad(headDepth, p, 0)) { return; }
   let a = min(coverage, 0.999);
-  let w = clamp(exp2(-(clipW - view.params.w) / ${WEIGHT_HALVING_CM}), 1.0 / 256.0, 1.0);
-  let c = mix(color0, color1, t) * (a * w * ${WEIGHT_SCALE}.0);
-  let i = (u32(p.y) * view.size.x + u32(p.x)) * ${OIT_SUMS}u;
-  atomicAdd(&sums[i], u32(c.r + 0.5));
-  atomicAdd(&sums[i + 1u], u32(c.g + 0.5));
-  atomicAdd(&sums[i + 2u], u32(c.b + 0.5));
-  atomicAdd(&sums[i + 3u], max(1u, u32(a * w * ${WEIGHT_SCALE}.0 + 0.5)));
-  atomicAdd(&sums[i + 4u], u32(-log(1.0 - a) * ${DEPTH_SCALE}.0 + 0.5));
+  atomicAdd(&sums[u32(p.y) * view.size.x + u32(p.x)], u32(-log(1.0 - a) * ${DEPTH_SCALE}.0 + 0.5));
+  let f = view.size.w;
+  let out = (u32(p.y) / f) * (view.size.x / f) + u32(p.x) / f;
+  if (out != pending) { flush(); pending = out; }
+  let w = clamp(exp2(-(clipW - view.params.w) / ${WEIGHT_HALVING_CM}), 1.0 / 256.0, 1.0) * a * ${WEIGHT_SCALE}.0;
+  pendingSum += vec4f(mix(color0, color1, t) * w, w);
 }
 fn unpackColor(c: vec2u) -> vec3f { return vec3f(unpack2x16float(c.x), unpack2x16float(c.y).x); }
 ${SPLAT_WALK_WGSL}
@@ -95,6 +113,7 @@ ${SPLAT_WALK_WGSL}
   color0 = unpackColor(colors[i]);
   color1 = unpackColor(colors[i + 1u]);
   walkSegment(points[i], points[i + 1u]);
+  flush();
 }
 `;
 

@@ -1,11 +1,12 @@
 /**
- * The last pass, a thread per output pixel: each of its filter x filter samples
- * resolves its OIT sums (colour = sum(c a w) / sum(a w), coverage = 1 -
- * exp(-sum(-ln(1 - a)))) over the head's colour; the samples are averaged as
- * light, and the pixel goes out through the display curve as RGBA8, rows from the top.
+ * The last pass, a thread per output pixel: the hair's colour is its OIT sums'
+ * sum(c a w) / sum(a w); each of its filter x filter samples lays it over the
+ * head's colour by the sample's coverage 1 - exp(-sum(-ln(1 - a))); the samples
+ * are averaged as light, and the pixel goes out through the display curve as
+ * RGBA8, rows from the top.
  */
 import { compileShader } from './gpu-device.ts';
-import { DEPTH_SCALE, OIT_SUMS } from './hair-pass.ts';
+import { DEPTH_SCALE } from './hair-pass.ts';
 
 /** Linear light to display, as the WebGL engine: an exposure curve that never clips, then sRGB gamma. */
 export const DISPLAY_WGSL = 'fn display(c: vec3f) -> vec3f { return pow(1.0 - exp(-1.3 * max(c, vec3f(0.0))), vec3f(1.0 / 2.2)); }';
@@ -25,17 +26,17 @@ ${DISPLAY_WGSL}
   if (g.x >= size.x || g.y >= size.y) { return; }
   let f = size.z;
   let under = textureLoad(head, vec2u(g.xy), 0).rgb;
-  var sum = vec3f(0.0);
+  let c = size.x * size.y * f * f + (g.y * size.x + g.x) * 4u;
+  let hair = vec3f(f32(sums[c]), f32(sums[c + 1u]), f32(sums[c + 2u])) / max(f32(sums[c + 3u]), 1.0);
+  var alpha = 0.0;
   for (var y = 0u; y < f; y++) {
     for (var x = 0u; x < f; x++) {
-      let i = ((g.y * f + y) * size.x * f + g.x * f + x) * ${OIT_SUMS}u;
-      let alpha = 1.0 - exp(-f32(sums[i + 4u]) / ${DEPTH_SCALE}.0);
-      let weight = max(f32(sums[i + 3u]), 1.0);
-      let hair = vec3f(f32(sums[i]), f32(sums[i + 1u]), f32(sums[i + 2u])) / weight;
-      sum += hair * alpha + under * (1.0 - alpha);
+      alpha += 1.0 - exp(-f32(sums[(g.y * f + y) * size.x * f + g.x * f + x]) / ${DEPTH_SCALE}.0);
     }
   }
-  pixels[g.y * size.x + g.x] = pack4x8unorm(vec4f(display(sum / f32(f * f)), 1.0));
+  alpha /= f32(f * f);
+  let sum = hair * alpha + under * (1.0 - alpha);
+  pixels[g.y * size.x + g.x] = pack4x8unorm(vec4f(display(sum), 1.0));
 }
 `;
 

@@ -16,15 +16,15 @@ export const SPLAT_WORKGROUP = 64;
 export const SPLAT_VIEW_WGSL = /* wgsl */ `
 struct SplatView {
   viewProj: mat4x4f,
-  size: vec4u,      // target width, height; z: the light map's layer
+  size: vec4u,      // target width, height; z: the light map's layer; w: the camera's filter
   params: vec4f,    // x: pixels per cm at clip w 1, y: root width cm, z: tip width share, w: nearest hair distance, cm
 }
 `;
 
-export function packSplatView(viewProj: Float32Array, width: number, height: number, layer: number, pixelsPerCm: number, rootWidthCm: number, tipWidth: number, nearCm: number): ArrayBuffer {
+export function packSplatView(viewProj: Float32Array, width: number, height: number, layer: number, pixelsPerCm: number, rootWidthCm: number, tipWidth: number, nearCm: number, filter = 1): ArrayBuffer {
   const buffer = new ArrayBuffer(96);
   new Float32Array(buffer).set(viewProj, 0);
-  new Uint32Array(buffer).set([width, height, layer, 0], 16);
+  new Uint32Array(buffer).set([width, height, layer, filter], 16);
   new Float32Array(buffer).set([pixelsPerCm, rootWidthCm, tipWidth, nearCm], 20);
   return buffer;
 }

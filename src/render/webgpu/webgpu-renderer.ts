@@ -11,7 +11,7 @@ import type { PassTime, RenderResult } from '../hair-renderer.ts';
 import { RenderSettingsError, type RenderSettings } from '../render-settings.ts';
 import { DeepOpacityMaps } from './deep-opacity-maps.ts';
 import { bufferWith, shaderErrors } from './gpu-device.ts';
-import { HairPass, OIT_SUMS, uploadStrands, type GpuStrands } from './hair-pass.ts';
+import { HairPass, oitBytes, uploadStrands, type GpuStrands } from './hair-pass.ts';
 import { DepthOnly, HeadShading, uploadHead, type HeadGeometry } from './head-pass.ts';
 import { ResolvePass, undisplay } from './resolve-pass.ts';
 import { packScene, type SceneLight } from './scene-uniforms.ts';
@@ -69,8 +69,7 @@ export class WebGpuHairRenderer {
     const device = this.device;
     const W = settings.width, H = settings.height, f = settings.filter;
     const SW = W * f, SH = H * f;
-    const sampleBytes = SW * SH * OIT_SUMS * 4;
-    if (sampleBytes > device.limits.maxStorageBufferBindingSize || Math.max(SW, SH) > device.limits.maxTextureDimension2D) {
+    if (oitBytes(W, H, f) > device.limits.maxStorageBufferBindingSize || Math.max(SW, SH) > device.limits.maxTextureDimension2D) {
       throw new RenderSettingsError('filter', `size × filter is ${Math.max(SW, SH)} pixels a side, more than this GPU's WebGPU limits allow; use a smaller size or filter`);
     }
     device.pushErrorScope('out-of-memory');
@@ -152,14 +151,14 @@ export class WebGpuHairRenderer {
     await mark('head', encoder);
 
     // 3. The hair at sample size, behind the head.
-    const sums = device.createBuffer({ label: 'OIT sums', size: SW * SH * OIT_SUMS * 4, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
+    const sums = device.createBuffer({ label: 'OIT sums', size: oitBytes(W, H, f), usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
     transient.push(sums);
     encoder = device.createCommandEncoder({ label: 'hair' });
     if (hair) {
       const c = bounds;
       const nearCm = Math.max(0, Math.hypot(camera.eye[0] - c[0], camera.eye[1] - c[1], camera.eye[2] - c[2]) - c[3]);
       // A subset of the strands stands for all: each is as wide as the strands it stands for together.
-      const splatView = uniform(new Uint8Array(packSplatView(camera.viewProj, SW, SH, 0, camera.pixelsPerCm, ROOT_WIDTH_CM * stride, settings.tipWidth, nearCm)), 'camera splat view');
+      const splatView = uniform(new Uint8Array(packSplatView(camera.viewProj, SW, SH, 0, camera.pixelsPerCm, ROOT_WIDTH_CM * stride, settings.tipWidth, nearCm, f)), 'camera splat view');
       const shading = uniform(packHairShading(hairShadingFromSettings(settings)), 'hair shading');
       this.hairPass.record(encoder, hair.gpu, scene, shading, maps, splatView, headDepth.createView(), sums);
     } else {
