@@ -77,7 +77,9 @@ ${SPLAT_VIEW_WGSL}
 @group(0) @binding(1) var<storage, read> points: array<vec4f>;
 @group(0) @binding(2) var<storage, read> strandOf: array<u32>;
 @group(0) @binding(3) var<storage, read> colors: array<vec2u>;
-@group(0) @binding(4) var headDepth: texture_depth_2d;
+// The head's depth per sample, rows depthRow floats apart (a copy of its depth texture: a texture load per plot is slow on SwiftShader).
+@group(0) @binding(4) var<storage, read> headDepth: array<f32>;
+@group(0) @binding(6) var<uniform> depthRow: u32;
 @group(0) @binding(5) var<storage, read_write> sums: array<atomic<u32>>;
 var<private> color0: vec3f;
 var<private> color1: vec3f;
@@ -96,7 +98,7 @@ fn flush() {
   pendingSum = vec4f(0.0);
 }
 fn plot(p: vec2i, coverage: f32, z: f32, clipW: f32, t: f32) {
-  if (z < 0.0 || z > 1.0 || z >= textureLoad(headDepth, p, 0)) { return; }
+  if (z < 0.0 || z > 1.0 || z >= headDepth[u32(p.y) * depthRow + u32(p.x)]) { return; }
   let a = min(coverage, 0.999);
   atomicAdd(&sums[u32(p.y) * view.size.x + u32(p.x)], u32(-log(1.0 - a) * ${DEPTH_SCALE}.0 + 0.5));
   let f = view.size.w;
@@ -127,8 +129,8 @@ export class HairPass {
     this.splatPipeline = device.createComputePipeline({ label: 'hair splat', layout: 'auto', compute: { module: compileShader(device, 'hair splat', SPLAT_WGSL), entryPoint: 'main' } });
   }
 
-  /** Shades `hair` and splats it into `sums` (cleared here), behind `headDepth` (sample size). */
-  record(encoder: GPUCommandEncoder, hair: GpuStrands, scene: GPUBuffer, shading: GPUBuffer, maps: DeepOpacityMaps, splatView: GPUBuffer, headDepth: GPUTextureView, sums: GPUBuffer): void {
+  /** Shades `hair` and splats it into `sums` (cleared here), behind `headDepth` (sample size, `depthRow` a buffer of rows `depthRow` floats apart). */
+  record(encoder: GPUCommandEncoder, hair: GpuStrands, scene: GPUBuffer, shading: GPUBuffer, maps: DeepOpacityMaps, splatView: GPUBuffer, headDepth: GPUBuffer, depthRow: GPUBuffer, sums: GPUBuffer): void {
     const device = this.device;
     encoder.clearBuffer(sums);
     if (hair.pointCount < 2) return;
@@ -146,7 +148,7 @@ export class HairPass {
     pass.setPipeline(this.splatPipeline);
     pass.setBindGroup(0, device.createBindGroup({
       layout: this.splatPipeline.getBindGroupLayout(0),
-      entries: [{ binding: 0, resource: { buffer: splatView } }, ...geometry, { binding: 4, resource: headDepth }, { binding: 5, resource: { buffer: sums } }],
+      entries: [{ binding: 0, resource: { buffer: splatView } }, ...geometry, { binding: 4, resource: { buffer: headDepth } }, { binding: 5, resource: { buffer: sums } }, { binding: 6, resource: { buffer: depthRow } }],
     }));
     pass.dispatchWorkgroups(...workgroups(hair.pointCount, SPLAT_WORKGROUP));
     pass.end();

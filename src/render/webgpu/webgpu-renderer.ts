@@ -138,16 +138,21 @@ export class WebGpuHairRenderer {
     const camera = cameraView(settings, SW, SH);
     const background = settings.background.map(undisplay);
     const scene = uniform(new Uint8Array(packScene(settings, camera, lights)), 'scene');
-    const texture = (label: string, w: number, h: number, format: GPUTextureFormat) => {
-      const tex = device.createTexture({ label, size: [w, h], format, usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.TEXTURE_BINDING });
+    const texture = (label: string, w: number, h: number, format: GPUTextureFormat, usage = 0) => {
+      const tex = device.createTexture({ label, size: [w, h], format, usage: usage | GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.TEXTURE_BINDING });
       transient.push(tex);
       return tex;
     };
     const headColor = texture('head colour', W, H, 'rgba16float');
-    const headDepth = texture('head depth, sample size', SW, SH, 'depth32float');
+    const headDepth = texture('head depth, sample size', SW, SH, 'depth32float', GPUTextureUsage.COPY_SRC);
     encoder = device.createCommandEncoder({ label: 'head' });
     this.headShading.record(encoder, headColor.createView(), texture('head depth', W, H, 'depth32float').createView(), scene, maps, this.head, background);
     this.depthOnly.record(encoder, headDepth.createView(), camera.viewProj, this.head);
+    // The splat reads the head's depth as a buffer (rows padded to WebGPU's 256-byte copy alignment).
+    const depthRow = Math.ceil(SW / 64) * 64;
+    const headDepthBuffer = device.createBuffer({ label: 'head depth, sample size, as a buffer', size: depthRow * SH * 4, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
+    transient.push(headDepthBuffer);
+    encoder.copyTextureToBuffer({ texture: headDepth, aspect: 'depth-only' }, { buffer: headDepthBuffer, bytesPerRow: depthRow * 4 }, [SW, SH]);
     await mark('head', encoder);
 
     // 3. The hair at sample size, behind the head.
@@ -160,7 +165,7 @@ export class WebGpuHairRenderer {
       // A subset of the strands stands for all: each is as wide as the strands it stands for together.
       const splatView = uniform(new Uint8Array(packSplatView(camera.viewProj, SW, SH, 0, camera.pixelsPerCm, ROOT_WIDTH_CM * stride, settings.tipWidth, nearCm, f)), 'camera splat view');
       const shading = uniform(packHairShading(hairShadingFromSettings(settings)), 'hair shading');
-      this.hairPass.record(encoder, hair.gpu, scene, shading, maps, splatView, headDepth.createView(), sums);
+      this.hairPass.record(encoder, hair.gpu, scene, shading, maps, splatView, headDepthBuffer, uniform(new Uint32Array([depthRow, 0, 0, 0]), 'head depth row'), sums);
     } else {
       encoder.clearBuffer(sums);
     }
