@@ -20,6 +20,7 @@ import { subdivideCardinal, subdivideStrands } from '../core/cardinal-spline.ts'
 import { buildHairGeometry, sameLayout, strandsMoved } from './hair-lines.ts';
 import { createHeadObject } from './head-view.ts';
 import { bindLightMaps, depthOnly, draw, LightMaps, transmittanceChunk } from './light-maps.ts';
+import { AMBIENT, HEAD_ALBEDO, SURFACE_BIAS, undisplay } from './render-look.ts';
 import { RenderSettingsError, type RenderSettings } from './render-settings.ts';
 
 export interface PassTime { pass: string; ms: number }
@@ -33,12 +34,10 @@ export interface RenderResult {
 
 /** The passes, in order, as `renderAsync` reports them. */
 export const PASSES = ['geometry', 'light maps', 'head', 'hair', 'filter'] as const;
-const AMBIENT = 0.12;
 /** Strands drawn into the density maps at most (see lightHair). */
 const MAP_STRANDS = 40_000;
 /** Linear light to display: an exposure curve that never clips, then sRGB gamma. */
 const DISPLAY = 'vec3 display(vec3 c) { return pow(1.0 - exp(-1.3 * max(c, vec3(0.0))), vec3(1.0 / 2.2)); }';
-const SURFACE_BIAS = 0.004;
 
 export class HairRenderer {
   private head: Mesh | null = null;
@@ -323,11 +322,6 @@ export class HairRenderer {
   }
 }
 
-/** The inverse of DISPLAY for one channel. */
-function undisplay(c: number): number {
-  return -Math.log(1 - Math.min(0.999, c) ** 2.2) / 1.3;
-}
-
 /** Strands 0, n, 2n, ... of a strand set (all of them for n = 1). */
 function everyNth(points: Float32Array, offsets: Uint32Array, n: number): { points: Float32Array; offsets: Uint32Array } {
   if (n <= 1) return { points, offsets };
@@ -438,7 +432,7 @@ function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
         ${chunks.join('\n')}
         void main() {
           vec3 N = normalize(vNormal), world = vWorld + N * 0.05;
-          vec3 albedo = vec3(0.62, 0.5, 0.42);
+          vec3 albedo = vec3(${HEAD_ALBEDO.join(', ')});
           vec3 c = albedo * ${AMBIENT.toFixed(3)};
           ${terms.join('\n          ')}
           color = vec4(c, 1.0);

@@ -10,6 +10,7 @@ import {
   AddEquation, CustomBlending, DepthTexture, FloatType, HalfFloatType, Matrix4, NearestFilter, OneFactor, OrthographicCamera,
   RGBAFormat, Scene, ShaderMaterial, Vector3, WebGLRenderTarget, type Camera, type LineSegments, type Mesh, type Sphere, type WebGLRenderer,
 } from 'three';
+import { frameLight } from './render-look.ts';
 
 /** Layer ends behind the first hair, cm: the deep opacity map's three layers. */
 export const LAYERS_CM: [number, number, number] = [0.6, 2, 6];
@@ -40,13 +41,7 @@ export class LightMaps {
 
   /** Frames `bounds` from `direction` (toward the light). */
   aim(direction: Vector3, bounds: Sphere): void {
-    const r = bounds.radius * 1.05;
-    const d = direction.clone().normalize();
-    const c = this.camera;
-    c.left = -r; c.right = r; c.top = r; c.bottom = -r; c.near = 0.5; c.far = 2 * r + 1;
-    c.position.copy(bounds.center).addScaledVector(d, r + 0.5);
-    c.up.set(Math.abs(d.y) > 0.99 ? 1 : 0, Math.abs(d.y) > 0.99 ? 0 : 1, 0);
-    c.lookAt(bounds.center);
+    const c = frameLight(this.camera, direction, bounds.center, bounds.radius);
     c.updateMatrixWorld();
     c.updateProjectionMatrix();
     this.matrix.multiplyMatrices(c.projectionMatrix, c.matrixWorldInverse);

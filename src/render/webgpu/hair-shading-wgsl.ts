@@ -7,7 +7,7 @@
  * TRANSMITTANCE_WGSL.
  */
 import { HAIR_BSDF_WGSL } from '../hair-bsdf.ts';
-import { AMBIENT, SURFACE_BIAS } from './head-pass.ts';
+import { AMBIENT, SURFACE_BIAS } from '../render-look.ts';
 
 export const HAIR_SHADING_WGSL = /* wgsl */ `
 ${HAIR_BSDF_WGSL}

@@ -7,6 +7,7 @@
 import type { HeadMesh } from '../../core/head-mesh.ts';
 import { bufferWith, compileShader } from './gpu-device.ts';
 import { TRANSMITTANCE_WGSL, transmittanceBindings, type DeepOpacityMaps } from './deep-opacity-maps.ts';
+import { AMBIENT, HEAD_ALBEDO, SURFACE_BIAS } from '../render-look.ts';
 import { SCENE_WGSL } from './scene-uniforms.ts';
 
 export interface HeadGeometry { positions: GPUBuffer; normals: GPUBuffer; indices: GPUBuffer; indexCount: number }
@@ -19,12 +20,6 @@ export function uploadHead(device: GPUDevice, head: HeadMesh): HeadGeometry {
     indexCount: head.indices.length,
   };
 }
-
-/** The matte practice-head look of the WebGL engine (hair-renderer.ts): albedo, ambient and the offset along the normal for shadow lookups. */
-export const HEAD_ALBEDO = [0.62, 0.5, 0.42];
-export const AMBIENT = 0.12;
-/** Depth bias of shadow lookups, in light-map depth units. */
-export const SURFACE_BIAS = 0.004;
 
 const POSITION_LAYOUT: GPUVertexBufferLayout = { arrayStride: 12, attributes: [{ shaderLocation: 0, offset: 0, format: 'float32x3' }] };
 const NORMAL_LAYOUT: GPUVertexBufferLayout = { arrayStride: 12, attributes: [{ shaderLocation: 1, offset: 0, format: 'float32x3' }] };

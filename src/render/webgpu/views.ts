@@ -5,6 +5,7 @@
  * lights' orthographic views).
  */
 import { OrthographicCamera, PerspectiveCamera, Vector3, WebGPUCoordinateSystem, type Camera } from 'three';
+import { frameLight } from '../render-look.ts';
 import type { RenderSettings } from '../render-settings.ts';
 
 export interface View {
@@ -37,17 +38,12 @@ export function cameraView(s: RenderSettings, width: number, height: number): Vi
 
 /**
  * A directional light's view of `bounds` ([cx, cy, cz, r], cm) on a map of
- * `size` texels, as the WebGL engine's light maps frame it.
+ * `size` texels, framed as the WebGL engine's light maps are (`frameLight`).
  */
 export function lightView(direction: readonly number[], bounds: readonly number[], size: number): View {
-  const r = bounds[3] * 1.05;
-  const d = new Vector3(direction[0], direction[1], direction[2]).normalize();
-  const c = new OrthographicCamera(-r, r, r, -r, 0.5, 2 * r + 1);
+  const c = new OrthographicCamera();
   c.coordinateSystem = WebGPUCoordinateSystem;
-  const center = new Vector3(bounds[0], bounds[1], bounds[2]);
-  c.position.copy(center).addScaledVector(d, r + 0.5);
-  c.up.set(Math.abs(d.y) > 0.99 ? 1 : 0, Math.abs(d.y) > 0.99 ? 0 : 1, 0);
-  c.lookAt(center);
+  frameLight(c, new Vector3(direction[0], direction[1], direction[2]), new Vector3(bounds[0], bounds[1], bounds[2]), bounds[3]);
   c.updateProjectionMatrix();
-  return { viewProj: matrixOf(c), pixelsPerCm: size / (2 * r), eye: [c.position.x, c.position.y, c.position.z], depthRangeCm: c.far - c.near };
+  return { viewProj: matrixOf(c), pixelsPerCm: size / (2 * c.right), eye: [c.position.x, c.position.y, c.position.z], depthRangeCm: c.far - c.near };
 }
