@@ -21,7 +21,7 @@
  */
 import type { Vec3 } from '../core/vec3.ts';
 import type { Rgb } from './render-settings.ts';
-import { chiangColourFactor, HAIR_MATERIAL_WGSL, type HairMaterial } from './hair-bsdf-material.ts';
+import { HAIR_MATERIAL_WGSL, type HairMaterial } from './hair-bsdf-material.ts';
 
 export * from './hair-bsdf-material.ts';
 
@@ -109,6 +109,18 @@ const fresnel = (f0: number, cos: number) => f0 + (1 - f0) * (1 - clamp(cos, 0, 
 const meanFresnel = (f0: number, c: number) =>
   f0 + (1 - f0) * (1 + c * ((-5 * Math.PI) / 4 + c * (20 / 3 + c * ((-15 * Math.PI) / 8 + c * (8 / 3 - (c * 5 * Math.PI) / 32)))));
 const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+/**
+ * Length (in fibre radii, before the longitudinal 1 / cos theta_t) of the path
+ * through a fibre, 2 cos gamma_t, averaged over the offsets h: with
+ * sin gamma_t = a h, the mean of 2 sqrt(1 - a^2 h^2) over h in 0..1.
+ */
+const meanPath = (a: number) => (Math.asin(a) + a * Math.sqrt(1 - a * a)) / a;
+/**
+ * Share of the light one fibre does not absorb, as Cycles' lobes R, TT, TRT
+ * and TRRT+ sum it: f + (1 - f)^2 t / (1 - f t), for Fresnel f and the
+ * transmittance t of one pass.
+ */
+const fibreAlbedo = (f: number, t: number) => f + ((1 - f) ** 2 * t) / (1 - f * t);
 
 /** The lobes separately (for tests and debug views); hairShade is `lightTransmittance * (r + tt + trt) + ms`. */
 export function hairLobes(T: Vec3, L: Vec3, V: Vec3, m: HairMaterial, lightTransmittance: number): HairLobes {
@@ -142,11 +154,13 @@ export function hairLobes(T: Vec3, L: Vec3, V: Vec3, m: HairMaterial, lightTrans
   // TRT: Karis's path, twice through the fibre at h = sqrt(3)/2.
   const trt = longitudinal(2 * width, sinL, sinV, 4 * alpha) * vonMises(cosPhi, 1 / (TRT_SPREAD + azimuthalVariance(m.radialRoughness))) * (1 - f) ** 2 * f;
 
-  // Multiple scattering: the hair as a mass of the fibres' colour (Chiang), lit on
-  // the side facing V (Karis's wrapped diffuse on the normal toward the eye, mixed
-  // with Kajiya-Kay's). Each strand the light crosses passes on its forward share
-  // af, so that light reaches deeper than the direct light: transmittance^(1 - af).
-  const colourFactor = chiangColourFactor(m.radialRoughness);
+  // Multiple scattering: the hair as a mass lit on the side facing V (Karis's wrapped
+  // diffuse on the normal toward the eye, mixed with Kajiya-Kay's), of the fibres'
+  // albedo. Not Chiang's colour of an endless mass of fibres: bench:realism's hair is
+  // a few fibres deep, and Cycles draws it in the albedo's hue, far paler than that.
+  // Each strand the light crosses passes on its forward share af, so that light
+  // reaches deeper than the direct light: transmittance^(1 - af).
+  const pathMean = meanPath(a) / cosT;
   const wrap = clamp(0.5 + (0.5 * dot(Vp, L)) / Math.sqrt(Math.max(dot(Vp, Vp), 1e-8)), 0, 1);
   const diffuse = (wrap + (Math.sqrt(1 - sinL * sinL) - wrap) * 0.33) / Math.PI;
   const logT = Math.log(Math.max(lightTransmittance, 1e-6));
@@ -154,7 +168,7 @@ export function hairLobes(T: Vec3, L: Vec3, V: Vec3, m: HairMaterial, lightTrans
     r: m.specularTint.map((t) => r * t) as Rgb,
     tt: sigma.map((s) => tt * Math.exp(-s * pathTT)) as Rgb,
     trt: sigma.map((s) => trt * Math.exp((-s * 3.2) / cosT)) as Rgb,
-    ms: sigma.map((s) => Math.exp(-Math.sqrt(s) * colourFactor) * diffuse * Math.exp((1 - (1 - f0) ** 2 * Math.exp(-2 * s)) * logT)) as Rgb,
+    ms: sigma.map((s) => fibreAlbedo(f, Math.exp(-s * pathMean)) * diffuse * Math.exp((1 - (1 - f0) ** 2 * Math.exp(-2 * s)) * logT)) as Rgb,
   };
 }
 
@@ -277,7 +291,8 @@ fn hairLobes(T: vec3f, L: vec3f, V: vec3f, m: HairMaterial, lightTransmittance: 
   let diffuse = (wrap + (sqrt(1.0 - sinL * sinL) - wrap) * 0.33) / HAIR_PI;
   let logT = log(max(lightTransmittance, 1e-6));
   let af = (1.0 - f0) * (1.0 - f0) * exp(-2.0 * sigma);
-  let colour = exp(-sqrt(sigma) * hairColourFactor(m.radialRoughness));
+  let t = exp(-sigma * (asin(a) + a * sqrt(1.0 - a * a)) / (a * cosT));
+  let colour = f + (1.0 - f) * (1.0 - f) * t / (1.0 - f * t);
   return HairLobes(
     r * m.specularTint,
     tt * exp(-sigma * pathTT),

@@ -5,7 +5,7 @@ import {
   absorptionFromColor, absorptionFromMelanin, colorFromAbsorption, HAIR_BSDF_WGSL, HAIR_SHADING_BYTES, HAIR_SHADING_LAYOUT, hairLobes,
   hairShade, hairShadingFromSettings, melaninConcentrations, packHairShading, strandMaterial, type HairMaterial, type HairShading,
 } from '../../src/render/hair-bsdf.ts';
-import { FINAL, INTERACTIVE, RenderSettingsError, resolveRenderSettings, type Rgb } from '../../src/render/render-settings.ts';
+import { FINAL, INTERACTIVE, RenderSettingsError, resolveRenderSettings, rgbFromHex, type Rgb } from '../../src/render/render-settings.ts';
 
 const DEG = Math.PI / 180;
 const T: Vec3 = [0, 1, 0]; // root at -y, tip at +y
@@ -129,6 +129,30 @@ describe('hairShade', () => {
     expect(kept(BLOND)).toBeLessThan(1);
     expect(kept(DARK)).toBeLessThan(kept(BLOND));
     expect(kept(BLOND)).toBeGreaterThan(0.1 * 1.5);
+  });
+
+  it('multiple scattering has the hue of the light one fibre keeps (Cycles\' R + TT + TRT + TRRT+ over the offsets h), not of an endless mass', () => {
+    // Cycles' Ap at theta 0: dielectric Fresnel at cos gamma_o, one pass through the fibre exp(-2 sigma cos gamma_t).
+    const fresnel = (cosI: number, eta: number) => {
+      const cosT = Math.sqrt(1 - (1 - cosI * cosI) / (eta * eta));
+      const rs = (cosI - eta * cosT) / (cosI + eta * cosT), rp = (eta * cosI - cosT) / (eta * cosI + cosT);
+      return 0.5 * (rs * rs + rp * rp);
+    };
+    const kept = (sigma: number, n = 2000) => {
+      let sum = 0;
+      for (let i = 0; i < n; i++) {
+        const h = (i + 0.5) / n, f = fresnel(Math.sqrt(1 - h * h), 1.55), t = Math.exp(-2 * sigma * Math.sqrt(1 - (h / 1.55) ** 2));
+        sum += f + ((1 - f) ** 2 * t) / (1 - f * t);
+      }
+      return sum / n;
+    };
+    // bench:realism's colours, at the eye facing the light across the strand.
+    for (const hex of ['#2b1a10', '#b8925a', '#d9bd85']) {
+      const sigma = absorptionFromColor(rgbFromHex(hex)!, 0.3);
+      const ms = hairLobes(T, [0, 0, 1], [0, 0, 1], fibre(sigma), 1).ms;
+      const want = sigma.map((s) => kept(s));
+      for (const k of [1, 2]) expect(ms[k] / ms[0]).toBeCloseTo(want[k] / want[0], 1);
+    }
   });
 
   it('the cuticle tilt moves the R highlight toward the root: its peak is at sin(theta_L) + sin(theta_V) = -2 alpha', () => {
