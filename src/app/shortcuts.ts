@@ -6,6 +6,9 @@
  * (Ctrl: the other side), Home resets the view, arrow keys orbit.
  * Keys typed into a field stay with the field.
  */
+/** What one [ or ] press scales the brush's reach by. */
+export const RADIUS_STEP = 1.15;
+
 export interface ShortcutActions {
   undo: () => void; redo: () => void; save: () => void; open: () => void; new: () => void; render: () => void;
   rendered: () => void; keys: () => void; hair: () => void; wisps: () => void; escape: () => void; symmetry: () => void;
@@ -37,8 +40,8 @@ export function attachShortcuts(a: ShortcutActions): void {
     if (ctrl || e.altKey) return;
     if (/^Digit[0-9]$/.test(e.code)) return run(() => a.tool(e.code.slice(5)));
     switch (e.key) {
-      case '[': return run(() => a.radius(1 / 1.15));
-      case ']': return run(() => a.radius(1.15));
+      case '[': return run(() => a.radius(1 / RADIUS_STEP));
+      case ']': return run(() => a.radius(RADIUS_STEP));
       case 'Escape': return a.escape();
       case 'Home': return run(a.home);
       case 'ArrowLeft': return run(() => a.orbit(-STEP, 0));

@@ -13,6 +13,7 @@ import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
 import { STRAND_HIDDEN, STRAND_LOCKED } from '../../src/core/strand-flags.ts';
+import { RADIUS_STEP } from '../../src/app/shortcuts.ts';
 import { autosaved, drag, quiet, reloadSaved, screenOf, settle, startOver, state, stats, type Stats, type Vec } from './page-steps.ts';
 
 const OUT = 'test-output';
@@ -114,7 +115,7 @@ describe('a styling session', () => {
       await page.keyboard.press('2');
       const r = (await state(page)).radius;
       await page.keyboard.press(']');
-      expect((await state(page)).radius).toBeCloseTo(r * 1.15, 5);
+      expect((await state(page)).radius).toBeCloseTo(r * RADIUS_STEP, 5);
       await page.keyboard.press('[');
       expect((await state(page)).radius).toBeCloseTo(r, 5);
       expect((await state(page)).symmetry).toBe(false);

@@ -6,6 +6,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
+import { STRAND_HIDDEN } from '../../src/core/strand-flags.ts';
 import { quiet, screenOf, settle, state, stats, type Stats } from './page-steps.ts';
 
 /** Strands whose tip moved at all. */
@@ -66,7 +67,7 @@ describe('picking', () => {
     await page.locator('#isolate').scrollIntoViewIfNeeded();
     await page.click('#isolate');
     await page.click('#isolate sl-option[value="side-left"]');
-    await page.waitForFunction(() => window.coif.viewportFlags().some((f) => f & 4));
+    await page.waitForFunction((hidden) => window.coif.viewportFlags().some((f) => f & hidden), STRAND_HIDDEN);
     await settle(page);
     await dragPixels(page, from, to);
     expect((await state(page)).history.done.length).toBe(done);
