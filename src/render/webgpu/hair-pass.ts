@@ -1,8 +1,11 @@
 /**
  * The hair seen from the camera, in two compute passes:
- *  1. shade: a thread per point shades it (tangent from its neighbours, the
- *     hair BSDF for its strand's material, every light through its deep
- *     opacity map) into a colour per point;
+ *  1. shade: a thread per control point (before the Cardinal subdivision)
+ *     shades it (tangent from its neighbours, the hair BSDF for its strand's
+ *     material, every light through its deep opacity map) into a colour per
+ *     control point; the subdivided points between interpolate them, as the
+ *     paper does (colours at segment end points), which divides the BSDF's
+ *     cost by `subdivisions`;
  *  2. splat: a thread per segment walks its pixels at the sample size (output
  *     size x filter), hidden behind the head's depth, and adds its coverage to
  *     the sample's optical depth sum(-ln(1 - a)) and its colour to the output
@@ -18,9 +21,11 @@ import { TRANSMITTANCE_WGSL, transmittanceBindings, type DeepOpacityMaps } from 
 import { HAIR_SHADING_WGSL } from './hair-shading-wgsl.ts';
 import { SCENE_WGSL } from './scene-uniforms.ts';
 import { SPLAT_VIEW_WGSL, SPLAT_WALK_WGSL, SPLAT_WORKGROUP } from './strand-splat-wgsl.ts';
-import type { PackedStrands } from './strand-buffers.ts';
+import { COLOR_SOURCE_SHIFT, type PackedStrands } from './strand-buffers.ts';
 
 export interface GpuStrands { points: GPUBuffer; strandOf: GPUBuffer; pointCount: number; strandCount: number }
+/** The hair the camera sees: its control points (shaded), the subdivided points (splatted) and where each takes its colour (`colorSources`). */
+export interface CameraHair { control: GpuStrands; drawn: GpuStrands; colorSources: GPUBuffer }
 
 export function uploadStrands(device: GPUDevice, s: PackedStrands): GpuStrands {
   return {
@@ -77,6 +82,7 @@ ${SPLAT_VIEW_WGSL}
 @group(0) @binding(1) var<storage, read> points: array<vec4f>;
 @group(0) @binding(2) var<storage, read> strandOf: array<u32>;
 @group(0) @binding(3) var<storage, read> colors: array<vec2u>;
+@group(0) @binding(7) var<storage, read> colorSources: array<u32>;
 // The head's depth per sample, rows depthRow floats apart (a copy of its depth texture: a texture load per plot is slow on SwiftShader).
 @group(0) @binding(4) var<storage, read> headDepth: array<f32>;
 @group(0) @binding(6) var<uniform> depthRow: u32;
@@ -87,6 +93,9 @@ const NONE = 0xffffffffu;
 /** The output pixel whose colour sums this thread is gathering, and them. */
 var<private> pending = NONE;
 var<private> pendingSum = vec4f(0.0);
+var<private> columnT = -1.0;
+var<private> columnWeight = 0.0;
+var<private> columnColor = vec3f(0.0);
 fn flush() {
   if (pending == NONE) { return; }
   let i = view.size.x * view.size.y + pending * 4u;
@@ -104,16 +113,31 @@ fn plot(p: vec2i, coverage: f32, z: f32, clipW: f32, t: f32) {
   let f = view.size.w;
   let out = (u32(p.y) / f) * (view.size.x / f) + u32(p.x) / f;
   if (out != pending) { flush(); pending = out; }
-  let w = clamp(exp2(-(clipW - view.params.w) / ${WEIGHT_HALVING_CM}), 1.0 / 256.0, 1.0) * a * ${WEIGHT_SCALE}.0;
-  pendingSum += vec4f(mix(color0, color1, t) * w, w);
+  // The weight and colour are the column's (t and clipW are): worked out once for its pixels.
+  if (t != columnT) {
+    columnT = t;
+    columnWeight = clamp(exp2(-(clipW - view.params.w) / ${WEIGHT_HALVING_CM}), 1.0 / 256.0, 1.0) * ${WEIGHT_SCALE}.0;
+    columnColor = mix(color0, color1, t);
+  }
+  let w = columnWeight * a;
+  pendingSum += vec4f(columnColor * w, w);
 }
 fn unpackColor(c: vec2u) -> vec3f { return vec3f(unpack2x16float(c.x), unpack2x16float(c.y).x); }
+/** Point i's colour: its control point's, or the mix of two where it lies between them. */
+fn colorOf(i: u32) -> vec3f {
+  let e = colorSources[i];
+  let j = e >> ${COLOR_SOURCE_SHIFT}u;
+  let f = f32(e & ${(1 << COLOR_SOURCE_SHIFT) - 1}u) / ${1 << COLOR_SOURCE_SHIFT}.0;
+  let c = unpackColor(colors[j]);
+  if (f == 0.0) { return c; }
+  return mix(c, unpackColor(colors[j + 1u]), f);
+}
 ${SPLAT_WALK_WGSL}
 @compute @workgroup_size(${SPLAT_WORKGROUP}) fn main(@builtin(global_invocation_id) g: vec3u, @builtin(num_workgroups) n: vec3u) {
   let i = flatIndex(g, n);
   if (!segmentAt(i)) { return; }
-  color0 = unpackColor(colors[i]);
-  color1 = unpackColor(colors[i + 1u]);
+  color0 = colorOf(i);
+  color1 = colorOf(i + 1u);
   walkSegment(points[i], points[i + 1u]);
   flush();
 }
@@ -130,27 +154,34 @@ export class HairPass {
   }
 
   /** Shades `hair` and splats it into `sums` (cleared here), behind `headDepth` (sample size, `depthRow` a buffer of rows `depthRow` floats apart). */
-  record(encoder: GPUCommandEncoder, hair: GpuStrands, scene: GPUBuffer, shading: GPUBuffer, maps: DeepOpacityMaps, splatView: GPUBuffer, headDepth: GPUBuffer, depthRow: GPUBuffer, sums: GPUBuffer): void {
+  record(encoder: GPUCommandEncoder, hair: CameraHair, scene: GPUBuffer, shading: GPUBuffer, maps: DeepOpacityMaps, splatView: GPUBuffer, headDepth: GPUBuffer, depthRow: GPUBuffer, sums: GPUBuffer): void {
     const device = this.device;
     encoder.clearBuffer(sums);
-    if (hair.pointCount < 2) return;
-    if (!this.colors || this.colors.size < hair.pointCount * 8) {
+    if (hair.drawn.pointCount < 2) return;
+    const { control, drawn } = hair;
+    if (!this.colors || this.colors.size < control.pointCount * 8) {
       this.colors?.destroy();
-      this.colors = device.createBuffer({ label: 'hair colours', size: hair.pointCount * 8, usage: GPUBufferUsage.STORAGE });
+      this.colors = device.createBuffer({ label: 'hair colours, per control point', size: control.pointCount * 8, usage: GPUBufferUsage.STORAGE });
     }
-    const geometry = [{ binding: 1, resource: { buffer: hair.points } }, { binding: 2, resource: { buffer: hair.strandOf } }, { binding: 3, resource: { buffer: this.colors } }];
+    const colors = { binding: 3, resource: { buffer: this.colors } };
     let pass = encoder.beginComputePass({ label: 'hair shade' });
     pass.setPipeline(this.shadePipeline);
-    pass.setBindGroup(0, device.createBindGroup({ layout: this.shadePipeline.getBindGroupLayout(0), entries: [{ binding: 0, resource: { buffer: scene } }, ...geometry, ...maps.entries(4), { binding: 7, resource: { buffer: shading } }] }));
-    pass.dispatchWorkgroups(...workgroups(hair.pointCount, SHADE_WORKGROUP));
+    pass.setBindGroup(0, device.createBindGroup({
+      layout: this.shadePipeline.getBindGroupLayout(0),
+      entries: [{ binding: 0, resource: { buffer: scene } }, { binding: 1, resource: { buffer: control.points } }, { binding: 2, resource: { buffer: control.strandOf } }, colors, ...maps.entries(4), { binding: 7, resource: { buffer: shading } }],
+    }));
+    pass.dispatchWorkgroups(...workgroups(control.pointCount, SHADE_WORKGROUP));
     pass.end();
     pass = encoder.beginComputePass({ label: 'hair splat' });
     pass.setPipeline(this.splatPipeline);
     pass.setBindGroup(0, device.createBindGroup({
       layout: this.splatPipeline.getBindGroupLayout(0),
-      entries: [{ binding: 0, resource: { buffer: splatView } }, ...geometry, { binding: 4, resource: { buffer: headDepth } }, { binding: 5, resource: { buffer: sums } }, { binding: 6, resource: { buffer: depthRow } }],
+      entries: [
+        { binding: 0, resource: { buffer: splatView } }, { binding: 1, resource: { buffer: drawn.points } }, { binding: 2, resource: { buffer: drawn.strandOf } }, colors,
+        { binding: 4, resource: { buffer: headDepth } }, { binding: 5, resource: { buffer: sums } }, { binding: 6, resource: { buffer: depthRow } }, { binding: 7, resource: { buffer: hair.colorSources } },
+      ],
     }));
-    pass.dispatchWorkgroups(...workgroups(hair.pointCount, SPLAT_WORKGROUP));
+    pass.dispatchWorkgroups(...workgroups(drawn.pointCount, SPLAT_WORKGROUP));
     pass.end();
   }
 

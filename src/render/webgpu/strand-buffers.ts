@@ -57,3 +57,34 @@ export function boundingSphere(sets: { data: Float32Array; stride: number }[]): 
   const c = [0, 1, 2].map((k) => (lo[k] + hi[k]) / 2);
   return [c[0], c[1], c[2], Math.hypot(hi[0] - c[0], hi[1] - c[1], hi[2] - c[2])];
 }
+
+/** Bits of a `colorSources` entry that hold the share of the way to the next control point, in 256ths. */
+export const COLOR_SOURCE_SHIFT = 8;
+
+/**
+ * Where each point of `packStrands(points, offsets, subdivisions, stride)`
+ * takes its colour from: the control points (`packStrands(points, offsets, 1,
+ * stride)`) are shaded and the subdivided points between them interpolate
+ * their colours, as the paper does (colours at segment end points). An entry
+ * is control index << COLOR_SOURCE_SHIFT | 256ths of the way to the next one.
+ */
+export function colorSources(offsets: Uint32Array, subdivisions: number, stride: number): Uint32Array {
+  let total = 0, controls = 0;
+  for (let s = 0; s + 1 < offsets.length; s += stride) {
+    const n = offsets[s + 1] - offsets[s];
+    total += n < 2 ? n : (n - 1) * subdivisions + 1;
+    controls += n;
+  }
+  if (controls >= 2 ** (32 - COLOR_SOURCE_SHIFT)) throw new Error(`the hair has ${controls} points to shade, more than the WebGPU engine indexes (${2 ** (32 - COLOR_SOURCE_SHIFT)})`);
+  const out = new Uint32Array(total);
+  let at = 0, control = 0;
+  for (let s = 0; s + 1 < offsets.length; s += stride) {
+    const n = offsets[s + 1] - offsets[s];
+    for (let j = 0; j + 1 < n; j++) {
+      for (let k = 0; k < subdivisions; k++) out[at++] = ((control + j) << COLOR_SOURCE_SHIFT | Math.round((256 * k) / subdivisions)) >>> 0;
+    }
+    if (n > 0) out[at++] = ((control + n - 1) << COLOR_SOURCE_SHIFT) >>> 0;
+    control += n;
+  }
+  return out;
+}

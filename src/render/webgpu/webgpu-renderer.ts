@@ -10,12 +10,14 @@ import { hairShadingFromSettings, packHairShading } from '../hair-bsdf.ts';
 import type { PassTime, RenderResult } from '../hair-renderer.ts';
 import { RenderSettingsError, type RenderSettings } from '../render-settings.ts';
 import { DeepOpacityMaps } from './deep-opacity-maps.ts';
+import { FrameTargets } from './frame-targets.ts';
 import { bufferWith, shaderErrors } from './gpu-device.ts';
-import { HairPass, oitBytes, uploadStrands, type GpuStrands } from './hair-pass.ts';
+import { HairPass, oitBytes, uploadStrands, type CameraHair, type GpuStrands } from './hair-pass.ts';
 import { DepthOnly, HeadShading, uploadHead, type HeadGeometry } from './head-pass.ts';
-import { ResolvePass, undisplay } from './resolve-pass.ts';
+import { undisplay } from '../render-look.ts';
+import { ResolvePass } from './resolve-pass.ts';
 import { packScene, type SceneLight } from './scene-uniforms.ts';
-import { boundingSphere, packStrands } from './strand-buffers.ts';
+import { boundingSphere, colorSources, packStrands } from './strand-buffers.ts';
 import { packSplatView } from './strand-splat-wgsl.ts';
 import { cameraView, lightView } from './views.ts';
 
@@ -26,7 +28,7 @@ export class WebGpuHairRenderer {
   private head: HeadGeometry | null = null;
   private headPositions: Float32Array | null = null;
   private hairSource: { points: Float32Array; offsets: Uint32Array } | null = null;
-  private hair: { gpu: GpuStrands; subdivisions: number; stride: number } | null = null;
+  private hair: { gpu: CameraHair; subdivisions: number; stride: number } | null = null;
   private mapHair: { gpu: GpuStrands; stride: number } | null = null;
   private bounds: [number, number, number, number] | null = null;
   private maps: DeepOpacityMaps | null = null;
@@ -36,12 +38,14 @@ export class WebGpuHairRenderer {
   private readonly headShading: HeadShading;
   private readonly hairPass: HairPass;
   private readonly resolve: ResolvePass;
+  private readonly targets: FrameTargets;
 
   constructor(readonly device: GPUDevice) {
     this.depthOnly = new DepthOnly(device);
     this.headShading = new HeadShading(device);
     this.hairPass = new HairPass(device);
     this.resolve = new ResolvePass(device);
+    this.targets = new FrameTargets(device);
   }
 
   setHead(head: HeadMesh | null): void {
@@ -138,11 +142,7 @@ export class WebGpuHairRenderer {
     const camera = cameraView(settings, SW, SH);
     const background = settings.background.map(undisplay);
     const scene = uniform(new Uint8Array(packScene(settings, camera, lights)), 'scene');
-    const texture = (label: string, w: number, h: number, format: GPUTextureFormat, usage = 0) => {
-      const tex = device.createTexture({ label, size: [w, h], format, usage: usage | GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.TEXTURE_BINDING });
-      transient.push(tex);
-      return tex;
-    };
+    const texture = this.targets.texture.bind(this.targets);
     const headColor = texture('head colour', W, H, 'rgba16float');
     const headDepth = texture('head depth, sample size', SW, SH, 'depth32float', GPUTextureUsage.COPY_SRC);
     encoder = device.createCommandEncoder({ label: 'head' });
@@ -150,14 +150,12 @@ export class WebGpuHairRenderer {
     this.depthOnly.record(encoder, headDepth.createView(), camera.viewProj, this.head);
     // The splat reads the head's depth as a buffer (rows padded to WebGPU's 256-byte copy alignment).
     const depthRow = Math.ceil(SW / 64) * 64;
-    const headDepthBuffer = device.createBuffer({ label: 'head depth, sample size, as a buffer', size: depthRow * SH * 4, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
-    transient.push(headDepthBuffer);
+    const headDepthBuffer = this.targets.buffer('head depth, sample size, as a buffer', depthRow * SH * 4, GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST);
     encoder.copyTextureToBuffer({ texture: headDepth, aspect: 'depth-only' }, { buffer: headDepthBuffer, bytesPerRow: depthRow * 4 }, [SW, SH]);
     await mark('head', encoder);
 
     // 3. The hair at sample size, behind the head.
-    const sums = device.createBuffer({ label: 'OIT sums', size: oitBytes(W, H, f), usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
-    transient.push(sums);
+    const sums = this.targets.buffer('OIT sums', oitBytes(W, H, f), GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST);
     encoder = device.createCommandEncoder({ label: 'hair' });
     if (hair) {
       const c = bounds;
@@ -172,9 +170,8 @@ export class WebGpuHairRenderer {
     await mark('hair', encoder);
 
     // 4. Resolve, filter and read back.
-    const pixels = device.createBuffer({ label: 'pixels', size: W * H * 4, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
-    const readback = device.createBuffer({ label: 'readback', size: W * H * 4, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
-    transient.push(pixels, readback);
+    const pixels = this.targets.buffer('pixels', W * H * 4, GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC);
+    const readback = this.targets.buffer('readback', W * H * 4, GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST);
     encoder = device.createCommandEncoder({ label: 'filter' });
     this.resolve.record(encoder, uniform(new Uint32Array([W, H, f, 0]), 'resolve size'), sums, headColor.createView(), pixels, W, H);
     encoder.copyBufferToBuffer(pixels, 0, readback, 0, W * H * 4);
@@ -186,15 +183,24 @@ export class WebGpuHairRenderer {
     return { pixels: out, width: W, height: H, passes };
   }
 
-  /** The hair as drawn: every `stride`-th strand, as Cardinal splines of `subdivisions` points a segment. */
-  private hairFor(subdivisions: number, stride: number): { gpu: GpuStrands } | null {
+  /** The hair as drawn: every `stride`-th strand, shaded at its points and drawn as Cardinal splines of `subdivisions` points a segment. */
+  private hairFor(subdivisions: number, stride: number): { gpu: CameraHair } | null {
     if (!this.hairSource || this.hairSource.offsets.length < 2) return null;
     if (this.hair?.subdivisions === subdivisions && this.hair.stride === stride) return this.hair;
-    this.hair?.gpu.points.destroy();
-    this.hair?.gpu.strandOf.destroy();
+    this.destroyCameraHair();
     const { points, offsets } = this.hairSource;
-    this.hair = { gpu: uploadStrands(this.device, packStrands(points, offsets, subdivisions, stride)), subdivisions, stride };
+    const control = uploadStrands(this.device, packStrands(points, offsets, 1, stride));
+    const drawn = subdivisions === 1 ? control : uploadStrands(this.device, packStrands(points, offsets, subdivisions, stride));
+    const sources = bufferWith(this.device, colorSources(offsets, subdivisions, stride), GPUBufferUsage.STORAGE, 'hair colour sources');
+    this.hair = { gpu: { control, drawn, colorSources: sources }, subdivisions, stride };
     return this.hair;
+  }
+
+  private destroyCameraHair(): void {
+    if (!this.hair) return;
+    const { control, drawn, colorSources: sources } = this.hair.gpu;
+    for (const b of new Set([control.points, control.strandOf, drawn.points, drawn.strandOf, sources])) b.destroy();
+    this.hair = null;
   }
 
   /** The hair as the lights see it: straight segments, at most MAP_STRANDS strands. */
@@ -213,8 +219,9 @@ export class WebGpuHairRenderer {
   }
 
   private destroyHair(): void {
-    for (const h of [this.hair?.gpu, this.mapHair?.gpu]) { h?.points.destroy(); h?.strandOf.destroy(); }
-    this.hair = null;
+    this.destroyCameraHair();
+    this.mapHair?.gpu.points.destroy();
+    this.mapHair?.gpu.strandOf.destroy();
     this.mapHair = null;
   }
 
@@ -223,6 +230,7 @@ export class WebGpuHairRenderer {
     this.destroyHair();
     this.maps?.destroy();
     this.hairPass.destroy();
+    this.targets.destroy();
     this.device.destroy();
   }
 }
