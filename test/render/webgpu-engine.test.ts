@@ -1,6 +1,6 @@
 /**
  * The WebGPU engine in real Chromium (WebGPU on SwiftShader): physical coverage,
- * bit-identical repeats, the back-lit rim, hair shadows on the head, the fallback
+ * anti-aliasing against a 16x16 reference, bit-identical repeats, the back-lit rim, hair shadows on the head, the fallback
  * to WebGL2 and `coif render --engine`.
  */
 import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
@@ -24,10 +24,11 @@ const mean = (xs: number[]) => xs.reduce((a, b) => a + b, 0) / Math.max(1, xs.le
 const light = (v: number) => -Math.log(1 - Math.min(0.999, v / 255) ** 2.2) / 1.3;
 
 /**
- * A flat sheet facing +z: `perCm` vertical strands per cm over 8 × 8 cm, each at
- * a seeded random x (as hair lies, not on a grid), as the render page takes strands.
+ * A flat sheet facing +z: `perCm` strands per cm over 8 × 8 cm, each at a seeded
+ * random x (as hair lies, not on a grid), vertical or leaning `slope` cm across
+ * per cm down, as the render page takes strands.
  */
-function sheet(perCm: number): RenderRequest['strands'] {
+function sheet(perCm: number, slope = 0): RenderRequest['strands'] {
   const count = Math.round(8 * perCm), n = 9;
   const points = new Float32Array(count * n * 3), offsets = new Uint32Array(count + 1);
   let seed = 12345;
@@ -35,7 +36,7 @@ function sheet(perCm: number): RenderRequest['strands'] {
     seed = (Math.imul(seed, 1103515245) + 12345) >>> 0;
     const x = -4 + 8 * (seed / 2 ** 32);
     offsets[s + 1] = (s + 1) * n;
-    for (let k = 0; k < n; k++) points.set([x, 4 - k, 0], (s * n + k) * 3);
+    for (let k = 0; k < n; k++) points.set([x + slope * (k - 4), 4 - k, 0], (s * n + k) * 3);
   }
   return { points: Buffer.from(points.buffer).toString('base64'), offsets: Buffer.from(offsets.buffer).toString('base64') };
 }
@@ -78,6 +79,40 @@ describe('the WebGPU engine', () => {
       expect(Math.abs(opacity - want) / want, `${perCm} strands per cm, filter ${filter}: opacity ${opacity.toFixed(3)}, want ${want.toFixed(3)}`).toBeLessThan(0.05);
     }
   });
+
+  it('anti-aliases thin strands and the edge of a sheet no worse than the 4x4 of WebGL does, against a 16x16 reference', async () => {
+    // Sparse leaning strands about 0.1 pixel wide, 0.7 pixel apart, and the sheet's edge in view: the aliasing cases.
+    const view = { camera: { position: [3, 0, 10] as [number, number, number], target: [3, 0, 0] as [number, number, number], fov: 20 }, tipWidth: 1, shadows: false };
+    const N = 48;
+    /** Opacity per pixel, from the light let through over two backgrounds (whatever the hair's colour), averaged over blocks of `block`². */
+    async function opacity(name: string, req: RenderRequest, block: number): Promise<Float64Array> {
+      const at = async (bg: number) => render(`aa-${name}-${bg}`, { ...req, settings: { ...req.settings, background: [bg, bg, bg] } });
+      const dark = await at(0.2), bright = await at(0.8);
+      const out = new Float64Array(N * N), w = dark.width;
+      for (let y = 0; y < w; y++) for (let x = 0; x < w; x++) {
+        const i = (y * w + x) * 4 + 1;
+        out[Math.floor(y / block) * N + Math.floor(x / block)] += (1 - (light(bright.data[i]) - light(dark.data[i])) / (light(0.8 * 255) - light(0.2 * 255))) / block ** 2;
+      }
+      return out;
+    }
+    const error = (a: Float64Array, b: Float64Array) => mean([...a].map((v, i) => Math.abs(v - b[i])));
+    const strands = sheet(20, 0.4);
+    const errors: Record<string, number> = {};
+    for (const engine of ['webgpu', 'webgl'] as const) {
+      const req = (size: number, filter: 1 | 2 | 4, strandWidth: number): RenderRequest => ({ engine, strands, noHead: true, settings: { ...view, width: size, height: size, filter, strandWidth } });
+      // The reference: 4x4 supersampling of an image 4x the size, averaged over 4x4 blocks (16x16 samples a pixel), the
+      // engine's own: the two engines model a strand differently (WebGL a line of strandWidth pixels and strandOpacity),
+      // so against one reference the other's error would be that difference, not aliasing. strandWidth is in output
+      // pixels: 4x at 4x the size is the same strand.
+      const reference = await opacity(`${engine}-reference`, req(N * 4, 4, 1), 4);
+      errors[`${engine} 4x4`] = error(await opacity(`${engine}-4`, req(N, 4, 0.25), 1), reference);
+      if (engine === 'webgpu') errors['webgpu 1x1'] = error(await opacity(`${engine}-1`, req(N, 1, 0.25), 1), reference);
+    }
+    console.log('mean |opacity - 16x16 reference|:', JSON.stringify(Object.fromEntries(Object.entries(errors).map(([k, v]) => [k, +v.toFixed(4)]))));
+    // The measure sees aliasing (one sample a pixel does worse), and the 4x4 splat does no worse than WebGL's 4x4.
+    expect(errors['webgpu 4x4']).toBeLessThan(errors['webgpu 1x1']);
+    expect(errors['webgpu 4x4']).toBeLessThanOrEqual(errors['webgl 4x4']);
+  }, 300_000);
 
   it('gives the same pixels bit for bit on a repeat from fresh light maps', async () => {
     const a = await render('repeat', scene);
