@@ -26,8 +26,8 @@ export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--
   --filter F        supersampling: the hair is drawn at F x the size (1, 2 or 4; default 4)
   --hairs N         about N strands on the mannequin (the density range times its hair area; default: the style's or the default density)
   --lights PRESET   ${Object.keys(LIGHT_PRESETS).join(', ')} (default studio)
-  --engine E        webgl (the WebGL2 rasteriser; default), webgpu (strands splatted in compute at their real width) or
-                    auto (WebGPU where the browser gives an adapter); an engine that fails hands over to WebGL2 with a notice
+  --engine E        auto (WebGPU where the browser gives an adapter, else WebGL2; default), webgpu (strands splatted in
+                    compute at their real width) or webgl (the WebGL2 rasteriser); an engine that fails hands over to WebGL2 with a notice
   --hair-color HEX  hair colour at the root, #rrggbb (display colour); --tip-color at the tip
   --specular HEX    colour of the highlight; --background HEX the backdrop
   --camera X,Y,Z    camera position, head frame in cm (default ${FINAL.camera.position.join(',')}); --target X,Y,Z where it looks
@@ -72,7 +72,7 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
     densityForHairs(hairs, hairAreaCm2(mannequin, detectHairArea(mannequin)));
   }
   if (values.lights !== undefined && !(values.lights in LIGHT_PRESETS)) throw new UsageError(`--lights must be one of ${Object.keys(LIGHT_PRESETS).join(', ')} (got "${values.lights}")`);
-  const engine = values.engine ?? 'webgl';
+  const engine = values.engine ?? 'auto';
   if (!ENGINES.includes(engine as RenderEngine)) throw new UsageError(`--engine must be one of ${ENGINES.join(', ')} (got "${engine}")`);
   const look = lookSettings(values);
   const styleFile = positionals[0];

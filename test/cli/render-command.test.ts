@@ -14,6 +14,8 @@ describe('coif render', () => {
     const { stdout, stderr } = await coif('render', '-o', out, '--size', '96', '--filter', '2', '--hairs', '8000', '--lights', 'backlit', '--json');
     const stats = JSON.parse(stdout);
     expect(stats).toMatchObject({ width: 96, height: 96, filter: 2 });
+    // The default engine is auto: WebGPU, as headless Chromium gives an adapter here (SwiftShader where there is no GPU).
+    expect(stats.engine).toBe('webgpu');
     expect(Math.abs(stats.strands - 8000)).toBeLessThanOrEqual(1);
     expect(stats.passes.map((p: { pass: string }) => p.pass)).toEqual(['geometry', 'light maps', 'head', 'hair', 'filter']);
     expect(stderr).toMatch(/starting the render page…\ngrowing the default hair and rendering 96×96 with a 2×2 filter…/);
@@ -25,9 +27,10 @@ describe('coif render', () => {
     expect(other).toBeGreaterThan(96 * 96 * 0.1);
   });
 
-  it('takes the hair colour, background and camera from the command line', async () => {
-    const dark = join(dir, 'dark.png'), blonde = join(dir, 'blonde.png');
-    const common = ['--size', '64', '--filter', '1', '--hairs', '6000', '--background', '#204060', '--camera', '0,4,90', '--target', '0,2,0'];
+  // Both engines: WebGPU draws strands at their real width, so the crown is hair only at a real density (the default's).
+  it.each(['webgpu', 'webgl'])('takes the hair colour, background and camera from the command line (%s)', async (engine) => {
+    const dark = join(dir, `dark-${engine}.png`), blonde = join(dir, `blonde-${engine}.png`);
+    const common = ['--size', '64', '--filter', '1', '--engine', engine, '--background', '#204060', '--camera', '0,4,90', '--target', '0,2,0'];
     await coif('render', '-o', dark, ...common, '--hair-color', '#201008');
     await coif('render', '-o', blonde, ...common, '--hair-color', '#e0c080', '--tip-color', '#f0d8a0');
     const a = PNG.sync.read(readFileSync(dark)), b = PNG.sync.read(readFileSync(blonde));
@@ -36,7 +39,7 @@ describe('coif render', () => {
     // Seen from the front, the top of the head is hair: brighter for blonde hair.
     const brightness = (p: PNG) => { let s = 0; for (let y = 22; y < 27; y++) for (let x = 26; x < 38; x++) { const i = (y * 64 + x) * 4; s += p.data[i] + p.data[i + 1] + p.data[i + 2]; } return s; };
     expect(brightness(b)).toBeGreaterThan(brightness(a) * 1.5);
-  });
+  }, 240_000);
 
   it('refuses bad options and missing files with clear messages', async () => {
     expect((await fails('render', '-o', 'x.png', '--hair-color', 'brown')).stderr).toMatch(/--hair-color must be a colour written #rrggbb \(got "brown"\)/);
