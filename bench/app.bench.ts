@@ -36,12 +36,13 @@ try {
 
   const rest: number[] = [], orbit: number[] = [];
   for (let k = 0; k < RUNS; k++) {
+    // Counted before the key: the full frame that follows the reduced ones may come within the orbit's frames.
+    const before = await page.evaluate(() => (window as unknown as { coif: Coif }).coif.state().hairFrames);
     const t = performance.now();
     await page.keyboard.press('ArrowLeft');
     await frames();
     orbit.push(performance.now() - t);
     // The view rests: a full frame follows the reduced ones.
-    const before = await page.evaluate(() => (window as unknown as { coif: Coif }).coif.state().hairFrames);
     await page.waitForFunction((n) => (window as unknown as { coif: Coif }).coif.state().hairFrames !== n, before, { polling: 10, timeout: 120_000 });
     // The view times its own full frames (it waits for the GPU on them).
     rest.push(await page.evaluate(() => (window as unknown as { coif: Coif }).coif.state().fullFrameMs));
