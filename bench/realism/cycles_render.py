@@ -94,6 +94,12 @@ def assign(obj, mat):
     obj.data.materials.append(mat)
 
 
+def lights_without_shadows(scene_path):
+    from pxr import Usd
+    stage = Usd.Stage.Open(scene_path)
+    return {p.GetName() for p in stage.Traverse() if p.GetTypeName() == "DistantLight" and p.GetAttribute("inputs:shadow:enable").Get() is False}
+
+
 def setup(scene_path, look):
     bpy.ops.wm.read_factory_settings(use_empty=True)
     # Blender's importer makes a distant light of intensity I a sun of strength 4 I: a quarter gives the stage's.
@@ -106,6 +112,13 @@ def setup(scene_path, look):
     heads = [o for o in objects if o.type == "MESH"]
     if len(cameras) != 1 or not hairs or not heads:
         fail(f"{scene_path}: expected one camera, the hair and the head (got {len(cameras)} cameras, {len(hairs)} curves, {len(heads)} meshes)")
+    # The importer casts shadows from every light; the stage says which do not (the fill), as ours draws it.
+    unshadowed = lights_without_shadows(scene_path)
+    lights = [o for o in objects if o.type == "LIGHT" and o.name in unshadowed]
+    if len(lights) != len(unshadowed):
+        fail(f"{scene_path}: lights {sorted(unshadowed)} cast no shadows in the stage, but Blender imported {sorted(o.name for o in objects if o.type == 'LIGHT')}")
+    for light in lights:
+        light.data.use_shadow = False
     # The importer sets neither the scene's camera nor the image size.
     scene.camera = cameras[0]
     scene.render.resolution_x, scene.render.resolution_y = look["width"], look["height"]

@@ -12,7 +12,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { coif } from '../cli/run-coif.ts';
-import { undisplay } from '../../src/render/webgpu/resolve-pass.ts';
+import { undisplay } from '../../src/render/render-look.ts';
 
 const run = promisify(execFile);
 const PYTHON = process.env.COIF_PYTHON ?? (existsSync('.venv-clients/bin/python') ? '.venv-clients/bin/python' : '');

@@ -8,9 +8,6 @@
 import { compileShader } from './gpu-device.ts';
 import { DEPTH_SCALE } from './hair-pass.ts';
 
-// Tests that read this engine's pixels back into light import it from here.
-export { undisplay } from '../render-look.ts';
-
 /** Linear light to display, as the WebGL engine: an exposure curve that never clips, then sRGB gamma. */
 export const DISPLAY_WGSL = 'fn display(c: vec3f) -> vec3f { return pow(1.0 - exp(-1.3 * max(c, vec3f(0.0))), vec3f(1.0 / 2.2)); }';
 
