@@ -28,7 +28,7 @@ describe('coif: every failure is one line and a non-zero exit', () => {
   it.each([
     ['an unknown command', ['frobnicate'], "coif: unknown command \"frobnicate\"", 'coif --help'],
     ['an unknown option', ['model', '--bogus'], "coif: Unknown option '--bogus'", 'coif model --help'],
-    ['a missing -o', ['export', 'examples/braid.coif.json'], 'coif: -o FILE is needed', 'coif export --help'],
+    ['a missing -o', ['export', 'examples/braid.coif.json'], 'coif: -o FILE (or --scene FILE.usda) is needed', 'coif export --help'],
     ['a missing style', ['apply'], 'coif: give one style document (got 0)', 'coif apply --help'],
     ['a missing bridge', ['bridge'], 'coif: name the bridge: the only one is "opentrack"', 'coif bridge --help'],
     ['a missing code', ['bridge', 'opentrack'], 'coif: --code is required: the pairing code the app shows', 'coif bridge --help'],
