@@ -7,21 +7,9 @@
  * the absorption from the colour, as Blender's Direct Coloring does).
  */
 import { strandVaried, type StrandVaried } from '../core/strand-variation.ts';
+import type { HairLook } from '../core/hair-look.ts';
 
-export interface HairLook {
-  /** Melanin concentration in [0, 1] (0 white, 1 black; undefined: the hair is its colour) and its redness (pheomelanin share) in [0, 1]. */
-  melanin?: number;
-  redness: number;
-  /** Longitudinal and azimuthal roughness in [0, 1]. */
-  roughness: number;
-  radialRoughness: number;
-  /** Tilt of the cuticle scales, degrees (Blender's Offset). */
-  cuticleTilt: number;
-  ior: number;
-  /** Per-strand spread in [0, 1], as Blender's Random Color and Random Roughness. */
-  melaninVariation: number;
-  roughnessVariation: number;
-}
+export type { HairLook };
 
 export const HAIR_LOOK_DEFAULTS: Readonly<Required<HairLook>> = {
   melanin: 0.8, redness: 1, roughness: 0.3, radialRoughness: 0.3, cuticleTilt: 2, ior: 1.55, melaninVariation: 0, roughnessVariation: 0,

@@ -15,6 +15,7 @@
  * tints the physical highlight by its ratio to PHYSICAL_SPECULAR.
  */
 import type { Vec3 } from '../core/vec3.ts';
+import type { HairLook } from '../core/hair-look.ts';
 
 export type Rgb = [number, number, number];
 
@@ -27,7 +28,8 @@ export interface RenderLight {
   shadows: boolean;
 }
 
-export interface RenderSettings {
+/** With the fibre's look (core/hair-look.ts), which the USD scene writes as primvars too. */
+export interface RenderSettings extends HairLook {
   width: number;
   height: number;
   /** Supersampling: the hair is drawn at filter x the output size, then averaged down. */
@@ -37,23 +39,8 @@ export interface RenderSettings {
   specular: Rgb;
   /** Kajiya-Kay's highlight exponent (the WebGL engine; the physical shading has `roughness`). */
   shininess: number;
-  /** Eumelanin at the root, 0..1 as Blender's "Melanin"; absent: the hair is `hairBase` to `hairTip`. */
-  melanin?: number;
   /** Melanin at the tip (needs `melanin`; absent: the same as the root). */
   tipMelanin?: number;
-  /** Share of the melanin that is pheomelanin, 0..1 (Blender's "Melanin Redness"). */
-  redness: number;
-  /** Longitudinal roughness of the fibre, 0..1 (Blender's "Roughness"). */
-  roughness: number;
-  /** Azimuthal roughness, 0..1 (Blender's "Radial Roughness"). */
-  radialRoughness: number;
-  /** Tilt of the cuticle scales, degrees (Blender's "Offset"): moves the highlight toward the root. */
-  cuticleTilt: number;
-  /** Index of refraction of the fibre. */
-  ior: number;
-  /** Per-strand randomness of melanin and of roughness, 0..1 (Blender's "Random Color" and "Random Roughness"). */
-  melaninVariation: number;
-  roughnessVariation: number;
   /** Goldman's directional attenuation: light reflected from the front, transmitted from behind. */
   reflect: number;
   transmit: number;
