@@ -23,21 +23,27 @@ const mean = (xs: number[]) => xs.reduce((a, b) => a + b, 0) / Math.max(1, xs.le
 /** Display colour (0..255) back to light, the inverse of the engines' display curve. */
 const light = (v: number) => -Math.log(1 - Math.min(0.999, v / 255) ** 2.2) / 1.3;
 
+interface Layer { left: number; width: number; z: number; thickness: number }
+
 /**
- * A flat sheet facing +z: `perCm` strands per cm over 8 × 8 cm, each at a seeded
- * random x (as hair lies, not on a grid), vertical or leaning `slope` cm across
- * per cm down, as the render page takes strands.
+ * Sheets facing +z: `perCm` strands per cm, 8 cm tall, each at a seeded random x
+ * (as hair lies, not on a grid), vertical or leaning `slope` cm across per cm
+ * down, as the render page takes strands. Each of `layers` spans x from `left`
+ * over `width` cm, its strands at seeded depths from `z` to `thickness` cm behind.
  */
-function sheet(perCm: number, slope = 0): RenderRequest['strands'] {
-  const count = Math.round(8 * perCm), n = 9;
+function sheet(perCm: number, slope = 0, layers: Layer[] = [{ left: -4, width: 8, z: 0, thickness: 0 }]): RenderRequest['strands'] {
+  const n = 9, counts = layers.map((l) => Math.round(l.width * perCm)), count = counts.reduce((a, b) => a + b, 0);
   const points = new Float32Array(count * n * 3), offsets = new Uint32Array(count + 1);
-  let seed = 12345;
-  for (let s = 0; s < count; s++) {
-    seed = (Math.imul(seed, 1103515245) + 12345) >>> 0;
-    const x = -4 + 8 * (seed / 2 ** 32);
-    offsets[s + 1] = (s + 1) * n;
-    for (let k = 0; k < n; k++) points.set([x + slope * (k - 4), 4 - k, 0], (s * n + k) * 3);
-  }
+  let seed = 12345, s = 0;
+  const random = () => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 2 ** 32;
+  layers.forEach((layer, j) => {
+    for (let c = 0; c < counts[j]; c++, s++) {
+      const x = layer.left + layer.width * random();
+      const z = layer.thickness > 0 ? layer.z - layer.thickness * random() : layer.z;
+      offsets[s + 1] = (s + 1) * n;
+      for (let k = 0; k < n; k++) points.set([x + slope * (k - 4), 4 - k, z], (s * n + k) * 3);
+    }
+  });
   return { points: Buffer.from(points.buffer).toString('base64'), offsets: Buffer.from(offsets.buffer).toString('base64') };
 }
 
@@ -140,6 +146,32 @@ describe('the WebGPU engine', () => {
     expect(shaded.length).toBeGreaterThan(skin.length * 0.03);
     expect(mean(skin.map((i) => luma(on, i)))).toBeLessThan(mean(skin.map((i) => luma(baldOn, i))) - 1);
     expect(mean(hair.map((i) => luma(on, i)))).toBeLessThan(mean(hair.map((i) => luma(off, i))) - 3);
+  });
+
+  it('lets a thin outer layer of hair keep its light, and shadows the hair behind it', async () => {
+    // Lit from the front and right (45°); strands spread 0.5 cm deep, within the maps' first layer (0.6 cm).
+    const key = { direction: [1, 0, 1] as [number, number, number], color: [1, 1, 1] as [number, number, number], intensity: 1, shadows: true };
+    const settings = { camera: { position: [0, 0, 40] as [number, number, number], target: [0, 0, 0] as [number, number, number], fov: 20 }, tipWidth: 1, width: 96, height: 96, filter: 2 as const, background: [0, 0, 0] as [number, number, number], lights: [key] };
+    const brightness = (im: Image, fromCm: number, toCm: number) => {
+      // Screen x in cm at the sheets (14 cm across the frame), rows over the middle 6 cm.
+      const xs: number[] = [];
+      for (let y = 14; y < 82; y++) for (let x = 0; x < im.width; x++) {
+        const cm = (x + 0.5) / im.width * 14 - 7;
+        if (cm >= fromCm && cm <= toCm) xs.push(light(luma(im, y * im.width + x)));
+      }
+      return mean(xs);
+    };
+    const ratio = async (name: string, layers: Layer[], from: number, to: number) => {
+      const req = (shadows: boolean): RenderRequest => ({ strands: sheet(40, 0, layers), noHead: true, settings: { ...settings, shadows } });
+      return brightness(await render(`${name}-on`, req(true)), from, to) / brightness(await render(`${name}-off`, req(false)), from, to);
+    };
+    const outer = { left: -4, width: 8, z: 0, thickness: 0.5 };
+    const single = await ratio('one-layer', [outer], -3, 3);
+    // A layer over the right half, 3 cm in front of a full one: its shadow falls 3 cm left, on the back layer's left half.
+    const behind = await ratio('layer-behind', [{ ...outer, left: 0, width: 4 }, { ...outer, z: -3 }], -2.3, -0.5);
+    console.log('shadows on / off: one thin layer', single.toFixed(3), 'behind another', behind.toFixed(3));
+    expect(single).toBeGreaterThan(0.97);
+    expect(behind).toBeLessThan(0.85);
   });
 
   it('lights the rim from behind: the back light brightens the silhouette', async () => {

@@ -63,12 +63,28 @@ ${SPLAT_WALK_WGSL}
 `;
 
 /**
- * WGSL: `transmittance(light, world, bias)`, the share of light `light`
- * reaching a point (0 behind the head). Expects `scene: Scene` and the maps
- * bound as `lightHeadDepth`, `lightFirst` and `lightLayers`.
+ * WGSL: `transmittance(light, world, headBias, hairBias)`, the share of light
+ * `light` reaching a point (0 behind the head), each bias toward the light in
+ * map depth units. The four texels around the point are read and blended
+ * bilinearly, so shadow edges are soft, not a texel's steps; within a texel the
+ * opacity grows linearly between the layer ends (Yuksel and Keyser 2008).
+ * A strand looks up at least a first layer nearer the light (`hairBias`), so
+ * the outer hair does not shadow itself with its own layer's opacity.
+ * Expects `scene: Scene` and the maps bound as `lightHeadDepth`, `lightFirst`
+ * and `lightLayers`.
  */
 export const TRANSMITTANCE_WGSL = /* wgsl */ `
-fn transmittance(li: u32, world: vec3f, bias: f32) -> f32 {
+fn texelTransmittance(k: u32, size: u32, texel: vec2u, headZ: f32, z: f32, l: vec3f) -> f32 {
+  if (headZ > textureLoad(lightHeadDepth, texel, k, 0)) { return 0.0; }
+  let i = k * size * size + texel.y * size + texel.x;
+  let behind = z - (1.0 - bitcast<f32>(lightFirst[i]));
+  if (behind <= 0.0) { return 1.0; }
+  let o = vec4f(lightLayers[i]) / ${OPACITY_SCALE}.0;
+  let omega = o.x * clamp(behind / l.x, 0.0, 1.0) + o.y * clamp((behind - l.x) / (l.y - l.x), 0.0, 1.0)
+    + o.z * clamp((behind - l.y) / (l.z - l.y), 0.0, 1.0) + select(0.0, o.w, behind > l.z);
+  return exp(-omega);
+}
+fn transmittance(li: u32, world: vec3f, headBias: f32, hairBias: f32) -> f32 {
   let light = scene.lights[li];
   if (light.dir.w < 0.0) { return 1.0; }
   let k = u32(light.dir.w);
@@ -76,17 +92,19 @@ fn transmittance(li: u32, world: vec3f, bias: f32) -> f32 {
   let uv = vec2f(c.x * 0.5 + 0.5, 0.5 - c.y * 0.5);
   if (any(uv < vec2f(0.0)) || any(uv >= vec2f(1.0))) { return 1.0; }
   let size = scene.mapInfo.x;
-  let texel = vec2u(uv * f32(size));
-  let z = c.z - bias;
-  if (z > textureLoad(lightHeadDepth, texel, k, 0)) { return 0.0; }
-  let i = k * size * size + texel.y * size + texel.x;
-  let behind = z - (1.0 - bitcast<f32>(lightFirst[i]));
-  if (behind <= 0.0) { return 1.0; }
-  let o = vec4f(lightLayers[i]) / ${OPACITY_SCALE}.0;
+  // Texel centres sit at half-integers: the four around the point and its weights.
+  let p = uv * f32(size) - 0.5;
+  let base = floor(p);
+  let f = p - base;
+  let last = vec2i(i32(size) - 1);
+  let t0 = vec2u(clamp(vec2i(base), vec2i(0), last));
+  let t1 = vec2u(clamp(vec2i(base) + 1, vec2i(0), last));
+  let headZ = c.z - headBias;
+  let z = c.z - hairBias;
   let l = light.layers.xyz;
-  let omega = o.x * clamp(behind / l.x, 0.0, 1.0) + o.y * clamp((behind - l.x) / (l.y - l.x), 0.0, 1.0)
-    + o.z * clamp((behind - l.y) / (l.z - l.y), 0.0, 1.0) + select(0.0, o.w, behind > l.z);
-  return exp(-omega);
+  let top = mix(texelTransmittance(k, size, t0, headZ, z, l), texelTransmittance(k, size, vec2u(t1.x, t0.y), headZ, z, l), f.x);
+  let bottom = mix(texelTransmittance(k, size, vec2u(t0.x, t1.y), headZ, z, l), texelTransmittance(k, size, t1, headZ, z, l), f.x);
+  return mix(top, bottom, f.y);
 }
 `;
 

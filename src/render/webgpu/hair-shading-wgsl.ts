@@ -17,7 +17,7 @@ fn shadeHair(T: vec3f, E: vec3f, along: f32, seed: f32, world: vec3f) -> vec3f {
   var c = exp(-sqrt(m.absorption) * hairColourFactor(m.radialRoughness)) * ${AMBIENT};
   for (var i = 0u; i < scene.samples.w; i++) {
     let light = scene.lights[i];
-    c += light.color.rgb * hairShade(T, light.dir.xyz, E, m, transmittance(i, world, ${SURFACE_BIAS}));
+    c += light.color.rgb * hairShade(T, light.dir.xyz, E, m, transmittance(i, world, ${SURFACE_BIAS}, max(${SURFACE_BIAS}, light.layers.x)));
   }
   return c;
 }

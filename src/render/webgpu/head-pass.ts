@@ -73,7 +73,7 @@ struct Varying { @builtin(position) position: vec4f, @location(0) world: vec3f, 
   var c = albedo * ${AMBIENT};
   for (var i = 0u; i < scene.samples.w; i++) {
     let light = scene.lights[i];
-    c += light.color.rgb * transmittance(i, world, ${SURFACE_BIAS}) * albedo * max(dot(N, light.dir.xyz), 0.0);
+    c += light.color.rgb * transmittance(i, world, ${SURFACE_BIAS}, ${SURFACE_BIAS}) * albedo * max(dot(N, light.dir.xyz), 0.0);
   }
   return vec4f(c, 1.0);
 }
