@@ -20,6 +20,7 @@ interface Image { width: number; height: number; data: Buffer; reply: RenderRepl
 
 const luma = (im: Image, i: number) => 0.2126 * im.data[i * 4] + 0.7152 * im.data[i * 4 + 1] + 0.0722 * im.data[i * 4 + 2];
 const mean = (xs: number[]) => xs.reduce((a, b) => a + b, 0) / Math.max(1, xs.length);
+const meanAbsDiff = (a: Float64Array, b: Float64Array) => mean([...a].map((v, i) => Math.abs(v - b[i])));
 /** Display colour (0..255) back to light, the inverse of the engines' display curve. */
 const light = (v: number) => -Math.log(1 - Math.min(0.999, v / 255) ** 2.2) / 1.3;
 
@@ -86,7 +87,7 @@ describe('the WebGPU engine', () => {
     }
   });
 
-  it('anti-aliases thin strands and the edge of a sheet no worse than the 4x4 of WebGL does, against a 16x16 reference', async () => {
+  it('anti-aliases thin strands and the edge of a sheet at every filter (analytic coverage), better than the 4x4 of WebGL does, against a 16x16 reference', async () => {
     // Sparse leaning strands about 0.1 pixel wide, 0.7 pixel apart, and the sheet's edge in view: the aliasing cases.
     const view = { camera: { position: [3, 0, 10] as [number, number, number], target: [3, 0, 0] as [number, number, number], fov: 20 }, tipWidth: 1, shadows: false };
     const N = 48;
@@ -101,7 +102,6 @@ describe('the WebGPU engine', () => {
       }
       return out;
     }
-    const error = (a: Float64Array, b: Float64Array) => mean([...a].map((v, i) => Math.abs(v - b[i])));
     const strands = sheet(20, 0.4);
     const errors: Record<string, number> = {};
     for (const engine of ['webgpu', 'webgl'] as const) {
@@ -111,13 +111,41 @@ describe('the WebGPU engine', () => {
       // so against one reference the other's error would be that difference, not aliasing. strandWidth is in output
       // pixels: 4x at 4x the size is the same strand.
       const reference = await opacity(`${engine}-reference`, req(N * 4, 4, 1), 4);
-      errors[`${engine} 4x4`] = error(await opacity(`${engine}-4`, req(N, 4, 0.25), 1), reference);
-      if (engine === 'webgpu') errors['webgpu 1x1'] = error(await opacity(`${engine}-1`, req(N, 1, 0.25), 1), reference);
+      errors[`${engine} 4x4`] = meanAbsDiff(await opacity(`${engine}-4`, req(N, 4, 0.25), 1), reference);
+      if (engine === 'webgpu') errors['webgpu 1x1'] = meanAbsDiff(await opacity(`${engine}-1`, req(N, 1, 0.25), 1), reference);
     }
     console.log('mean |opacity - 16x16 reference|:', JSON.stringify(Object.fromEntries(Object.entries(errors).map(([k, v]) => [k, +v.toFixed(4)]))));
-    // The measure sees aliasing (one sample a pixel does worse), and the 4x4 splat does no worse than WebGL's 4x4.
-    expect(errors['webgpu 4x4']).toBeLessThan(errors['webgpu 1x1']);
-    expect(errors['webgpu 4x4']).toBeLessThanOrEqual(errors['webgl 4x4']);
+    // A strand's coverage of a pixel is its area there whatever the filter (which supersamples the head only),
+    // close to the reference's and well under the aliasing of WebGL's 4x4.
+    expect(errors['webgpu 1x1']).toBe(errors['webgpu 4x4']);
+    expect(errors['webgpu 4x4']).toBeLessThan(0.025);
+    expect(errors['webgpu 4x4']).toBeLessThan(errors['webgl 4x4'] / 4);
+  }, 300_000);
+
+  it("anti-aliases the head's edge, and the hair that passes behind it, with the filter", async () => {
+    // A dense sheet behind the head: its edge cuts the hair, and elsewhere the background.
+    const N = 64;
+    const strands = sheet(300, 0, [{ left: -20, width: 40, z: -15, thickness: 0 }]);
+    const req = (size: number, filter: 1 | 4): RenderRequest => ({ strands, settings: { camera: { position: [0, 2, 60], target: [0, 2, 0], fov: 30 }, shadows: false, width: size, height: size, filter } });
+    /** Light per pixel (green), averaged over blocks of `block`², and its range in each block. */
+    const lightOf = (im: Image, block: number) => {
+      const mean = new Float64Array(N * N), lo = new Float64Array(N * N).fill(Infinity), hi = new Float64Array(N * N).fill(-Infinity);
+      for (let y = 0; y < im.height; y++) for (let x = 0; x < im.width; x++) {
+        const b = Math.floor(y / block) * N + Math.floor(x / block), v = light(im.data[(y * im.width + x) * 4 + 1]);
+        mean[b] += v / block ** 2; lo[b] = Math.min(lo[b], v); hi[b] = Math.max(hi[b], v);
+      }
+      return { mean, range: hi.map((h, b) => h - lo[b]) };
+    };
+    const reference = lightOf(await render('head-edge-reference', req(N * 4, 4)), 4);
+    // The edges: pixels whose 16x16 samples differ by a third of the image's light or more.
+    const edges = [...reference.range.keys()].filter((b) => reference.range[b] > 0.3 * Math.max(...reference.mean));
+    const error = async (filter: 1 | 4) => {
+      const { mean: m } = lightOf(await render(`head-edge-${filter}`, req(N, filter)), 1);
+      return mean(edges.map((b) => Math.abs(m[b] - reference.mean[b])));
+    };
+    const e1 = await error(1), e4 = await error(4);
+    console.log(`head's edge (${edges.length} pixels), mean |light - 16x16 reference|: 1x1 ${e1.toFixed(4)}, 4x4 ${e4.toFixed(4)}`);
+    expect(e4).toBeLessThan(0.75 * e1);
   }, 300_000);
 
   it('gives the same pixels bit for bit on a repeat from fresh light maps', async () => {

@@ -13,10 +13,10 @@ export class FrameTargets {
     return this.take(label, `${size} ${usage}`, () => this.device.createBuffer({ label, size, usage })) as GPUBuffer;
   }
 
-  /** A w × h texture named `label`, bindable and drawable into. */
-  texture(label: string, w: number, h: number, format: GPUTextureFormat, usage = 0): GPUTexture {
+  /** A w × h texture named `label`, bindable and drawable into, of `sampleCount` samples a texel. */
+  texture(label: string, w: number, h: number, format: GPUTextureFormat, usage = 0, sampleCount = 1): GPUTexture {
     const all = usage | GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.TEXTURE_BINDING;
-    return this.take(label, `${w} ${h} ${format} ${all}`, () => this.device.createTexture({ label, size: [w, h], format, usage: all })) as GPUTexture;
+    return this.take(label, `${w} ${h} ${format} ${all} ${sampleCount}`, () => this.device.createTexture({ label, size: [w, h], format, usage: all, sampleCount })) as GPUTexture;
   }
 
   private take(label: string, key: string, make: () => GPUBuffer | GPUTexture): GPUBuffer | GPUTexture {

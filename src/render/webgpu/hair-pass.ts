@@ -6,15 +6,19 @@
  *     control point; the subdivided points between interpolate them, as the
  *     paper does (colours at segment end points), which divides the BSDF's
  *     cost by `subdivisions`;
- *  2. splat: a thread per segment walks its pixels at the sample size (output
- *     size x filter), hidden behind the head's depth, and adds its coverage to
- *     the sample's optical depth sum(-ln(1 - a)) and its colour to the output
- *     pixel's weighted blended OIT sums (McGuire and Bavoil 2013) sum(c a w)
- *     and sum(a w), in fixed-point atomics. A thread sums its run of samples in
- *     one output pixel before it adds them there: the atomics are the splat's
- *     cost, and colour varies little within a pixel while coverage does.
- *     Integer sums do not depend on the order the threads run in, so the same
- *     input gives the same pixels bit for bit.
+ *  2. splat: a thread per segment walks its pixels at the output size: a
+ *     strand's coverage of a pixel is the area of its band inside it
+ *     (analytic, so it needs no supersampling). The head hides it in the
+ *     share of the pixel's filter x filter samples whose head depth is nearer
+ *     (each pixel's nearest and farthest sample are found first, in a pass of
+ *     its own, so that only pixels on the head's edge look at their samples).
+ *     The pixel gets the strand's optical depth -ln(1 - a), the part of it
+ *     hidden, and its colour in the weighted blended OIT sums (McGuire and
+ *     Bavoil 2013) sum(c a w) and sum(a w), all in fixed-point atomics. A
+ *     thread sums its run of plots in one pixel before it adds them there:
+ *     the atomics are the splat's cost. Integer sums do not depend on the
+ *     order the threads run in, so the same input gives the same pixels bit
+ *     for bit.
  */
 import { bufferWith, compileShader, flatIndex, workgroups } from './gpu-device.ts';
 import { TRANSMITTANCE_WGSL, transmittanceBindings, type DeepOpacityMaps } from './deep-opacity-maps.ts';
@@ -36,10 +40,11 @@ export function uploadStrands(device: GPUDevice, s: PackedStrands): GpuStrands {
 }
 
 /**
- * The OIT sums, u32: the optical depth per sample (S = output x filter), then
- * r, g, b (times a w) and a w per output pixel. Their bytes for an image.
+ * The OIT sums per output pixel, u32: the optical depth sum(-ln(1 - a)), the
+ * part of it the head hides, r, g, b (times a w) and a w. Their bytes for an image.
  */
-export const oitBytes = (width: number, height: number, filter: number) => (width * height * filter * filter + width * height * 4) * 4;
+export const OIT_SUMS = 6;
+export const oitBytes = (width: number, height: number) => width * height * OIT_SUMS * 4;
 /** Fixed-point scales: colour and weight sums (a pixel's sum(c a w) stays under 2^32 / this), optical depth. */
 export const WEIGHT_SCALE = 1 << 18;
 export const DEPTH_SCALE = 1 << 16;
@@ -76,6 +81,27 @@ ${flatIndex(SHADE_WORKGROUP)}
 }
 `;
 
+/** Per output pixel, the nearest and the farthest of its samples' head depths. */
+const DEPTH_RANGE_WGSL = /* wgsl */ `
+@group(0) @binding(0) var<uniform> size: vec4u;   // output width, height, filter, sample row (floats)
+@group(0) @binding(1) var<storage, read> headDepth: array<f32>;
+@group(0) @binding(2) var<storage, read_write> range: array<vec2f>;
+@compute @workgroup_size(8, 8) fn main(@builtin(global_invocation_id) g: vec3u) {
+  if (g.x >= size.x || g.y >= size.y) { return; }
+  let f = size.z;
+  var lo = 1.0;
+  var hi = 0.0;
+  for (var y = 0u; y < f; y++) {
+    for (var x = 0u; x < f; x++) {
+      let d = headDepth[(g.y * f + y) * size.w + g.x * f + x];
+      lo = min(lo, d);
+      hi = max(hi, d);
+    }
+  }
+  range[g.y * size.x + g.x] = vec2f(lo, hi);
+}
+`;
+
 const SPLAT_WGSL = /* wgsl */ `
 ${SPLAT_VIEW_WGSL}
 @group(0) @binding(0) var<uniform> view: SplatView;
@@ -83,43 +109,64 @@ ${SPLAT_VIEW_WGSL}
 @group(0) @binding(2) var<storage, read> strandOf: array<u32>;
 @group(0) @binding(3) var<storage, read> colors: array<vec2u>;
 @group(0) @binding(7) var<storage, read> colorSources: array<u32>;
-// The head's depth per sample, rows depthRow floats apart (a copy of its depth texture: a texture load per plot is slow on SwiftShader).
+// The head's depth per sample, rows headSize.w floats apart (a copy of its depth texture: a texture load per plot is slow on SwiftShader).
 @group(0) @binding(4) var<storage, read> headDepth: array<f32>;
-@group(0) @binding(6) var<uniform> depthRow: u32;
+@group(0) @binding(6) var<uniform> headSize: vec4u;
+@group(0) @binding(8) var<storage, read> headRange: array<vec2f>;
 @group(0) @binding(5) var<storage, read_write> sums: array<atomic<u32>>;
 var<private> color0: vec3f;
 var<private> color1: vec3f;
 const NONE = 0xffffffffu;
-/** The output pixel whose colour sums this thread is gathering, and them. */
+/** The output pixel whose sums this thread is gathering, and them: optical depth, its hidden part, colour times a w, a w. */
 var<private> pending = NONE;
+var<private> pendingDepth = vec2f(0.0);
 var<private> pendingSum = vec4f(0.0);
 var<private> columnT = -1.0;
 var<private> columnWeight = 0.0;
 var<private> columnColor = vec3f(0.0);
 fn flush() {
   if (pending == NONE) { return; }
-  let i = view.size.x * view.size.y + pending * 4u;
-  atomicAdd(&sums[i], u32(pendingSum.r + 0.5));
-  atomicAdd(&sums[i + 1u], u32(pendingSum.g + 0.5));
-  atomicAdd(&sums[i + 2u], u32(pendingSum.b + 0.5));
-  atomicAdd(&sums[i + 3u], max(1u, u32(pendingSum.a + 0.5)));
+  let i = pending * ${OIT_SUMS}u;
+  atomicAdd(&sums[i], u32(pendingDepth.x + 0.5));
+  let hidden = u32(pendingDepth.y + 0.5);
+  if (hidden > 0u) { atomicAdd(&sums[i + 1u], hidden); }
+  atomicAdd(&sums[i + 2u], u32(pendingSum.r + 0.5));
+  atomicAdd(&sums[i + 3u], u32(pendingSum.g + 0.5));
+  atomicAdd(&sums[i + 4u], u32(pendingSum.b + 0.5));
+  atomicAdd(&sums[i + 5u], max(1u, u32(pendingSum.a + 0.5)));
   pending = NONE;
+  pendingDepth = vec2f(0.0);
   pendingSum = vec4f(0.0);
 }
-fn plot(p: vec2i, coverage: f32, z: f32, clipW: f32, t: f32) {
-  if (z < 0.0 || z > 1.0 || z >= headDepth[u32(p.y) * depthRow + u32(p.x)]) { return; }
-  let a = min(coverage, 0.999);
-  atomicAdd(&sums[u32(p.y) * view.size.x + u32(p.x)], u32(-log(1.0 - a) * ${DEPTH_SCALE}.0 + 0.5));
+/** The share of output pixel p's samples in which the head is nearer than z. */
+fn hiddenShare(p: vec2i, z: f32, range: vec2f) -> f32 {
+  if (z < range.x) { return 0.0; }
+  if (z >= range.y) { return 1.0; }
   let f = view.size.w;
-  let out = (u32(p.y) / f) * (view.size.x / f) + u32(p.x) / f;
+  var n = 0u;
+  for (var y = 0u; y < f; y++) {
+    for (var x = 0u; x < f; x++) {
+      n += select(0u, 1u, z >= headDepth[(u32(p.y) * f + y) * headSize.w + u32(p.x) * f + x]);
+    }
+  }
+  return f32(n) / f32(f * f);
+}
+fn plot(p: vec2i, coverage: f32, z: f32, clipW: f32, t: f32) {
+  if (z < 0.0 || z > 1.0) { return; }
+  let out = u32(p.y) * view.size.x + u32(p.x);
+  let hidden = hiddenShare(p, z, headRange[out]);
+  if (hidden >= 1.0) { return; }
+  let a = min(coverage, 0.999);
+  let depth = -log(1.0 - a) * ${DEPTH_SCALE}.0;
   if (out != pending) { flush(); pending = out; }
+  pendingDepth += vec2f(depth, depth * hidden);
   // The weight and colour are the column's (t and clipW are): worked out once for its pixels.
   if (t != columnT) {
     columnT = t;
     columnWeight = clamp(exp2(-(clipW - view.params.w) / ${WEIGHT_HALVING_CM}), 1.0 / 256.0, 1.0) * ${WEIGHT_SCALE}.0;
     columnColor = mix(color0, color1, t);
   }
-  let w = columnWeight * a;
+  let w = columnWeight * a * (1.0 - hidden);
   pendingSum += vec4f(columnColor * w, w);
 }
 fn unpackColor(c: vec2u) -> vec3f { return vec3f(unpack2x16float(c.x), unpack2x16float(c.y).x); }
@@ -143,18 +190,29 @@ ${SPLAT_WALK_WGSL}
 }
 `;
 
+/** The head's depth as the splat reads it: per sample (rows `size.w` floats apart), and its range per output pixel. */
+export interface HeadDepth {
+  samples: GPUBuffer;
+  /** vec4u: output width, height, filter, sample row in floats. */
+  size: GPUBuffer;
+  width: number; height: number;
+}
+
 export class HairPass {
   private readonly shadePipeline: GPUComputePipeline;
+  private readonly rangePipeline: GPUComputePipeline;
   private readonly splatPipeline: GPUComputePipeline;
   private colors: GPUBuffer | null = null;
+  private range: GPUBuffer | null = null;
 
   constructor(private readonly device: GPUDevice) {
     this.shadePipeline = device.createComputePipeline({ label: 'hair shade', layout: 'auto', compute: { module: compileShader(device, 'hair shade', SHADE_WGSL), entryPoint: 'main' } });
+    this.rangePipeline = device.createComputePipeline({ label: 'head depth range', layout: 'auto', compute: { module: compileShader(device, 'head depth range', DEPTH_RANGE_WGSL), entryPoint: 'main' } });
     this.splatPipeline = device.createComputePipeline({ label: 'hair splat', layout: 'auto', compute: { module: compileShader(device, 'hair splat', SPLAT_WGSL), entryPoint: 'main' } });
   }
 
-  /** Shades `hair` and splats it into `sums` (cleared here), behind `headDepth` (sample size, `depthRow` a buffer of rows `depthRow` floats apart). */
-  record(encoder: GPUCommandEncoder, hair: CameraHair, scene: GPUBuffer, shading: GPUBuffer, maps: DeepOpacityMaps, splatView: GPUBuffer, headDepth: GPUBuffer, depthRow: GPUBuffer, sums: GPUBuffer): void {
+  /** Shades `hair` and splats it into `sums` (cleared here) at the output size, behind the head. */
+  record(encoder: GPUCommandEncoder, hair: CameraHair, scene: GPUBuffer, shading: GPUBuffer, maps: DeepOpacityMaps, splatView: GPUBuffer, head: HeadDepth, sums: GPUBuffer): void {
     const device = this.device;
     encoder.clearBuffer(sums);
     if (hair.drawn.pointCount < 2) return;
@@ -163,7 +221,13 @@ export class HairPass {
       this.colors?.destroy();
       this.colors = device.createBuffer({ label: 'hair colours, per control point', size: control.pointCount * 8, usage: GPUBufferUsage.STORAGE });
     }
+    const rangeBytes = head.width * head.height * 8;
+    if (!this.range || this.range.size !== rangeBytes) {
+      this.range?.destroy();
+      this.range = device.createBuffer({ label: 'head depth range per pixel', size: rangeBytes, usage: GPUBufferUsage.STORAGE });
+    }
     const colors = { binding: 3, resource: { buffer: this.colors } };
+    const range = { buffer: this.range };
     let pass = encoder.beginComputePass({ label: 'hair shade' });
     pass.setPipeline(this.shadePipeline);
     pass.setBindGroup(0, device.createBindGroup({
@@ -172,13 +236,22 @@ export class HairPass {
     }));
     pass.dispatchWorkgroups(...workgroups(control.pointCount, SHADE_WORKGROUP));
     pass.end();
+    pass = encoder.beginComputePass({ label: 'head depth range' });
+    pass.setPipeline(this.rangePipeline);
+    pass.setBindGroup(0, device.createBindGroup({
+      layout: this.rangePipeline.getBindGroupLayout(0),
+      entries: [{ binding: 0, resource: { buffer: head.size } }, { binding: 1, resource: { buffer: head.samples } }, { binding: 2, resource: range }],
+    }));
+    pass.dispatchWorkgroups(Math.ceil(head.width / 8), Math.ceil(head.height / 8));
+    pass.end();
     pass = encoder.beginComputePass({ label: 'hair splat' });
     pass.setPipeline(this.splatPipeline);
     pass.setBindGroup(0, device.createBindGroup({
       layout: this.splatPipeline.getBindGroupLayout(0),
       entries: [
         { binding: 0, resource: { buffer: splatView } }, { binding: 1, resource: { buffer: drawn.points } }, { binding: 2, resource: { buffer: drawn.strandOf } }, colors,
-        { binding: 4, resource: { buffer: headDepth } }, { binding: 5, resource: { buffer: sums } }, { binding: 6, resource: { buffer: depthRow } }, { binding: 7, resource: { buffer: hair.colorSources } },
+        { binding: 4, resource: { buffer: head.samples } }, { binding: 5, resource: { buffer: sums } }, { binding: 6, resource: { buffer: head.size } }, { binding: 7, resource: { buffer: hair.colorSources } },
+        { binding: 8, resource: range },
       ],
     }));
     pass.dispatchWorkgroups(...workgroups(drawn.pointCount, SPLAT_WORKGROUP));
@@ -187,5 +260,6 @@ export class HairPass {
 
   destroy(): void {
     this.colors?.destroy();
+    this.range?.destroy();
   }
 }

@@ -79,29 +79,40 @@ struct Varying { @builtin(position) position: vec4f, @location(0) world: vec3f, 
 }
 `;
 
-/** The lit head at output size, as linear light in rgba16float over the background. */
+/** Where HeadShading draws: `color` at output size; with `samples` 4, `color` and `depth` are multisampled and resolve into `resolved`. */
+export interface HeadTarget { color: GPUTextureView; depth: GPUTextureView; samples: 1 | 4; resolved?: GPUTextureView }
+
+/**
+ * The lit head at output size, as linear light in rgba16float over the
+ * background; with 4 samples a pixel (the filter's anti-aliasing of its
+ * edge: WebGPU multisamples at 1 or 4), shaded once per pixel.
+ */
 export class HeadShading {
-  private readonly pipeline: GPURenderPipeline;
+  private readonly pipelines = new Map<number, GPURenderPipeline>();
   constructor(private readonly device: GPUDevice) {
     const module = compileShader(device, 'head', SHADED_WGSL);
-    this.pipeline = device.createRenderPipeline({
-      label: 'head', layout: 'auto',
-      vertex: { module, entryPoint: 'vs', buffers: [POSITION_LAYOUT, NORMAL_LAYOUT] },
-      fragment: { module, entryPoint: 'fs', targets: [{ format: 'rgba16float' }] },
-      primitive: { topology: 'triangle-list', cullMode: 'none' },
-      depthStencil: { format: 'depth32float', depthWriteEnabled: true, depthCompare: 'less' },
-    });
+    for (const count of [1, 4]) {
+      this.pipelines.set(count, device.createRenderPipeline({
+        label: `head, ${count} samples`, layout: 'auto',
+        vertex: { module, entryPoint: 'vs', buffers: [POSITION_LAYOUT, NORMAL_LAYOUT] },
+        fragment: { module, entryPoint: 'fs', targets: [{ format: 'rgba16float' }] },
+        primitive: { topology: 'triangle-list', cullMode: 'none' },
+        depthStencil: { format: 'depth32float', depthWriteEnabled: true, depthCompare: 'less' },
+        multisample: { count },
+      }));
+    }
   }
 
-  record(encoder: GPUCommandEncoder, color: GPUTextureView, depth: GPUTextureView, scene: GPUBuffer, maps: DeepOpacityMaps, head: HeadGeometry | null, background: readonly number[]): void {
+  record(encoder: GPUCommandEncoder, target: HeadTarget, scene: GPUBuffer, maps: DeepOpacityMaps, head: HeadGeometry | null, background: readonly number[]): void {
     const pass = encoder.beginRenderPass({
       label: 'head',
-      colorAttachments: [{ view: color, clearValue: [background[0], background[1], background[2], 1], loadOp: 'clear', storeOp: 'store' }],
-      depthStencilAttachment: { view: depth, depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'discard' },
+      colorAttachments: [{ view: target.color, resolveTarget: target.resolved, clearValue: [background[0], background[1], background[2], 1], loadOp: 'clear', storeOp: target.resolved ? 'discard' : 'store' }],
+      depthStencilAttachment: { view: target.depth, depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'discard' },
     });
     if (head) {
-      pass.setPipeline(this.pipeline);
-      pass.setBindGroup(0, this.device.createBindGroup({ layout: this.pipeline.getBindGroupLayout(0), entries: [{ binding: 0, resource: { buffer: scene } }, ...maps.entries(1)] }));
+      const pipeline = this.pipelines.get(target.samples)!;
+      pass.setPipeline(pipeline);
+      pass.setBindGroup(0, this.device.createBindGroup({ layout: pipeline.getBindGroupLayout(0), entries: [{ binding: 0, resource: { buffer: scene } }, ...maps.entries(1)] }));
       pass.setVertexBuffer(0, head.positions);
       pass.setVertexBuffer(1, head.normals);
       pass.setIndexBuffer(head.indices, 'uint32');

@@ -1,35 +1,31 @@
 /**
  * The last pass, a thread per output pixel: the hair's colour is its OIT sums'
- * sum(c a w) / sum(a w); each of its filter x filter samples lays it over the
- * head's colour by the sample's coverage 1 - exp(-sum(-ln(1 - a))); the samples
- * are averaged as light, and the pixel goes out through the display curve as
- * RGBA8, rows from the top.
+ * sum(c a w) / sum(a w), laid over the head's colour by its coverage: the
+ * hair covers 1 - exp(-D) of the share of the pixel the head leaves to it,
+ * for its optical depth D = sum(-ln(1 - a)), and that share is 1 less the
+ * part of D the head hides, over D. The pixel goes out through the display
+ * curve as RGBA8, rows from the top.
  */
 import { compileShader } from './gpu-device.ts';
-import { DEPTH_SCALE } from './hair-pass.ts';
+import { DEPTH_SCALE, OIT_SUMS } from './hair-pass.ts';
 
 /** Linear light to display, as the WebGL engine: an exposure curve that never clips, then sRGB gamma. */
 export const DISPLAY_WGSL = 'fn display(c: vec3f) -> vec3f { return pow(1.0 - exp(-1.3 * max(c, vec3f(0.0))), vec3f(1.0 / 2.2)); }';
 
 const RESOLVE_WGSL = /* wgsl */ `
-@group(0) @binding(0) var<uniform> size: vec4u;   // output width, height, filter
+@group(0) @binding(0) var<uniform> size: vec4u;   // output width, height
 @group(0) @binding(1) var<storage, read> sums: array<u32>;
 @group(0) @binding(2) var head: texture_2d<f32>;
 @group(0) @binding(3) var<storage, read_write> pixels: array<u32>;
 ${DISPLAY_WGSL}
 @compute @workgroup_size(8, 8) fn main(@builtin(global_invocation_id) g: vec3u) {
   if (g.x >= size.x || g.y >= size.y) { return; }
-  let f = size.z;
   let under = textureLoad(head, vec2u(g.xy), 0).rgb;
-  let c = size.x * size.y * f * f + (g.y * size.x + g.x) * 4u;
-  let hair = vec3f(f32(sums[c]), f32(sums[c + 1u]), f32(sums[c + 2u])) / max(f32(sums[c + 3u]), 1.0);
-  var alpha = 0.0;
-  for (var y = 0u; y < f; y++) {
-    for (var x = 0u; x < f; x++) {
-      alpha += 1.0 - exp(-f32(sums[(g.y * f + y) * size.x * f + g.x * f + x]) / ${DEPTH_SCALE}.0);
-    }
-  }
-  alpha /= f32(f * f);
+  let c = (g.y * size.x + g.x) * ${OIT_SUMS}u;
+  let hair = vec3f(f32(sums[c + 2u]), f32(sums[c + 3u]), f32(sums[c + 4u])) / max(f32(sums[c + 5u]), 1.0);
+  let depth = f32(sums[c]);
+  let open = select(1.0, 1.0 - f32(sums[c + 1u]) / depth, depth > 0.0);
+  let alpha = open * (1.0 - exp(-depth / ${DEPTH_SCALE}.0));
   let sum = hair * alpha + under * (1.0 - alpha);
   pixels[g.y * size.x + g.x] = pack4x8unorm(vec4f(display(sum), 1.0));
 }

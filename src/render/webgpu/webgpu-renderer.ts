@@ -73,7 +73,7 @@ export class WebGpuHairRenderer {
     const device = this.device;
     const W = settings.width, H = settings.height, f = settings.filter;
     const SW = W * f, SH = H * f;
-    if (oitBytes(W, H, f) > device.limits.maxStorageBufferBindingSize || Math.max(SW, SH) > device.limits.maxTextureDimension2D) {
+    if (oitBytes(W, H) > device.limits.maxStorageBufferBindingSize || Math.max(SW, SH) > device.limits.maxTextureDimension2D) {
       throw new RenderSettingsError('filter', `size × filter is ${Math.max(SW, SH)} pixels a side, more than this GPU's WebGPU limits allow; use a smaller size or filter`);
     }
     device.pushErrorScope('out-of-memory');
@@ -146,7 +146,11 @@ export class WebGpuHairRenderer {
     const headColor = texture('head colour', W, H, 'rgba16float');
     const headDepth = texture('head depth, sample size', SW, SH, 'depth32float', GPUTextureUsage.COPY_SRC);
     encoder = device.createCommandEncoder({ label: 'head' });
-    this.headShading.record(encoder, headColor.createView(), texture('head depth', W, H, 'depth32float').createView(), scene, maps, this.head, background);
+    // The filter's samples anti-alias the head's edge (multisampled: WebGPU has 1 or 4 samples a pixel).
+    const headTarget = f === 1
+      ? { color: headColor.createView(), depth: texture('head depth', W, H, 'depth32float').createView(), samples: 1 as const }
+      : { color: texture('head colour, 4 samples', W, H, 'rgba16float', 0, 4).createView(), depth: texture('head depth, 4 samples', W, H, 'depth32float', 0, 4).createView(), samples: 4 as const, resolved: headColor.createView() };
+    this.headShading.record(encoder, headTarget, scene, maps, this.head, background);
     this.depthOnly.record(encoder, headDepth.createView(), camera.viewProj, this.head);
     // The splat reads the head's depth as a buffer (rows padded to WebGPU's 256-byte copy alignment).
     const depthRow = Math.ceil(SW / 64) * 64;
@@ -155,15 +159,17 @@ export class WebGpuHairRenderer {
     await mark('head', encoder);
 
     // 3. The hair at sample size, behind the head.
-    const sums = this.targets.buffer('OIT sums', oitBytes(W, H, f), GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST);
+    const sums = this.targets.buffer('OIT sums', oitBytes(W, H), GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST);
     encoder = device.createCommandEncoder({ label: 'hair' });
     if (hair) {
       const c = bounds;
       const nearCm = Math.max(0, Math.hypot(camera.eye[0] - c[0], camera.eye[1] - c[1], camera.eye[2] - c[2]) - c[3]);
       // A subset of the strands stands for all: each is as wide as the strands it stands for together.
-      const splatView = uniform(new Uint8Array(packSplatView(camera.viewProj, SW, SH, 0, camera.pixelsPerCm, ROOT_WIDTH_CM * stride, settings.tipWidth, nearCm, f)), 'camera splat view');
+      // The splat walks the output pixels (its coverage is analytic); the filter's samples are the head's.
+      const splatView = uniform(new Uint8Array(packSplatView(camera.viewProj, W, H, 0, camera.pixelsPerCm / f, ROOT_WIDTH_CM * stride, settings.tipWidth, nearCm, f)), 'camera splat view');
       const shading = uniform(packHairShading(hairShadingFromSettings(settings)), 'hair shading');
-      this.hairPass.record(encoder, hair.gpu, scene, shading, maps, splatView, headDepthBuffer, uniform(new Uint32Array([depthRow, 0, 0, 0]), 'head depth row'), sums);
+      const head = { samples: headDepthBuffer, size: uniform(new Uint32Array([W, H, f, depthRow]), 'head depth size'), width: W, height: H };
+      this.hairPass.record(encoder, hair.gpu, scene, shading, maps, splatView, head, sums);
     } else {
       encoder.clearBuffer(sums);
     }
@@ -173,7 +179,7 @@ export class WebGpuHairRenderer {
     const pixels = this.targets.buffer('pixels', W * H * 4, GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC);
     const readback = this.targets.buffer('readback', W * H * 4, GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST);
     encoder = device.createCommandEncoder({ label: 'filter' });
-    this.resolve.record(encoder, uniform(new Uint32Array([W, H, f, 0]), 'resolve size'), sums, headColor.createView(), pixels, W, H);
+    this.resolve.record(encoder, uniform(new Uint32Array([W, H, 0, 0]), 'resolve size'), sums, headColor.createView(), pixels, W, H);
     encoder.copyBufferToBuffer(pixels, 0, readback, 0, W * H * 4);
     device.queue.submit([encoder.finish()]);
     await readback.mapAsync(GPUMapMode.READ);
