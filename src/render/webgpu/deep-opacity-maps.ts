@@ -23,7 +23,7 @@ const FIRST_WGSL = /* wgsl */ `
 ${SPLAT_VIEW_WGSL}
 @group(0) @binding(0) var<uniform> view: SplatView;
 @group(0) @binding(1) var<storage, read> points: array<vec4f>;
-@group(0) @binding(2) var<storage, read> strandOf: array<u32>;
+@group(0) @binding(2) var<storage, read> firsts: array<u32>;
 @group(0) @binding(3) var<storage, read_write> first: array<atomic<u32>>;
 fn plot(p: vec2i, coverage: f32, z: f32, clipW: f32, t: f32) {
   if (z < 0.0 || z > 1.0) { return; }
@@ -31,11 +31,10 @@ fn plot(p: vec2i, coverage: f32, z: f32, clipW: f32, t: f32) {
   // 1 - depth is positive, so its bits order as the floats do: the max is the nearest hair (0: none).
   atomicMax(&first[i], bitcast<u32>(1.0 - z));
 }
+fn joint(i: u32) {}
 ${SPLAT_WALK_WGSL}
 @compute @workgroup_size(${SPLAT_WORKGROUP}) fn main(@builtin(global_invocation_id) g: vec3u, @builtin(num_workgroups) n: vec3u) {
-  let i = flatIndex(g, n);
-  if (!segmentAt(i)) { return; }
-  walkSegment(points[i], points[i + 1u]);
+  walkStrand(flatIndex(g, n));
 }
 `;
 
@@ -43,7 +42,7 @@ const LAYERS_WGSL = /* wgsl */ `
 ${SPLAT_VIEW_WGSL}
 @group(0) @binding(0) var<uniform> view: SplatView;
 @group(0) @binding(1) var<storage, read> points: array<vec4f>;
-@group(0) @binding(2) var<storage, read> strandOf: array<u32>;
+@group(0) @binding(2) var<storage, read> firsts: array<u32>;
 @group(0) @binding(3) var<storage, read> first: array<u32>;
 @group(0) @binding(4) var<storage, read_write> layers: array<atomic<u32>>;
 @group(0) @binding(5) var<uniform> ends: vec4f;
@@ -54,11 +53,10 @@ fn plot(p: vec2i, coverage: f32, z: f32, clipW: f32, t: f32) {
   let layer = select(select(select(3u, 2u, behind < ends.z), 1u, behind < ends.y), 0u, behind < ends.x);
   atomicAdd(&layers[i * 4u + layer], u32(coverage * ${OPACITY_SCALE}.0 + 0.5));
 }
+fn joint(i: u32) {}
 ${SPLAT_WALK_WGSL}
 @compute @workgroup_size(${SPLAT_WORKGROUP}) fn main(@builtin(global_invocation_id) g: vec3u, @builtin(num_workgroups) n: vec3u) {
-  let i = flatIndex(g, n);
-  if (!segmentAt(i)) { return; }
-  walkSegment(points[i], points[i + 1u]);
+  walkStrand(flatIndex(g, n));
 }
 `;
 
@@ -151,8 +149,8 @@ export class DeepOpacityMaps {
     const device = this.device;
     const uniform = bufferWith(device, new Uint8Array(packSplatView(view.viewProj, S, S, k, view.pixelsPerCm, rootWidthCm, tipWidth, 0)), GPUBufferUsage.UNIFORM, 'light view');
     const ends = bufferWith(device, new Float32Array([...DeepOpacityMaps.layerEnds(view), 0]), GPUBufferUsage.UNIFORM, 'layer ends');
-    const [x, y] = workgroups(hair.pointCount, SPLAT_WORKGROUP);
-    const geometry = [{ binding: 0, resource: { buffer: uniform } }, { binding: 1, resource: { buffer: hair.points } }, { binding: 2, resource: { buffer: hair.strandOf } }];
+    const [x, y] = workgroups(hair.strandCount, SPLAT_WORKGROUP);
+    const geometry = [{ binding: 0, resource: { buffer: uniform } }, { binding: 1, resource: { buffer: hair.points } }, { binding: 2, resource: { buffer: hair.firsts } }];
     let pass = encoder.beginComputePass({ label: 'first hair' });
     pass.setPipeline(this.firstPipeline);
     pass.setBindGroup(0, device.createBindGroup({ layout: this.firstPipeline.getBindGroupLayout(0), entries: [...geometry, { binding: 3, resource: { buffer: this.first } }] }));

@@ -1,20 +1,22 @@
 /**
- * The hair seen from the camera, in two compute passes:
- *  1. shade: a thread per control point (before the Cardinal subdivision)
+ * The hair seen from the camera, in three compute passes:
+ *  1. head depth range: each output pixel's nearest and farthest sample of
+ *     the head's depth (so that only pixels on the head's edge look at their
+ *     samples);
+ *  2. shade: a thread per control point (before the Cardinal subdivision)
  *     shades it (tangent from its neighbours, the hair BSDF for its strand's
  *     material, every light through its deep opacity map) into a colour per
  *     control point; the subdivided points between interpolate them, as the
  *     paper does (colours at segment end points), which divides the BSDF's
- *     cost by `subdivisions`;
- *  2. splat: a thread per segment walks its pixels at the output size: a
- *     strand's coverage of a pixel is the area of its band inside it
+ *     cost by `subdivisions`. A point the camera cannot see (off the image or
+ *     behind the head), nor the segments on either side, is not shaded;
+ *  3. splat: a thread per strand walks its segments' pixels at the output
+ *     size: a strand's coverage of a pixel is the area of its band inside it
  *     (analytic, so it needs no supersampling). The head hides it in the
- *     share of the pixel's filter x filter samples whose head depth is nearer
- *     (each pixel's nearest and farthest sample are found first, in a pass of
- *     its own, so that only pixels on the head's edge look at their samples).
- *     The pixel gets the strand's optical depth -ln(1 - a), the part of it
- *     hidden, and its colour in the weighted blended OIT sums (McGuire and
- *     Bavoil 2013) sum(c a w) and sum(a w), all in fixed-point atomics. A
+ *     share of the pixel's filter x filter samples whose head depth is
+ *     nearer. The pixel gets the strand's optical depth -ln(1 - a), the part
+ *     of it hidden, and its colour in the weighted blended OIT sums (McGuire
+ *     and Bavoil 2013) sum(c a w) and sum(a w), all in fixed-point atomics. A
  *     thread sums its run of plots in one pixel before it adds them there:
  *     the atomics are the splat's cost. Integer sums do not depend on the
  *     order the threads run in, so the same input gives the same pixels bit
@@ -27,7 +29,7 @@ import { SCENE_WGSL } from './scene-uniforms.ts';
 import { SPLAT_VIEW_WGSL, SPLAT_WALK_WGSL, SPLAT_WORKGROUP } from './strand-splat-wgsl.ts';
 import { COLOR_SOURCE_SHIFT, type PackedStrands } from './strand-buffers.ts';
 
-export interface GpuStrands { points: GPUBuffer; strandOf: GPUBuffer; pointCount: number; strandCount: number }
+export interface GpuStrands { points: GPUBuffer; strandOf: GPUBuffer; firsts: GPUBuffer; pointCount: number; strandCount: number }
 /** The hair the camera sees: its control points (shaded), the subdivided points (splatted) and where each takes its colour (`colorSources`). */
 export interface CameraHair { control: GpuStrands; drawn: GpuStrands; colorSources: GPUBuffer }
 
@@ -35,6 +37,7 @@ export function uploadStrands(device: GPUDevice, s: PackedStrands): GpuStrands {
   return {
     points: bufferWith(device, s.points, GPUBufferUsage.STORAGE, 'hair points'),
     strandOf: bufferWith(device, s.strandOf, GPUBufferUsage.STORAGE, 'hair strand of point'),
+    firsts: bufferWith(device, s.firsts, GPUBufferUsage.STORAGE, 'hair first point of strand'),
     pointCount: s.pointCount, strandCount: s.strandCount,
   };
 }
@@ -60,9 +63,20 @@ ${SCENE_WGSL}
 @group(0) @binding(3) var<storage, read_write> colors: array<vec2u>;
 ${transmittanceBindings(4)}
 @group(0) @binding(7) var<uniform> hairShading: HairShading;
+@group(0) @binding(8) var<storage, read> headRange: array<vec2f>;
+@group(0) @binding(9) var<uniform> headSize: vec4u;
 ${TRANSMITTANCE_WGSL}
 ${HAIR_SHADING_WGSL}
 ${flatIndex(SHADE_WORKGROUP)}
+/** Whether the camera cannot see x: off the image, or behind the head in all of its pixel's samples. */
+fn unseen(x: vec3f) -> bool {
+  let c = scene.viewProj * vec4f(x, 1.0);
+  if (c.w <= 1e-3) { return true; }
+  let q = vec2f((c.x / c.w * 0.5 + 0.5) * f32(headSize.x), (0.5 - c.y / c.w * 0.5) * f32(headSize.y));
+  let z = c.z / c.w;
+  if (q.x < 0.0 || q.y < 0.0 || q.x >= f32(headSize.x) || q.y >= f32(headSize.y) || z < 0.0 || z > 1.0) { return true; }
+  return z >= headRange[u32(q.y) * headSize.x + u32(q.x)].y;
+}
 @compute @workgroup_size(${SHADE_WORKGROUP}) fn main(@builtin(global_invocation_id) g: vec3u, @builtin(num_workgroups) n: vec3u) {
   let i = flatIndex(g, n);
   let count = arrayLength(&strandOf);
@@ -73,7 +87,14 @@ ${flatIndex(SHADE_WORKGROUP)}
   var next = i;
   if (i > 0u && strandOf[i - 1u] == s) { prev = i - 1u; }
   if (i + 1u < count && strandOf[i + 1u] == s) { next = i + 1u; }
-  let d = points[next].xyz - points[prev].xyz;
+  let a = points[prev].xyz;
+  let b = points[next].xyz;
+  // A point the camera cannot see, nor its segments (their ends and middles), colours nothing: it is not shaded.
+  if (unseen(p.xyz) && unseen(a) && unseen(b) && unseen(0.5 * (a + p.xyz)) && unseen(0.5 * (b + p.xyz))) {
+    colors[i] = vec2u(0u);
+    return;
+  }
+  let d = b - a;
   let T = select(vec3f(0.0, 1.0, 0.0), normalize(d), dot(d, d) > 1e-20);
   let E = normalize(scene.camPos.xyz - p.xyz);
   let c = clamp(shadeHair(T, E, p.w, f32(s), p.xyz), vec3f(0.0), vec3f(64.0));
@@ -106,7 +127,7 @@ const SPLAT_WGSL = /* wgsl */ `
 ${SPLAT_VIEW_WGSL}
 @group(0) @binding(0) var<uniform> view: SplatView;
 @group(0) @binding(1) var<storage, read> points: array<vec4f>;
-@group(0) @binding(2) var<storage, read> strandOf: array<u32>;
+@group(0) @binding(2) var<storage, read> firsts: array<u32>;
 @group(0) @binding(3) var<storage, read> colors: array<vec2u>;
 @group(0) @binding(7) var<storage, read> colorSources: array<u32>;
 // The head's depth per sample, rows headSize.w floats apart (a copy of its depth texture: a texture load per plot is slow on SwiftShader).
@@ -169,6 +190,12 @@ fn plot(p: vec2i, coverage: f32, z: f32, clipW: f32, t: f32) {
   let w = columnWeight * a * (1.0 - hidden);
   pendingSum += vec4f(columnColor * w, w);
 }
+/** The segment ending at point i is next: its colours. */
+fn joint(i: u32) {
+  color0 = color1;
+  color1 = colorOf(i);
+  columnT = -1.0;
+}
 fn unpackColor(c: vec2u) -> vec3f { return vec3f(unpack2x16float(c.x), unpack2x16float(c.y).x); }
 /** Point i's colour: its control point's, or the mix of two where it lies between them. */
 fn colorOf(i: u32) -> vec3f {
@@ -180,12 +207,12 @@ fn colorOf(i: u32) -> vec3f {
   return mix(c, unpackColor(colors[j + 1u]), f);
 }
 ${SPLAT_WALK_WGSL}
+// A thread per strand: each point is projected and coloured once, and a run of plots goes on across its joints.
 @compute @workgroup_size(${SPLAT_WORKGROUP}) fn main(@builtin(global_invocation_id) g: vec3u, @builtin(num_workgroups) n: vec3u) {
-  let i = flatIndex(g, n);
-  if (!segmentAt(i)) { return; }
-  color0 = colorOf(i);
-  color1 = colorOf(i + 1u);
-  walkSegment(points[i], points[i + 1u]);
+  let s = flatIndex(g, n);
+  if (s + 1u >= arrayLength(&firsts)) { return; }
+  color1 = colorOf(firsts[s]);
+  walkStrand(s);
   flush();
 }
 `;
@@ -228,15 +255,7 @@ export class HairPass {
     }
     const colors = { binding: 3, resource: { buffer: this.colors } };
     const range = { buffer: this.range };
-    let pass = encoder.beginComputePass({ label: 'hair shade' });
-    pass.setPipeline(this.shadePipeline);
-    pass.setBindGroup(0, device.createBindGroup({
-      layout: this.shadePipeline.getBindGroupLayout(0),
-      entries: [{ binding: 0, resource: { buffer: scene } }, { binding: 1, resource: { buffer: control.points } }, { binding: 2, resource: { buffer: control.strandOf } }, colors, ...maps.entries(4), { binding: 7, resource: { buffer: shading } }],
-    }));
-    pass.dispatchWorkgroups(...workgroups(control.pointCount, SHADE_WORKGROUP));
-    pass.end();
-    pass = encoder.beginComputePass({ label: 'head depth range' });
+    let pass = encoder.beginComputePass({ label: 'head depth range' });
     pass.setPipeline(this.rangePipeline);
     pass.setBindGroup(0, device.createBindGroup({
       layout: this.rangePipeline.getBindGroupLayout(0),
@@ -244,17 +263,26 @@ export class HairPass {
     }));
     pass.dispatchWorkgroups(Math.ceil(head.width / 8), Math.ceil(head.height / 8));
     pass.end();
+    pass = encoder.beginComputePass({ label: 'hair shade' });
+    pass.setPipeline(this.shadePipeline);
+    pass.setBindGroup(0, device.createBindGroup({
+      layout: this.shadePipeline.getBindGroupLayout(0),
+      entries: [{ binding: 0, resource: { buffer: scene } }, { binding: 1, resource: { buffer: control.points } }, { binding: 2, resource: { buffer: control.strandOf } }, colors, ...maps.entries(4), { binding: 7, resource: { buffer: shading } },
+        { binding: 8, resource: range }, { binding: 9, resource: { buffer: head.size } }],
+    }));
+    pass.dispatchWorkgroups(...workgroups(control.pointCount, SHADE_WORKGROUP));
+    pass.end();
     pass = encoder.beginComputePass({ label: 'hair splat' });
     pass.setPipeline(this.splatPipeline);
     pass.setBindGroup(0, device.createBindGroup({
       layout: this.splatPipeline.getBindGroupLayout(0),
       entries: [
-        { binding: 0, resource: { buffer: splatView } }, { binding: 1, resource: { buffer: drawn.points } }, { binding: 2, resource: { buffer: drawn.strandOf } }, colors,
+        { binding: 0, resource: { buffer: splatView } }, { binding: 1, resource: { buffer: drawn.points } }, { binding: 2, resource: { buffer: drawn.firsts } }, colors,
         { binding: 4, resource: { buffer: head.samples } }, { binding: 5, resource: { buffer: sums } }, { binding: 6, resource: { buffer: head.size } }, { binding: 7, resource: { buffer: hair.colorSources } },
         { binding: 8, resource: range },
       ],
     }));
-    pass.dispatchWorkgroups(...workgroups(drawn.pointCount, SPLAT_WORKGROUP));
+    pass.dispatchWorkgroups(...workgroups(drawn.strandCount, SPLAT_WORKGROUP));
     pass.end();
   }
 

@@ -12,6 +12,8 @@ export interface PackedStrands {
   points: Float32Array;
   /** The index (in the source) of each point's strand. */
   strandOf: Uint32Array;
+  /** The first point of each packed strand, and the point count last. */
+  firsts: Uint32Array;
   pointCount: number;
   strandCount: number;
 }
@@ -26,12 +28,15 @@ export function packStrands(points: Float32Array, offsets: Uint32Array, subdivis
   }
   const xyz = new Float32Array(total * 3);
   const strandOf = new Uint32Array(total);
-  let at = 0;
+  const firsts = new Uint32Array(strands + 1);
+  let at = 0, k = 0;
   for (let s = 0; s < sourceStrands; s += stride) {
     const next = subdivideStrands(xyz, at, points, offsets, s, s + 1, subdivisions);
     strandOf.fill(s, at, next);
+    firsts[k++] = at;
     at = next;
   }
+  firsts[k] = total;
   const packed = new Float32Array(total * 4);
   for (let i = 0; i < total;) {
     let j = i;
@@ -42,7 +47,7 @@ export function packStrands(points: Float32Array, offsets: Uint32Array, subdivis
     }
     i = j + 1;
   }
-  return { points: packed, strandOf, pointCount: total, strandCount: strands };
+  return { points: packed, strandOf, firsts, pointCount: total, strandCount: strands };
 }
 
 /** The sphere around the bounding box of point sets (xyz every `stride` floats), cm: [cx, cy, cz, r]; r = 30 around the origin when empty. */

@@ -1,7 +1,7 @@
 /**
  * WGSL: the strand splatter shared by the camera's hair pass and the lights'
- * deep opacity maps. One invocation takes one segment, projects it, and walks
- * its pixels along the major axis; in each column the strand is a band as wide
+ * deep opacity maps. One invocation takes one strand, projects its points, and walks
+ * each segment's pixels along the major axis; in each column the strand is a band as wide
  * as its real width (cm, projected, tapering from root to tip), and a pixel's
  * coverage is the band's area inside it (REFERENCE "Order-independent
  * transparency", analytic coverage). Every covered pixel goes to the shader's
@@ -29,29 +29,46 @@ export function packSplatView(viewProj: Float32Array, width: number, height: num
   return buffer;
 }
 
-/** Expects `view: SplatView`, `points: array<vec4f>` and `strandOf: array<u32>` bound, and a `plot` function. */
+/**
+ * Expects `view: SplatView`, `points: array<vec4f>` and `firsts: array<u32>` (the first point of each strand, the
+ * point count last) bound, and functions `plot` and `joint`. A thread walks a strand (`walkStrand`).
+ */
 export const SPLAT_WALK_WGSL = /* wgsl */ `
 ${flatIndex(SPLAT_WORKGROUP)}
 const MAX_COLUMNS = 4096.0;
 const MAX_HALF_WIDTH = 24.0;
 
-/** The segment from point i to i + 1, or false where i is a strand's last point. */
-fn segmentAt(i: u32) -> bool {
-  return i + 1u < arrayLength(&strandOf) && strandOf[i] == strandOf[i + 1u];
+/** A point on the target: pixel x, y, depth z and clip w, and the strand's width there in pixels (negative behind the eye). */
+struct ScreenPoint { xy: vec2f, z: f32, w: f32, width: f32 }
+
+fn toScreen(a4: vec4f) -> ScreenPoint {
+  let c = view.viewProj * vec4f(a4.xyz, 1.0);
+  if (c.w <= 1e-3) { return ScreenPoint(vec2f(0.0), 0.0, c.w, -1.0); }
+  let size = vec2f(f32(view.size.x), f32(view.size.y));
+  let xy = vec2f((c.x / c.w * 0.5 + 0.5) * size.x, (0.5 - c.y / c.w * 0.5) * size.y);
+  return ScreenPoint(xy, c.z / c.w, c.w, view.params.y * mix(1.0, view.params.z, a4.w) * view.params.x / c.w);
 }
 
-fn walkSegment(a4: vec4f, b4: vec4f) {
-  let c0 = view.viewProj * vec4f(a4.xyz, 1.0);
-  let c1 = view.viewProj * vec4f(b4.xyz, 1.0);
+/** Walks strand s (a thread's): each point projected once, joint(i) called before the segment that ends at point i. */
+fn walkStrand(s: u32) {
+  if (s + 1u >= arrayLength(&firsts)) { return; }
+  let end = firsts[s + 1u];
+  var i = firsts[s];
+  var a = toScreen(points[i]);
+  for (i++; i < end; i++) {
+    let b = toScreen(points[i]);
+    joint(i);
+    walkScreen(a, b);
+    a = b;
+  }
+}
+
+fn walkScreen(a: ScreenPoint, b: ScreenPoint) {
   // Segments reaching behind the eye are left out: the hair is in front of the camera.
-  if (c0.w <= 1e-3 || c1.w <= 1e-3) { return; }
+  if (a.width < 0.0 || b.width < 0.0) { return; }
   let size = vec2f(f32(view.size.x), f32(view.size.y));
-  let s0 = vec2f((c0.x / c0.w * 0.5 + 0.5) * size.x, (0.5 - c0.y / c0.w * 0.5) * size.y);
-  let s1 = vec2f((c1.x / c1.w * 0.5 + 0.5) * size.x, (0.5 - c1.y / c1.w * 0.5) * size.y);
-  let w0 = view.params.y * mix(1.0, view.params.z, a4.w) * view.params.x / c0.w;
-  let w1 = view.params.y * mix(1.0, view.params.z, b4.w) * view.params.x / c1.w;
-  let z0 = c0.z / c0.w;
-  let z1 = c1.z / c1.w;
+  let s0 = a.xy;
+  let s1 = b.xy;
   let d = s1 - s0;
   let xMajor = abs(d.x) >= abs(d.y);
   // u along the major axis, v across; walk with u increasing.
@@ -76,7 +93,7 @@ fn walkSegment(a4: vec4f, b4: vec4f) {
     let um = 0.5 * (u0 + u1);
     let t = mix(t0, t1, (um - p.x) / len);
     let vc = p.y + slope * (um - p.x);
-    let half = min(0.5 * mix(w0, w1, t) * sec, MAX_HALF_WIDTH);
+    let half = min(0.5 * mix(a.width, b.width, t) * sec, MAX_HALF_WIDTH);
     let lo = vc - half;
     let hi = vc + half;
     let r1 = min(floor(hi), minor - 1.0);
@@ -84,7 +101,7 @@ fn walkSegment(a4: vec4f, b4: vec4f) {
       let overlap = min(hi, r + 1.0) - max(lo, r);
       if (overlap <= 0.0) { continue; }
       let pixel = select(vec2i(i32(r), i32(c)), vec2i(i32(c), i32(r)), xMajor);
-      plot(pixel, min(1.0, overlap * du), mix(z0, z1, t), mix(c0.w, c1.w, t), t);
+      plot(pixel, min(1.0, overlap * du), mix(a.z, b.z, t), mix(a.w, b.w, t), t);
     }
   }
 }

@@ -205,7 +205,7 @@ export class WebGpuHairRenderer {
   private destroyCameraHair(): void {
     if (!this.hair) return;
     const { control, drawn, colorSources: sources } = this.hair.gpu;
-    for (const b of new Set([control.points, control.strandOf, drawn.points, drawn.strandOf, sources])) b.destroy();
+    for (const b of new Set([control.points, control.strandOf, control.firsts, drawn.points, drawn.strandOf, drawn.firsts, sources])) b.destroy();
     this.hair = null;
   }
 
@@ -228,6 +228,7 @@ export class WebGpuHairRenderer {
     this.destroyCameraHair();
     this.mapHair?.gpu.points.destroy();
     this.mapHair?.gpu.strandOf.destroy();
+    this.mapHair?.gpu.firsts.destroy();
     this.mapHair = null;
   }
 

@@ -31,3 +31,20 @@ describe('colorSources', () => {
     }
   });
 });
+
+describe('packStrands', () => {
+  it('gives the first point of each strand it packs, and the point count last, the splat\'s strand walks', () => {
+    for (const [subdivisions, stride] of [[1, 1], [3, 1], [4, 2]]) {
+      const packed = packStrands(points, offsets, subdivisions, stride);
+      expect(packed.firsts.length).toBe(packed.strandCount + 1);
+      expect(packed.firsts[packed.strandCount]).toBe(packed.pointCount);
+      for (let k = 0; k < packed.strandCount; k++) {
+        const [first, end] = [packed.firsts[k], packed.firsts[k + 1]];
+        // One strand from first to end, another after it.
+        for (let i = first; i < end; i++) expect(packed.strandOf[i]).toBe(packed.strandOf[first]);
+        if (end < packed.pointCount) expect(packed.strandOf[end]).not.toBe(packed.strandOf[first]);
+      }
+    }
+    expect([...packStrands(points, offsets, 2, 1).firsts]).toEqual([0, 5, 6, 9]);
+  });
+});
