@@ -37,7 +37,8 @@ export const EXPORT_USAGE = `usage: coif export STYLE.coif.json -o FILE [--forma
   --hairs N      regrow with about N strands (the groom kept), for a lighter file
   --scene FILE   instead of -o: one USD stage of what coif render draws: the hair (its colour and melanin, roughness,
                  radialRoughness, cuticleTilt and ior as primvars), the head, the camera and a DistantLight per light;
-                 --lights, --hair-color, --tip-color, --camera, --target and --fov as coif render takes them; --size the image, WxH (default 512x512)`;
+                 --lights, --hair-color, --tip-color, --camera, --target, --fov and the fibre's
+                 options (--melanin, --roughness, ...) as coif render takes them; --size the image, WxH (default 512x512)`;
 
 export async function exportCommand(argv: string[], print: (line: string) => void, warn: (line: string) => void): Promise<void> {
   let values, positionals;

@@ -10,7 +10,7 @@ import { densityForHairs, parseHairs, refuseHairsOnImported } from './param-opti
 import { createMannequin } from '../core/mannequin.ts';
 import { detectHairArea, hairAreaCm2 } from '../core/hair-area.ts';
 import { FINAL, LIGHT_PRESETS } from '../render/render-settings.ts';
-import { lookSettings } from './render-options.ts';
+import { FIBRE_USAGE, LOOK_OPTIONS, lookSettings } from './render-options.ts';
 import { loadImportedHair, loadStyle } from './load-head.ts';
 import { requireChromium } from './find-chromium.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';
@@ -21,15 +21,19 @@ const ENGINES: RenderEngine[] = ['auto', 'webgpu', 'webgl'];
 
 export const RENDER_USAGE = `usage: coif render [STYLE.coif.json] -o OUT.png [--size N] [--filter 1|2|4] [--hairs N] [--lights PRESET] [--engine E]
        [--hair-color HEX] [--tip-color HEX] [--specular HEX] [--background HEX] [--camera X,Y,Z] [--target X,Y,Z] [--fov DEG] [--json]
+       [--melanin M] [--tip-melanin M] [--redness R] [--roughness B] [--radial-roughness B] [--cuticle-tilt D] [--ior N]
+       [--melanin-variation V] [--roughness-variation V]
   -o, --out FILE    the PNG to write
   --size N          width and height in pixels (default 512)
-  --filter F        supersampling: the hair is drawn at F x the size (1, 2 or 4; default 4)
+  --filter F        supersampling, 1, 2 or 4 (default 4): WebGL draws the hair at F x the size; WebGPU takes each
+                    strand's area in a pixel and F x F samples of the head's edge
   --hairs N         about N strands on the mannequin (the density range times its hair area; default: the style's or the default density)
   --lights PRESET   ${Object.keys(LIGHT_PRESETS).join(', ')} (default studio)
   --engine E        auto (WebGPU where the browser gives an adapter, else WebGL2; default), webgpu (strands splatted in
                     compute at their real width) or webgl (the WebGL2 rasteriser); an engine that fails hands over to WebGL2 with a notice
   --hair-color HEX  hair colour at the root, #rrggbb (display colour); --tip-color at the tip
   --specular HEX    colour of the highlight; --background HEX the backdrop
+${FIBRE_USAGE}
   --camera X,Y,Z    camera position, head frame in cm (default ${FINAL.camera.position.join(',')}); --target X,Y,Z where it looks
   --fov DEG         vertical field of view (default ${FINAL.camera.fov})
   --json            print one JSON object at the end
@@ -50,9 +54,7 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
       args: argv,
       options: {
         out: { type: 'string', short: 'o' }, size: { type: 'string' }, filter: { type: 'string' }, hairs: { type: 'string' },
-        lights: { type: 'string' }, json: { type: 'boolean' }, help: { type: 'boolean', short: 'h' },
-        'hair-color': { type: 'string' }, 'tip-color': { type: 'string' }, specular: { type: 'string' }, background: { type: 'string' },
-        camera: { type: 'string' }, target: { type: 'string' }, fov: { type: 'string' }, engine: { type: 'string' },
+        json: { type: 'boolean' }, help: { type: 'boolean', short: 'h' }, engine: { type: 'string' }, ...LOOK_OPTIONS,
       },
       strict: true, allowPositionals: true,
     }));

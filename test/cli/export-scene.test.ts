@@ -28,12 +28,28 @@ describe('coif export --scene', () => {
     expect(t).toContain('float horizontalAperture = 32');
   });
 
+  it('gives the hair the fibre asked for with --melanin, --redness, --roughness and the rest', async () => {
+    const out = join(dir, 'fibre.usda');
+    await coif('export', STYLE, '--scene', out, '--hairs', '1500', '--melanin', '0.3', '--redness', '0.25', '--roughness', '0.6', '--radial-roughness', '0.45',
+      '--cuticle-tilt', '3', '--ior', '1.6', '--melanin-variation', '0', '--roughness-variation', '0');
+    const t = readFileSync(out, 'utf8');
+    const primvar = (name: string) => Number(new RegExp(`primvars:${name} = \\[?([\\d.]+)`).exec(t)?.[1]);
+    expect(primvar('melanin')).toBeCloseTo(0.3, 5);
+    expect(primvar('melaninRedness')).toBeCloseTo(0.25, 5);
+    expect(primvar('roughness')).toBeCloseTo(0.6, 5);
+    expect(primvar('radialRoughness')).toBeCloseTo(0.45, 5);
+    expect(primvar('ior')).toBeCloseTo(1.6, 5);
+  });
+
   it('refuses each bad value naming its option, and writes nothing', async () => {
     const out = join(dir, 'bad.usda');
     const cases: [string[], RegExp][] = [
       [['--fov', '500'], /--fov must be a number of degrees between 1 and 170 \(got "500"\)/],
       [['--lights', 'disco'], /--lights must be one of studio, backlit, key \(got "disco"\)/],
       [['--hair-color', 'red'], /--hair-color must be a colour written #rrggbb \(got "red"\)/],
+      [['--melanin', 'dark'], /--melanin must be a number \(got "dark"\)/],
+      [['--roughness', '2'], /--roughness must be .*0.*1/],
+      [['--tip-melanin', '0.4'], /--tip-melanin needs melanin \(the root's\) beside it/],
       [['--camera', '1,2'], /--camera must be three numbers X,Y,Z in cm \(got "1,2"\)/],
       [['--size', '0x5'], /--size must be WIDTHxHEIGHT in pixels, each 1 to 8192 \(got "0x5"\)/],
       [['--camera', '0,50,0', '--target', '0,0,0'], /--camera 0,50,0 and --target 0,0,0: the camera looks straight along its up direction/],
