@@ -22,7 +22,7 @@ import { packSplatView } from './strand-splat-wgsl.ts';
 import { cameraView, lightView } from './views.ts';
 
 /** Strands drawn into the light maps at most: beyond it a regular subset, each strand as wide as those it stands for. */
-const MAP_STRANDS = 40_000;
+const MAP_STRANDS = 20_000;
 
 export class WebGpuHairRenderer {
   private head: HeadGeometry | null = null;
