@@ -1,11 +1,12 @@
 /**
  * The paper's Table 1, side by side: 82,571 and 144,360 hairs at 512x512 with
  * 2x2 and 4x4 filters, shadows and back-lighting on, through the same renderer
- * in headless Chromium (WebGL2; SwiftShader on the CPU here, the GPU where there
+ * in headless Chromium (WebGL2, SwiftShader on the CPU here, the GPU where there
  * is one: set COIF_GPU=1 to leave the GPU flags to Chromium). Then the
  * interactive preset at 82,571 hairs, 1280x720, as the view orbits (light maps
  * kept from the frame before), and a comb stroke's sample there (patched hair,
- * light maps redrawn). Final frames redraw their maps. One JSON object per line:
+ * light maps redrawn). Last, the two engines, WebGPU and WebGL2, on the same
+ * frames. Final frames redraw their maps. One JSON object per line:
  * case, ms (median frame), per-pass medians, and the paper's seconds.
  * Run: npm run bench:render
  */
@@ -62,9 +63,10 @@ try {
     emit({ case: 'interactive 1280x720, comb stroke end in rendered shading (the whole hair again)', ms: Math.round(median(r.endMs)), runs: r.endMs.length, strands: r.strands, changedStrands: r.patched });
   }
   // The two engines in one run (timings on a shared machine compare only within a run): the default groom's
-  // final frame (80,100 strands, studio lights, 512x512, 4x4, fresh light maps) and the interactive preset.
+  // final frame (80,100 strands, studio lights, 512x512, 4x4, fresh light maps), the table's largest and the interactive preset.
   const engineCases: [string, RenderRequest][] = [
     ['final default groom 512x512 filter 4x4', { preset: 'final', freshMaps: true, settings: { width: 512, height: 512, filter: 4 } }],
+    ['final 144360 hairs 512x512 filter 4x4', { preset: 'final', hairs: 144_360, freshMaps: true, settings: { width: 512, height: 512, filter: 4 } }],
     ['interactive 82571 hairs 1280x720', { preset: 'interactive', hairs: 82_571 }],
   ];
   for (const [name, request] of engineCases) {
