@@ -35,7 +35,7 @@ export const EXPORT_USAGE = `usage: coif export STYLE.coif.json -o FILE [--forma
   --head-out F   the head beside the hair as FILE.head.obj (default; the same frame and units),
                  FILE.head.glb (glTF: y up and metres, as glTF is, its importers turn it as they turn the hair) or none
   --hairs N      regrow with about N strands (the groom kept), for a lighter file
-  --scene FILE   instead of -o: one USD stage of what coif render draws: the hair (its colour and melanin, roughness,
+  --scene FILE   instead of -o: one USD stage of what coif render draws: the hair (its colour and melanin, tipMelanin, roughness,
                  radialRoughness, cuticleTilt and ior as primvars), the head, the camera and a DistantLight per light;
                  --lights, --hair-color, --tip-color, --camera, --target, --fov and the fibre's
                  options (--melanin, --roughness, ...) as coif render takes them; --size the image, WxH (default 512x512)`;

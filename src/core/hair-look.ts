@@ -6,6 +6,8 @@
 export interface HairLook {
   /** Eumelanin at the root, 0..1 as Blender's "Melanin"; absent: the hair is `hairBase` to `hairTip`. */
   melanin?: number;
+  /** Melanin at the tip (needs `melanin`; absent: the same as the root). */
+  tipMelanin?: number;
   /** Share of the melanin that is pheomelanin, 0..1 (Blender's "Melanin Redness"). */
   redness: number;
   /** Longitudinal roughness of the fibre, 0..1 (Blender's "Roughness"). */

@@ -83,7 +83,8 @@ function lookPrimvars(look: StrandLook): CurvesPrimvar[] {
   const pv = (name: string, value: PerStrand): CurvesPrimvar => ({ name, value });
   return [
     // Without melanin the hair is its displayColor.
-    ...(look.melanin === undefined ? [] : [pv('melanin', look.melanin), pv('melaninRedness', look.redness)]), pv('roughness', look.roughness),
+    ...(look.melanin === undefined ? [] : [pv('melanin', look.melanin), pv('melaninRedness', look.redness)]),
+    ...(look.tipMelanin === undefined ? [] : [pv('tipMelanin', look.tipMelanin)]), pv('roughness', look.roughness),
     pv('radialRoughness', look.radialRoughness), pv('cuticleTilt', look.cuticleTilt), pv('ior', look.ior),
   ];
 }

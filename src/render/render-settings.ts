@@ -39,8 +39,6 @@ export interface RenderSettings extends HairLook {
   specular: Rgb;
   /** Kajiya-Kay's highlight exponent (the WebGL engine; the physical shading has `roughness`). */
   shininess: number;
-  /** Melanin at the tip (needs `melanin`; absent: the same as the root). */
-  tipMelanin?: number;
   /** Goldman's directional attenuation: light reflected from the front, transmitted from behind. */
   reflect: number;
   transmit: number;

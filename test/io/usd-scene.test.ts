@@ -14,6 +14,7 @@ import { growHair, prepareHead } from '../../src/core/hair-model.ts';
 import { resolveParams } from '../../src/core/params.ts';
 import type { Vec3 } from '../../src/core/vec3.ts';
 import { hairShadingFromSettings, melaninQuantity, strandMaterial } from '../../src/render/hair-bsdf.ts';
+import { FINAL } from '../../src/render/render-settings.ts';
 import { resolveRenderSettings } from '../../src/render/render-settings.ts';
 
 const unit = (v: number[]) => { const l = Math.hypot(...v); return v.map((x) => x / l); };
@@ -134,6 +135,24 @@ describe('the hair look', () => {
     expect(hairLook({}).melanin).toBeUndefined();
     expect(strandLook(hairLook({}), 3).melanin).toBeUndefined();
     expect(text({ ...tinyScene([{ direction: [0, 1, 0], color: [1, 1, 1], intensity: 1, shadows: true }]), looks: [strandLook(hairLook({}), 2)] })).not.toContain('primvars:melanin');
+  });
+
+  it('carries the melanin at the tip, varied per strand by the root\'s own factor, as the renderer draws it', () => {
+    const look = hairLook({ melanin: 0.6, tipMelanin: 0.2, melaninVariation: 0.3 });
+    expect(look.tipMelanin).toBe(0.2);
+    // No tip without a root's melanin (the settings refuse it; the look leaves it out).
+    expect(hairLook({ tipMelanin: 0.2 }).tipMelanin).toBeUndefined();
+    const strands = strandLook(look, 50);
+    const root = strands.melanin as Float32Array, tip = strands.tipMelanin as Float32Array;
+    const shading = hairShadingFromSettings({ ...FINAL, melanin: 0.6, tipMelanin: 0.2, melaninVariation: 0.3 });
+    for (let s = 0; s < 50; s++) {
+      expect(tip[s] / root[s]).toBeCloseTo(0.2 / 0.6, 5);
+      // The engine's strand s at its tip has that melanin.
+      const m = strandMaterial(shading, s, 1);
+      expect(m.absorption[1] / shading.tipPigment[1]).toBeCloseTo(melaninQuantity(tip[s]), 4);
+    }
+    const curves = prim(text({ ...tinyScene([]), looks: [strandLook(hairLook({ melanin: 0.6, tipMelanin: 0.2 }), 2)] }), 'BasisCurves', 'Strands');
+    expect(curves).toMatch(/float primvars:tipMelanin = 0\.2 \(\n\s*interpolation = "constant"/);
   });
 
   it('varies melanin and both roughnesses per strand within 1 ± the variation, the same on every export', () => {
