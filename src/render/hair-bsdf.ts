@@ -49,6 +49,8 @@ export function azimuthalVariance(radialRoughness: number): number {
   return (Math.PI * Math.PI * s * s) / 3;
 }
 
+/** Multiple scattering's light, over the albedo squared its two fibres give (see hairLobes). */
+const MS_PATHS = 1.7;
 /** Below this roughness the lobes would be singular. */
 const MIN_ROUGHNESS = 0.02;
 /**
@@ -155,9 +157,11 @@ export function hairLobes(T: Vec3, L: Vec3, V: Vec3, m: HairMaterial, lightTrans
   const trt = longitudinal(2 * width, sinL, sinV, 4 * alpha) * vonMises(cosPhi, 1 / (TRT_SPREAD + azimuthalVariance(m.radialRoughness))) * (1 - f) ** 2 * f;
 
   // Multiple scattering: the hair as a mass lit on the side facing V (Karis's wrapped
-  // diffuse on the normal toward the eye, mixed with Kajiya-Kay's), of the fibres'
-  // albedo. Not Chiang's colour of an endless mass of fibres: bench:realism's hair is
-  // a few fibres deep, and Cycles draws it in the albedo's hue, far paler than that.
+  // diffuse on the normal toward the eye, mixed with Kajiya-Kay's). Light scattered
+  // more than once has met at least two fibres: its colour is the one-fibre albedo
+  // squared, times MS_PATHS for the longer paths (fitted to Cycles on bench:realism's
+  // two styles: dark hair's mass is darker than one fibre, blond hair's brighter).
+  // Not Chiang's colour of an endless mass of fibres: that hair is a few fibres deep.
   // Each strand the light crosses passes on its forward share af, so that light
   // reaches deeper than the direct light: transmittance^(1 - af).
   const pathMean = meanPath(a) / cosT;
@@ -168,7 +172,7 @@ export function hairLobes(T: Vec3, L: Vec3, V: Vec3, m: HairMaterial, lightTrans
     r: m.specularTint.map((t) => r * t) as Rgb,
     tt: sigma.map((s) => tt * Math.exp(-s * pathTT)) as Rgb,
     trt: sigma.map((s) => trt * Math.exp((-s * 3.2) / cosT)) as Rgb,
-    ms: sigma.map((s) => fibreAlbedo(f, Math.exp(-s * pathMean)) * diffuse * Math.exp((1 - (1 - f0) ** 2 * Math.exp(-2 * s)) * logT)) as Rgb,
+    ms: sigma.map((s) => MS_PATHS * fibreAlbedo(f, Math.exp(-s * pathMean)) ** 2 * diffuse * Math.exp((1 - (1 - f0) ** 2 * Math.exp(-2 * s)) * logT)) as Rgb,
   };
 }
 
@@ -196,6 +200,7 @@ const HAIR_PI = ${Math.PI};
 const HAIR_MIN_ROUGHNESS = ${MIN_ROUGHNESS};
 const HAIR_TT_SPREAD = ${TT_SPREAD};
 const HAIR_TRT_SPREAD = ${TRT_SPREAD};
+const HAIR_MS_PATHS = ${MS_PATHS};
 
 struct HairLobes {
   r: vec3f,
@@ -297,7 +302,7 @@ fn hairLobes(T: vec3f, L: vec3f, V: vec3f, m: HairMaterial, lightTransmittance: 
     r * m.specularTint,
     tt * exp(-sigma * pathTT),
     trt * exp(-sigma * 3.2 / cosT),
-    colour * diffuse * exp((1.0 - af) * logT),
+    HAIR_MS_PATHS * colour * colour * diffuse * exp((1.0 - af) * logT),
   );
 }
 

@@ -131,7 +131,7 @@ describe('hairShade', () => {
     expect(kept(BLOND)).toBeGreaterThan(0.1 * 1.5);
   });
 
-  it('multiple scattering has the hue of the light one fibre keeps (Cycles\' R + TT + TRT + TRRT+ over the offsets h), not of an endless mass', () => {
+  it('multiple scattering has the hue of light that two fibres kept (each Cycles\' R + TT + TRT + TRRT+ over the offsets h), not of an endless mass', () => {
     // Cycles' Ap at theta 0: dielectric Fresnel at cos gamma_o, one pass through the fibre exp(-2 sigma cos gamma_t).
     const fresnel = (cosI: number, eta: number) => {
       const cosT = Math.sqrt(1 - (1 - cosI * cosI) / (eta * eta));
@@ -150,7 +150,7 @@ describe('hairShade', () => {
     for (const hex of ['#2b1a10', '#b8925a', '#d9bd85']) {
       const sigma = absorptionFromColor(rgbFromHex(hex)!, 0.3);
       const ms = hairLobes(T, [0, 0, 1], [0, 0, 1], fibre(sigma), 1).ms;
-      const want = sigma.map((s) => kept(s));
+      const want = sigma.map((s) => kept(s) ** 2);
       for (const k of [1, 2]) expect(ms[k] / ms[0]).toBeCloseTo(want[k] / want[0], 1);
     }
   });
