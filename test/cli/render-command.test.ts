@@ -41,20 +41,6 @@ describe('coif render', () => {
     expect(brightness(b)).toBeGreaterThan(brightness(a) * 1.5);
   }, 240_000);
 
-  it('takes the fibre\'s melanin from the command line: less melanin, brighter hair', async () => {
-    const common = ['--size', '64', '--filter', '1', '--engine', 'webgpu', '--camera', '0,4,90', '--target', '0,2,0', '--hairs', '20000'];
-    const dark = join(dir, 'melanin-dark.png'), blond = join(dir, 'melanin-blond.png');
-    await coif('render', '-o', dark, ...common, '--melanin', '0.9', '--redness', '0');
-    await coif('render', '-o', blond, ...common, '--melanin', '0.2', '--redness', '0.3');
-    const [a, b] = [dark, blond].map((f) => PNG.sync.read(readFileSync(f)));
-    // The hair: pixels the two melanins tell apart (the head and backdrop are the same in both).
-    const sum = (p: PNG, i: number) => p.data[i] + p.data[i + 1] + p.data[i + 2];
-    const hair = [...Array(64 * 64).keys()].map((k) => k * 4).filter((i) => Math.abs(sum(a, i) - sum(b, i)) > 30);
-    expect(hair.length).toBeGreaterThan(64 * 64 * 0.05);
-    const brightness = (p: PNG) => hair.reduce((t, i) => t + sum(p, i), 0);
-    expect(brightness(b)).toBeGreaterThan(brightness(a) * 1.5);
-  }, 240_000);
-
   it('refuses bad options and missing files with clear messages', async () => {
     expect((await fails('render', '-o', 'x.png', '--hair-color', 'brown')).stderr).toMatch(/--hair-color must be a colour written #rrggbb \(got "brown"\)/);
     expect((await fails('render', '-o', 'x.png', '--camera', '1,2')).stderr).toMatch(/--camera must be three numbers X,Y,Z in cm \(got "1,2"\)/);

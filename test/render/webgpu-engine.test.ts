@@ -148,6 +148,15 @@ describe('the WebGPU engine', () => {
     expect(e4).toBeLessThan(0.75 * e1);
   }, 300_000);
 
+  it('draws hair of less melanin brighter under the same light (the settings coif render\'s --melanin gives)', async () => {
+    const dark = await render('melanin-dark', { ...scene, settings: { ...scene.settings, melanin: 0.9, redness: 0 } });
+    const blond = await render('melanin-blond', { ...scene, settings: { ...scene.settings, melanin: 0.2, redness: 0.3 } });
+    // The hair: the pixels the two melanins tell apart (the head and the backdrop are the same in both).
+    const hair = [...Array(dark.width * dark.height).keys()].filter((i) => Math.abs(luma(dark, i) - luma(blond, i)) > 8);
+    expect(hair.length).toBeGreaterThan(dark.width * dark.height * 0.05);
+    expect(mean(hair.map((i) => luma(blond, i)))).toBeGreaterThan(1.5 * mean(hair.map((i) => luma(dark, i))));
+  });
+
   it('gives the same pixels bit for bit on a repeat from fresh light maps', async () => {
     const a = await render('repeat', scene);
     const b = await render('repeat-again', { ...scene, freshMaps: true });
