@@ -1,7 +1,9 @@
 /**
  * Strands as Alembic (.abc, Ogawa) ICurves: one linear, non-periodic ICurves
  * object a StrandData, points in the file's own units (Alembic has none; the
- * writer notes them in the archive metadata), static (one sample at time 0).
+ * writer notes them in the archive metadata), static (one sample at time 0)
+ * or animated (the points, and so the bounds, sampled once a frame; the
+ * topology and attributes stay one sample, as they do not move).
  * Layout as lib/Alembic/AbcCoreOgawa writes it (AwImpl, OwData, CpwData,
  * WriteUtil): the archive's root group holds [file version, library version,
  * top object, archive metadata, time samplings, indexed metadata]; an object
@@ -20,7 +22,7 @@
  * so the wisps go in groom_clumpid, int32 uniform, instead), groom_root_uv
  * (float32[2], uniform) and groom_width (float32, vertex).
  */
-import { OgawaData, OgawaGroup, OgawaReader, writeOgawa, type OgawaChild } from './ogawa.ts';
+import { OgawaData, OgawaGroup, OgawaMemorySink, OgawaReader, OgawaWriter, writeOgawa, type OgawaChild, type OgawaSink } from './ogawa.ts';
 import { checkStrandData, MAX_POINTS, strandCount, type StrandData } from './strand-data.ts';
 
 export interface AlembicCurvesObject {
@@ -29,6 +31,26 @@ export interface AlembicCurvesObject {
   data: StrandData;
   /** Simulation guides (groom_guide = 1) rather than rendered strands. */
   guide: boolean;
+  /**
+   * For writeAlembicCurves: the points at each frame, each as long as
+   * data.points, which they replace as P's samples. Every animated object has
+   * as many frames; one without frames stands still.
+   */
+  frames?: Float32Array[];
+}
+
+/**
+ * Writing options: `units` go in the archive metadata; an animated archive's
+ * frame f is at f / fps seconds (Alembic counts time in seconds; Maya's and
+ * Blender's exporters place frames so, and their importers set the scene's
+ * frame range from it), frames numbered from `startFrame`.
+ */
+export interface AlembicCurvesOptions {
+  units?: string;
+  /** Frames a second, finite and above 0; default 24. */
+  fps?: number;
+  /** The first frame's number, finite; default 1 (Blender's and Maya's first frame). */
+  startFrame?: number;
 }
 
 /** Alembic's plain-old-data codes (Alembic::Util::PlainOldDataType) that we use; POD_BYTES gives every code's size. */
@@ -48,14 +70,99 @@ const MAX_NESTING = 256;
 type Values = Uint8Array | Int16Array | Int32Array | Float32Array | Float64Array;
 type Prop =
   | { name: string; meta: string; kind: 'compound'; props: Prop[] }
-  | { name: string; meta: string; kind: 'scalar' | 'array'; pod: number; extent: number; values: Values };
+  | { name: string; meta: string; kind: 'scalar' | 'array'; pod: number; extent: number; values: Values; run?: SampleRun };
 
 /**
- * Writes `objects` as one static Alembic archive, each an ICurves under the top.
+ * Writes `objects` as one Alembic archive in memory, each an ICurves under the
+ * top: static, or animated where any object has `frames` (then the archive
+ * holds every frame at once: 80,000 strands of 25 points for 120 frames is
+ * 2.9 GB of frames and as much file; AlembicCurvesWriter streams them instead).
  * Points, widths and root UVs go out as given (file units, noted as `units` in
- * the archive metadata when given). Throws a plain Error on inconsistent data or names.
+ * the archive metadata when given). Throws a plain Error on inconsistent data,
+ * names, frames or timing.
  */
-export function writeAlembicCurves(objects: AlembicCurvesObject[], options: { units?: string } = {}): Uint8Array {
+export function writeAlembicCurves(objects: AlembicCurvesObject[], options: AlembicCurvesOptions = {}): Uint8Array {
+  const animated = objects.filter((o) => o.frames);
+  if (animated.length === 0) {
+    checkArchive(objects, options);
+    return writeOgawa(archiveTree(objects, options));
+  }
+  const count = animated[0].frames!.length;
+  for (const o of animated) {
+    if (!Array.isArray(o.frames) || o.frames.length !== count) throw new Error(`alembic: object "${o.name}": frames holds ${Array.isArray(o.frames) ? o.frames.length : 'no array of'} frames, object "${animated[0].name}" ${count}`);
+  }
+  const sink = new OgawaMemorySink();
+  const writer = new AlembicCurvesWriter(objects, sink, options);
+  for (let k = 0; k < count; k++) writer.addFrame(objects.map((o) => o.frames?.[k] ?? o.data.points));
+  writer.finish();
+  return sink.bytes();
+}
+
+/**
+ * An animated Alembic archive written a frame at a time through `sink`, so
+ * that only the current frame (and the one before, to spot a repeat) is in
+ * memory: each frame's points and bounds go out as data blocks when added,
+ * the topology, attributes and groups at finish(), as AbcCoreOgawa writes
+ * them. The time sampling is uniform: 1 / fps a sample, from startFrame / fps.
+ * A sample equal to the one before is not stored again (Alembic's repeats),
+ * so an object that stands still costs one sample.
+ *
+ * To stream to a file (Node): `const fd = openSync(tmp, 'w')`, a sink
+ * `{ write: (b, at) => writeSync(fd, b, 0, b.length, at) }`, addFrame per
+ * frame, finish(), closeSync(fd), then rename tmp into place. Until finish()
+ * the file is marked unfinished, and Alembic readers refuse it.
+ */
+export class AlembicCurvesWriter {
+  private readonly ogawa: OgawaWriter;
+  private readonly runs: { P: SampleRun; bounds: SampleRun }[];
+  private readonly timing: Timing;
+  private count = 0;
+  private done = false;
+
+  /**
+   * Checks `objects` (their topology and attributes, written at finish(), so
+   * kept as they are until then; their frames are not looked at) and the
+   * options, then writes the file's unfinished header.
+   */
+  constructor(private readonly objects: readonly AlembicCurvesObject[], sink: OgawaSink, private readonly options: AlembicCurvesOptions = {}) {
+    checkArchive(objects, options);
+    this.timing = timing(options);
+    this.runs = objects.map(() => ({ P: new SampleRun(this.timing.index), bounds: new SampleRun(this.timing.index) }));
+    this.ogawa = new OgawaWriter(sink);
+  }
+
+  /** Frames added so far. */
+  get frames(): number {
+    return this.count;
+  }
+
+  /**
+   * Writes the next frame: positions[i] holds object i's points (in the file's
+   * units, as long as its data.points, every value finite). A bad frame
+   * throws before anything is written, and the writer stays as it was.
+   */
+  addFrame(positions: readonly Float32Array[]): void {
+    if (this.done) throw new Error('alembic: addFrame after finish');
+    if (positions.length !== this.objects.length) throw new Error(`alembic: frame ${this.count}: ${positions.length} position arrays for ${this.objects.length} objects`);
+    positions.forEach((p, i) => checkFrame(p, this.objects[i], this.count));
+    positions.forEach((p, i) => {
+      this.runs[i].P.add(bytesOf(p), this.ogawa);
+      this.runs[i].bounds.add(bytesOf(bounds(p)), this.ogawa);
+    });
+    this.count++;
+  }
+
+  /** Writes the topology, attributes, groups and header: the archive is complete. Needs at least one frame. */
+  finish(): void {
+    if (this.done) throw new Error('alembic: finish called twice');
+    if (this.count === 0) throw new Error('alembic: no frames: an animated archive needs at least one (addFrame)');
+    this.done = true;
+    this.ogawa.finish(archiveTree(this.objects, this.options, { runs: this.runs, timing: this.timing }));
+  }
+}
+
+/** Names, strand data and units, as every archive needs them. */
+function checkArchive(objects: readonly AlembicCurvesObject[], options: AlembicCurvesOptions): void {
   const names = new Set<string>();
   for (const o of objects) {
     checkStrandData(o.data);
@@ -63,34 +170,126 @@ export function writeAlembicCurves(objects: AlembicCurvesObject[], options: { un
     names.add(o.name);
   }
   if (options.units !== undefined && /[;=]/.test(options.units)) throw new Error('alembic: units may not hold ";" or "="');
+}
+
+function checkFrame(p: Float32Array, o: AlembicCurvesObject, k: number): void {
+  if (!(p instanceof Float32Array)) throw new Error(`alembic: object "${o.name}": frame ${k} is not a Float32Array`);
+  if (p.length !== o.data.points.length) throw new Error(`alembic: object "${o.name}": frame ${k} holds ${p.length} numbers, its points ${o.data.points.length}`);
+  for (let i = 0; i < p.length; i++) if (!Number.isFinite(p[i])) throw new Error(`alembic: object "${o.name}": frame ${k}: value ${i} is ${p[i]}`);
+}
+
+/** A uniform time sampling and its index in the archive: 0 where it is Alembic's default (1 s a sample from 0), which AwImpl does not store twice. */
+interface Timing {
+  timePerCycle: number;
+  startTime: number;
+  index: number;
+}
+
+function timing({ fps = 24, startFrame = 1 }: AlembicCurvesOptions): Timing {
+  if (typeof fps !== 'number' || !Number.isFinite(fps) || fps <= 0) throw new Error(`alembic: fps is ${String(fps)}, expected a finite number above 0`);
+  if (typeof startFrame !== 'number' || !Number.isFinite(startFrame)) throw new Error(`alembic: startFrame is ${String(startFrame)}, expected a finite number`);
+  const timePerCycle = 1 / fps, startTime = startFrame / fps;
+  return { timePerCycle, startTime, index: timePerCycle === 1 && startTime === 0 ? 0 : 1 };
+}
+
+/**
+ * The archive's root group: [file version, library version, top object,
+ * archive metadata, time samplings, indexed metadata]. Static, or with the
+ * points and bounds of each object sampled over time as `motion` holds them.
+ */
+function archiveTree(objects: readonly AlembicCurvesObject[], options: AlembicCurvesOptions, motion?: { runs: { P: SampleRun; bounds: SampleRun }[]; timing: Timing }): OgawaGroup {
   const table = new MetaTable();
-  const curves = objects.map((o) => objectGroup(curvesProps(o), table));
+  const curves = objects.map((o, i) => objectGroup(curvesProps(o, motion?.runs[i]), table));
   const top = new OgawaGroup([new OgawaGroup(), ...curves.map((c) => c.group), objectHeaders(objects.map((o) => o.name), curves, table)]);
   const archiveMeta = metadata({ _ai_Application: 'Coif', units: options.units ?? '' });
-  // One time sampling, Alembic's default (uniform, 1 s a cycle, starting at 0), holding at most one sample.
-  const times = new DataView(new ArrayBuffer(24));
-  times.setUint32(0, 1, true);
-  times.setFloat64(4, 1, true);
-  times.setUint32(12, 1, true);
-  times.setFloat64(16, 0, true);
-  return writeOgawa(new OgawaGroup([
+  // Alembic's default sampling (uniform, 1 s a cycle, from 0) first, then the frames'; each with the most samples a property holds on it.
+  const samplings = [{ timePerCycle: 1, startTime: 0, max: 1 }];
+  if (motion) {
+    const max = Math.max(0, ...motion.runs.flatMap((r) => [r.P.samples, r.bounds.samples]));
+    if (motion.timing.index === 0) samplings[0].max = Math.max(1, max);
+    else samplings.push({ ...motion.timing, max });
+  }
+  const times = new DataView(new ArrayBuffer(24 * samplings.length));
+  samplings.forEach((t, i) => {
+    times.setUint32(24 * i, t.max, true);
+    times.setFloat64(24 * i + 4, t.timePerCycle, true);
+    times.setUint32(24 * i + 12, 1, true); // one stored time: uniform sampling
+    times.setFloat64(24 * i + 16, t.startTime, true);
+  });
+  return new OgawaGroup([
     new OgawaData(new Uint8Array(new Int32Array([0]).buffer)), // AbcCoreOgawa file version
     new OgawaData(new Uint8Array(new Int32Array([LIBRARY_VERSION]).buffer)),
     top,
     new OgawaData(utf8.encode(archiveMeta)),
     new OgawaData(new Uint8Array(times.buffer)),
     table.data(),
-  ]));
+  ]);
 }
 
-/** The ICurves schema's properties for one object, named and typed as OCurves and OGeomParam write them. */
-function curvesProps({ data, guide }: AlembicCurvesObject): Prop[] {
+/**
+ * One property's samples over time, stored as they come as ApwImpl and SpwImpl
+ * store them: a sample equal to the one before is held back, and stored (by
+ * reference to the last one written) only once a change follows; so samples
+ * 0 and firstChanged..lastChanged are stored, and later ones repeat the last.
+ */
+class SampleRun {
+  count = 0;
+  firstChanged = 0;
+  lastChanged = 0;
+  readonly stored: OgawaChild[] = [];
+  /** Every sample's key, repeats included: the property's hash covers them all. */
+  readonly keys: Uint8Array[] = [];
+  private previous = new Uint8Array(0);
+
+  constructor(readonly timeSampling: number) {}
+
+  /** The sample count Alembic records as the most this property holds on its time sampling: 1 when it never changed. */
+  get samples(): number {
+    return this.lastChanged === 0 ? Math.min(this.count, 1) : this.count;
+  }
+
+  add(bytes: Uint8Array, ogawa: OgawaWriter): void {
+    if (this.count > 0 && sameBytes(bytes, this.previous)) {
+      this.keys.push(this.keys[this.keys.length - 1]);
+      this.count++;
+      return;
+    }
+    if (this.firstChanged !== 0) for (let i = this.lastChanged + 1; i < this.count; i++) this.stored.push(this.stored[this.stored.length - 1]);
+    const key = digest([bytes]);
+    // An empty array is the shared empty block, keyless (AwImpl seeds its sample map so).
+    this.stored.push(ogawa.data(bytes.length === 0 ? new OgawaData() : new OgawaData(key, bytes)));
+    this.keys.push(key);
+    if (this.firstChanged === 0) this.firstChanged = this.count;
+    this.lastChanged = this.count;
+    if (this.previous.length !== bytes.length) this.previous = new Uint8Array(bytes.length);
+    this.previous.set(bytes);
+    this.count++;
+  }
+}
+
+const bytesOf = (a: Values) => new Uint8Array(a.buffer, a.byteOffset, a.byteLength);
+
+function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
+  if (a.length !== b.length) return false;
+  // Word by word where both are aligned (typed arrays' bytes are), else byte by byte.
+  const wide = a.length % 4 === 0 && a.byteOffset % 4 === 0 && b.byteOffset % 4 === 0;
+  const x = wide ? new Uint32Array(a.buffer, a.byteOffset, a.length / 4) : a, y = wide ? new Uint32Array(b.buffer, b.byteOffset, b.length / 4) : b;
+  for (let i = 0; i < x.length; i++) if (x[i] !== y[i]) return false;
+  return true;
+}
+
+/**
+ * The ICurves schema's properties for one object, named and typed as OCurves
+ * and OGeomParam write them; with `motion`, P and .selfBnds take their samples
+ * from it.
+ */
+function curvesProps({ data, guide }: AlembicCurvesObject, motion?: { P: SampleRun; bounds: SampleRun }): Prop[] {
   const n = strandCount(data);
   const counts = new Int32Array(n);
   for (let i = 0; i < n; i++) counts[i] = data.offsets[i + 1] - data.offsets[i];
   const geom: Prop[] = [
-    { name: '.selfBnds', meta: metadata({ interpretation: 'box' }), kind: 'scalar', pod: POD.f64, extent: 6, values: bounds(data.points) },
-    { name: 'P', meta: metadata({ geoScope: 'vtx', interpretation: 'point' }), kind: 'array', pod: POD.f32, extent: 3, values: data.points },
+    { name: '.selfBnds', meta: metadata({ interpretation: 'box' }), kind: 'scalar', pod: POD.f64, extent: 6, values: bounds(data.points), run: motion?.bounds },
+    { name: 'P', meta: metadata({ geoScope: 'vtx', interpretation: 'point' }), kind: 'array', pod: POD.f32, extent: 3, values: data.points, run: motion?.P },
     { name: 'nVertices', meta: '', kind: 'array', pod: POD.i32, extent: 1, values: counts },
     // type linear (1), wrap non-periodic (0), basis none (0), the basis again (OCurves repeats it).
     { name: 'curveBasisAndType', meta: '', kind: 'scalar', pod: POD.u8, extent: 4, values: new Uint8Array([1, 0, 0, 0]) },
@@ -194,9 +393,17 @@ function compoundGroup(props: Prop[], table: MetaTable): Written {
   return { group: new OgawaGroup([...children.map((c) => c.group), new OgawaData(data)]), hash: digest([data, ...children.map((c) => c.hash)]) };
 }
 
-/** One sample: the key (a digest of the values) and the values; an array adds its dimensions, left empty as Alembic does for rank 1. */
+/**
+ * The samples: each the key (a digest of the values) and the values, written
+ * here or (a run's) already; an array adds each sample's dimensions, left
+ * empty as Alembic does for rank 1.
+ */
 function sampleGroup(p: Prop & { kind: 'scalar' | 'array' }): Written {
-  const bytes = new Uint8Array(p.values.buffer, p.values.byteOffset, p.values.byteLength);
+  if (p.run) {
+    const dims = p.kind === 'array' ? [new OgawaData()] : [];
+    return { group: new OgawaGroup(p.run.stored.flatMap((s) => [s, ...dims])), hash: digest(p.run.keys) };
+  }
+  const bytes = bytesOf(p.values);
   const key = digest([bytes]);
   // An empty array is the shared empty block, keyless (AwImpl seeds its sample map so).
   const sample = bytes.length === 0 ? new OgawaData() : new OgawaData(key, bytes);
@@ -205,21 +412,34 @@ function sampleGroup(p: Prop & { kind: 'scalar' | 'array' }): Written {
 
 /**
  * WritePropertyInfo's packing: a u32 of bit fields (property type, size hint,
- * POD, extent, metadata index; one sample, never changing), then the sample
- * count, name and inline metadata in 1, 2 or 4 bytes as the hint says.
+ * POD, extent, metadata index, and how the samples change), then the sample
+ * count, the first and last changed samples where they are not the obvious
+ * ones, the time sampling where it is not the default, the name and inline
+ * metadata, in 1, 2 or 4 bytes as the hint says.
  */
 function propertyHeader(out: Bytes, p: Prop, table: MetaTable): void {
-  const longest = Math.max(utf8.encode(p.name).length, utf8.encode(p.meta).length, 1);
+  const run = p.kind === 'compound' ? undefined : p.run;
+  const samples = p.kind === 'compound' ? 0 : run?.count ?? 1, first = run?.firstChanged ?? 0, last = run?.lastChanged ?? 0, ts = run?.timeSampling ?? 0;
+  const longest = Math.max(utf8.encode(p.name).length, utf8.encode(p.meta).length, samples, ts, 1);
   const hint = longest < 256 ? 0 : longest < 65536 ? 1 : 2;
   const metaIndex = table.index(p.meta);
   let info = (hint << 2) | (metaIndex << 20);
+  // Every change is explicit unless the samples are one constant (0x800) or change from sample 1 to the last.
+  const changes = first === 0 && last === 0 ? 0x800 : first !== 1 || last !== samples - 1 ? 0x200 : 0;
   if (p.kind !== 'compound') {
     const scalarLike = p.kind === 'scalar' || p.values.length === p.extent;
     info |= (p.kind === 'scalar' ? 1 : 2) | (scalarLike ? 1 : 0) | (p.pod << 4) | (p.extent << 12);
-    info |= 0x400 | 0x800; // same size in every sample; the first sample is the only one
+    info |= 0x400 | changes | (ts !== 0 ? 0x100 : 0); // 0x400: the same size in every sample
   }
   out.uint(info >>> 0, 2);
-  if (p.kind !== 'compound') out.uint(1, hint);
+  if (p.kind !== 'compound') {
+    out.uint(samples, hint);
+    if (changes === 0x200) {
+      out.uint(first, hint);
+      out.uint(last, hint);
+    }
+    if (ts !== 0) out.uint(ts, hint);
+  }
   out.string(p.name, hint);
   if (metaIndex === 255) out.string(p.meta, hint);
 }
@@ -311,8 +531,38 @@ interface PropHeader {
   kind: 'compound' | 'scalar' | 'array';
   pod: number;
   extent: number;
+  /** Alembic's sample count, the samples that changed (0 and 0: all are one) and the time sampling's index. */
   samples: number;
+  firstChanged: number;
+  lastChanged: number;
+  timeSampling: number;
   at: OgawaChild;
+  /** The property group's children, once opened (a group is opened once). */
+  kids?: OgawaChild[];
+}
+
+/** How an object's points move: their sample count and time sampling. */
+export interface AlembicCurvesMotion {
+  /** Time samples of the points: 1 for a static object. */
+  samples: number;
+  /** Seconds from one sample to the next: 1 / fps for a uniform sampling (as Coif writes), 1 for Alembic's default. */
+  timePerCycle: number;
+  /** Seconds of sample 0. */
+  startTime: number;
+}
+
+/** An Alembic file's curves, with their motion. */
+export interface AlembicCurvesArchive {
+  /** Every ICurves object at sample 0, as readAlembicCurves gives them. */
+  objects: AlembicCurvesObject[];
+  /** How objects[i]'s points move. */
+  motion: AlembicCurvesMotion[];
+  /**
+   * objects[i]'s points at time sample `sample` (0 to its samples - 1), read
+   * out of the file now, so that a caller holds one frame at a time. Throws
+   * StrandFileError on a malformed sample, RangeError on an index out of range.
+   */
+  positions(object: number, sample: number): Float32Array;
 }
 
 /**
@@ -323,6 +573,11 @@ interface PropHeader {
  * units. Throws StrandFileError naming the byte and the reason on anything malformed.
  */
 export function readAlembicCurves(bytes: Uint8Array, file: string): AlembicCurvesObject[] {
+  return openAlembicCurves(bytes, file).objects;
+}
+
+/** readAlembicCurves, and how each object's points move over the file's time samples, one sample at a time. */
+export function openAlembicCurves(bytes: Uint8Array, file: string): AlembicCurvesArchive {
   const o = new OgawaReader(bytes, file);
   const root = o.children(o.root);
   const shape = 'DDGDDD'; // Data or Group, child by child
@@ -330,13 +585,55 @@ export function readAlembicCurves(bytes: Uint8Array, file: string): AlembicCurve
   const version = new Cursor(o, root[0]);
   if (version.left() !== 4 || version.uint(2) !== 0) o.fail(root[0].pos, 'unsupported AbcCoreOgawa file version');
   const table = metaTable(o, root[5]);
-  const out: AlembicCurvesObject[] = [];
-  walk({ o, table, read: 0, budget: 2 * bytes.length, points: 0 }, root[2], '', false, 0, out);
+  const samplings = timeSamplings(o, root[4]);
+  const a: Archive = { o, table, read: 0, budget: 2 * bytes.length, points: 0 };
+  const found: Found[] = [];
+  walk(a, root[2], '', false, 0, found);
+  const motion = found.map(({ P }): AlembicCurvesMotion => {
+    // The archive's first time sampling may be left out: it is Alembic's default.
+    const t = samplings[P.timeSampling] ?? (P.timeSampling === 0 ? { timePerCycle: 1, startTime: 0 } : o.fail(P.at.pos, `P refers to time sampling ${P.timeSampling}, the archive has ${samplings.length}`));
+    return { samples: P.samples, ...t };
+  });
+  return {
+    objects: found.map((f) => f.object),
+    motion,
+    positions(object, k) {
+      if (!Number.isInteger(object) || object < 0 || object >= found.length) throw new RangeError(`alembic: object ${object} is not one of the ${found.length} curve objects`);
+      const { P, object: { name, data } } = found[object];
+      if (!Number.isInteger(k) || k < 0 || k >= P.samples) throw new RangeError(`alembic: sample ${k} of "${name}" is not one of its ${P.samples} samples`);
+      // A sample is at most the file's size: each call gets its own budget.
+      const points = sample({ ...a, read: 0 }, P, [POD.f32], 3, k) as Float32Array;
+      if (points.length !== data.points.length) o.fail(P.at.pos, `"${name}": P's sample ${k} holds ${points.length / 3} points, sample 0 ${data.points.length / 3}`);
+      return points;
+    },
+  };
+}
+
+/** A curves object read, and its points' property, for reading more of their samples. */
+interface Found {
+  object: AlembicCurvesObject;
+  P: PropHeader;
+}
+
+/** The archive's time samplings (AwImpl: u32 most samples, f64 time per cycle, u32 n, n f64 stored times each), uniform or not: their time per cycle and first time. */
+function timeSamplings(o: OgawaReader, d: OgawaChild): { timePerCycle: number; startTime: number }[] {
+  const c = new Cursor(o, d);
+  const out = [];
+  while (c.left() > 0) {
+    const at = c.at;
+    c.uint(2); // the most samples a property holds on it
+    const timePerCycle = c.f64(), stored = c.uint(2);
+    if (stored < 1 || stored > c.left() / 8) o.fail(at, `time sampling ${out.length} claims ${stored} stored times`);
+    const startTime = c.f64();
+    c.skip(8 * (stored - 1));
+    if (!Number.isFinite(timePerCycle) || !Number.isFinite(startTime)) o.fail(at, `time sampling ${out.length} has a time of ${timePerCycle} / ${startTime}`);
+    out.push({ timePerCycle, startTime });
+  }
   return out;
 }
 
 /** An object group: its own curves (if it is one), then its children, depth first. */
-function walk(a: Archive, g: OgawaChild, name: string, isCurves: boolean, depth: number, out: AlembicCurvesObject[]): void {
+function walk(a: Archive, g: OgawaChild, name: string, isCurves: boolean, depth: number, out: Found[]): void {
   const o: OgawaReader = a.o; // typed, so that o.fail narrows
   if (depth > MAX_NESTING) o.fail(g.pos, `objects nest deeper than ${MAX_NESTING}`);
   const kids = o.children(g);
@@ -357,7 +654,7 @@ function walk(a: Archive, g: OgawaChild, name: string, isCurves: boolean, depth:
   }
 }
 
-function readCurves(a: Archive, propsGroup: OgawaChild, name: string): AlembicCurvesObject {
+function readCurves(a: Archive, propsGroup: OgawaChild, name: string): Found {
   const o: OgawaReader = a.o;
   const geomHeader = properties(a, propsGroup).get('.geom');
   if (geomHeader?.kind !== 'compound') o.fail(propsGroup.pos, `ICurves "${name}" has no .geom compound`);
@@ -384,7 +681,7 @@ function readCurves(a: Archive, propsGroup: OgawaChild, name: string): AlembicCu
   const clump = arb.get('groom_clumpid');
   if (clump) data.wisps = Int32Array.from(spread(a, clump, 1, offsets, 'curve'));
   const guides = arb.get('groom_guide');
-  return { name, data, guide: n > 0 && !!guides && Array.from(spread(a, guides, 1, offsets, 'curve')).every((g) => g !== 0) };
+  return { object: { name, data, guide: n > 0 && !!guides && Array.from(spread(a, guides, 1, offsets, 'curve')).every((g) => g !== 0) }, P };
 }
 
 /**
@@ -419,23 +716,27 @@ function spread(a: Archive, h: PropHeader, extent: number, offsets: Uint32Array,
   return out;
 }
 
-/** Sample 0 of a numeric scalar or array property, as a typed array of its own POD, `extent` numbers an element. */
-function sample(a: Archive, h: PropHeader, pods: readonly number[], extent: number): ArrayLike<number> {
+/** Sample `index` of a numeric scalar or array property, as a typed array of its own POD, `extent` numbers an element. */
+function sample(a: Archive, h: PropHeader, pods: readonly number[], extent: number, index = 0): ArrayLike<number> {
   const o: OgawaReader = a.o;
   if (h.kind === 'compound' || !pods.includes(h.pod) || h.extent !== extent) o.fail(h.at.pos, `${h.name} is not a ${extent}-wide array of the expected type`);
   if (h.samples < 1) o.fail(h.at.pos, `${h.name} has no samples`);
-  const kids = o.children(h.at);
-  if (kids.length === 0 || !kids[0].isData) o.fail(h.at.pos, `${h.name} has no sample data`);
-  const block = o.data(kids[0]), width = POD_BYTES[h.pod] * extent;
+  const kids = (h.kids ??= o.children(h.at));
+  // Foundation.h's verifyIndex: samples before the first change and after the last are not stored again; an array's samples come with their dimensions.
+  const { firstChanged: first, lastChanged: last } = h;
+  const stored = index < first || (first === 0 && last === 0) ? 0 : index >= last ? last - first + 1 : index - first + 1;
+  const child = stored * (h.kind === 'array' ? 2 : 1);
+  if (child >= kids.length || !kids[child].isData) o.fail(h.at.pos, `${h.name} has no data for sample ${index}`);
+  const block = o.data(kids[child]), width = POD_BYTES[h.pod] * extent;
   const Typed = POD_ARRAYS[h.pod];
   if (block.length === 0) return new Typed(0);
-  if (block.length < 16 || (block.length - 16) % width !== 0) o.fail(kids[0].pos, `${h.name}'s sample is ${block.length} bytes, not a 16-byte key and whole ${width}-byte values`);
+  if (block.length < 16 || (block.length - 16) % width !== 0) o.fail(kids[child].pos, `${h.name}'s sample is ${block.length} bytes, not a 16-byte key and whole ${width}-byte values`);
   a.read += block.length;
-  if (a.read > a.budget) o.fail(kids[0].pos, `the samples read add up to more than ${a.budget} bytes, twice the file's size: objects share one sample over and over`);
+  if (a.read > a.budget) o.fail(kids[child].pos, `the samples read add up to more than ${a.budget} bytes, twice the file's size: objects share one sample over and over`);
   // Copied (a Buffer's slice would not be), as the view may be unaligned; Alembic is little-endian, like every host we run on.
   const values = new Typed(new Uint8Array(block.subarray(16)).buffer);
   if (h.pod === POD.f32 || h.pod === POD.f64) {
-    for (let i = 0; i < values.length; i++) if (!Number.isFinite(values[i])) o.fail(kids[0].pos + 16 + i * POD_BYTES[h.pod], `${h.name}: value ${i} is ${values[i]}`);
+    for (let i = 0; i < values.length; i++) if (!Number.isFinite(values[i])) o.fail(kids[child].pos + 16 + i * POD_BYTES[h.pod], `${h.name}: value ${i} is ${values[i]}`);
   }
   return values;
 }
@@ -454,12 +755,19 @@ function properties({ o, table }: Archive, g: OgawaChild): Map<string, PropHeade
     const type = info & 3, hint = (info >> 2) & 3;
     if (hint === 3) o.fail(start, 'property header has an invalid size hint');
     if (i >= kids.length - 1 || kids[i].isData) o.fail(start, `property ${i} has no group`);
-    const h: PropHeader = { name: '', meta: new Map(), kind: type === 0 ? 'compound' : type === 1 ? 'scalar' : 'array', pod: (info >> 4) & 0xf, extent: (info >> 12) & 0xff, samples: 0, at: kids[i] };
+    const h: PropHeader = { name: '', meta: new Map(), kind: type === 0 ? 'compound' : type === 1 ? 'scalar' : 'array', pod: (info >> 4) & 0xf, extent: (info >> 12) & 0xff, samples: 0, firstChanged: 0, lastChanged: 0, timeSampling: 0, at: kids[i] };
     if (h.kind !== 'compound') {
       if (h.pod > 13) o.fail(start, `property header has an unknown data type ${h.pod}`);
       h.samples = c.uint(hint);
-      if (info & 0x200) c.skip(2 << hint); // first and last changed samples
-      if (info & 0x100) c.uint(hint); // time sampling index
+      // The changed samples are written only where they are not all one (0x800) or 1 to the last.
+      if (info & 0x200) {
+        h.firstChanged = c.uint(hint);
+        h.lastChanged = c.uint(hint);
+      } else if (!(info & 0x800)) {
+        h.firstChanged = 1;
+        h.lastChanged = h.samples - 1;
+      }
+      if (info & 0x100) h.timeSampling = c.uint(hint);
     }
     h.name = c.text(c.uint(hint), 'property name');
     h.meta = c.meta(table, (info >> 20) & 0xff, hint);
@@ -506,6 +814,10 @@ class Cursor {
   skip(n: number): void {
     if (n > this.left()) this.o.fail(this.at, `expected ${n} more bytes, the block ends`);
     this.pos += n;
+  }
+  f64(): number {
+    this.skip(8);
+    return new DataView(this.bytes.buffer, this.bytes.byteOffset + this.pos - 8, 8).getFloat64(0, true);
   }
   /** A little-endian unsigned int of 1, 2 or 4 bytes (size hint 0, 1 or 2). */
   uint(hint: number): number {

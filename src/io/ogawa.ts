@@ -20,50 +20,119 @@ export class OgawaData {
   }
 }
 
+/** A group's children: groups and data to write, or data blocks the writer has already written. */
 export class OgawaGroup {
-  constructor(readonly children: (OgawaGroup | OgawaData)[] = []) {}
+  constructor(readonly children: (OgawaGroup | OgawaData | OgawaChild)[] = []) {}
 }
 
 const HEADER_SIZE = 16;
 const DATA_BIT = 0x80000000; // the top bit of a child offset's high word
 
-/** Writes `root` as a finished Ogawa file. Children go before their parents, as Alembic writes them. */
-export function writeOgawa(root: OgawaGroup): Uint8Array {
-  const pieces: Uint8Array[] = [];
-  let pos = HEADER_SIZE;
-  // A size or a child count, then the child offsets.
-  const head = (n: number, refs: OgawaChild[] = []): Uint8Array => {
-    const out = new Uint8Array(8 + refs.length * 8), view = new DataView(out.buffer);
-    setRef(view, 0, { isData: false, pos: n });
-    refs.forEach((r, i) => setRef(view, 8 + i * 8, r));
-    return out;
-  };
-  // Returns what a parent stores for `node`: pos 0 is the empty group or empty data.
-  const emit = (node: OgawaGroup | OgawaData): OgawaChild => {
-    if (node instanceof OgawaData) {
-      const size = node.size;
-      if (size === 0) return { isData: true, pos: 0 };
-      const at = pos;
-      pieces.push(head(size), ...node.parts);
-      pos += 8 + size;
-      return { isData: true, pos: at };
-    }
-    if (node.children.length === 0) return { isData: false, pos: 0 };
-    const refs = node.children.map(emit);
-    const at = pos;
-    pieces.push(head(refs.length, refs));
-    pos += 8 + refs.length * 8;
-    return { isData: false, pos: at };
-  };
-  const rootAt = emit(root);
-  const out = new Uint8Array(pos);
-  out.set([0x4f, 0x67, 0x61, 0x77, 0x61, 0xff, 0, 1]); // "Ogawa", frozen, version 1
-  setRef(new DataView(out.buffer), 8, rootAt);
-  let at = HEADER_SIZE;
-  for (const p of pieces) {
-    out.set(p, at);
-    at += p.byteLength;
+/**
+ * Where an OgawaWriter puts its bytes: `position` grows from write to write,
+ * except the header, rewritten at 0 once the file is finished. `bytes` may be a
+ * view of the caller's arrays: take it (copy it, or write it out) before returning.
+ * For a file, Node's `fs.writeSync(fd, bytes, 0, bytes.length, position)`.
+ */
+export interface OgawaSink {
+  write(bytes: Uint8Array, position: number): void;
+}
+
+/**
+ * An Ogawa file written in order, as Alembic's Ogawa::OArchive does: data
+ * blocks as they come (a sample a frame, say), then the groups that point at
+ * them, then the finished header. Until finish() the header's frozen byte is
+ * 0, so a reader refuses a file whose writer stopped halfway.
+ */
+export class OgawaWriter {
+  private pos = HEADER_SIZE;
+  private finished = false;
+
+  constructor(private readonly sink: OgawaSink) {
+    sink.write(header(false, { isData: false, pos: 0 }), 0);
   }
+
+  /** Writes a data block now; returns what a group stores for it. */
+  data(block: OgawaData): OgawaChild {
+    if (this.finished) throw new Error('ogawa: the file is already finished');
+    const size = block.size;
+    if (size === 0) return { isData: true, pos: 0 };
+    const at = this.pos;
+    this.put(head(size));
+    for (const p of block.parts) this.put(p);
+    return { isData: true, pos: at };
+  }
+
+  /** Writes `root`'s groups and new data, children before parents as Alembic writes them, then the header that points at it. */
+  finish(root: OgawaGroup): void {
+    if (this.finished) throw new Error('ogawa: the file is already finished');
+    const emit = (node: OgawaGroup | OgawaData | OgawaChild): OgawaChild => {
+      if (node instanceof OgawaData) return this.data(node);
+      if (!(node instanceof OgawaGroup)) return node;
+      if (node.children.length === 0) return { isData: false, pos: 0 };
+      const refs = node.children.map(emit);
+      const at = this.pos;
+      this.put(head(refs.length, refs));
+      return { isData: false, pos: at };
+    };
+    const rootAt = emit(root);
+    this.finished = true;
+    this.sink.write(header(true, rootAt), 0);
+  }
+
+  private put(bytes: Uint8Array): void {
+    this.sink.write(bytes, this.pos);
+    this.pos += bytes.byteLength;
+  }
+}
+
+/** Writes `root` as a finished Ogawa file in memory. */
+export function writeOgawa(root: OgawaGroup): Uint8Array {
+  const sink = new OgawaMemorySink();
+  new OgawaWriter(sink).finish(root);
+  return sink.bytes();
+}
+
+/** A sink that keeps what an OgawaWriter writes (by reference: the arrays must not change before bytes()) and joins it. */
+export class OgawaMemorySink implements OgawaSink {
+  private readonly pieces: Uint8Array[] = [];
+  private length = HEADER_SIZE;
+  private top: Uint8Array = new Uint8Array(HEADER_SIZE);
+
+  write(bytes: Uint8Array, position: number): void {
+    if (position === 0 && bytes.byteLength === HEADER_SIZE) this.top = bytes; // the header: first unfinished, at last finished
+    else if (position === this.length) {
+      this.pieces.push(bytes);
+      this.length += bytes.byteLength;
+    } else throw new Error(`ogawa: a write at byte ${position}, expected ${this.length} or the header`);
+  }
+
+  /** The file as written so far. */
+  bytes(): Uint8Array {
+    const out = new Uint8Array(this.length);
+    out.set(this.top);
+    let at = HEADER_SIZE;
+    for (const p of this.pieces) {
+      out.set(p, at);
+      at += p.byteLength;
+    }
+    return out;
+  }
+}
+
+/** "Ogawa", the frozen byte (0xff once the writer finished), version 1, then the root group's offset. */
+function header(frozen: boolean, root: OgawaChild): Uint8Array {
+  const out = new Uint8Array(HEADER_SIZE);
+  out.set([0x4f, 0x67, 0x61, 0x77, 0x61, frozen ? 0xff : 0, 0, 1]);
+  setRef(new DataView(out.buffer), 8, root);
+  return out;
+}
+
+/** A size or a child count, then the child offsets. */
+function head(n: number, refs: OgawaChild[] = []): Uint8Array {
+  const out = new Uint8Array(8 + refs.length * 8), view = new DataView(out.buffer);
+  setRef(view, 0, { isData: false, pos: n });
+  refs.forEach((r, i) => setRef(view, 8 + i * 8, r));
   return out;
 }
 
