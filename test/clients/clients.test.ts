@@ -1,12 +1,13 @@
 /**
  * Proof with real clients: files that `coif export` writes, opened by Pixar's
  * usd-core (every validator it has), the Alembic library (alembic3d), and
- * Blender (bpy), which must make Curves objects with the right counts.
+ * Blender (bpy), which must make Curves objects with the right counts; and an
+ * animated Alembic groom, whose frames both must play back.
  * They run in the Python of .venv-clients (npm run setup:clients, which
  * .ci/run does), or COIF_PYTHON; without one they skip with a notice, and
  * under CI=true that fails.
  */
-import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { execFile } from 'node:child_process';
 import { promisify } from 'node:util';
 import { tmpdir } from 'node:os';
@@ -14,7 +15,7 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { coif } from '../cli/run-coif.ts';
 import { readUsdCurves } from '../../src/io/usd-curves.ts';
-import { readAlembicCurves } from '../../src/io/alembic-curves.ts';
+import { readAlembicCurves, writeAlembicCurves, type AlembicCurvesObject } from '../../src/io/alembic-curves.ts';
 
 const run = promisify(execFile);
 const PYTHON = process.env.COIF_PYTHON ?? (existsSync('.venv-clients/bin/python') ? '.venv-clients/bin/python' : '');
@@ -56,5 +57,53 @@ describe.skipIf(!PYTHON)('exported files in the tools people use', () => {
       const { stdout } = await check('check_blender.py', file, strands.curves, strands.points);
       expect(stdout.trim().endsWith('ok'), stdout).toBe(true);
     }
+  });
+});
+
+describe.skipIf(!PYTHON)('an animated Alembic groom in the tools people use', () => {
+  const file = join(mkdtempSync(join(tmpdir(), 'coif-clients-')), 'motion.abc');
+  const fps = 30, startFrame = 3, frames = 5, strands = 40, per = 6;
+  // Strands hanging in a row, swaying a little more each frame; the guides stand still.
+  const offsets = Uint32Array.from({ length: strands + 1 }, (_, i) => i * per);
+  const rest = Float32Array.from({ length: strands * per * 3 }, (_, i) => {
+    const s = Math.floor(i / 3 / per), p = (i / 3) % per;
+    return [s * 0.5, 30 - p * 2, 0][i % 3];
+  });
+  const motion = Array.from({ length: frames }, (_, k) => Float32Array.from(rest, (v, i) => (i % 3 === 0 ? v + Math.sin(k * 0.7 + Math.floor(i / 3)) * 0.3 * k : v)));
+  const objects: AlembicCurvesObject[] = [
+    { name: 'strands', data: { points: rest, offsets, widths: new Float32Array(strands * per).fill(0.01) }, guide: false, frames: motion },
+    { name: 'guides', data: { points: rest.slice(0, 2 * per * 3), offsets: offsets.slice(0, 3) }, guide: true },
+  ];
+  writeFileSync(file, writeAlembicCurves(objects, { units: 'cm', fps, startFrame }));
+  const lastLine = (stdout: string) => JSON.parse(stdout.trim().split('\n').at(-1)!);
+
+  it('Alembic: the library reads every frame at its time, on a time sampling of 1/fps holding all the frames', async () => {
+    const got = lastLine((await check('check_alembic_motion.py', file)).stdout);
+    expect(got.samplings).toEqual([{ timePerCycle: 1, startTime: 0, maxSamples: 1 }, { timePerCycle: 1 / fps, startTime: startFrame / fps, maxSamples: frames }]);
+    expect(got.start).toBe(startFrame / fps);
+    expect(got.end).toBeCloseTo((startFrame + frames - 1) / fps, 12);
+    expect(got.objects.strands.samples).toBe(frames);
+    expect(got.objects.strands.constant).toBe(false);
+    got.objects.strands.frames.forEach((f: { points: number; first: number[]; boundsHold: boolean }, k: number) => {
+      expect(f.points).toBe(strands * per);
+      expect(f.first, `frame ${k}`).toEqual(Array.from(motion[k].subarray(0, 3)));
+      expect(f.boundsHold, `frame ${k}'s .selfBnds`).toBe(true);
+    });
+    expect(got.objects.guides.samples).toBe(frames);
+    expect(got.objects.guides.constant).toBe(true);
+  });
+
+  it('Blender plays it back: the frame range from the file, a Mesh Sequence Cache, each frame\'s points', async () => {
+    const got = lastLine((await check('check_blender_motion.py', file, fps)).stdout);
+    expect([got.frameStart, got.frameEnd]).toEqual([startFrame, startFrame + frames - 1]);
+    expect(got.objects.strands.modifiers).toEqual([['MESH_SEQUENCE_CACHE', got.cacheFiles[0]]]);
+    expect(got.objects.strands.points).toBe(strands * per);
+    expect(got.objects.guides.modifiers).toEqual([]); // it stands still: no cache to read
+    for (let k = 0; k < frames; k++) {
+      const [x, y, z] = motion[k].subarray(0, 3), at = got.objects.strands.first[startFrame + k];
+      // Blender turns Alembic's Y up into its Z up: (x, y, z) becomes (x, -z, y).
+      [x, -z, y].forEach((v, a) => expect(at[a], `frame ${startFrame + k}`).toBeCloseTo(v, 5));
+    }
+    expect(got.objects.strands.first[startFrame + 1][0]).not.toBeCloseTo(got.objects.strands.first[startFrame][0], 3);
   });
 });
