@@ -1,5 +1,7 @@
 /** Statistics of grown or styled hair that `coif model` and `coif apply` print. */
+import { faceCoverage, faceRaster, spikeShare } from '../core/drape-metrics.ts';
 import type { HairModel } from '../core/hair-model.ts';
+import { headBvh } from '../core/head-bvh.ts';
 import type { HeadMesh } from '../core/head-mesh.ts';
 import { InsideTest } from '../core/inside-test.ts';
 
@@ -14,6 +16,7 @@ export function hairStats(head: HeadMesh, model: HairModel) {
   }
   // Roots lie on the skin itself, where inside and outside are undecidable; every other node is tested.
   const inside = new InsideTest(head).countInside(s.positions(), s.offsets());
+  const bvh = headBvh(head);
   return {
     strands: s.strandCount,
     keyHairs: model.keys.strandCount,
@@ -24,6 +27,9 @@ export function hairStats(head: HeadMesh, model: HairModel) {
     meanLengthCm: round(total / Math.max(1, s.strandCount), 3),
     maxLengthCm: round(longest, 3),
     clusters: model.clusters.length,
+    // How the hair drapes (drape-metrics.ts): shares of the long strands ending in a spike and of the face hidden from the front.
+    spikeShare: round(spikeShare(head, s, bvh), 4),
+    faceCovered: round(faceCoverage(head, s, faceRaster(head, bvh)), 4),
   };
 }
 
