@@ -163,6 +163,18 @@ describe('Alembic curves', () => {
     expect(moving.length).toBeGreaterThan(one.length + data.points.byteLength);
   });
 
+  it('writes counts past 255 and 65,535 samples in wider header fields, and empty objects over time', () => {
+    const data = { points: new Float32Array([0, 0, 0, 0, 1, 0]), offsets: new Uint32Array([0, 2]) };
+    const none = { points: new Float32Array(0), offsets: new Uint32Array([0]) };
+    for (const count of [300, 70_000]) {
+      const frames = Array.from({ length: count }, (_, k) => new Float32Array([0, 0, 0, k / 1024, 1, 0]));
+      const a = openAlembicCurves(writeAlembicCurves([{ name: 'a', data, guide: false, frames }, { name: 'empty', data: none, guide: false, frames: frames.map(() => new Float32Array(0)) }], { fps: 60 }), 'm.abc');
+      expect(a.motion.map((m) => m.samples)).toEqual([count, count]);
+      expect(bits(a.positions(0, count - 1))).toEqual(bits(frames[count - 1]));
+      expect(a.positions(1, count - 1)).toEqual(new Float32Array(0));
+    }
+  });
+
   it('uses Alembic\'s default time sampling when the frames fall on it (1 fps from frame 0)', () => {
     const a = openAlembicCurves(writeAlembicCurves(animated(), { fps: 1, startFrame: 0 }), 'd.abc');
     expect(a.motion[0]).toEqual({ samples: 6, timePerCycle: 1, startTime: 0 });
