@@ -85,6 +85,7 @@ export function writeAlembicCurves(objects: AlembicCurvesObject[], options: Alem
   const animated = objects.filter((o) => o.frames);
   if (animated.length === 0) {
     checkArchive(objects, options);
+    timing(options); // checked, though a static archive has no frames to time
     return writeOgawa(archiveTree(objects, options));
   }
   const count = animated[0].frames!.length;
@@ -118,6 +119,8 @@ export class AlembicCurvesWriter {
   private readonly timing: Timing;
   private count = 0;
   private done = false;
+  /** What the sink threw, if it did: the file is then incomplete, and the writer refuses to go on. */
+  private broken: unknown;
 
   /**
    * Checks `objects` (their topology and attributes, written at finish(), so
@@ -142,22 +145,38 @@ export class AlembicCurvesWriter {
    * throws before anything is written, and the writer stays as it was.
    */
   addFrame(positions: readonly Float32Array[]): void {
+    this.usable();
     if (this.done) throw new Error('alembic: addFrame after finish');
     if (positions.length !== this.objects.length) throw new Error(`alembic: frame ${this.count}: ${positions.length} position arrays for ${this.objects.length} objects`);
     positions.forEach((p, i) => checkFrame(p, this.objects[i], this.count));
-    positions.forEach((p, i) => {
+    this.writing(() => positions.forEach((p, i) => {
       this.runs[i].P.add(bytesOf(p), this.ogawa);
       this.runs[i].bounds.add(bytesOf(bounds(p)), this.ogawa);
-    });
+    }));
     this.count++;
   }
 
   /** Writes the topology, attributes, groups and header: the archive is complete. Needs at least one frame. */
   finish(): void {
+    this.usable();
     if (this.done) throw new Error('alembic: finish called twice');
     if (this.count === 0) throw new Error('alembic: no frames: an animated archive needs at least one (addFrame)');
+    this.writing(() => this.ogawa.finish(archiveTree(this.objects, this.options, { runs: this.runs, timing: this.timing })));
     this.done = true;
-    this.ogawa.finish(archiveTree(this.objects, this.options, { runs: this.runs, timing: this.timing }));
+  }
+
+  private usable(): void {
+    if (this.broken !== undefined) throw new Error(`alembic: the sink failed earlier (${String(this.broken)}), so the file is incomplete`, { cause: this.broken });
+  }
+
+  // A sink that throws leaves part of a frame written: nothing after it could be trusted.
+  private writing(write: () => void): void {
+    try {
+      write();
+    } catch (e) {
+      this.broken = e;
+      throw e;
+    }
   }
 }
 

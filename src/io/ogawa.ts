@@ -42,7 +42,8 @@ export interface OgawaSink {
  * An Ogawa file written in order, as Alembic's Ogawa::OArchive does: data
  * blocks as they come (a sample a frame, say), then the groups that point at
  * them, then the finished header. Until finish() the header's frozen byte is
- * 0, so a reader refuses a file whose writer stopped halfway.
+ * 0, so a reader refuses a file whose writer stopped halfway. A sink must
+ * write all it is given or throw.
  */
 export class OgawaWriter {
   private pos = HEADER_SIZE;

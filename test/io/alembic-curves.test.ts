@@ -222,6 +222,19 @@ describe('Alembic curves', () => {
     writer.finish();
     expect(() => writer.addFrame([objects[0].frames![1], objects[1].data.points])).toThrow(/after finish/);
     expect(() => writer.finish()).toThrow(/twice/);
+    expect(() => writeAlembicCurves(sample(), { fps: 0 })).toThrow(/fps is 0/); // a static archive's timing is checked too
+  });
+
+  it('refuses to go on once its sink failed: the file is incomplete', () => {
+    const objects = animated();
+    let writes = 0;
+    // The header is write 1; frame 0 is writes 2 to 13 (each object's P and .selfBnds: a size, the key, the values); frame 1 fails inside the strands' P.
+    const writer = new AlembicCurvesWriter(objects, { write: () => { if (++writes === 15) throw new Error('disk full'); } });
+    writer.addFrame([objects[0].frames![0], objects[1].data.points]);
+    expect(() => writer.addFrame([objects[0].frames![1], objects[1].data.points])).toThrow(/disk full/);
+    expect(() => writer.addFrame([objects[0].frames![2], objects[1].data.points])).toThrow(/the sink failed earlier \(Error: disk full\)/);
+    expect(() => writer.finish()).toThrow(/the sink failed earlier/);
+    expect(writer.frames).toBe(1);
   });
 
   it('refuses names Alembic cannot hold', () => {
