@@ -88,10 +88,9 @@ export function writeAlembicCurves(objects: AlembicCurvesObject[], options: Alem
     timing(options); // checked, though a static archive has no frames to time
     return writeOgawa(archiveTree(objects, options));
   }
+  for (const o of animated) if (!Array.isArray(o.frames)) throw new Error(`alembic: object "${o.name}": frames is not an array (one Float32Array a frame)`);
   const count = animated[0].frames!.length;
-  for (const o of animated) {
-    if (!Array.isArray(o.frames) || o.frames.length !== count) throw new Error(`alembic: object "${o.name}": frames holds ${Array.isArray(o.frames) ? o.frames.length : 'no array of'} frames, object "${animated[0].name}" ${count}`);
-  }
+  for (const o of animated) if (o.frames!.length !== count) throw new Error(`alembic: object "${o.name}": frames holds ${o.frames!.length} frames, object "${animated[0].name}" ${count}`);
   const sink = new OgawaMemorySink();
   const writer = new AlembicCurvesWriter(objects, sink, options);
   for (let k = 0; k < count; k++) writer.addFrame(objects.map((o) => o.frames?.[k] ?? o.data.points));

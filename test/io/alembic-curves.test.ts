@@ -206,6 +206,7 @@ describe('Alembic curves', () => {
     expect(write([new Float32Array(n), new Float32Array(n).fill(Number.NaN)])).toThrow(/object "strands": frame 1: value 0 is NaN/);
     expect(write([Array.from({ length: n }, () => 0)])).toThrow(/frame 0 is not a Float32Array/);
     expect(write([])).toThrow(/no frames/);
+    expect(write(objects[0].frames![0])).toThrow(/object "strands": frames is not an array \(one Float32Array a frame\)/);
     for (const fps of [0, -24, Number.NaN, Infinity, '24']) expect(write(objects[0].frames, { fps })).toThrow(/fps is .*, expected a finite number above 0/);
     expect(write(objects[0].frames, { startFrame: Number.NaN })).toThrow(/startFrame is NaN/);
     expect(() => writeAlembicCurves([objects[0], { ...objects[1], frames: [objects[1].data.points] }])).toThrow(/object "guides": frames holds 1 frames, object "strands" 6/);
