@@ -5,7 +5,8 @@
  */
 import { createMannequin } from '../src/core/mannequin.ts';
 import { hairAreaCm2 } from '../src/core/hair-area.ts';
-import { growHair, prepareHead, type StageTimes } from '../src/core/hair-model.ts';
+import { prepareHead, type StageTimes } from '../src/core/hair-model.ts';
+import { growDrapedHair } from '../src/physics/grown-hair.ts';
 import { DEFAULT_PARAMS, resolveParams } from '../src/core/params.ts';
 
 const COUNTS = [20_000, 82_571, 144_360];
@@ -31,16 +32,16 @@ emit({ case: 'mannequin', stage: 'hairArea+contourBuffers', ms: round(median(pre
 const area = hairAreaCm2(prepared.head, prepared.hairArea);
 for (const strands of COUNTS) {
   const params = resolveParams({ density: strands / area, segments: 24 });
-  growHair(prepared, params); // warm-up: JIT
+  growDrapedHair(prepared, params); // warm-up: JIT
   const runs: StageTimes[] = [];
   let made = 0;
   for (let r = 0; r < RUNS; r++) {
-    const { model, times } = growHair(prepared, params);
+    const { model, times } = growDrapedHair(prepared, params);
     made = model.strands.strandCount;
     runs.push(times);
   }
-  for (const stage of ['growthMap', 'keyHairs', 'strands', 'total'] as const) {
+  for (const stage of ['growthMap', 'keyHairs', 'shape', 'strands', 'total'] as const) {
     const xs = runs.map((t) => t[stage]);
-    emit({ case: `model ${strands} strands x 24 segments`, stage, ms: round(median(xs)), min: round(Math.min(...xs)), runs: RUNS, strands: made });
+    emit({ case: `model ${strands} strands x 24 segments`, stage: stage === 'shape' ? 'drape' : stage, ms: round(median(xs)), min: round(Math.min(...xs)), runs: RUNS, strands: made });
   }
 }

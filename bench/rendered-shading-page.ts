@@ -6,7 +6,8 @@
  */
 import { Group, PerspectiveCamera, Scene, Vector3, WebGLRenderer } from 'three';
 import { createMannequin } from '../src/core/mannequin.ts';
-import { growHair, prepareHead } from '../src/core/hair-model.ts';
+import { prepareHead } from '../src/core/hair-model.ts';
+import { growDrapedHair } from '../src/physics/grown-hair.ts';
 import { resolveParams } from '../src/core/params.ts';
 import { INTERACTIVE, resolveRenderSettings } from '../src/render/render-settings.ts';
 import { RenderedShading } from '../src/app/viewport/rendered-shading.ts';
@@ -24,7 +25,7 @@ const gl = new WebGLRenderer({ antialias: false });
 gl.setSize(W, H, false);
 const head = createMannequin();
 const params = resolveParams({});
-const { model } = growHair(prepareHead(head, params.collisionResolution), params);
+const { model } = growDrapedHair(prepareHead(head, params.collisionResolution), params);
 const offsets = model.strands.offsets(), keys = model.keys.positions(), wo = model.wispOffsets;
 const nodes = params.segments + 1;
 const settings = resolveRenderSettings({ width: W, height: H }, INTERACTIVE);

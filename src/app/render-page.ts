@@ -7,7 +7,8 @@
 import { WebGLRenderer } from 'three';
 import { createMannequin } from '../core/mannequin.ts';
 import { hairAreaCm2 } from '../core/hair-area.ts';
-import { growHair, prepareHead, type HairModel } from '../core/hair-model.ts';
+import { prepareHead, type HairModel } from '../core/hair-model.ts';
+import { growDrapedHair } from '../physics/grown-hair.ts';
 import { resolveParams } from '../core/params.ts';
 import { parseStyleDocument } from '../style/read-style.ts';
 import { StyleSession } from '../style/style-session.ts';
@@ -83,7 +84,7 @@ function hairFor(req: RenderRequest): HairModel | null {
   } else {
     const params = resolveParams(req.hairs ? { density: densityFor(req.hairs) } : {});
     if (prepared.bufferResolution !== params.collisionResolution) prepared = prepareHead(mannequin, params.collisionResolution);
-    model = growHair(prepared, params).model;
+    model = growDrapedHair(prepared, params).model;
   }
   loaded = key;
   strands = { points: model.strands.positions(), offsets: model.strands.offsets() };

@@ -62,7 +62,7 @@ export function createToolTargets(host: ToolTargetHost): { apply: ToolTarget; se
     const t = tools.tool;
     if (t === 'select') return { kind: 'paint' };
     if (t === 'scalp') return tools.scalp.mode === 'growth' ? { kind: 'growth' } : { kind: 'paint' };
-    if (isHairTool(t) && t !== 'braid') return { kind: 'stroke', tool: t };
+    if (isHairTool(t) && t !== 'braid' && t !== 'settle') return { kind: 'stroke', tool: t };
     return { kind: 'none' };
   };
   const paintSelection = (c: Vector3): void => {

@@ -5,7 +5,8 @@
 import { parseArgs } from 'node:util';
 import { DEFAULT_PARAMS, resolveParams } from '../core/params.ts';
 import { hairAreaCm2 } from '../core/hair-area.ts';
-import { growHair, prepareHead } from '../core/hair-model.ts';
+import { prepareHead } from '../core/hair-model.ts';
+import { growDrapedHair } from '../physics/grown-hair.ts';
 import { StyleSession } from '../style/style-session.ts';
 import { headReference } from '../style/style-document.ts';
 import { UsageError } from './usage-error.ts';
@@ -59,9 +60,9 @@ export async function modelCommand(argv: string[], print: (line: string) => void
     ({ model, prepared: grownOn } = time('model', () => StyleSession.replay(prepared, doc, { limit: 1, strandBudget: 0 }, imported)));
     operations = doc.operations.length;
   } else {
-    const grown = growHair(prepared, params);
+    const grown = growDrapedHair(prepared, params);
     model = grown.model;
-    Object.assign(times, { growthMap: grown.times.growthMap, keyHairs: grown.times.keyHairs, strands: grown.times.strands, model: grown.times.total });
+    Object.assign(times, { growthMap: grown.times.growthMap, keyHairs: grown.times.keyHairs, drape: grown.times.shape, strands: grown.times.strands, model: grown.times.total });
   }
   const t1 = performance.now();
   const hair = hairStats(head, model);

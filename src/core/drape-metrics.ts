@@ -91,6 +91,14 @@ export const FACE_FEATURES: readonly FaceFeature[] = [
   { name: 'mouth', x: 0, y: -5.5, rx: 2.6, ry: 1.4 },
 ];
 
+/**
+ * The whole face as an oval from the brows to the chin and between the
+ * temples (7.5 × 10 cm, centred at y -1): the region issue 16's figures of
+ * the face covered were measured over (14% and 20% before the drape). It
+ * reaches the temples, where side hair falls forward first.
+ */
+export const FACE_OVAL: readonly FaceFeature[] = [{ name: 'face', x: 0, y: -1, rx: 3.75, ry: 5 }];
+
 /** Pixel size of the front view faceCoverage measures in, cm. */
 export const FACE_PIXEL_CM = 0.1;
 /** A face pixel is covered when at least this many distinct strands pass in front of the skin there. */

@@ -43,6 +43,19 @@ export function defaultGrowthDirections(): GrowthDirections {
   };
 }
 
+/**
+ * Where hair parts around the face: a point in front of the nose, head frame
+ * cm. Pores in front of the ears turn away from it, more the nearer the face.
+ */
+const FACE_CENTRE: Vec3 = [0, -1, 14];
+/** Depth (z, cm) from which pores feel the face's parting fully; behind z = 0 (the ears) not at all. */
+const FACE_DEPTH = 7;
+
+/** How much a pore at depth z (cm) feels the face's parting, 0..1, for `faceClear`. */
+export function facePull(pz: number, faceClear: number): number {
+  return faceClear * Math.min(1, Math.max(0, pz / FACE_DEPTH));
+}
+
 /** Regions the parting acts on: fringe and top. */
 const PARTED = [true, true, true, true, false, false, false, false, false, false];
 /** Distance over which the whorl's swirl fades, cm. */
@@ -51,10 +64,12 @@ const TWIST_FALLOFF = 4;
 /**
  * Unit growth direction at a scalp point (px, py, pz) with unit normal (nx, ny, nz)
  * in `region`, written into out[o..o+2]. Always tangent to the scalp.
+ * `faceClear` (0..1): how far hair in front of the ears turns away from the
+ * face, so that it flows up and back or to the sides, never over the eyes.
  */
 export function growthDirection(
   out: Float32Array, o: number, dirs: GrowthDirections, region: number,
-  px: number, py: number, pz: number, nx: number, ny: number, nz: number,
+  px: number, py: number, pz: number, nx: number, ny: number, nz: number, faceClear = 0,
 ): Float32Array {
   // Radial from the whorl, in the tangent plane.
   let rx = px - dirs.whorl[0], ry = py - dirs.whorl[1], rz = pz - dirs.whorl[2];
@@ -86,6 +101,19 @@ export function growthDirection(
   let dx = rx * (1 - weight) + (wx / wl) * weight;
   let dy = ry * (1 - weight) + (wy / wl) * weight;
   let dz = rz * (1 - weight) + (wz / wl) * weight;
+  const front = facePull(pz, faceClear);
+  if (front > 0) {
+    // Away from the face, in the tangent plane: up on the forehead, back at the temples.
+    let ax = px - FACE_CENTRE[0], ay = py - FACE_CENTRE[1], az = pz - FACE_CENTRE[2];
+    const an = ax * nx + ay * ny + az * nz;
+    ax -= an * nx; ay -= an * ny; az -= an * nz;
+    const al = length3(ax, ay, az), dl = length3(dx, dy, dz);
+    if (al > 1e-6 && dl > 1e-6) {
+      dx = dx / dl * (1 - front) + ax / al * front;
+      dy = dy / dl * (1 - front) + ay / al * front;
+      dz = dz / dl * (1 - front) + az / al * front;
+    }
+  }
   const dn = dx * nx + dy * ny + dz * nz;
   dx -= dn * nx; dy -= dn * ny; dz -= dn * nz;
   let dl = length3(dx, dy, dz);

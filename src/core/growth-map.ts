@@ -41,7 +41,7 @@ const MAX_TRIES = 30;
 
 export function buildGrowthMap(
   head: HeadMesh, hairArea: HairArea, directions: GrowthDirections,
-  density: number, wispSize: number, seed: number,
+  density: number, wispSize: number, seed: number, faceClear = 0,
 ): GrowthMap {
   const areas = hairTriangleAreas(head, hairArea);
   const cdf = new Float64Array(areas.length);
@@ -120,7 +120,7 @@ export function buildGrowthMap(
     map.region[j] = hairArea.regions[k];
     map.wisp[j] = wispOfPore[i];
     growthDirection(map.directions, j * 3, directions, hairArea.regions[k],
-      hash.points[i * 3], hash.points[i * 3 + 1], hash.points[i * 3 + 2], nx, ny, nz);
+      hash.points[i * 3], hash.points[i * 3 + 1], hash.points[i * 3 + 2], nx, ny, nz, faceClear);
   }
   return map;
 }

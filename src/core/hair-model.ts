@@ -7,7 +7,7 @@ import type { HeadMesh } from './head-mesh.ts';
 import type { HairArea } from './hair-area.ts';
 import { detectHairArea, validateHairArea } from './hair-area.ts';
 import type { GrowthDirections } from './growth-direction.ts';
-import { defaultGrowthDirections } from './growth-direction.ts';
+import { defaultGrowthDirections, facePull } from './growth-direction.ts';
 import type { GrowthMap } from './growth-map.ts';
 import { buildGrowthMap } from './growth-map.ts';
 import type { ContourBuffers } from './contour-buffers.ts';
@@ -50,6 +50,8 @@ export interface HairModel {
 export interface StageTimes {
   growthMap: number;
   keyHairs: number;
+  /** The key hairs shaped further before the strands follow them (a drape), or 0. */
+  shape: number;
   /** Strands following their key hairs, with their lengths and collision. */
   strands: number;
   total: number;
@@ -64,9 +66,15 @@ export function prepareHead(head: HeadMesh, resolution: number, hairArea?: HairA
   };
 }
 
-export function growHair(prepared: PreparedHead, params: ModelParams, now: () => number = () => performance.now()): { model: HairModel; times: StageTimes } {
+/**
+ * `shapeKeys`, when given, changes the key hairs of the grown model before its
+ * strands are grown from them (the physics layer drapes them there).
+ */
+export function growHair(
+  prepared: PreparedHead, params: ModelParams, now: () => number = () => performance.now(), shapeKeys?: (model: HairModel) => void,
+): { model: HairModel; times: StageTimes } {
   const t0 = now();
-  const growth = buildGrowthMap(prepared.head, prepared.hairArea, prepared.directions, params.density, params.wispSize, params.seed);
+  const growth = buildGrowthMap(prepared.head, prepared.hairArea, prepared.directions, params.density, params.wispSize, params.seed, params.faceClear);
   const t1 = now();
 
   const wispCount = growth.wispOffsets.length - 1;
@@ -75,11 +83,14 @@ export function growHair(prepared: PreparedHead, params: ModelParams, now: () =>
   const kp = keys.positionsForWrite();
   const buffers = prepared.buffers;
   const collide = collisionWith(buffers);
-  const lift = params.rootAngle * Math.PI / 180;
-  const cl = Math.cos(lift), sl = Math.sin(lift);
+  const rootLift = params.rootAngle * Math.PI / 180;
   const gp = growth.positions, gd = growth.directions, gn = growth.normals;
   for (let w = 0; w < wispCount; w++) {
     const c = growth.wispOffsets[w] * 3;
+    // Hair parted away from the face leaves the scalp along it, so it lies back over the head rather than standing off
+    // the forehead, where its weight would tip it forward.
+    const lift = rootLift * (1 - facePull(gp[c + 2], params.faceClear));
+    const cl = Math.cos(lift), sl = Math.sin(lift);
     bendCantilever(kp, w * nodes, gp[c], gp[c + 1], gp[c + 2],
       gd[c] * cl + gn[c] * sl, gd[c + 1] * cl + gn[c + 1] * sl, gd[c + 2] * cl + gn[c + 2] * sl,
       params, collide);
@@ -100,9 +111,12 @@ export function growHair(prepared: PreparedHead, params: ModelParams, now: () =>
     strands: Strands.uniform(n, nodes), keys, growth, length, cut: length.slice(), clusters: [], pore,
     wisp: growth.wisp, region: growth.region, wispOffsets: growth.wispOffsets,
   };
+  const tShape = now();
+  shapeKeys?.(model);
+  const tShaped = now();
   const all = new Uint32Array(wispCount);
   for (let w = 0; w < wispCount; w++) all[w] = w;
   regrowWisps(model, all, params, buffers);
   const t3 = now();
-  return { model, times: { growthMap: t1 - t0, keyHairs: t2 - t1, strands: t3 - t2, total: t3 - t0 } };
+  return { model, times: { growthMap: t1 - t0, keyHairs: t2 - t1, shape: tShaped - tShape, strands: t3 - t2 - (tShaped - tShape), total: t3 - t0 } };
 }

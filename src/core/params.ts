@@ -26,6 +26,10 @@ export interface ModelParams {
   rootAngle: number;
   /** Contour buffer cells along the body's longest side. */
   collisionResolution: number;
+  /** 0..1: how far hair in front of the ears grows away from the face (up and back, or to the sides). */
+  faceClear: number;
+  /** Steps (1/60 s) the grown key hairs drape under their weight before styling; 0: the cantilever's shape. */
+  settleSteps: number;
   /** Seed of every random choice. */
   seed: number;
 }
@@ -44,6 +48,8 @@ export const PARAM_RANGES: Record<keyof ModelParams, Range> = {
   gravity: { min: 0, max: 100, unit: 'm/s²', label: 'Gravity' },
   rootAngle: { min: 0, max: 90, unit: '°', label: 'Root angle' },
   collisionResolution: { min: 16, max: 2048, integer: true, unit: 'cells', label: 'Collision resolution' },
+  faceClear: { min: 0, max: 1, unit: '', label: 'Face clearing' },
+  settleSteps: { min: 0, max: 1200, integer: true, unit: 'steps', label: 'Settle steps' },
   seed: { min: 0, max: 0xffffffff, integer: true, unit: '', label: 'Seed' },
 };
 
@@ -59,6 +65,8 @@ export const DEFAULT_PARAMS: Readonly<ModelParams> = {
   gravity: 9.81,
   rootAngle: 6,
   collisionResolution: 256,
+  faceClear: 0.8,
+  settleSteps: 60,
   seed: 1,
 };
 

@@ -35,6 +35,8 @@ export function importParams(strands: ImportedStrands, params: ModelParams, prep
   return resolveParams({
     length: Math.min(200, Math.max(0.5, longest)), segments: Math.min(64, Math.max(params.segments, most - 1)), clumpDegree: 0,
     density: Math.min(1000, Math.max(1, (o.length - 1) / area)), lengthVariation: 0,
+    // Imported hair is someone's groom as it was made: it is not draped.
+    settleSteps: 0,
   }, params);
 }
 

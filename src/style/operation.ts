@@ -11,6 +11,7 @@ import type { ToolSample } from '../tools/tool-sample.ts';
 import type { ToolParams } from '../tools/tool-params.ts';
 import { Stroke, type StrokeSettings } from '../tools/stroke.ts';
 import { braid } from '../tools/braid.ts';
+import { settle } from '../tools/settle.ts';
 
 /** A stroke tool's settings and the path it was dragged along. */
 export type StrokeOperation = StrokeSettings & { path: ToolSample[] };
@@ -21,6 +22,14 @@ export interface BraidOperation {
   /** A, B (the axis) and C. */
   clusters: [SelectionSpec, SelectionSpec, SelectionSpec];
   /** Also braid the mirror image (two braids, as pigtails). */
+  symmetry: boolean;
+}
+
+/** Drapes the selected hair under its weight and keeps the shape it settles in. */
+export interface SettleOperation {
+  tool: 'settle';
+  params: ToolParams<'settle'>;
+  selection?: SelectionSpec;
   symmetry: boolean;
 }
 
@@ -40,8 +49,8 @@ export interface SetOperation {
   remove?: boolean;
 }
 
-export type Operation = StrokeOperation | BraidOperation | LockOperation | SetOperation;
-export const OPERATION_TOOLS = ['comb', 'scissors', 'curler', 'dryer', 'brush', 'fluff', 'braid', 'lock', 'set'] as const;
+export type Operation = StrokeOperation | BraidOperation | SettleOperation | LockOperation | SetOperation;
+export const OPERATION_TOOLS = ['comb', 'scissors', 'curler', 'dryer', 'brush', 'fluff', 'braid', 'settle', 'lock', 'set'] as const;
 
 /** Applies one operation to the hair (the caller records and rolls back). */
 export function applyOperation(groom: Groom, op: Operation): void {
@@ -50,6 +59,10 @@ export function applyOperation(groom: Groom, op: Operation): void {
       braid(groom, op.clusters, op.params);
       if (op.symmetry) braid(groom, op.clusters.map((c) => mirrorSelection(groom, c) ?? {}), op.params, -1);
       finishStep(groom);
+      return;
+    }
+    case 'settle': {
+      settle(groom, op.selection, op.params, op.symmetry);
       return;
     }
     case 'lock': {

@@ -152,6 +152,12 @@ function operation(v: Json, path: string): Operation {
       const remove = boolean(o.remove, join(path, 'remove'), false);
       return { tool: t, name: string(o.name, join(path, 'name')), selection: selection(o.selection, join(path, 'selection')), ...(remove ? { remove } : {}) };
     }
+    case 'settle':
+      onlyKeys(o, path, ['tool', 'params', 'selection', 'symmetry']);
+      return {
+        tool: t, params: toolParams(t, o.params, join(path, 'params')) as never,
+        selection: selection(o.selection, join(path, 'selection')), symmetry: boolean(o.symmetry, join(path, 'symmetry'), false),
+      };
     case 'braid': {
       onlyKeys(o, path, ['tool', 'params', 'clusters', 'symmetry']);
       const clusters = array(o.clusters, join(path, 'clusters'), 3, 3).map((c, i) => selection(c, join(join(path, 'clusters'), i)) ?? {});
@@ -241,6 +247,9 @@ const MIGRATIONS: Record<number, (doc: Record<string, Json>) => Record<string, J
   1: (doc) => ({ ...doc, version: 2 }),
   // Version 3 added the optional imported `hair`; a version 2 document grows its hair and reads as it is.
   2: (doc) => ({ ...doc, version: 3 }),
+  // Version 4 grows hair away from the face (params.faceClear), drapes it (params.settleSteps) and adds the
+  // settle operation; older hair did neither.
+  3: (doc) => ({ ...doc, version: 4, ...(doc.params === undefined || isObject(doc.params) ? { params: { ...doc.params, faceClear: 0, settleSteps: 0 } } : {}) }),
 };
 
 /** The imported hair a style starts from. */

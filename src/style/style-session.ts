@@ -5,7 +5,7 @@
  * back before the error is passed on.
  */
 import type { PreparedHead } from '../core/hair-model.ts';
-import { growHair } from '../core/hair-model.ts';
+import { growDrapedHair } from '../physics/grown-hair.ts';
 import type { ModelParams } from '../core/params.ts';
 import type { Groom } from '../tools/groom.ts';
 import { beginRecord, createGroom, endRecord, swapRecord } from '../tools/groom.ts';
@@ -53,7 +53,7 @@ export class StyleSession {
     const edited = scalp?.area || scalp?.growth ? scalp : undefined;
     const base = edited ? prepareScalp(prepared, edited) : prepared;
     // Imported hair is modelled, not grown: its roots go onto this scalp, its wisps and key hairs come from its strands.
-    const model = imported ? importedModel(base, imported.strands, params) : growHair(base, params).model;
+    const model = imported ? importedModel(base, imported.strands, params) : growDrapedHair(base, params).model;
     return new StyleSession(base, head, createGroom(base, params, model), history, edited, imported);
   }
 

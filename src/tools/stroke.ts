@@ -23,7 +23,8 @@ import { dryerStepField } from './dryer.ts';
 import { circularBrushField } from './circular-brush.ts';
 import { fluffField } from './fluffing.ts';
 
-export type StrokeTool = Exclude<ToolName, 'braid'>;
+/** Tools applied along a dragged path (braid and settle act on parts of the hair at once). */
+export type StrokeTool = Exclude<ToolName, 'braid' | 'settle'>;
 
 /** A stroke tool with its parameters, the selection it may touch, and whether its mirror image (across x = 0) applies too. */
 export type StrokeSettings = {

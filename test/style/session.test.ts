@@ -125,10 +125,11 @@ describe('style session', () => {
   });
 
   it('keeps the groom when density and wisp size change: the cut length stays where it was', () => {
-    const s = grow();
+    // The paper's hair, not draped: its side hair stands out where the curler below winds it.
+    const s = grow({ ...params, settleSteps: 0 });
     s.apply({ tool: 'scissors', params: { radius: 30, blade: 'plane' }, path: [{ position: [0, -9, 0], direction: [0, 1, 0] }], symmetry: false });
     s.apply({ tool: 'curler', params: { ...defaultToolParams('curler'), radius: 3 }, path: [{ position: [10, -4, -1], direction: [1, 0, 0] }], symmetry: false });
-    const denser = s.withParams({ ...params, density: 50, wispSize: 24 });
+    const denser = s.withParams({ ...s.params, density: 50, wispSize: 24 });
     expect(denser.model.strands.strandCount).toBeGreaterThan(1.8 * s.model.strands.strandCount);
     for (const session of [s, denser]) {
       const p = session.model.strands.positions(), off = session.model.strands.offsets();

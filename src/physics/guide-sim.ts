@@ -1,0 +1,375 @@
+/**
+ * The key hairs' dynamics: dynamic follow-the-leader (Müller, Kim, Chentanez
+ * 2012). Each step predicts every node by Verlet under gravity, the head's
+ * motion and wind, draws it toward the hair around it and out of dense hair
+ * (HairGrid), turns each segment back toward its rest direction in a frame
+ * carried down the strand from the root (bending and twist stiffness, as
+ * TressFX's local shape constraints), pushes it out of the body (BodySdf),
+ * and puts it back at its segment's rest length from its parent, root first:
+ * segments are inextensible by construction and one pass costs what a
+ * regrowth does. The follow-the-leader correction is fed back into the
+ * parent's velocity, which damps the lag it would cause.
+ *
+ * Nodes are kept in the head frame, where the roots, the body and the rest
+ * shape stand still. The head's pose in the world (rotation q, translation
+ * t, cm) enters as inertia: when it changes, the nodes' last motion is carried
+ * into the new frame (what stays put in the world moves in the head's), and
+ * gravity turns with it. A still head costs no transform at all.
+ *
+ * Sag-free rest (gravity preloading, linearised): with `sagFree`, each node
+ * carries a constant force that balances its weight in the pose the style was
+ * made in, fixed to the head. With the head still in that pose nothing moves;
+ * a tilt or a turn moves the hair by the difference and by inertia.
+ *
+ * Fixed step SIM_DT, no randomness, a fixed order of operations: the same
+ * inputs give the same nodes, bit for bit.
+ */
+import type { ContourBuffers } from '../core/contour-buffers.ts';
+import { pushOut, SKIN_MARGIN } from '../core/contour-buffers.ts';
+import type { BodySdf } from './body-sdf.ts';
+import { sampleSdf } from './body-sdf.ts';
+import { HairGrid } from './hair-grid.ts';
+
+/** Seconds a step: the app's frame. */
+export const SIM_DT = 1 / 60;
+
+export interface SimSettings {
+  /** m/s², along the world's -Y. */
+  gravity: number;
+  /** The rest shape holds against gravity in the style's pose (see above). */
+  sagFree: boolean;
+  /** 0..1 a step: how far each segment turns back to its rest direction in its parent's frame, at the tip. */
+  bend: number;
+  /** The same at the root, going over to `bend` at `rootReach` of the length: a follicle holds its hair's angle. */
+  rootBend: number;
+  rootReach: number;
+  /** 0..1 a step at the root: pull toward the rest position, fading to 0 at `shapeReach` of the length. */
+  shape: number;
+  shapeReach: number;
+  /** Air drag, 1/s: velocity falls by e^(-drag t). */
+  drag: number;
+  /** Müller's s_damping, 0..1: share of a child's follow-the-leader correction fed back to its parent. */
+  ftlDamping: number;
+  /** 0..1 a step: how far a node in hair denser than `packing` moves down the density gradient. */
+  volume: number;
+  /** The share of space fibres fill in the densest loose hair. */
+  packing: number;
+  /** 0..1 a step: how far a node's velocity is drawn to the hair's around it. */
+  friction: number;
+  /** 0..1 a step: velocity lost by a node touching the body. */
+  bodyFriction: number;
+}
+
+/** Live motion on a styled groom: stiff toward the style, which holds against gravity. */
+export const LIVE_SETTINGS: Readonly<SimSettings> = {
+  gravity: 9.81, sagFree: true, bend: 0.35, rootBend: 0.9, rootReach: 0.3, shape: 0.08, shapeReach: 0.5, drag: 2.5, ftlDamping: 0.9,
+  volume: 0, packing: 0.1, friction: 0.1, bodyFriction: 0.3,
+};
+
+/** A fibre's cross-section, cm²: 80 µm across. */
+const FIBRE_AREA = Math.PI * 0.004 * 0.004;
+const CM_PER_M = 100;
+/** How far beyond the rest shape the hair grid reaches, cm. */
+const GRID_MARGIN = 4;
+/** The most clearance from the skin a push restores: less where the node sat closer at rest (roots sit on the skin). */
+const CLEARANCE = SKIN_MARGIN;
+
+export interface SimBody {
+  sdf: BodySdf;
+  /** Deep inside, where the field has no gradient, nodes leave by the contour buffers. */
+  buffers: ContourBuffers;
+}
+
+export type Quat = readonly [number, number, number, number];
+export type Vec3 = readonly [number, number, number];
+/** A field over the head frame: acceleration in cm/s² written into out[0..2]; false where there is none. */
+export type WindField = (x: number, y: number, z: number, out: Float64Array) => boolean;
+
+export class GuideSim {
+  /** Nodes now, and a step ago as seen from the head now; head frame cm. */
+  readonly x: Float64Array;
+  private readonly prev: Float64Array;
+  private readonly rest: Float32Array;
+  private readonly segment: Float64Array;
+  /** Per node: the clearance from the skin a push restores (the rest clearance, at most SKIN_MARGIN). */
+  private readonly clearance: Float32Array;
+  private readonly correction: Float64Array;
+  private readonly contact: Uint8Array;
+  /** Bending stiffness of each segment, root to tip. */
+  private readonly bends: Float64Array;
+  private readonly grid: HairGrid | null;
+  /** The pose of the last step, and the one the next step moves to. */
+  private q: [number, number, number, number] = [0, 0, 0, 1];
+  private t: [number, number, number] = [0, 0, 0];
+  private nextQ: [number, number, number, number] = [0, 0, 0, 1];
+  private nextT: [number, number, number] = [0, 0, 0];
+  private readonly scratch = new Float64Array(6);
+  private readonly wind = new Float64Array(3);
+  private readonly pushed = new Float32Array(3);
+  private motion = 0;
+  steps = 0;
+
+  /**
+   * `rest`: `count` key hairs of `nodes` nodes each (head frame cm), which are
+   * also the start; `active`: per key hair, 1 if it moves (others hold their
+   * rest shape on the head); `hair`: per key hair, the strands it stands for.
+   */
+  constructor(
+    private readonly body: SimBody, rest: Float32Array, readonly nodes: number, readonly count: number,
+    private readonly active: Uint8Array, private readonly hair: Float32Array, readonly settings: SimSettings,
+  ) {
+    if (rest.length !== nodes * count * 3) throw new Error(`GuideSim: ${rest.length / 3} rest nodes for ${count} key hairs of ${nodes}`);
+    this.rest = rest.slice();
+    this.x = Float64Array.from(rest);
+    this.prev = Float64Array.from(rest);
+    this.segment = new Float64Array(nodes * count);
+    this.clearance = new Float32Array(nodes * count);
+    this.correction = new Float64Array(nodes * 3);
+    this.contact = new Uint8Array(nodes * count);
+    this.bends = new Float64Array(nodes);
+    for (let j = 1; j < nodes; j++) {
+      const f = Math.max(0, 1 - (j - 1) / ((nodes - 1) * settings.rootReach));
+      this.bends[j] = settings.bend + (settings.rootBend - settings.bend) * f;
+    }
+    const box = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < nodes * count; i++) {
+      const o = i * 3;
+      if (i % nodes > 0) this.segment[i] = hypot3(rest[o] - rest[o - 3], rest[o + 1] - rest[o - 2], rest[o + 2] - rest[o - 1]);
+      this.clearance[i] = Math.min(CLEARANCE, sampleSdf(body.sdf, rest[o], rest[o + 1], rest[o + 2], this.scratch));
+      for (let k = 0; k < 3; k++) { box[k] = Math.min(box[k], rest[o + k]); box[k + 3] = Math.max(box[k + 3], rest[o + k]); }
+    }
+    // The grid covers the rest shape and a margin; hair that swings farther out meets no other there.
+    const reach = GRID_MARGIN;
+    this.grid = settings.volume > 0 || settings.friction > 0 ? new HairGrid(box.map((v, k) => v + (k < 3 ? -reach : reach))) : null;
+  }
+
+  /** The head's pose in the world for the next step: world = rotate(q, head frame) + t. */
+  setPose(q: Quat, t: Vec3 = [0, 0, 0]): void {
+    const n = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    this.nextQ = [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
+    this.nextT = [t[0], t[1], t[2]];
+  }
+
+  /** One step of SIM_DT. */
+  step(wind?: WindField): void {
+    const s = this.settings, dt = SIM_DT, n = this.nodes;
+    const x = this.x, prev = this.prev;
+    const keep = Math.exp(-s.drag * dt);
+    const [qx, qy, qz, qw] = this.nextQ;
+    // Gravity as the head sees it now, less the preload fixed to the head (its weight in the style's pose).
+    const g = s.gravity * CM_PER_M * dt * dt;
+    const down = rotate(-qx, -qy, -qz, qw, 0, -g, 0);
+    const ax = down[0], ay = down[1] + (s.sagFree ? g : 0), az = down[2];
+    // The change of frame: the head's last pose as seen from its next, D = T'^-1 T.
+    const d = this.frameChange();
+    const wa = this.wind;
+    for (let k = 0; k < this.count; k++) {
+      if (!this.active[k]) continue;
+      for (let j = 1; j < n; j++) {
+        const o = (k * n + j) * 3;
+        let px = x[o], py = x[o + 1], pz = x[o + 2];
+        let vx = (px - prev[o]) * keep, vy = (py - prev[o + 1]) * keep, vz = (pz - prev[o + 2]) * keep;
+        if (d) {
+          // What the world keeps still moves in the head's frame: carry the node and its motion over.
+          const a = transform(d, px, py, pz); px = a[0]; py = a[1]; pz = a[2];
+          const b = rotate(d[0], d[1], d[2], d[3], vx, vy, vz); vx = b[0]; vy = b[1]; vz = b[2];
+        }
+        let fx = ax, fy = ay, fz = az;
+        if (wind && wind(px, py, pz, wa)) { fx += wa[0] * dt * dt; fy += wa[1] * dt * dt; fz += wa[2] * dt * dt; }
+        x[o] = px + vx + fx; x[o + 1] = py + vy + fy; x[o + 2] = pz + vz + fz;
+        prev[o] = px; prev[o + 1] = py; prev[o + 2] = pz;
+      }
+    }
+    this.q = this.nextQ; this.t = this.nextT;
+    if (this.grid) this.interact(this.grid);
+    this.motion = 0;
+    for (let k = 0; k < this.count; k++) if (this.active[k]) this.constrain(k);
+    this.steps++;
+  }
+
+  /**
+   * Kinetic energy of the last step per unit mass of a node, (cm/s)² summed
+   * over the moving nodes, from how far they moved in the head frame (the
+   * follow-the-leader correction in the velocities is damping, not motion).
+   */
+  kineticEnergy(): number {
+    return 0.5 * this.motion / (SIM_DT * SIM_DT);
+  }
+
+  /** The nodes in the head frame, as Float32 (what key hairs hold). */
+  headFrame(out = new Float32Array(this.x.length)): Float32Array {
+    out.set(this.x);
+    return out;
+  }
+
+  /** D = T'^-1 T as [quaternion, translation], or null when the pose did not change. */
+  private frameChange(): Float64Array | null {
+    const [ax, ay, az, aw] = this.q, [bx, by, bz, bw] = this.nextQ;
+    if (ax === bx && ay === by && az === bz && aw === bw && this.t[0] === this.nextT[0] && this.t[1] === this.nextT[1] && this.t[2] === this.nextT[2]) return null;
+    // conj(b) * a
+    const rx = bw * ax - bx * aw - by * az + bz * ay;
+    const ry = bw * ay + bx * az - by * aw - bz * ax;
+    const rz = bw * az - bx * ay + by * ax - bz * aw;
+    const rw = bw * aw + bx * ax + by * ay + bz * az;
+    const u = rotate(-bx, -by, -bz, bw, this.t[0] - this.nextT[0], this.t[1] - this.nextT[1], this.t[2] - this.nextT[2]);
+    return Float64Array.of(rx, ry, rz, rw, u[0], u[1], u[2]);
+  }
+
+  /** Splats the predicted nodes, then moves each out of hair denser than loose hair packs and draws its velocity to its neighbours'. */
+  private interact(grid: HairGrid): void {
+    const s = this.settings, n = this.nodes, x = this.x, prev = this.prev, out = this.scratch;
+    grid.clear();
+    for (let k = 0; k < this.count; k++) {
+      for (let j = 1; j < n; j++) {
+        const i = k * n + j, o = i * 3;
+        grid.splat(x[o], x[o + 1], x[o + 2], this.hair[k] * this.segment[i], x[o] - prev[o], x[o + 1] - prev[o + 1], x[o + 2] - prev[o + 2]);
+      }
+    }
+    const packed = s.packing / FIBRE_AREA;
+    for (let k = 0; k < this.count; k++) {
+      if (!this.active[k]) continue;
+      for (let j = 1; j < n; j++) {
+        const i = k * n + j, o = i * 3;
+        const rho = grid.sample(x[o], x[o + 1], x[o + 2], out);
+        // Friction: velocity toward the local mean.
+        let dx = (out[3] - (x[o] - prev[o])) * s.friction, dy = (out[4] - (x[o + 1] - prev[o + 1])) * s.friction, dz = (out[5] - (x[o + 2] - prev[o + 2])) * s.friction;
+        if (s.volume > 0 && rho > packed) {
+          // Volume: down the gradient, by the share of the excess, at most a fifth of a segment.
+          const gl = hypot3(out[0], out[1], out[2]);
+          if (gl > 0) {
+            const move = Math.min(0.2 * this.segment[i], s.volume * (rho - packed) / gl);
+            dx -= out[0] / gl * move; dy -= out[1] / gl * move; dz -= out[2] / gl * move;
+          }
+        }
+        x[o] += dx; x[o + 1] += dy; x[o + 2] += dz;
+      }
+    }
+  }
+
+  /**
+   * Key hair k's constraints: bending and shape, then length and the body,
+   * root first, then the follow-the-leader velocity correction.
+   */
+  private constrain(k: number): void {
+    const s = this.settings, n = this.nodes, x = this.x, prev = this.prev, rest = this.rest, first = k * n;
+    const corr = this.correction, bends = this.bends, shape = s.shape, shapeStep = shape > 0 ? 1 / ((n - 1) * s.shapeReach) : 1;
+    // Bending: each segment toward its rest direction in a frame carried down the strand (it maps rest
+    // segments to the current ones). The correction is shared by the segment's two nodes, as TressFX's
+    // local shape constraint does: a one-sided pull on the child would be a follower force, and flutter.
+    let fx = 0, fy = 0, fz = 0, fw = 1;
+    for (let j = 1; j < n; j++) {
+      const o = (first + j) * 3, p = o - 3;
+      // Rest segment, turned by the frame: v + 2w (f × v) + 2 f × (f × v).
+      const ex = rest[o] - rest[p], ey = rest[o + 1] - rest[p + 1], ez = rest[o + 2] - rest[p + 2];
+      const tx = fy * ez - fz * ey, ty = fz * ex - fx * ez, tz = fx * ey - fy * ex;
+      const rsx = ex + 2 * (fw * tx + fy * tz - fz * ty);
+      const rsy = ey + 2 * (fw * ty + fz * tx - fx * tz);
+      const rsz = ez + 2 * (fw * tz + fx * ty - fy * tx);
+      const bend = bends[j];
+      const cx = (x[p] + rsx - x[o]) * bend, cy = (x[p + 1] + rsy - x[o + 1]) * bend, cz = (x[p + 2] + rsz - x[o + 2]) * bend;
+      const share = j === 1 ? 1 : 0.5;
+      x[o] += cx * share; x[o + 1] += cy * share; x[o + 2] += cz * share;
+      if (j > 1) { x[p] -= cx * 0.5; x[p + 1] -= cy * 0.5; x[p + 2] -= cz * 0.5; }
+      const reach = j * shapeStep;
+      if (reach < 1) {
+        const a = shape * (1 - reach);
+        x[o] += (rest[o] - x[o]) * a; x[o + 1] += (rest[o + 1] - x[o + 1]) * a; x[o + 2] += (rest[o + 2] - x[o + 2]) * a;
+      }
+      // Carry the frame on: the least rotation from the turned rest segment to the segment now.
+      let sx = x[o] - x[p], sy = x[o + 1] - x[p + 1], sz = x[o + 2] - x[p + 2];
+      const sl = Math.sqrt(sx * sx + sy * sy + sz * sz), rl = Math.sqrt(rsx * rsx + rsy * rsy + rsz * rsz);
+      if (sl < 1e-12 || rl < 1e-12) continue;
+      sx /= sl; sy /= sl; sz /= sl;
+      const ux = rsx / rl, uy = rsy / rl, uz = rsz / rl;
+      let rw = 1 + ux * sx + uy * sy + uz * sz, rx = uy * sz - uz * sy, ry = uz * sx - ux * sz, rz = ux * sy - uy * sx;
+      const rn = Math.sqrt(rx * rx + ry * ry + rz * rz + rw * rw);
+      if (rn > 1e-9) {
+        rx /= rn; ry /= rn; rz /= rn; rw /= rn;
+        const nx = rw * fx + rx * fw + ry * fz - rz * fy;
+        const ny = rw * fy - rx * fz + ry * fw + rz * fx;
+        const nz = rw * fz + rx * fy - ry * fx + rz * fw;
+        const nw = rw * fw - rx * fx - ry * fy - rz * fz;
+        fx = nx; fy = ny; fz = nz; fw = nw;
+      }
+    }
+    // Length, then the body; a push is followed by the length again, as in followTheLeader.
+    for (let j = 1; j < n; j++) {
+      const i = first + j, o = i * 3, p = o - 3;
+      const yx = x[o], yy = x[o + 1], yz = x[o + 2];
+      this.toLength(o, p, this.segment[i]);
+      let touching = 0;
+      for (let round = 0; round < 2 && this.collide(i); round++) { touching = 1; this.toLength(o, p, this.segment[i]); }
+      this.contact[i] = touching;
+      corr[j * 3] = x[o] - yx; corr[j * 3 + 1] = x[o + 1] - yy; corr[j * 3 + 2] = x[o + 2] - yz;
+    }
+    // Velocity: the child's correction, partly, as the parent's (Müller 2012, Eq. 9).
+    const keep = 1 - s.bodyFriction;
+    for (let j = 1; j < n; j++) {
+      const o = (first + j) * 3, c = (j + 1) * 3;
+      const mx = x[o] - prev[o], my = x[o + 1] - prev[o + 1], mz = x[o + 2] - prev[o + 2];
+      this.motion += mx * mx + my * my + mz * mz;
+      if (j + 1 < n) {
+        prev[o] += s.ftlDamping * corr[c]; prev[o + 1] += s.ftlDamping * corr[c + 1]; prev[o + 2] += s.ftlDamping * corr[c + 2];
+      }
+      if (this.contact[first + j]) {
+        prev[o] = x[o] + (prev[o] - x[o]) * keep; prev[o + 1] = x[o + 1] + (prev[o + 1] - x[o + 1]) * keep; prev[o + 2] = x[o + 2] + (prev[o + 2] - x[o + 2]) * keep;
+      }
+    }
+  }
+
+  /** Puts node o at distance len from node p, toward where it is. */
+  private toLength(o: number, p: number, len: number): void {
+    const x = this.x;
+    const ex = x[o] - x[p], ey = x[o + 1] - x[p + 1], ez = x[o + 2] - x[p + 2];
+    const l = hypot3(ex, ey, ez);
+    if (l < 1e-12) return;
+    const f = len / l;
+    x[o] = x[p] + ex * f; x[o + 1] = x[p + 1] + ey * f; x[o + 2] = x[p + 2] + ez * f;
+  }
+
+  /** Pushes node i out of the body to its clearance; true if it was in. */
+  private collide(i: number): boolean {
+    const o = i * 3, x = this.x, g = this.scratch, sdf = this.body.sdf;
+    const want = this.clearance[i];
+    // The nearest cell's distance is within half a cell diagonal of the field here: most nodes leave at once.
+    const ix = ((x[o] - sdf.min[0]) * sdf.inverseCell + 0.5) | 0, iy = ((x[o + 1] - sdf.min[1]) * sdf.inverseCell + 0.5) | 0, iz = ((x[o + 2] - sdf.min[2]) * sdf.inverseCell + 0.5) | 0;
+    if (ix >= 0 && iy >= 0 && iz >= 0 && ix < sdf.nx && iy < sdf.ny && iz < sdf.nz && sdf.distance[ix + sdf.nx * (iy + sdf.ny * iz)] > want + sdf.cell) return false;
+    const d = sampleSdf(sdf, x[o], x[o + 1], x[o + 2], g);
+    if (d >= want) return false;
+    const gl = hypot3(g[0], g[1], g[2]);
+    if (gl > 1e-9) {
+      const m = (want - d) / gl;
+      x[o] += g[0] * m; x[o + 1] += g[1] * m; x[o + 2] += g[2] * m;
+      return true;
+    }
+    const p = this.pushed;
+    p[0] = x[o]; p[1] = x[o + 1]; p[2] = x[o + 2];
+    if (!pushOut(this.body.buffers, p, 0, want)) return false;
+    x[o] = p[0]; x[o + 1] = p[1]; x[o + 2] = p[2];
+    return true;
+  }
+}
+
+const turned = new Float64Array(3);
+/** (x, y, z) turned by the unit quaternion (qx, qy, qz, qw), in a shared scratch: copy it before the next call. */
+function rotate(qx: number, qy: number, qz: number, qw: number, x: number, y: number, z: number): Float64Array {
+  // v + 2w (q × v) + 2 q × (q × v)
+  const cx = qy * z - qz * y, cy = qz * x - qx * z, cz = qx * y - qy * x;
+  turned[0] = x + 2 * (qw * cx + qy * cz - qz * cy);
+  turned[1] = y + 2 * (qw * cy + qz * cx - qx * cz);
+  turned[2] = z + 2 * (qw * cz + qx * cy - qy * cx);
+  return turned;
+}
+
+/** Math.hypot is slow on this hot path. */
+function hypot3(x: number, y: number, z: number): number {
+  return Math.sqrt(x * x + y * y + z * z);
+}
+
+const moved = new Float64Array(3);
+/** (x, y, z) under the rigid motion d = [quaternion, translation], in a shared scratch. */
+function transform(d: Float64Array, x: number, y: number, z: number): Float64Array {
+  const r = rotate(d[0], d[1], d[2], d[3], x, y, z);
+  moved[0] = r[0] + d[4]; moved[1] = r[1] + d[5]; moved[2] = r[2] + d[6];
+  return moved;
+}
