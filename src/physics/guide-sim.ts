@@ -62,7 +62,7 @@ export interface SimSettings {
 
 /** Live motion on a styled groom: stiff toward the style, which holds against gravity. */
 export const LIVE_SETTINGS: Readonly<SimSettings> = {
-  gravity: 9.81, sagFree: true, bend: 0.35, rootBend: 0.9, rootReach: 0.3, shape: 0.08, shapeReach: 0.5, drag: 2.5, ftlDamping: 0.9,
+  gravity: 9.81, sagFree: true, bend: 0.5, rootBend: 0.9, rootReach: 0.3, shape: 0.05, shapeReach: 1.2, drag: 4, ftlDamping: 0.9,
   volume: 0, packing: 0.1, friction: 0.1, bodyFriction: 0.3,
 };
 
