@@ -6,6 +6,16 @@
  */
 import { FACE_OVAL, faceCoverage, faceRaster, spikeShare } from '../src/core/drape-metrics.ts';
 import { defaultHairs, type DefaultHair } from './default-hair.ts';
+import { createMannequin } from '../src/core/mannequin.ts';
+import { hairAreaCm2 } from '../src/core/hair-area.ts';
+import { prepareHead, type HairModel, type PreparedHead } from '../src/core/hair-model.ts';
+import { DEFAULT_PARAMS, resolveParams, type ModelParams } from '../src/core/params.ts';
+import { growDrapedHair } from '../src/physics/grown-hair.ts';
+import { bodySdf } from '../src/physics/body-sdf.ts';
+import { GuideSim, LIVE_SETTINGS, SIM_DT, type SimSettings } from '../src/physics/guide-sim.ts';
+import { drapeSettings, DEFAULT_DRAPE } from '../src/physics/drape.ts';
+import { followGuides } from '../src/physics/follow-guides.ts';
+import { LOD_STRIDES } from '../src/render/hair-lines.ts';
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
 
@@ -28,8 +38,43 @@ const drapeCases = ({ name, head, strands }: DefaultHair, hair: string): BenchCa
   { name: `eyes nose mouth covered ${name}${hair}`, measure: () => ({ share: round(faceCoverage(head, strands), 4), strands: strands.strandCount }) },
 ];
 
+/** The default groom grown with `strands` strands on the mannequin. */
+function groomOf(prepared: PreparedHead, strands: number): { model: HairModel; params: ModelParams } {
+  const params = resolveParams({ density: strands / hairAreaCm2(prepared.head, prepared.hairArea) }, DEFAULT_PARAMS);
+  return { model: growDrapedHair(prepared, params).model, params };
+}
+
+/** A simulation of the groom's key hairs, run for a second of the head turning about the vertical at 90°/s, for the steps to time. */
+function turningSim(prepared: PreparedHead, model: HairModel, settings: SimSettings): () => void {
+  const count = model.keys.strandCount, nodes = model.keys.offsets()[1];
+  const hair = new Float32Array(count).map((_, w) => model.wispOffsets[w + 1] - model.wispOffsets[w]);
+  const sim = new GuideSim({ sdf: bodySdf(prepared.head), buffers: prepared.buffers }, model.keys.positions(), nodes, count, new Uint8Array(count).fill(1), hair, settings);
+  let angle = 0;
+  const step = () => { angle += Math.PI / 2 * SIM_DT; sim.setPose([0, Math.sin(angle / 2), 0, Math.cos(angle / 2)]); sim.step(); };
+  for (let s = 0; s < 60; s++) step();
+  return step;
+}
+
+/** Simulation speed: one step of the 144,360-strand groom's key hairs, live and draping; strands following them on the 80,100-strand groom at each level of detail. */
+function speedCases(): BenchCase[] {
+  const prepared = prepareHead(createMannequin(), DEFAULT_PARAMS.collisionResolution);
+  const big = groomOf(prepared, 144_360), usual = groomOf(prepared, 80_100);
+  const guides = big.model.keys.strandCount, nodes = big.params.segments + 1;
+  const live = turningSim(prepared, big.model, LIVE_SETTINGS), drape = turningSim(prepared, big.model, drapeSettings(DEFAULT_DRAPE, big.params.gravity));
+  const keys = usual.model.keys.positions(), out = new Float32Array(usual.model.strands.positions().length);
+  return [
+    { name: `simulation step live, 144,360-strand groom, one core`, measure: () => { live(); return { guides, nodes }; } },
+    { name: `simulation step drape, 144,360-strand groom, one core`, measure: () => { drape(); return { guides, nodes }; } },
+    ...LOD_STRIDES.map((stride) => {
+      const which = Uint32Array.from({ length: Math.ceil(usual.model.strands.strandCount / stride) }, (_, k) => k * stride);
+      return { name: `strands follow the guides, 80,100 strands, every ${stride}`, measure: () => { followGuides(usual.model, keys, usual.params, which, out); return { strands: which.length }; } };
+    }),
+  ];
+}
+
 // The paper's hair (not draped, as before issue 16) beside the default, draped hair.
 const cases: BenchCase[] = [
+  ...speedCases(),
   ...(await defaultHairs({ settleSteps: 0 })).flatMap((h) => drapeCases(h, ' undraped')),
   ...(await defaultHairs()).flatMap((h) => drapeCases(h, '')),
 ];

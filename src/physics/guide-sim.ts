@@ -69,6 +69,8 @@ export const LIVE_SETTINGS: Readonly<SimSettings> = {
 /** A fibre's cross-section, cm²: 80 µm across. */
 const FIBRE_AREA = Math.PI * 0.004 * 0.004;
 const CM_PER_M = 100;
+/** Steps between hair–hair interactions. */
+const GRID_EVERY = 2;
 /** How far beyond the rest shape the hair grid reaches, cm. */
 const GRID_MARGIN = 4;
 /** The most clearance from the skin a push restores: less where the node sat closer at rest (roots sit on the skin). */
@@ -91,6 +93,9 @@ export class GuideSim {
   private readonly prev: Float64Array;
   private readonly rest: Float32Array;
   private readonly segment: Float64Array;
+  /** Per node: its rest segment from its parent (head frame), and the inverse of its length. */
+  private readonly restSegment: Float64Array;
+  private readonly inverseSegment: Float64Array;
   /** Per node: the clearance from the skin a push restores (the rest clearance, at most SKIN_MARGIN). */
   private readonly clearance: Float32Array;
   private readonly correction: Float64Array;
@@ -123,6 +128,8 @@ export class GuideSim {
     this.x = Float64Array.from(rest);
     this.prev = Float64Array.from(rest);
     this.segment = new Float64Array(nodes * count);
+    this.restSegment = new Float64Array(nodes * count * 3);
+    this.inverseSegment = new Float64Array(nodes * count);
     this.clearance = new Float32Array(nodes * count);
     this.correction = new Float64Array(nodes * 3);
     this.contact = new Uint8Array(nodes * count);
@@ -134,7 +141,11 @@ export class GuideSim {
     const box = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];
     for (let i = 0; i < nodes * count; i++) {
       const o = i * 3;
-      if (i % nodes > 0) this.segment[i] = hypot3(rest[o] - rest[o - 3], rest[o + 1] - rest[o - 2], rest[o + 2] - rest[o - 1]);
+      if (i % nodes > 0) {
+        for (let k = 0; k < 3; k++) this.restSegment[o + k] = rest[o + k] - rest[o + k - 3];
+        this.segment[i] = hypot3(this.restSegment[o], this.restSegment[o + 1], this.restSegment[o + 2]);
+        this.inverseSegment[i] = this.segment[i] > 0 ? 1 / this.segment[i] : 0;
+      }
       this.clearance[i] = Math.min(CLEARANCE, sampleSdf(body.sdf, rest[o], rest[o + 1], rest[o + 2], this.scratch));
       for (let k = 0; k < 3; k++) { box[k] = Math.min(box[k], rest[o + k]); box[k + 3] = Math.max(box[k + 3], rest[o + k]); }
     }
@@ -181,7 +192,8 @@ export class GuideSim {
       }
     }
     this.q = this.nextQ; this.t = this.nextT;
-    if (this.grid) this.interact(this.grid);
+    // Hair–hair interaction changes slowly: every other step, at twice the strength.
+    if (this.grid && this.steps % GRID_EVERY === 0) this.interact(this.grid);
     this.motion = 0;
     for (let k = 0; k < this.count; k++) if (this.active[k]) this.constrain(k);
     this.steps++;
@@ -226,18 +238,19 @@ export class GuideSim {
       }
     }
     const packed = s.packing / FIBRE_AREA;
+    const friction = 1 - (1 - s.friction) ** GRID_EVERY, volume = Math.min(1, s.volume * GRID_EVERY);
     for (let k = 0; k < this.count; k++) {
       if (!this.active[k]) continue;
       for (let j = 1; j < n; j++) {
         const i = k * n + j, o = i * 3;
         const rho = grid.sample(x[o], x[o + 1], x[o + 2], out);
         // Friction: velocity toward the local mean.
-        let dx = (out[3] - (x[o] - prev[o])) * s.friction, dy = (out[4] - (x[o + 1] - prev[o + 1])) * s.friction, dz = (out[5] - (x[o + 2] - prev[o + 2])) * s.friction;
-        if (s.volume > 0 && rho > packed) {
+        let dx = (out[3] - (x[o] - prev[o])) * friction, dy = (out[4] - (x[o + 1] - prev[o + 1])) * friction, dz = (out[5] - (x[o + 2] - prev[o + 2])) * friction;
+        if (volume > 0 && rho > packed) {
           // Volume: down the gradient, by the share of the excess, at most a fifth of a segment.
           const gl = hypot3(out[0], out[1], out[2]);
           if (gl > 0) {
-            const move = Math.min(0.2 * this.segment[i], s.volume * (rho - packed) / gl);
+            const move = Math.min(0.2 * this.segment[i], volume * (rho - packed) / gl);
             dx -= out[0] / gl * move; dy -= out[1] / gl * move; dz -= out[2] / gl * move;
           }
         }
@@ -252,15 +265,15 @@ export class GuideSim {
    */
   private constrain(k: number): void {
     const s = this.settings, n = this.nodes, x = this.x, prev = this.prev, rest = this.rest, first = k * n;
-    const corr = this.correction, bends = this.bends, shape = s.shape, shapeStep = shape > 0 ? 1 / ((n - 1) * s.shapeReach) : 1;
+    const corr = this.correction, bends = this.bends, seg = this.restSegment, inverse = this.inverseSegment, shape = s.shape, shapeStep = shape > 0 ? 1 / ((n - 1) * s.shapeReach) : 1;
     // Bending: each segment toward its rest direction in a frame carried down the strand (it maps rest
     // segments to the current ones). The correction is shared by the segment's two nodes, as TressFX's
     // local shape constraint does: a one-sided pull on the child would be a follower force, and flutter.
     let fx = 0, fy = 0, fz = 0, fw = 1;
     for (let j = 1; j < n; j++) {
-      const o = (first + j) * 3, p = o - 3;
+      const i = first + j, o = i * 3, p = o - 3;
       // Rest segment, turned by the frame: v + 2w (f × v) + 2 f × (f × v).
-      const ex = rest[o] - rest[p], ey = rest[o + 1] - rest[p + 1], ez = rest[o + 2] - rest[p + 2];
+      const ex = seg[o], ey = seg[o + 1], ez = seg[o + 2];
       const tx = fy * ez - fz * ey, ty = fz * ex - fx * ez, tz = fx * ey - fy * ex;
       const rsx = ex + 2 * (fw * tx + fy * tz - fz * ty);
       const rsy = ey + 2 * (fw * ty + fz * tx - fx * tz);
@@ -277,14 +290,16 @@ export class GuideSim {
       }
       // Carry the frame on: the least rotation from the turned rest segment to the segment now.
       let sx = x[o] - x[p], sy = x[o + 1] - x[p + 1], sz = x[o + 2] - x[p + 2];
-      const sl = Math.sqrt(sx * sx + sy * sy + sz * sz), rl = Math.sqrt(rsx * rsx + rsy * rsy + rsz * rsz);
-      if (sl < 1e-12 || rl < 1e-12) continue;
+      const sl = Math.sqrt(sx * sx + sy * sy + sz * sz), il = inverse[i];
+      if (sl < 1e-12 || il === 0) continue;
       sx /= sl; sy /= sl; sz /= sl;
-      const ux = rsx / rl, uy = rsy / rl, uz = rsz / rl;
+      // The frame keeps lengths, so the turned rest segment is a unit vector times its rest length.
+      const ux = rsx * il, uy = rsy * il, uz = rsz * il;
       let rw = 1 + ux * sx + uy * sy + uz * sz, rx = uy * sz - uz * sy, ry = uz * sx - ux * sz, rz = ux * sy - uy * sx;
-      const rn = Math.sqrt(rx * rx + ry * ry + rz * rz + rw * rw);
-      if (rn > 1e-9) {
-        rx /= rn; ry /= rn; rz /= rn; rw /= rn;
+      // Between unit vectors, |(1 + u·s, u × s)| = sqrt(2 (1 + u·s)).
+      if (rw > 1e-9) {
+        const rn = 1 / Math.sqrt(2 * rw);
+        rx *= rn; ry *= rn; rz *= rn; rw *= rn;
         const nx = rw * fx + rx * fw + ry * fz - rz * fy;
         const ny = rw * fy - rx * fz + ry * fw + rz * fx;
         const nz = rw * fz + rx * fy - ry * fx + rz * fw;
@@ -293,28 +308,37 @@ export class GuideSim {
       }
     }
     // Length, then the body; a push is followed by the length again, as in followTheLeader.
+    const segment = this.segment, contact = this.contact, sdf = this.body.sdf, near = sdf.distance, clearance = this.clearance;
+    const inv = sdf.inverseCell, mx0 = sdf.min[0], my0 = sdf.min[1], mz0 = sdf.min[2], snx = sdf.nx, sny = sdf.ny, snz = sdf.nz, cell = sdf.cell;
     for (let j = 1; j < n; j++) {
-      const i = first + j, o = i * 3, p = o - 3;
+      const i = first + j, o = i * 3, p = o - 3, len = segment[i];
       const yx = x[o], yy = x[o + 1], yz = x[o + 2];
-      this.toLength(o, p, this.segment[i]);
+      const ex = yx - x[p], ey = yy - x[p + 1], ez = yz - x[p + 2];
+      const l = Math.sqrt(ex * ex + ey * ey + ez * ez);
+      if (l > 1e-12) { const f = len / l; x[o] = x[p] + ex * f; x[o + 1] = x[p + 1] + ey * f; x[o + 2] = x[p + 2] + ez * f; }
       let touching = 0;
-      for (let round = 0; round < 2 && this.collide(i); round++) { touching = 1; this.toLength(o, p, this.segment[i]); }
-      this.contact[i] = touching;
+      // The nearest cell's distance is within half a cell diagonal of the field's: most nodes are clear at one lookup.
+      const ix = ((x[o] - mx0) * inv + 0.5) | 0, iy = ((x[o + 1] - my0) * inv + 0.5) | 0, iz = ((x[o + 2] - mz0) * inv + 0.5) | 0;
+      const far = ix >= 0 && iy >= 0 && iz >= 0 && ix < snx && iy < sny && iz < snz && near[ix + snx * (iy + sny * iz)] > clearance[i] + cell;
+      if (!far) for (let round = 0; round < 2 && this.collide(i); round++) { touching = 1; this.toLength(o, p, len); }
+      contact[i] = touching;
       corr[j * 3] = x[o] - yx; corr[j * 3 + 1] = x[o + 1] - yy; corr[j * 3 + 2] = x[o + 2] - yz;
     }
     // Velocity: the child's correction, partly, as the parent's (Müller 2012, Eq. 9).
-    const keep = 1 - s.bodyFriction;
+    const keep = 1 - s.bodyFriction, feed = s.ftlDamping;
+    let motion = 0;
     for (let j = 1; j < n; j++) {
       const o = (first + j) * 3, c = (j + 1) * 3;
       const mx = x[o] - prev[o], my = x[o + 1] - prev[o + 1], mz = x[o + 2] - prev[o + 2];
-      this.motion += mx * mx + my * my + mz * mz;
+      motion += mx * mx + my * my + mz * mz;
       if (j + 1 < n) {
-        prev[o] += s.ftlDamping * corr[c]; prev[o + 1] += s.ftlDamping * corr[c + 1]; prev[o + 2] += s.ftlDamping * corr[c + 2];
+        prev[o] += feed * corr[c]; prev[o + 1] += feed * corr[c + 1]; prev[o + 2] += feed * corr[c + 2];
       }
-      if (this.contact[first + j]) {
+      if (contact[first + j]) {
         prev[o] = x[o] + (prev[o] - x[o]) * keep; prev[o + 1] = x[o + 1] + (prev[o + 1] - x[o + 1]) * keep; prev[o + 2] = x[o + 2] + (prev[o + 2] - x[o + 2]) * keep;
       }
     }
+    this.motion += motion;
   }
 
   /** Puts node o at distance len from node p, toward where it is. */
@@ -331,9 +355,6 @@ export class GuideSim {
   private collide(i: number): boolean {
     const o = i * 3, x = this.x, g = this.scratch, sdf = this.body.sdf;
     const want = this.clearance[i];
-    // The nearest cell's distance is within half a cell diagonal of the field here: most nodes leave at once.
-    const ix = ((x[o] - sdf.min[0]) * sdf.inverseCell + 0.5) | 0, iy = ((x[o + 1] - sdf.min[1]) * sdf.inverseCell + 0.5) | 0, iz = ((x[o + 2] - sdf.min[2]) * sdf.inverseCell + 0.5) | 0;
-    if (ix >= 0 && iy >= 0 && iz >= 0 && ix < sdf.nx && iy < sdf.ny && iz < sdf.nz && sdf.distance[ix + sdf.nx * (iy + sdf.ny * iz)] > want + sdf.cell) return false;
     const d = sampleSdf(sdf, x[o], x[o + 1], x[o + 2], g);
     if (d >= want) return false;
     const gl = hypot3(g[0], g[1], g[2]);

@@ -11,11 +11,12 @@ import { growHair } from '../../src/core/hair-model.ts';
 import { DEFAULT_PARAMS, resolveParams } from '../../src/core/params.ts';
 import { defaultToolParams } from '../../src/tools/tool-params.ts';
 import { selectionMask } from '../../src/tools/selection.ts';
+import type { SettleOperation } from '../../src/style/operation.ts';
 import { expectSameHair, mannequinPrepared, RESOLUTION, snapshot } from '../tools/fixtures.ts';
 
 const params = resolveParams({ density: 20, wispSize: 8, segments: 16, collisionResolution: RESOLUTION });
 const grow = (p = params) => StyleSession.grow(mannequinPrepared(), p, headReference(mannequinPrepared().head));
-const settle = { tool: 'settle', params: { ...defaultToolParams('settle'), steps: 30, bend: 0.05 }, selection: { regions: ['side left'] }, symmetry: false } as const;
+const settle: SettleOperation = { tool: 'settle', params: { ...defaultToolParams('settle'), steps: 30, bend: 0.05 }, selection: { regions: ['side left'] }, symmetry: false };
 
 describe('settle', () => {
   it('drapes the selection only, leaves locked hair, replays through JSON bit for bit, and undoes exactly', () => {
