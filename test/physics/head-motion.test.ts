@@ -64,7 +64,7 @@ describe('recorded head motions', () => {
     expect(poseAt(samples, 9).p).toEqual(samples[2].p);
     expect(angleBetween(poseAt(samples, 9), { q: samples[2].q, p: [0, 0, 0] })).toBeCloseTo(0, 12);
     // The same rotation written with the other sign is no turn at all.
-    const flipped: HeadMotionSample[] = [{ t: 0, q: yaw(10), p: [0, 0, 0] }, { t: 1, q: yaw(20).map((v) => -v) as HeadMotionSample['q'], p: [0, 0, 0] }];
+    const flipped: HeadMotionSample[] = [{ t: 0, q: yaw(10), p: [0, 0, 0] }, { t: 1, q: [0, -yaw(20)[1], 0, -yaw(20)[3]], p: [0, 0, 0] }];
     expect(angleBetween(poseAt(flipped, 0.5), { q: yaw(15), p: [0, 0, 0] })).toBeCloseTo(0, 9);
     // Slightly off unit length, as a device may write: used as unit quaternions.
     const loose: HeadMotionSample[] = [{ t: 0, q: [0, 0, 0, 1.0005], p: [0, 0, 0] }];
