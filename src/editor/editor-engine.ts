@@ -14,7 +14,8 @@ import { HeadFileError, parseHeadFile } from '../io/head-file.ts';
 import { exportGroom } from '../io/groom-export.ts';
 import { StyleSession, type ImportedHair, type LiveStroke } from '../style/style-session.ts';
 import { selectionStroke } from '../tools/selection-stroke.ts';
-import type { ToWorker } from './editor-protocol.ts';
+import type { PoseMessage, ToWorker } from './editor-protocol.ts';
+import { LivePhysics } from './live-physics.ts';
 import { RequestQueue } from './request-queue.ts';
 import { ScalpDraft } from './scalp-draft.ts';
 import { sendFlags, sendHair, sendHead, sendScalp, sendStrokeHair, type Send, type View } from './hair-messages.ts';
@@ -35,6 +36,8 @@ export class EditorEngine {
   private stroke: Stroke | null = null;
   private view: View = { selection: undefined, isolate: null };
   private readonly scalp = new ScalpDraft();
+  /** Live physics, while the app has it on. */
+  private physics: LivePhysics | null = null;
   private readonly queue = new RequestQueue();
   /** A stroke's samples are answered once the samples queued behind them are applied too. */
   private readonly sampleHair = this.queue.defer(() => this.sendSampleHair(), (err) => this.fail('strokeSample', err));
@@ -53,6 +56,27 @@ export class EditorEngine {
       if (msg.type === 'strokeSample') this.endStroke(false);
       this.fail(msg.type, err);
     });
+  }
+
+  /**
+   * The head's pose for live physics, answered at once with the hair in motion
+   * (a view: the session is untouched), beside the requests rather than behind
+   * them; with physics off, or before there is hair, the answer shows the style.
+   */
+  pose(msg: PoseMessage): void {
+    const s = this.current;
+    if (this.physics && s) {
+      try {
+        const { message, transfer } = this.physics.frame(s, msg);
+        this.send(message, transfer);
+        return;
+      } catch (err) {
+        // A failing simulation stops, and the style shows.
+        this.physics = null;
+        this.fail('physics', err);
+      }
+    }
+    this.send({ type: 'hairMotion', moving: false, stride: msg.stride, points: null, ms: { steps: 0, stepMs: 0, followMs: 0 } });
   }
 
   private fail(during: ToWorker['type'], err: unknown): void {
@@ -184,6 +208,9 @@ export class EditorEngine {
         this.view = { selection: msg.selection, isolate: msg.isolate };
         if (this.current) sendFlags(this.send, this.current, this.view);
         return;
+      case 'physics':
+        this.physics = msg.on ? new LivePhysics() : null;
+        return;
     }
   }
 
@@ -239,7 +266,10 @@ export class EditorEngine {
   }
 
   private sendHair(cause: string, ms: number, whole = true): void {
-    if (this.current) sendHair(this.send, this.current, this.view, cause, ms, whole);
+    if (!this.current) return;
+    // The page shows the new hair as it is: the motion starts again from it.
+    this.physics?.restyle();
+    sendHair(this.send, this.current, this.view, cause, ms, whole);
   }
 
   private requirePrepared(): PreparedHead {

@@ -11,6 +11,7 @@ import type { ToolSample } from '../tools/tool-sample.ts';
 import type { RegionName, SelectionSpec } from '../tools/selection.ts';
 import type { ExportedFile, GroomExportOptions } from '../io/groom-export.ts';
 import type { Axes } from '../core/axes.ts';
+import type { ToolParams } from '../tools/tool-params.ts';
 
 export type ToWorker =
   /** The mannequin with fresh hair, or with the hair of `style` (a restored autosave). */
@@ -42,7 +43,25 @@ export type ToWorker =
   /** The selection to highlight and the region shown alone, if any (strand flags). */
   | { type: 'select'; selection: SelectionSpec | undefined; isolate: RegionName | null }
   /** The groom as interchange files named after `base` (see exportGroom). */
-  | { type: 'export'; base: string; options: GroomExportOptions };
+  | { type: 'export'; base: string; options: GroomExportOptions }
+  /** Live physics on or off (see LivePhysics): either way the next pose starts from rest. */
+  | { type: 'physics'; on: boolean };
+
+/**
+ * The head's pose for live physics, once a frame while it is on: not queued
+ * behind the requests and not answered `done`, but with one HairMotionMessage.
+ */
+export interface PoseMessage {
+  type: 'pose';
+  /** World from head, [x, y, z, w]. */
+  q: [number, number, number, number];
+  /** The page's performance.now(), ms. */
+  time: number;
+  /** Every stride-th strand is followed: the view's level of detail while it moves. */
+  stride: number;
+  /** The dryer blowing (held down, stroking or not): its nozzle in the head frame and its parameters. */
+  wind?: { sample: ToolSample; params: ToolParams<'dryer'> };
+}
 
 export interface StyleText { name: string; text: string }
 
@@ -108,6 +127,20 @@ export interface HairPatchMessage {
   ms: number;
 }
 
+/**
+ * The answer to a pose: with `moving`, the hair in motion is shown, and
+ * `points` (when the hair moved since the last answer) are strands 0, stride,
+ * 2 stride… one after another in the hair's layout; without, the style's own strands are shown.
+ */
+export interface HairMotionMessage {
+  type: 'hairMotion';
+  moving: boolean;
+  stride: number;
+  points: Float32Array | null;
+  /** Simulation steps taken, and the time of the steps and of the follow, ms. */
+  ms: { steps: number; stepMs: number; followMs: number };
+}
+
 /** The hair area (triangles of the head, ascending, with their regions) and growth directions the hair grows from. */
 export interface ScalpMessage { type: 'scalp'; triangles: Uint32Array; regions: Uint8Array; growth: GrowthDirections }
 
@@ -127,4 +160,4 @@ export interface ExportedMessage { type: 'exported'; files: ExportedFile[]; ms: 
 /** One request handled (or failed): the app is busy while requests are outstanding. */
 export interface DoneMessage { type: 'done' }
 
-export type FromWorker = HeadMessage | HairMessage | HairPatchMessage | ScalpMessage | FlagsMessage | ExportedMessage | ErrorMessage | DoneMessage;
+export type FromWorker = HeadMessage | HairMessage | HairPatchMessage | HairMotionMessage | ScalpMessage | FlagsMessage | ExportedMessage | ErrorMessage | DoneMessage;

@@ -1,0 +1,206 @@
+/**
+ * The hair in motion while the app's Physics is on: the key hairs simulated
+ * (GuideSim with LIVE_SETTINGS) in the head frame under the head's pose and the
+ * dryer's wind, stepped at SIM_DT on the page's clock, and the strands the view
+ * draws while moving (every stride-th) following them (followGuides). It is a
+ * view: the session is never changed. The styled key hairs are the rest shape,
+ * taken again after every change of the hair; what is shown is the style's own
+ * strands moved by the displacement the simulation gives them (so a stroke's
+ * changes show in motion too). When the motion dies down the view goes back to
+ * the style's own strands.
+ *
+ * Times are the page's performance.now() milliseconds; positions head frame cm.
+ */
+import { followGuides } from '../physics/follow-guides.ts';
+import { GuideSim, LIVE_SETTINGS, SIM_DT, type Quat, type WindField } from '../physics/guide-sim.ts';
+import { bodySdf } from '../physics/body-sdf.ts';
+import { dryerField } from '../tools/dryer.ts';
+import type { StyleSession } from '../style/style-session.ts';
+import type { HairMotionMessage, PoseMessage } from './editor-protocol.ts';
+
+/** Steps one pose may catch up; a longer stall is dropped, not replayed. */
+export const MAX_STEPS = 4;
+/** Mean node speed, cm/s, below which the hair counts as still… */
+const REST_SPEED = 0.3;
+/** …for this many steps in a row: then the style's own strands are shown again. */
+export const REST_STEPS = 20;
+/**
+ * The dryer's field is the paper's displacement per sample (cm at 1 cm from the
+ * nozzle); as an acceleration it is taken per step, and strengthened so that
+ * the default dryer at its stand-off moves the hair about as much as its weight.
+ */
+const WIND_GAIN = 8 / (SIM_DT * SIM_DT);
+
+type MotionTimes = HairMotionMessage['ms'];
+
+export class LivePhysics {
+  private sim: GuideSim | null = null;
+  /** The session whose key hairs the simulation rests on, and those key hairs as they were. */
+  private session: StyleSession | null = null;
+  private rest = new Float32Array(0);
+  /** The simulation's clock (page ms), and the pose of its last step. */
+  private time = NaN;
+  private q: [number, number, number, number] = [0, 0, 0, 1];
+  private quietSteps = 0;
+  /** The view shows the motion (not the style's strands). */
+  private moving = false;
+  /** The whole strand layout, of which the followed strands are written; the simulated key hairs. */
+  private out = new Float32Array(0);
+  private keys = new Float32Array(0);
+  /** The followed strands of the rest shape, packed, for the stride they were followed at. */
+  private restFollow: { stride: number; points: Float32Array } | null = null;
+  private which: { stride: number; strands: number; list: Uint32Array } | null = null;
+  private readonly windOut = new Float64Array(3);
+
+  /** The hair changed: the rest shape is taken again at the next pose, and the view shows the new style. */
+  restyle(): void {
+    this.sim = null;
+    this.moving = false;
+  }
+
+  /** Physics turned on or off: the next pose starts from rest. */
+  reset(): void {
+    this.restyle();
+    this.session = null;
+    this.out = new Float32Array(0);
+    this.time = NaN;
+  }
+
+  /**
+   * Steps the simulation up to `msg.time` (whole steps, at most MAX_STEPS) and
+   * answers with the strands to show: new ones, none new (the view keeps the
+   * last), or none at all once the hair is still (the view shows the style).
+   */
+  frame(session: StyleSession, msg: PoseMessage): { message: HairMotionMessage; transfer: ArrayBuffer[] } {
+    const times: MotionTimes = { steps: 0, stepMs: 0, followMs: 0 };
+    const sim = this.simFor(session, msg.q);
+    const turned = msg.q.some((v, k) => v !== this.q[k]);
+    if (Number.isNaN(this.time)) this.time = msg.time;
+    // A frame of the page's clock is a step, however its time rounds.
+    let steps = Math.floor((msg.time - this.time) / (SIM_DT * 1000) + 1e-6);
+    if (steps > MAX_STEPS) { this.time = msg.time - MAX_STEPS * SIM_DT * 1000; steps = MAX_STEPS; }
+    // At rest, with the head still and no wind, a step changes nothing: the clock just moves on.
+    if (!this.moving && !turned && !msg.wind) {
+      this.time += Math.max(0, steps) * SIM_DT * 1000;
+      return this.answer(msg.stride, null, times);
+    }
+    const wind = msg.wind ? this.windField(msg.wind) : undefined;
+    const t0 = performance.now();
+    const from = this.q;
+    for (let s = 1; s <= steps; s++) {
+      sim.setPose(nlerp(from, msg.q, s / steps));
+      sim.step(wind);
+      this.time += SIM_DT * 1000;
+      const still = sim.kineticEnergy() < 0.5 * REST_SPEED * REST_SPEED * sim.count * (sim.nodes - 1);
+      this.quietSteps = still ? this.quietSteps + 1 : 0;
+    }
+    if (steps > 0) this.q = [msg.q[0], msg.q[1], msg.q[2], msg.q[3]];
+    times.steps = Math.max(0, steps);
+    times.stepMs = performance.now() - t0;
+    this.moving = this.quietSteps < REST_STEPS || !!msg.wind;
+    // No step since the last answer: the view keeps what it shows.
+    if (!this.moving || steps <= 0) return this.answer(msg.stride, null, times);
+    const t1 = performance.now();
+    const points = this.follow(session, sim, msg.stride);
+    times.followMs = performance.now() - t1;
+    return this.answer(msg.stride, points, times);
+  }
+
+  private answer(stride: number, points: Float32Array<ArrayBuffer> | null, ms: MotionTimes): { message: HairMotionMessage; transfer: ArrayBuffer[] } {
+    return { message: { type: 'hairMotion', moving: this.moving, stride, points, ms }, transfer: points ? [points.buffer] : [] };
+  }
+
+  /** The simulation resting on the session's key hairs, made at pose `q` where there is none. */
+  private simFor(session: StyleSession, q: Quat): GuideSim {
+    if (this.sim && this.session === session && this.rest.length === session.model.keys.positions().length) return this.sim;
+    const model = session.model, ko = model.keys.offsets(), count = model.keys.strandCount;
+    const nodes = count > 0 ? ko[1] - ko[0] : 0;
+    const hair = new Float32Array(count);
+    for (let w = 0; w < count; w++) hair[w] = model.wispOffsets[w + 1] - model.wispOffsets[w];
+    this.rest = model.keys.positions().slice();
+    const body = { sdf: bodySdf(session.prepared.head), buffers: session.prepared.buffers };
+    const sim = new GuideSim(body, this.rest, nodes, count, new Uint8Array(count).fill(1), hair, LIVE_SETTINGS);
+    startAt(sim, q);
+    this.sim = sim;
+    this.session = session;
+    this.q = [q[0], q[1], q[2], q[3]];
+    this.quietSteps = REST_STEPS;
+    if (this.out.length !== model.strands.positions().length) this.out = new Float32Array(model.strands.positions().length);
+    this.keys = new Float32Array(this.rest.length);
+    this.restFollow = null;
+    return sim;
+  }
+
+  /**
+   * Strands 0, stride, 2 stride…, packed one after another: the style's own,
+   * moved by how far the fast follow of the simulated key hairs lies from the
+   * fast follow of their rest. Still hair is the style's, exactly, and the
+   * follow's own error (no collision, no follow-the-leader) never shows.
+   */
+  private follow(session: StyleSession, sim: GuideSim, stride: number): Float32Array<ArrayBuffer> {
+    const model = session.model, which = this.strandsOf(model.strands.strandCount, stride);
+    if (this.restFollow?.stride !== stride) {
+      followGuides(model, this.rest, session.params, which, this.out);
+      this.restFollow = { stride, points: this.pack(model.strands.offsets(), this.out, which) };
+    }
+    followGuides(model, sim.headFrame(this.keys), session.params, which, this.out);
+    const moved = this.pack(model.strands.offsets(), this.out, which);
+    const style = this.pack(model.strands.offsets(), model.strands.positions(), which), rest = this.restFollow.points;
+    for (let k = 0; k < style.length; k++) style[k] += moved[k] - rest[k];
+    return style;
+  }
+
+  /** The points of strands `which` of `all`, one after another. */
+  private pack(offsets: Uint32Array, all: Float32Array, which: Uint32Array): Float32Array<ArrayBuffer> {
+    let total = 0;
+    for (const i of which) total += offsets[i + 1] - offsets[i];
+    const points = new Float32Array(total * 3);
+    let at = 0;
+    for (const i of which) {
+      const a = offsets[i] * 3, b = offsets[i + 1] * 3;
+      points.set(all.subarray(a, b), at);
+      at += b - a;
+    }
+    return points;
+  }
+
+  private strandsOf(strands: number, stride: number): Uint32Array {
+    const w = this.which;
+    if (w && w.stride === stride && w.strands === strands) return w.list;
+    const list = new Uint32Array(Math.ceil(strands / stride));
+    for (let k = 0; k < list.length; k++) list[k] = k * stride;
+    this.which = { stride, strands, list };
+    return list;
+  }
+
+  private windField({ sample, params }: NonNullable<PoseMessage['wind']>): WindField {
+    const out = this.windOut;
+    return (x, y, z, acc) => {
+      if (!dryerField(sample, params.strength, params.radius, params.cone, params.falloff, x, y, z, out)) return false;
+      acc[0] = out[0] * WIND_GAIN; acc[1] = out[1] * WIND_GAIN; acc[2] = out[2] * WIND_GAIN;
+      return true;
+    };
+  }
+}
+
+/**
+ * Starts `sim` at the head's pose `q`, so its first step sees no turn. GuideSim
+ * starts at the identity and has no way to say otherwise yet (asked of
+ * src/physics/: a start pose in its constructor); until then its two pose fields are set here.
+ */
+function startAt(sim: GuideSim, q: Quat): void {
+  const n = Math.hypot(q[0], q[1], q[2], q[3]);
+  const unit: [number, number, number, number] = [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
+  const poses = sim as unknown as { q: number[]; nextQ: number[] };
+  poses.q = [...unit];
+  poses.nextQ = [...unit];
+}
+
+/** The unit quaternion a share `s` of the way from a to b (the shorter way). */
+export function nlerp(a: Quat, b: Quat, s: number): [number, number, number, number] {
+  const sign = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] < 0 ? -1 : 1;
+  const r: [number, number, number, number] = [0, 0, 0, 0];
+  for (let k = 0; k < 4; k++) r[k] = a[k] * (1 - s) + sign * b[k] * s;
+  const n = Math.hypot(r[0], r[1], r[2], r[3]);
+  return [r[0] / n, r[1] / n, r[2] / n, r[3] / n];
+}
