@@ -5,6 +5,7 @@ import { renderCommand, RENDER_USAGE } from './render-command.ts';
 import { bridgeCommand, BRIDGE_USAGE } from './bridge-command.ts';
 import { exportCommand, EXPORT_USAGE } from './export-command.ts';
 import { importCommand, IMPORT_USAGE } from './import-command.ts';
+import { simulateCommand, SIMULATE_USAGE } from './simulate-command.ts';
 import { UsageError } from './usage-error.ts';
 
 const USAGE = `usage: coif <command> [options]
@@ -14,6 +15,7 @@ commands:
   render   render the default hair or a style document to a PNG
   export   write a style's hair for Blender, Unreal, Houdini or research tools
   import   start a style from another tool's strands
+  simulate bake a style's hair moving with a turning head into animated Alembic
   bridge   relay OpenTrack's poses to the app's tracker relay
 
 ${MODEL_USAGE}
@@ -25,6 +27,8 @@ ${RENDER_USAGE}
 ${EXPORT_USAGE}
 
 ${IMPORT_USAGE}
+
+${SIMULATE_USAGE}
 
 ${BRIDGE_USAGE}
 
@@ -42,6 +46,7 @@ export async function main(argv: string[]): Promise<number> {
       case 'render': await renderCommand(rest, print, warn); return 0;
       case 'export': await exportCommand(rest, print, warn); return 0;
       case 'import': await importCommand(rest, print, warn); return 0;
+      case 'simulate': await simulateCommand(rest, print); return 0;
       case 'bridge': return await bridgeCommand(rest, print, warn);
       case undefined: case '--help': case '-h': case 'help': print(USAGE); return command === undefined ? 2 : 0;
       default: throw new UsageError(`unknown command "${command}"`);
@@ -51,7 +56,7 @@ export async function main(argv: string[]): Promise<number> {
   }
 }
 
-const COMMANDS = ['model', 'apply', 'render', 'export', 'import', 'bridge'];
+const COMMANDS = ['model', 'apply', 'render', 'export', 'import', 'simulate', 'bridge'];
 
 /**
  * Prints any failure as one `coif: …` line with its cause, the last line on

@@ -1,8 +1,9 @@
 /**
  * Proof with real clients: files that `coif export` writes, opened by Pixar's
  * usd-core (every validator it has), the Alembic library (alembic3d), and
- * Blender (bpy), which must make Curves objects with the right counts; and an
- * animated Alembic groom, whose frames both must play back.
+ * Blender (bpy), which must make Curves objects with the right counts; and
+ * animated Alembic grooms (one written directly, one by `coif simulate`),
+ * whose frames both must play back.
  * They run in the Python of .venv-clients (npm run setup:clients, which
  * .ci/run does), or COIF_PYTHON; without one they skip with a notice, and
  * under CI=true that fails.
@@ -105,5 +106,35 @@ describe.skipIf(!PYTHON)('an animated Alembic groom in the tools people use', ()
       [x, -z, y].forEach((v, a) => expect(at[a], `frame ${startFrame + k}`).toBeCloseTo(v, 5));
     }
     expect(got.objects.strands.first[startFrame + 1][0]).not.toBeCloseTo(got.objects.strands.first[startFrame][0], 3);
+  });
+});
+
+describe.skipIf(!PYTHON)('a `coif simulate` bake in the tools people use', () => {
+  const file = join(mkdtempSync(join(tmpdir(), 'coif-clients-')), 'turntable.abc');
+  const fps = 12, frames = 6;
+  let baked: { strands: number; points: number };
+  beforeAll(async () => {
+    baked = JSON.parse((await coif('simulate', 'examples/braid.coif.json', '--motion', 'turntable', '--seconds', String(frames / fps), '--fps', String(fps), '--hairs', '1500', '-o', file, '--json')).stdout);
+  }, 120_000);
+  const lastLine = (stdout: string) => JSON.parse(stdout.trim().split('\n').at(-1)!);
+
+  it('Alembic: the library reads a time sample a frame, each with every point', async () => {
+    const got = lastLine((await check('check_alembic_motion.py', file)).stdout);
+    expect(got.samplings[1]).toEqual({ timePerCycle: 1 / fps, startTime: 1 / fps, maxSamples: frames });
+    expect(got.objects.Strands.samples).toBe(frames);
+    expect(got.objects.Strands.constant).toBe(false);
+    got.objects.Strands.frames.forEach((f: { points: number; boundsHold: boolean }, k: number) => {
+      expect(f.points, `frame ${k}`).toBe(baked.points);
+      expect(f.boundsHold, `frame ${k}'s .selfBnds`).toBe(true);
+    });
+  });
+
+  it('Blender imports the animation with the frame range of the bake', async () => {
+    const got = lastLine((await check('check_blender_motion.py', file, fps)).stdout);
+    expect([got.frameStart, got.frameEnd]).toEqual([1, frames]);
+    expect(got.objects.Strands.modifiers).toEqual([['MESH_SEQUENCE_CACHE', got.cacheFiles[0]]]);
+    expect(got.objects.Strands.points).toBe(baked.points);
+    // The head turns: the first strand's root goes round with it.
+    expect(got.objects.Strands.first[frames]).not.toEqual(got.objects.Strands.first[1]);
   });
 });
