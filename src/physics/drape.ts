@@ -20,13 +20,13 @@ export interface DrapeParams {
   volume: number;
 }
 
-export const DEFAULT_DRAPE: Readonly<DrapeParams> = { steps: 60, bend: 0.12, volume: 0.5 };
+export const DEFAULT_DRAPE: Readonly<DrapeParams> = { steps: 60, bend: 0.25, volume: 0.5 };
 
 /** The drape's simulation: full weight, no preload, soft bending, hair keeping its volume. */
 export function drapeSettings(params: DrapeParams, gravity: number): SimSettings {
   return {
     gravity, sagFree: false, bend: params.bend, rootBend: 0.9, rootReach: 0.3, shape: 0.5, shapeReach: 0.25, drag: 4, ftlDamping: 0.9,
-    volume: params.volume, packing: 0.06, friction: 0.15, bodyFriction: 0.5,
+    volume: params.volume, packing: 0.015, friction: 0.15, bodyFriction: 0.5,
   };
 }
 

@@ -52,7 +52,7 @@ export const TOOL_PARAMS = {
   /** steps of 1/60 s under gravity; bend: bending stiffness toward the shape before (0: limp); volume: hair keeping its volume. */
   settle: {
     steps: { kind: 'number', min: 1, max: 1200, default: 60, unit: 'steps', integer: true },
-    bend: { kind: 'number', min: 0, max: 1, default: 0.12, unit: '' },
+    bend: { kind: 'number', min: 0, max: 1, default: 0.25, unit: '' },
     volume: { kind: 'number', min: 0, max: 1, default: 0.5, unit: '' },
   },
 } as const satisfies Record<string, Record<string, ParamSpec>>;
