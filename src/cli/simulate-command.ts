@@ -25,9 +25,9 @@ import { round } from './hair-stats.ts';
 
 export const MAX_SECONDS = 600;
 export const MAX_FPS = 240;
-/** A bake this long takes about an hour at the default 80,000 strands. */
+/** Ten minutes at 24 fps: every frame costs simulation steps, however few the strands. */
 export const MAX_FRAMES = 14_400;
-/** Points over all frames: 6 GB of file (12 bytes a point). */
+/** Points over all frames: 6 GB of file (12 bytes a point), about 180 frames of the default 80,000 strands, a few minutes' work. */
 export const MAX_POINT_SAMPLES = 500_000_000;
 
 export const SIMULATE_USAGE = `usage: coif simulate STYLE.coif.json -o OUT.abc [--motion turntable|nod|FILE.json] [--seconds S] [--fps F] [--guides] [--hairs N] [--head FILE] [--json]
@@ -100,8 +100,10 @@ export async function simulateCommand(argv: string[], print: (line: string) => v
       if (next.done) break;
       writer.addFrame([next.value.points]);
       writeMs += performance.now() - b;
+      if (process.stderr.isTTY) process.stderr.write(`\rframe ${next.value.index + 1} of ${frames}`);
     }
     writer.finish();
+    if (process.stderr.isTTY) process.stderr.write('\r\x1b[K');
   });
   const ms = { replay: round(t1 - t0, 1), bake: round(bakeMs, 1), write: round(writeMs, 1), perFrame: round((bakeMs + writeMs) / frames, 1) };
   const summary = { output: out, motion: motion.name, seconds, fps, frames, [values.guides ? 'guides' : 'strands']: curves, points, frame: 'world', units: 'cm', up: 'y', ms };

@@ -42,6 +42,13 @@ describe('coif simulate', () => {
     await expect(simulate('examples/braid.coif.json', '-o', join(dir, 'refused.abc'), ...args)).rejects.toThrow(message);
   });
 
+  it('refuses a bake that would write more than the point samples allowed, before it starts', async () => {
+    const out = join(dir, 'long.abc');
+    await expect(simulate('examples/braid.coif.json', '--seconds', '600', '--fps', '24', '--hairs', '1500', '-o', out))
+      .rejects.toThrow(/^14,400 frames of [\d,]+ points is more than the 500,000,000 point samples a bake may write: lower --seconds or --fps, or give --hairs or --guides$/);
+    expect(readdirSync(dir).filter((f) => f.includes('long.abc'))).toEqual([]);
+  });
+
   it('refuses a bad head motion file naming the file and the JSON path, and leaves the output as it was', async () => {
     const motion = join(dir, 'bad.json'), out = join(dir, 'kept.abc');
     writeFileSync(motion, JSON.stringify({ format: 'coif-head-motion', version: 1, samples: [{ t: 0, q: [0, 0, 0, 1] }, { t: 0, q: [0, 0, 0, 1] }] }));
