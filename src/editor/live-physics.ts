@@ -91,13 +91,14 @@ export class LivePhysics {
       sim.setPose(nlerp(from, msg.q, s / steps));
       sim.step(wind);
       this.time += SIM_DT * 1000;
-      const still = sim.kineticEnergy() < 0.5 * REST_SPEED * REST_SPEED * sim.count * (sim.nodes - 1);
+      // A steady turn may hold the hair still in the head frame, off the style: only a still head lets it rest.
+      const still = !turned && !msg.wind && sim.kineticEnergy() < 0.5 * REST_SPEED * REST_SPEED * sim.count * (sim.nodes - 1);
       this.quietSteps = still ? this.quietSteps + 1 : 0;
     }
     if (steps > 0) this.q = [msg.q[0], msg.q[1], msg.q[2], msg.q[3]];
     times.steps = Math.max(0, steps);
     times.stepMs = performance.now() - t0;
-    this.moving = this.quietSteps < REST_STEPS || !!msg.wind;
+    this.moving = this.quietSteps < REST_STEPS;
     // No step since the last answer: the view keeps what it shows.
     if (!this.moving || steps <= 0) return this.answer(msg.stride, null, times);
     const t1 = performance.now();
@@ -119,7 +120,7 @@ export class LivePhysics {
     for (let w = 0; w < count; w++) hair[w] = model.wispOffsets[w + 1] - model.wispOffsets[w];
     this.rest = model.keys.positions().slice();
     const body = { sdf: bodySdf(session.prepared.head), buffers: session.prepared.buffers };
-    const sim = new GuideSim(body, this.rest, nodes, count, new Uint8Array(count).fill(1), hair, LIVE_SETTINGS);
+    const sim = new GuideSim(body, this.rest, nodes, count, new Uint8Array(count).fill(1), hair, { ...LIVE_SETTINGS, gravity: session.params.gravity });
     startAt(sim, q);
     this.sim = sim;
     this.session = session;
