@@ -31,6 +31,8 @@ export interface AppState {
   cleanDocument: string;
   /** Whether the hair was shown before the scalp tool hid it. */
   hairBeforeScalp: boolean;
+  /** Live physics, for the status bar ('' while off). */
+  physics: string;
 }
 
 export function createAppState(): AppState {
@@ -54,6 +56,7 @@ export function createAppState(): AppState {
     done: 0,
     cleanDocument: '',
     hairBeforeScalp: true,
+    physics: '',
   };
 }
 
@@ -66,5 +69,5 @@ export const hasUnsavedStyle = (s: AppState): boolean => !!s.hair?.document && s
 export function statusLine(s: AppState, frameMs: number, autosave: string): string {
   if (!s.hair) return `${s.headName} · growing hair…`;
   const strands = s.hair.offsets.length - 1, nodes = s.hair.points.length / 3, keys = s.hair.keyOffsets.length - 1;
-  return `${s.headName} · ${strands.toLocaleString('en')} strands · ${keys.toLocaleString('en')} key hairs · ${nodes.toLocaleString('en')} nodes · frame ${frameMs.toFixed(0)} ms${s.lastOp ? ` · ${s.lastOp}` : ''}${isBusy(s) ? ' · working…' : ''}${autosave ? ` · ${autosave}` : ''}`;
+  return `${s.headName} · ${strands.toLocaleString('en')} strands · ${keys.toLocaleString('en')} key hairs · ${nodes.toLocaleString('en')} nodes · frame ${frameMs.toFixed(0)} ms${s.physics ? ` · ${s.physics}` : ''}${s.lastOp ? ` · ${s.lastOp}` : ''}${isBusy(s) ? ' · working…' : ''}${autosave ? ` · ${autosave}` : ''}`;
 }

@@ -30,6 +30,9 @@ import { el } from './ui-kit.ts';
 import type { FromWorker, HairMessage, ToWorker } from '../editor/editor-protocol.ts';
 import { hairHooks } from './coif-hooks.ts';
 import { createAppState, hasUnsavedStyle, isBusy, statusLine } from './app-state.ts';
+import { createPhysicsView } from './physics-view.ts';
+import { createPhysicsPanel } from './physics-panel.ts';
+import { sampleAt } from '../input/tool-driver.ts';
 
 /** Causes of a hair message that name themselves in the status bar; others show the operation they did. */
 const NAMED_CAUSES = ['grow', 'new', 'restore', 'open', 'params', 'scalp', 'undo', 'redo', 'history', 'cancel'];
@@ -70,6 +73,11 @@ export function startApp(doc: Document): void {
       case 'hairPatch':
         if (state.hair) viewport.patchHair(state.hair, msg);
         break;
+      case 'hairMotion':
+        physics.arrived(msg);
+        if (msg.points && physics.on) state.physics = `physics ${(msg.ms.stepMs / Math.max(1, msg.ms.steps)).toFixed(1)} ms/step, follow ${msg.ms.followMs.toFixed(1)} ms`;
+        // A frame's answer: the status bar shows it at its next refresh.
+        return;
       case 'flags':
         viewport.setFlags(msg.flags);
         break;
@@ -209,6 +217,22 @@ export function startApp(doc: Document): void {
   });
   const input = createInputDevices(viewport, $('devices-panel'), { apply: targets.apply, select: targets.select, reach: targets.reach, notify });
 
+  // ---- live physics: a view of the groom in motion, driven once a frame after the devices have set the head's pose
+  const physics = createPhysicsView({
+    viewport, post, postPose: (msg) => worker.postMessage(msg), hasHair: () => !!state.hair,
+    wind: () => {
+      const pose = tools.tool === 'dryer' ? input.heldTool() : null;
+      return pose ? { sample: sampleAt('dryer', pose), params: { ...tools.params.dryer } as never } : undefined;
+    },
+    changed: (on) => { physicsPanel.showPhysics(on); state.physics = on ? 'physics on' : ''; },
+  });
+  const deviceFrame = viewport.onFrame;
+  viewport.onFrame = (time, frame) => { deviceFrame?.(time, frame); physics.frame(); };
+  const physicsPanel = createPhysicsPanel($('devices-panel'), tools.params.settle, {
+    physics: (on) => physics.set(on),
+    settle: () => apply({ tool: 'settle', params: { ...tools.params.settle } as never, selection: selectionOf(tools), symmetry: tools.symmetry }),
+  });
+
   // ---- files
   const openStyle = (name: string, text: string) => post({ type: 'open', style: { name, text } });
   function loadHead(name: string, bytes: ArrayBuffer): void {
@@ -295,6 +319,7 @@ export function startApp(doc: Document): void {
     tool: (key) => { const t = TOOLBAR.find((i) => i.key === key); if (t) setTool(t.id); },
     radius: (factor) => { if (scaleReach(tools, factor)) toolPanel.refresh(); },
     symmetry: () => { tools.symmetry = !tools.symmetry; toolPanel.refresh(); sendSelection(); },
+    physics: () => physics.set(!physics.on),
     orbit: view.orbit,
   });
 
@@ -317,6 +342,7 @@ export function startApp(doc: Document): void {
     setCamera(x, y, z) { viewport.camera.position.set(x, y, z); viewport.controls.update(); viewport.invalidate(); },
     setParams(p) { Object.assign(params, p); post({ type: 'params', params: { ...params } }); },
     document: () => state.hair?.document ?? null,
+    physics: () => ({ on: physics.on, moving: viewport.moving, stride: viewport.movingStride, ...physics.last }),
     ...input.hooks,
   };
 }

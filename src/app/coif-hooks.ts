@@ -41,8 +41,10 @@ export interface HairHooks {
   strandStats(): StrandStats;
   /** Per strand, the flags shown (src/core/strand-flags.ts). */
   viewportFlags(): number[];
-  /** Points of strand i, as [x, y, z] triples. */
+  /** Points of strand i, as [x, y, z] triples (the style's). */
   strand(i: number): number[][];
+  /** Points of strand i as the view shows it now (in motion with live physics), head frame; [] where it is not drawn. */
+  shownStrand(i: number): number[][];
   /** The hair node nearest a head-frame point (the outermost hair there, for aiming a test's pointer). */
   nearestNode(x: number, y: number, z: number): number[];
   /** Where a head-frame point appears on the page (client pixels). */
@@ -58,6 +60,8 @@ export type CoifHooks = HairHooks & ReturnType<typeof createInputDevices>['hooks
   setParams(p: Partial<ModelParams>): void;
   /** The style document as saved (JSON text). */
   document(): string | null;
+  /** Live physics: on, the hair in motion shown, the share of strands it moves, and the last moving answer's times (ms). */
+  physics(): { on: boolean; moving: boolean; stride: number; steps: number; stepMs: number; followMs: number; frames: number };
 };
 
 declare global {
@@ -87,6 +91,13 @@ export function hairHooks(hair: () => HairMessage | null, viewport: Viewport): H
       if (!h) return [];
       const out: number[][] = [];
       for (let k = h.offsets[i]; k < h.offsets[i + 1]; k++) out.push([h.points[k * 3], h.points[k * 3 + 1], h.points[k * 3 + 2]]);
+      return out;
+    },
+    shownStrand(i) {
+      const p = viewport.motionStrand(i);
+      if (!p) return viewport.moving ? [] : this.strand(i);
+      const out: number[][] = [];
+      for (let k = 0; k < p.length; k += 3) out.push([p[k], p[k + 1], p[k + 2]]);
       return out;
     },
     nearestNode(x, y, z) {

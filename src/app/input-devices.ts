@@ -97,6 +97,8 @@ export function createInputDevices(viewport: Viewport, panelHost: HTMLElement, w
   return {
     /** Escape: the stroke in progress, from any device, is rolled back. */
     cancel() { mouse.cancel(); trackedTool.cancel(); xrTool.cancel(); },
+    /** The pose (head frame) of the tool held down now, by whichever device holds it; null while none is. */
+    heldTool: () => hold.holder?.held ?? null,
     /** For tests and scripting (window.coif). */
     hooks: {
       headPose: () => ({ ...rotor.angles(), q: rotor.orientation.toArray() }),

@@ -2,7 +2,7 @@
  * The keyboard: Ctrl+Z / Ctrl+Shift+Z (or Ctrl+Y) undo and redo, Ctrl+S save,
  * Ctrl+O open, Ctrl+Alt+N new, F12 render; number keys pick tools, [ and ]
  * shrink and grow the brush, X toggles symmetry, Z rendered shading, K key
- * hairs, W wisp colours, H hair, Escape cancels a stroke; Numpad 1 / 3 / 7 front, side, top
+ * hairs, W wisp colours, H hair, P live physics, Escape cancels a stroke; Numpad 1 / 3 / 7 front, side, top
  * (Ctrl: the other side), Home resets the view, arrow keys orbit.
  * Keys typed into a field stay with the field.
  */
@@ -11,7 +11,7 @@ export const RADIUS_STEP = 1.15;
 
 export interface ShortcutActions {
   undo: () => void; redo: () => void; save: () => void; open: () => void; new: () => void; render: () => void;
-  rendered: () => void; keys: () => void; hair: () => void; wisps: () => void; escape: () => void; symmetry: () => void;
+  rendered: () => void; keys: () => void; hair: () => void; wisps: () => void; escape: () => void; symmetry: () => void; physics: () => void;
   front: () => void; back: () => void; side: () => void; top: () => void; home: () => void;
   tool: (key: string) => void;
   radius: (factor: number) => void;
@@ -55,6 +55,7 @@ export function attachShortcuts(a: ShortcutActions): void {
       case 'k': return run(a.keys);
       case 'h': return run(a.hair);
       case 'w': return run(a.wisps);
+      case 'p': return run(a.physics);
     }
   });
 }

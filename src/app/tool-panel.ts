@@ -47,6 +47,19 @@ export function selectionOf(t: EditorTools, withIsolated = true): SelectionSpec 
   return spec.regions || spec.spheres ? spec : undefined;
 }
 
+/** A field for each of `tool`'s parameters (TOOL_PARAMS), with ids `${prefix}-${name}`, editing `values` in place. */
+export function toolParamFields(tool: ToolName, values: Record<string, number | string>, prefix: string): HTMLElement[] {
+  return Object.entries(TOOL_PARAMS[tool] as Record<string, ParamSpec>).map(([key, spec]) => {
+    const id = `${prefix}-${key}`, help = PARAM_HELP[key] ?? labelOf(key);
+    return spec.kind === 'choice'
+      ? choiceField(id, labelOf(key), help, spec.values, String(values[key]), (v) => { values[key] = v; })
+      : numberField({
+        id, label: labelOf(key), help, min: spec.min, max: Math.min(spec.max, SLIDER_MAX[key] ?? spec.max), unit: spec.unit,
+        value: Number(values[key]), integer: spec.integer, live: true, onChange: (v) => { values[key] = v; },
+      });
+  });
+}
+
 export interface ToolPanelActions {
   /** The selection, symmetry or isolation changed. */
   onSelection(): void;
@@ -109,15 +122,7 @@ export function createToolPanel(root: HTMLElement, t: EditorTools, actions: Tool
     }
     if (isHairTool(t.tool)) {
       const tool = t.tool;
-      for (const [key, spec] of Object.entries(TOOL_PARAMS[tool] as Record<string, ParamSpec>)) {
-        const id = `tool-${key}`, help = PARAM_HELP[key] ?? labelOf(key);
-        root.append(spec.kind === 'choice'
-          ? choiceField(id, labelOf(key), help, spec.values, String(t.params[tool][key]), (v) => { t.params[tool][key] = v; })
-          : numberField({
-            id, label: labelOf(key), help, min: spec.min, max: Math.min(spec.max, SLIDER_MAX[key] ?? spec.max), unit: spec.unit,
-            value: Number(t.params[tool][key]), integer: spec.integer, live: true, onChange: (v) => { t.params[tool][key] = v; },
-          }));
-      }
+      root.append(...toolParamFields(tool, t.params[tool], 'tool'));
       if (tool === 'curler' || tool === 'fluff') {
         root.append(button('apply-selection', tool === 'curler' ? 'Curl the selection' : 'Fluff the selection', 'Apply to every selected wisp at once', actions.applyToSelection, 'primary'));
       }

@@ -45,6 +45,9 @@ export const PARAM_HELP: Record<string, string> = {
   length: 'Length of the woven part',
   tightness: 'How tightly the three parts are bundled',
   tie: 'Length of the tie that closes the braid',
+  steps: 'How long the hair falls and sways (steps of 1/60 s) before it keeps its shape',
+  bend: 'Stiffness toward the shape it had: 0 hangs limp',
+  volume: 'How much the hair keeps its volume against itself',
 };
 
 /** The tools with parameters in TOOL_PARAMS (the styling tools and the braid). */

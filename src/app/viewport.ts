@@ -141,6 +141,20 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
     this.invalidate();
   }
 
+  /** Live physics: the hair in motion (see HairDrawables.setMotion), or the style's strands again (null). */
+  setMotion(points: Float32Array | null, stride: number): void {
+    if (!points && !this.hair.moving) return;
+    this.hair.setMotion(points, stride);
+    this.invalidate();
+  }
+
+  /** Strand i's points in motion (a copy), or null where it is not moving or not drawn. */
+  motionStrand(i: number): Float32Array | null { return this.hair.motionStrand(i); }
+  /** The hair in motion is shown (live physics). */
+  get moving(): boolean { return this.hair.moving; }
+  /** Every how many strands the view draws while it moves: the share live physics moves. */
+  get movingStride(): number { return this.scheduler.movingStride; }
+
   setFlags(flags: Uint8Array): void {
     this.hair.setFlags(flags);
     this.invalidate();
@@ -308,8 +322,10 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
     this.controls.update();
     const xr = this.renderer.xr.isPresenting;
     const hairShown = this.hair.loaded && this.hairVisible;
-    const plan = this.scheduler.plan(performance.now(), xr, hairShown);
-    if (!plan) return;
+    const planned = this.scheduler.plan(performance.now(), xr, hairShown);
+    if (!planned) return;
+    // The hair in motion is its own share of the strands, in quick lines: not a full frame, nor one to time.
+    const plan = this.hair.moving ? { ...planned, all: false, timed: false } : planned;
     const t = performance.now();
     this.hair.show(hairShown, plan.stride);
     // A headset draws each eye itself: the rendered shading (one image) and a GPU wait per frame have no place there.

@@ -84,6 +84,8 @@ export class ToolDriver {
 
   /** The button is held (a stroke or a drag may be under way). */
   get pressed(): boolean { return this.down !== null; }
+  /** The tool's latest pose while the button is held (moving or not), else null. */
+  get held(): Pose | null { return this.last?.pose ?? null; }
 
   update(frame: ToolFrame): void {
     const mode = this.target.mode();

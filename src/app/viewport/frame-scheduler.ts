@@ -30,6 +30,9 @@ export class FrameScheduler {
   private dirty = true;
   private lastChange = 0;
 
+  /** Every how many strands a frame draws while the view moves. */
+  get movingStride(): number { return this.lodStride; }
+
   /** Something shown changed, or the view moved: draw again, and the view is moving for REST_MS. */
   invalidate(now = performance.now()): void {
     this.dirty = true;

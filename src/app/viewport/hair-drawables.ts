@@ -2,6 +2,8 @@
  * The hair as the view draws it: the strands as shaded lines (with their flags,
  * wisp tints and levels of detail) and the key hairs, in the head frame (cm),
  * and what the picker needs of them: the key hairs' nodes and which wisps are hidden.
+ * While live physics moves the hair, a share of the strands in motion is drawn
+ * instead of the style's strands, which stay as they are (the picker keeps to them).
  */
 import { BufferAttribute, BufferGeometry, type Color, type Group, LineBasicMaterial, LineSegments } from 'three';
 import { createHairLines, createHairMaterial, moveHairGeometry, patchHairGeometry, sameLayout, setStrandFlags, setWispTints } from '../../render/hair-lines.ts';
@@ -26,13 +28,60 @@ export class HairDrawables {
   /** Some strands are selected or hidden: shown in quick shading, which draws the flags. */
   flagged = false;
   keyHairsVisible = false;
+  /** The hair in motion: every stride-th strand, with their offsets in its own points. */
+  private motion: { lines: LineSegments; stride: number; offsets: Uint32Array } | null = null;
 
   constructor(private readonly parent: Group) {}
 
   get loaded(): boolean { return this.lines !== null; }
+  /** The hair in motion is drawn, not the style's strands. */
+  get moving(): boolean { return this.motion !== null; }
+
+  /**
+   * The hair in motion (live physics): strands 0, stride, 2 stride… of the
+   * hair's layout, their points one after another; null: the style's strands
+   * again. Points that do not fit the layout (sent for hair since replaced) are ignored.
+   */
+  setMotion(points: Float32Array | null, stride: number): void {
+    if (this.motion && (!points || this.motion.stride !== stride)) this.dropMotion();
+    if (!points || !this.lines) return;
+    const m = this.motion;
+    if (m) {
+      if (points.length === m.offsets[m.offsets.length - 1] * 3) moveHairGeometry(m.lines.geometry, points, m.offsets);
+      return;
+    }
+    const offsets = everyNth(this.offsets, stride);
+    if (points.length !== offsets[offsets.length - 1] * 3) return;
+    const lines = createHairLines(points, offsets, this.material);
+    this.motion = { lines, stride, offsets };
+    this.motionFlags();
+    setWispTints(lines.geometry, offsets, this.wispOffsets.map((s) => Math.ceil(s / stride)));
+    this.parent.add(lines);
+  }
+
+  /** Strand i's points in motion (a copy), or null where it is not moving or not among the strands drawn. */
+  motionStrand(i: number): Float32Array | null {
+    const m = this.motion;
+    if (!m || i % m.stride !== 0) return null;
+    const k = i / m.stride, p = m.lines.geometry.getAttribute('position').array as Float32Array;
+    return p.slice(m.offsets[k] * 3, m.offsets[k + 1] * 3);
+  }
+
+  private dropMotion(): void {
+    if (!this.motion) return;
+    this.parent.remove(this.motion.lines);
+    this.motion.lines.geometry.dispose();
+    this.motion = null;
+  }
+
+  private motionFlags(): void {
+    const m = this.motion, flags = this.flags;
+    if (m && flags) setStrandFlags(m.lines.geometry, m.offsets, Uint8Array.from({ length: m.offsets.length - 1 }, (_, k) => flags[k * m.stride]));
+  }
 
   /** The whole hair; the buffers are kept where the strand layout is the same. */
   set(msg: HairMessage): void {
+    this.dropMotion();
     const lines = this.lines;
     if (lines && sameLayout(this.offsets, msg.offsets)) {
       moveHairGeometry(lines.geometry, msg.points, msg.offsets);
@@ -74,12 +123,14 @@ export class HairDrawables {
     this.hiddenWisps = hiddenWisps(flags, this.wispOffsets);
     this.flagged = flags.some((f) => (f & (STRAND_SELECTED | STRAND_HIDDEN)) !== 0);
     if (this.lines) setStrandFlags(this.lines.geometry, this.offsets, flags);
+    this.motionFlags();
   }
 
   /** Shows the strands, all of them or (`stride` > 1) every stride-th (see LOD_STRIDES), or hides them. */
   show(visible: boolean, stride = 1): void {
     if (!this.lines) return;
-    this.lines.visible = visible;
+    if (this.motion) this.motion.lines.visible = visible;
+    this.lines.visible = visible && !this.motion;
     const counts = this.lines.geometry.userData.lodCount as Record<number, number>;
     this.lines.geometry.setDrawRange(0, stride > 1 ? counts[stride] : Infinity);
   }
@@ -117,6 +168,13 @@ export class HairDrawables {
     this.keys.visible = this.keyHairsVisible;
     this.parent.add(this.keys);
   }
+}
+
+/** The offsets of strands 0, stride, 2 stride… of `offsets`, their points one after another. */
+export function everyNth(offsets: Uint32Array, stride: number): Uint32Array {
+  const n = Math.ceil((offsets.length - 1) / stride), out = new Uint32Array(n + 1);
+  for (let k = 0; k < n; k++) out[k + 1] = out[k] + offsets[k * stride + 1] - offsets[k * stride];
+  return out;
 }
 
 /** Per wisp (strands wispOffsets[w] .. wispOffsets[w + 1] - 1): 1 where its strands are hidden; a wisp's strands share their flags. */

@@ -1,0 +1,117 @@
+/**
+ * Live physics and Settle in the real app, in Chromium: with Physics off the
+ * hair turns with the head like a helmet (in the head frame it stays as it
+ * is); with it on, turning the head (E) swings it, frame after frame, and once
+ * the head stops it comes back to the style's own strands, exactly; Settle
+ * drapes the hair as an operation in the history.
+ */
+import { mkdirSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { startApp, type AppHarness } from './app-harness.ts';
+import { headPose, settle, state, stats } from './page-steps.ts';
+
+const OUT = 'test-output';
+const wait = (ms: number) => new Promise((r) => setTimeout(r, ms));
+/** Strands drawn at every level of detail (LOD_STRIDES' coarsest is 16), spread over the head. */
+const SAMPLED = [0, 16 * 500, 16 * 1500, 16 * 2500, 16 * 3500, 16 * 4500];
+const shown = (page: Page) => page.evaluate((ids) => ids.map((i) => window.coif.shownStrand(i)), SAMPLED);
+const styled = (page: Page) => page.evaluate((ids) => ids.map((i) => window.coif.strand(i)), SAMPLED);
+const physics = (page: Page) => page.evaluate(() => window.coif.physics());
+
+/** The largest distance between corresponding nodes of two samples of the same strands, cm. */
+function farthest(a: number[][][], b: number[][][]): number {
+  let d = 0;
+  a.forEach((s, i) => {
+    expect(s.length).toBe(b[i].length);
+    s.forEach((p, k) => { d = Math.max(d, Math.hypot(p[0] - b[i][k][0], p[1] - b[i][k][1], p[2] - b[i][k][2])); });
+  });
+  return d;
+}
+
+/** Holds E (the head turns at 90°/s) for `ms`, taking what the view shows every 150 ms meanwhile. */
+async function turning(page: Page, ms: number): Promise<number[][][][]> {
+  const samples: number[][][][] = [];
+  await page.keyboard.down('KeyE');
+  const end = Date.now() + ms;
+  while (Date.now() < end) {
+    await wait(150);
+    samples.push(await shown(page));
+  }
+  await page.keyboard.up('KeyE');
+  return samples;
+}
+
+/**
+ * Holds E until the view has shown `count` new frames of the hair in motion
+ * (a software GPU draws a few a second), taking what it shows at each; the
+ * second is photographed as `shot`.
+ */
+async function swinging(page: Page, count: number, shot: string): Promise<number[][][][]> {
+  const samples: number[][][][] = [];
+  await page.keyboard.down('KeyE');
+  let frames = (await physics(page)).frames;
+  while (samples.length < count) {
+    await page.waitForFunction((n) => window.coif.physics().frames > n && window.coif.physics().moving, frames, { timeout: 30_000, polling: 20 });
+    frames = (await physics(page)).frames;
+    samples.push(await shown(page));
+    if (samples.length === 2) await page.screenshot({ path: `${OUT}/${shot}` });
+  }
+  await page.keyboard.up('KeyE');
+  return samples;
+}
+
+describe('live physics and settle in the app', () => {
+  let app: AppHarness;
+  let page: Page;
+  beforeAll(async () => {
+    mkdirSync(OUT, { recursive: true });
+    app = await startApp();
+    page = await app.open();
+    await settle(page);
+  });
+  afterAll(async () => { await app?.close(); });
+
+  it('turns the hair with the head like a helmet with Physics off, swings it with Physics on, and shows the style again once the head stops', async () => {
+    const style = await styled(page);
+    expect(await physics(page)).toMatchObject({ on: false, moving: false });
+    const rigid = await turning(page, 800);
+    expect((await headPose(page)).yaw).toBeGreaterThan(20);
+    for (const s of rigid) expect(farthest(s, style)).toBe(0);
+    expect(await physics(page)).toMatchObject({ moving: false, frames: 0 });
+
+    await page.keyboard.press('p');
+    await page.waitForFunction(() => window.coif.physics().on && (document.querySelector('#physics') as HTMLInputElement).checked);
+    const moved = await swinging(page, 3, 'physics-turning.png');
+    // The hair lags behind the head: off the style in the head frame, and changing between frames.
+    expect(Math.max(...moved.map((s) => farthest(s, style)))).toBeGreaterThan(0.3);
+    expect(Math.max(...moved.slice(1).map((s, k) => farthest(s, moved[k])))).toBeGreaterThan(0.05);
+
+    // The head stopped: the hair settles, and the view shows the style's own strands again.
+    await page.waitForFunction(() => !window.coif.physics().moving, undefined, { timeout: 60_000, polling: 100 });
+    expect(farthest(await shown(page), style)).toBe(0);
+    expect(farthest(await styled(page), style)).toBe(0);
+    expect((await state(page)).history.done).toEqual([]);
+  });
+
+  it('settles the hair with the Settle button: a step in the history, and hair that hangs differently', async () => {
+    const before = await stats(page);
+    await page.locator('#devices-panel').screenshot({ path: `${OUT}/physics-panel.png` });
+    await page.click('#settle-apply');
+    await settle(page);
+    const s = await state(page);
+    expect(s.history.done.at(-1)).toBe('Settle · 60 steps');
+    const after = await stats(page);
+    let d = 0;
+    for (let i = 0; i < before.tips.length; i++) d = Math.max(d, Math.abs(after.tips[i] - before.tips[i]));
+    expect(d).toBeGreaterThan(0.1);
+    // Undoable, as any operation.
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    expect((await state(page)).history.done).toEqual([]);
+    expect((await stats(page)).tips).toEqual(before.tips);
+    // Physics off: nothing more is sent, and the style shows.
+    await page.keyboard.press('p');
+    expect(await physics(page)).toMatchObject({ on: false, moving: false });
+  });
+});
