@@ -342,7 +342,7 @@ export function startApp(doc: Document): void {
     setCamera(x, y, z) { viewport.camera.position.set(x, y, z); viewport.controls.update(); viewport.invalidate(); },
     setParams(p) { Object.assign(params, p); post({ type: 'params', params: { ...params } }); },
     document: () => state.hair?.document ?? null,
-    physics: () => ({ on: physics.on, moving: viewport.moving, stride: viewport.movingStride, ...physics.last }),
+    physics: () => ({ on: physics.on, moving: viewport.moving, ...physics.last }),
     ...input.hooks,
   };
 }

@@ -60,8 +60,8 @@ export type CoifHooks = HairHooks & ReturnType<typeof createInputDevices>['hooks
   setParams(p: Partial<ModelParams>): void;
   /** The style document as saved (JSON text). */
   document(): string | null;
-  /** Live physics: on, the hair in motion shown, the share of strands it moves, and the last moving answer's times (ms). */
-  physics(): { on: boolean; moving: boolean; stride: number; steps: number; stepMs: number; followMs: number; frames: number };
+  /** Live physics: on, the hair in motion shown, the last moving answer's steps and times (ms), and how many moving answers came. */
+  physics(): { on: boolean; moving: boolean; steps: number; stepMs: number; followMs: number; frames: number };
 };
 
 declare global {

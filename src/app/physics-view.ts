@@ -9,6 +9,14 @@
 import type { HairMotionMessage, PoseMessage, ToWorker } from '../editor/editor-protocol.ts';
 import type { Viewport } from './viewport.ts';
 
+/**
+ * The most the hair in motion shows is every MOTION_STRIDE-th strand, even
+ * where the view draws them all while moving (a real GPU): the worker follows
+ * the default groom's 80,000 strands in about 120 ms and a quarter of them in
+ * about 30 (both on a loaded core), and a frame has 16.
+ */
+const MOTION_STRIDE = 4;
+
 export interface PhysicsHost {
   viewport: Viewport;
   /** A request to the editor (answered `done`). */
@@ -52,7 +60,7 @@ export function createPhysicsView(host: PhysicsHost): PhysicsView {
       if (!on || waiting || !host.hasHair()) return;
       waiting = true;
       const wind = host.wind();
-      host.postPose({ type: 'pose', q: viewport.headOrientation().toArray() as PoseMessage['q'], time: performance.now(), stride: viewport.movingStride, ...(wind ? { wind } : {}) });
+      host.postPose({ type: 'pose', q: viewport.headOrientation().toArray() as PoseMessage['q'], time: performance.now(), stride: Math.max(MOTION_STRIDE, viewport.movingStride), ...(wind ? { wind } : {}) });
     },
     arrived(msg) {
       waiting = false;

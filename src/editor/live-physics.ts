@@ -139,28 +139,25 @@ export class LivePhysics {
    * follow's own error (no collision, no follow-the-leader) never shows.
    */
   private follow(session: StyleSession, sim: GuideSim, stride: number): Float32Array<ArrayBuffer> {
-    const model = session.model, which = this.strandsOf(model.strands.strandCount, stride);
+    const model = session.model, which = this.strandsOf(model.strands.strandCount, stride), so = model.strands.offsets();
     if (this.restFollow?.stride !== stride) {
       followGuides(model, this.rest, session.params, which, this.out);
-      this.restFollow = { stride, points: this.pack(model.strands.offsets(), this.out, which) };
+      this.restFollow = { stride, points: this.shifted(so, which, this.out, null, null) };
     }
     followGuides(model, sim.headFrame(this.keys), session.params, which, this.out);
-    const moved = this.pack(model.strands.offsets(), this.out, which);
-    const style = this.pack(model.strands.offsets(), model.strands.positions(), which), rest = this.restFollow.points;
-    for (let k = 0; k < style.length; k++) style[k] += moved[k] - rest[k];
-    return style;
+    return this.shifted(so, which, model.strands.positions(), this.out, this.restFollow.points);
   }
 
-  /** The points of strands `which` of `all`, one after another. */
-  private pack(offsets: Uint32Array, all: Float32Array, which: Uint32Array): Float32Array<ArrayBuffer> {
+  /** Strands `which` of `all`, one after another, plus (where given) `moved` less `rest` (packed) at each point. */
+  private shifted(so: Uint32Array, which: Uint32Array, all: Float32Array, moved: Float32Array | null, rest: Float32Array | null): Float32Array<ArrayBuffer> {
     let total = 0;
-    for (const i of which) total += offsets[i + 1] - offsets[i];
+    for (const i of which) total += so[i + 1] - so[i];
     const points = new Float32Array(total * 3);
     let at = 0;
     for (const i of which) {
-      const a = offsets[i] * 3, b = offsets[i + 1] * 3;
-      points.set(all.subarray(a, b), at);
-      at += b - a;
+      const a = so[i] * 3, b = so[i + 1] * 3;
+      if (moved && rest) for (let k = a; k < b; k++, at++) points[at] = all[k] + moved[k] - rest[at];
+      else { points.set(all.subarray(a, b), at); at += b - a; }
     }
     return points;
   }
