@@ -40,7 +40,7 @@ const NAMED_CAUSES = ['grow', 'new', 'restore', 'open', 'params', 'scalp', 'undo
 const CLEAN_CAUSES = ['grow', 'new', 'open', 'import'];
 const FAILURES: Partial<Record<ToWorker['type'], string>> = {
   open: 'The style could not be opened', loadHead: 'The head could not be loaded', importHair: 'The hair could not be imported', strokeSample: 'The stroke was undone',
-  apply: 'The operation failed', applyToSelection: 'The operation failed', params: 'The hair could not be regrown',
+  apply: 'The operation failed', applyToSelection: 'The operation failed', params: 'The hair could not be regrown', physics: 'Physics stopped',
 };
 
 /** Builds the app into the page's elements (index.html) and starts the editor: restores the saved work or grows fresh hair. */
@@ -128,6 +128,7 @@ export function startApp(doc: Document): void {
     if (during === 'init' || during === 'loadHead' || during === 'importHair') files.failed();
     // The saved work cannot be replayed (made by another version, a file gone, the worker crashed): it is kept aside.
     if ((during === 'init' || during === 'loadHead') && keeper.restoreFailed(message)) return;
+    if (during === 'physics') physics.set(false);
     // The panel goes back to the parameters the hair was grown with.
     if (during === 'params' && state.hair) { paramPanel.show(state.hair.params); Object.assign(params, state.hair.params); }
     notify('danger', FAILURES[during] ?? 'Something went wrong', `${message}. Your work is unchanged.`);
