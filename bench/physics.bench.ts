@@ -64,7 +64,8 @@ function speedCases(): BenchCase[] {
   const keys = usual.model.keys.positions(), out = new Float32Array(usual.model.strands.positions().length);
   return [
     { name: `simulation step live, 144,360-strand groom, one core`, measure: () => { live(); return { guides, nodes }; } },
-    { name: `simulation step drape, 144,360-strand groom, one core`, measure: () => { drape(); return { guides, nodes }; } },
+    // The drape meets the hair grid every other step: two steps, halved.
+    { name: `simulation step drape, 144,360-strand groom, one core`, measure: () => { drape(); drape(); return { guides, nodes, stepsTimed: 2 }; } },
     ...LOD_STRIDES.map((stride) => {
       const which = Uint32Array.from({ length: Math.ceil(usual.model.strands.strandCount / stride) }, (_, k) => k * stride);
       return { name: `strands follow the guides, 80,100 strands, every ${stride}`, measure: () => { followGuides(usual.model, keys, usual.params, which, out); return { strands: which.length }; } };
@@ -87,5 +88,7 @@ for (const c of cases) {
     values = c.measure();
     times.push(performance.now() - t);
   }
-  emit({ case: c.name, ms: round(median(times), 1), runs: RUNS, ...values });
+  // A case that times several steps at once reports one.
+  const per = values.stepsTimed ?? 1;
+  emit({ case: c.name, ms: round(median(times) / per, 1), runs: RUNS, ...values });
 }

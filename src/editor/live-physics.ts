@@ -121,7 +121,7 @@ export class LivePhysics {
     this.rest = model.keys.positions().slice();
     const body = { sdf: bodySdf(session.prepared.head), buffers: session.prepared.buffers };
     const sim = new GuideSim(body, this.rest, nodes, count, new Uint8Array(count).fill(1), hair, { ...LIVE_SETTINGS, gravity: session.params.gravity });
-    startAt(sim, q);
+    sim.resetPose(q);
     this.sim = sim;
     this.session = session;
     this.q = [q[0], q[1], q[2], q[3]];
@@ -179,19 +179,6 @@ export class LivePhysics {
       return true;
     };
   }
-}
-
-/**
- * Starts `sim` at the head's pose `q`, so its first step sees no turn. GuideSim
- * starts at the identity and has no way to say otherwise yet (asked of
- * src/physics/: a start pose in its constructor); until then its two pose fields are set here.
- */
-function startAt(sim: GuideSim, q: Quat): void {
-  const n = Math.hypot(q[0], q[1], q[2], q[3]);
-  const unit: [number, number, number, number] = [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
-  const poses = sim as unknown as { q: number[]; nextQ: number[] };
-  poses.q = [...unit];
-  poses.nextQ = [...unit];
 }
 
 /** The unit quaternion a share `s` of the way from a to b (the shorter way). */

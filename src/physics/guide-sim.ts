@@ -60,10 +60,14 @@ export interface SimSettings {
   bodyFriction: number;
 }
 
-/** Live motion on a styled groom: stiff toward the style, which holds against gravity. */
+/**
+ * Live motion on a styled groom: stiff toward the style, which holds against
+ * gravity. No hair grid: the style keeps its volume, the air damps the swing,
+ * and a step costs half as much (the drape keeps the grid).
+ */
 export const LIVE_SETTINGS: Readonly<SimSettings> = {
   gravity: 9.81, sagFree: true, bend: 0.5, rootBend: 0.9, rootReach: 0.3, shape: 0.05, shapeReach: 1.2, drag: 4, ftlDamping: 0.9,
-  volume: 0, packing: 0.1, friction: 0.1, bodyFriction: 0.3,
+  volume: 0, packing: 0.1, friction: 0, bodyFriction: 0.3,
 };
 
 /** A fibre's cross-section, cm²: 80 µm across. */
@@ -159,6 +163,13 @@ export class GuideSim {
     const n = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     this.nextQ = [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
     this.nextT = [t[0], t[1], t[2]];
+  }
+
+  /** Puts the head at pose (q, t) at once, without motion: a cut to a new view of the same still hair, not a turn. */
+  resetPose(q: Quat, t: Vec3 = [0, 0, 0]): void {
+    this.setPose(q, t);
+    this.q = [...this.nextQ];
+    this.t = [...this.nextT];
   }
 
   /** One step of SIM_DT. */

@@ -37,14 +37,14 @@ describe('picking', () => {
 
   it('does not hit hair hidden by isolating a region', async () => {
     const setHairVisible = (v: boolean) => page.evaluate((v) => window.coif.setHairVisible(v), v);
-    // From the front, the right side's hair (-X) hangs past the head's silhouette on the screen's left.
+    // From the front, the right side's hair (-X) hangs past the neck's silhouette on the screen's left.
     await page.evaluate(() => window.coif.setCamera(0, -3, 80));
     await page.keyboard.press('2');
     await settle(page);
-    // A little inside the outermost strand there, where the layer of hair is deep enough to hold key hairs.
+    // Just inside the outermost strand beside the jaw, where the draped hair hangs in front of nothing but the background.
     const from = await page.evaluate(() => {
-      const n = window.coif.nearestNode(-40, 2, 0);
-      return window.coif.project(n[0] + 4, n[1], n[2]);
+      const n = window.coif.nearestNode(-12, -8, 0);
+      return window.coif.project(n[0] + 1, n[1], n[2]);
     });
     const to = await screenOf(page, [16, 6, 6]);
     const before = await stats(page);

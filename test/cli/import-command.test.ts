@@ -6,6 +6,7 @@ import { coif, fails, failureLine } from './run-coif.ts';
 import { writeObjHair } from './fixture-hair.ts';
 import { hasShared, PEER } from '../shared-assets.ts';
 import { readUsdCurves } from '../../src/io/usd-curves.ts';
+import { STYLE_VERSION } from '../../src/style/style-document.ts';
 import { readStrandFile, strandsInHeadFrame } from '../../src/io/hair-import.ts';
 
 describe.skipIf(!hasShared)('coif import: another tool\'s strands as a style', () => {
@@ -29,7 +30,9 @@ describe.skipIf(!hasShared)('coif import: another tool\'s strands as a style', (
     const { stdout } = await coif('import', peer('Bangs_100.abc'), '-o', style, '--made-on', peer('Bangs_head.ply'), '--up=+x', '--front=-y', '--wisp-size', '4');
     expect(stdout).toMatch(/imported 100 strands \(1165 points\) .* as 100 strands in 25 wisps/);
     const doc = JSON.parse(readFileSync(style, 'utf8'));
-    expect(doc.version).toBe(3);
+    expect(doc.version).toBe(STYLE_VERSION);
+    // Imported hair is the other tool's groom as it was made: it is not draped.
+    expect(doc.params.settleSteps).toBe(0);
     expect(doc.hair).toMatchObject({ strands: 100, points: 1165, up: '+x', front: '-y' });
     const applied = JSON.parse((await coif('apply', style, '--json')).stdout);
     expect(applied.strands).toBe(100);

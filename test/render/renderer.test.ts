@@ -24,7 +24,9 @@ const mean = (xs: number[]) => xs.reduce((a, b) => a + b, 0) / Math.max(1, xs.le
 describe('the renderer', () => {
   let app: AppHarness;
   let page: Page;
-  const scene = { hairs: 20_000, settings: { width: 200, height: 200, filter: 2 } };
+  // The paper's hair (not draped), whose layers stand off the head: what these shading measures were made for.
+  const paperHair = { format: 'coif-style', version: 4, head: { name: 'mannequin', vertices: 18500, triangles: 36996 }, params: { settleSteps: 0, faceClear: 0 }, operations: [] };
+  const scene = { hairs: 20_000, style: { name: 'paper-hair.coif.json', text: JSON.stringify(paperHair) }, settings: { width: 200, height: 200, filter: 2 } };
   beforeAll(async () => {
     mkdirSync(OUT, { recursive: true });
     app = await startApp();
