@@ -4,8 +4,7 @@
  * beside the output and renamed into place once the archive is complete.
  */
 import { parseArgs } from 'node:util';
-import { closeSync, openSync, renameSync, unlinkSync, writeSync } from 'node:fs';
-import { basename, dirname, extname, join } from 'node:path';
+import { extname } from 'node:path';
 import { prepareHead } from '../core/hair-model.ts';
 import { resolveParams } from '../core/params.ts';
 import { StyleSession } from '../style/style-session.ts';
@@ -13,7 +12,7 @@ import { headReference } from '../style/style-document.ts';
 import { AlembicCurvesWriter } from '../io/alembic-curves.ts';
 import { exportGuides, exportStrands } from '../io/strand-export.ts';
 import { readInputFile } from '../io/read-input-file.ts';
-import { linkTarget } from '../io/write-atomically.ts';
+import { writeAtomicallyStreamed, type PositionedSink } from '../io/write-atomically.ts';
 import { bake, frameCount } from '../physics/bake.ts';
 import { BUILTIN_MOTIONS, HeadMotionError, MAX_HEAD_MOTION_BYTES, parseHeadMotion, recordedMotion, type HeadMotion } from '../physics/head-motion.ts';
 import { UsageError } from './usage-error.ts';
@@ -127,25 +126,12 @@ async function loadMotion(name: string): Promise<HeadMotion> {
   return recordedMotion(parseHeadMotion(new TextDecoder().decode(bytes), name), name);
 }
 
-/**
- * Writes `file` through `write`'s sink into a temporary file beside it (or
- * beside a symbolic link's target), renamed into place when `write` returns:
- * an archive that fails halfway leaves no file, and an earlier one stays whole.
- */
-function streamAtomically(file: string, write: (sink: { write(bytes: Uint8Array, at: number): void }) => void): void {
-  const target = linkTarget(file), tmp = join(dirname(target), `.${basename(target)}.${process.pid}.tmp`);
-  const fail = (e: unknown): never => { throw new OutputFileError(`${file}: cannot write it: ${(e as NodeJS.ErrnoException).code === 'ENOSPC' ? 'no space left on the disk' : (e as Error).message}`); };
-  let fd: number;
-  try { fd = openSync(tmp, 'w'); } catch (e) { return fail(e); }
+/** writeAtomicallyStreamed, with a failure of the file itself said as coif says it. */
+function streamAtomically(file: string, write: (sink: PositionedSink) => void): void {
   try {
-    write({ write: (bytes, at) => { for (let done = 0; done < bytes.length;) done += writeSync(fd, bytes, done, bytes.length - done, at + done); } });
-    closeSync(fd);
-    fd = -1;
-    renameSync(tmp, target);
+    writeAtomicallyStreamed(file, write);
   } catch (e) {
-    if (fd >= 0) closeSync(fd);
-    try { unlinkSync(tmp); } catch { /* never made */ }
-    if ((e as NodeJS.ErrnoException).code) fail(e);
-    throw e;
+    if (!(e as NodeJS.ErrnoException).code) throw e;
+    throw new OutputFileError(`${file}: cannot write it: ${(e as NodeJS.ErrnoException).code === 'ENOSPC' ? 'no space left on the disk' : (e as Error).message}`);
   }
 }

@@ -4,7 +4,7 @@
  * is followed, so the link stays a link and its target gets the file.
  */
 import { rename, unlink, writeFile } from 'node:fs/promises';
-import { lstatSync, readlinkSync, renameSync, unlinkSync, writeFileSync } from 'node:fs';
+import { closeSync, lstatSync, openSync, readlinkSync, renameSync, unlinkSync, writeFileSync, writeSync } from 'node:fs';
 import { basename, dirname, join, resolve } from 'node:path';
 
 /** Links followed before giving up, as the kernel does (ELOOP). */
@@ -45,6 +45,32 @@ export function writeAtomicallySync(file: string, bytes: Uint8Array | string, mo
     writeFileSync(tmp, bytes, { mode });
     renameSync(tmp, target);
   } catch (e) {
+    try { unlinkSync(tmp); } catch { /* it was never made */ }
+    throw e;
+  }
+}
+
+/** Where a streamed file's bytes go: `bytes` written at byte `at`, before the call returns. */
+export interface PositionedSink {
+  write(bytes: Uint8Array, at: number): void;
+}
+
+/**
+ * As writeAtomicallySync for a file too large to hold at once: `write` streams
+ * it into the temporary file through the sink, and the file is renamed into
+ * place when `write` returns. One that throws leaves no file, and an earlier one stays whole.
+ */
+export function writeAtomicallyStreamed(file: string, write: (sink: PositionedSink) => void): void {
+  const target = linkTarget(file), tmp = tempBeside(target);
+  const fd = openSync(tmp, 'w');
+  let open = true;
+  try {
+    write({ write: (bytes, at) => { for (let done = 0; done < bytes.length;) done += writeSync(fd, bytes, done, bytes.length - done, at + done); } });
+    closeSync(fd);
+    open = false;
+    renameSync(tmp, target);
+  } catch (e) {
+    if (open) closeSync(fd);
     try { unlinkSync(tmp); } catch { /* it was never made */ }
     throw e;
   }
