@@ -11,6 +11,7 @@
  *
  * Times are the page's performance.now() milliseconds; positions head frame cm.
  */
+import { slerp } from '../physics/head-motion.ts';
 import { followGuides } from '../physics/follow-guides.ts';
 import { GuideSim, LIVE_SETTINGS, SIM_DT, type Quat, type WindField } from '../physics/guide-sim.ts';
 import { bodySdf } from '../physics/body-sdf.ts';
@@ -88,7 +89,7 @@ export class LivePhysics {
     const t0 = performance.now();
     const from = this.q;
     for (let s = 1; s <= steps; s++) {
-      sim.setPose(nlerp(from, msg.q, s / steps));
+      sim.setPose(slerp(from, msg.q, s / steps));
       sim.step(wind);
       this.time += SIM_DT * 1000;
       // A steady turn may hold the hair still in the head frame, off the style: only a still head lets it rest.
@@ -179,13 +180,4 @@ export class LivePhysics {
       return true;
     };
   }
-}
-
-/** The unit quaternion a share `s` of the way from a to b (the shorter way). */
-export function nlerp(a: Quat, b: Quat, s: number): [number, number, number, number] {
-  const sign = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] < 0 ? -1 : 1;
-  const r: [number, number, number, number] = [0, 0, 0, 0];
-  for (let k = 0; k < 4; k++) r[k] = a[k] * (1 - s) + sign * b[k] * s;
-  const n = Math.hypot(r[0], r[1], r[2], r[3]);
-  return [r[0] / n, r[1] / n, r[2] / n, r[3] / n];
 }

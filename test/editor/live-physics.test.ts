@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { EditorEngine } from '../../src/editor/editor-engine.ts';
 import type { FromWorker, HairMotionMessage, PoseMessage } from '../../src/editor/editor-protocol.ts';
-import { MAX_STEPS, nlerp, REST_STEPS } from '../../src/editor/live-physics.ts';
+import { MAX_STEPS, REST_STEPS } from '../../src/editor/live-physics.ts';
 import { resolveParams } from '../../src/core/params.ts';
 import { writeStyleDocument } from '../../src/style/style-document.ts';
 import { defaultToolParams } from '../../src/tools/tool-params.ts';
@@ -108,12 +108,5 @@ describe('live physics in the editor', () => {
     pose(yaw(60));
     await engine.request({ type: 'physics', on: false });
     for (let f = 0; f < 3; f++) expect(pose(yaw(80 + 10 * f))).toMatchObject({ moving: false, points: null });
-  });
-
-  it('turns the shorter way between two poses', () => {
-    const q = nlerp([0, 0, 0, 1], [0, 0, 0, -1], 0.5);
-    expect(q).toEqual([0, 0, 0, 1]);
-    const h = nlerp(yaw(0), yaw(90), 0.5);
-    expect(h[1]).toBeCloseTo(Math.sin(Math.PI / 8), 6);
   });
 });
