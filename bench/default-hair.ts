@@ -20,7 +20,7 @@ export interface DefaultHair {
   strands: Strands;
 }
 
-/** `params`: changes to DEFAULT_PARAMS (settleSteps 0: the paper's hair, not draped). */
+/** `params`: changes to DEFAULT_PARAMS (settleSteps and faceClear 0: the paper's hair). */
 export async function defaultHairs(params: Partial<ModelParams> = {}): Promise<DefaultHair[]> {
   const files: [string, string | undefined][] = [['mannequin', undefined]];
   if (existsSync(LEE_PERRY_SMITH)) files.push(['lee-perry-smith', LEE_PERRY_SMITH]);

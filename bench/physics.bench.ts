@@ -16,6 +16,9 @@ import { GuideSim, LIVE_SETTINGS, SIM_DT, type SimSettings } from '../src/physic
 import { drapeSettings, DEFAULT_DRAPE } from '../src/physics/drape.ts';
 import { followGuides } from '../src/physics/follow-guides.ts';
 import { LOD_STRIDES } from '../src/render/hair-lines.ts';
+import { readFileSync } from 'node:fs';
+import { parseStyleDocument } from '../src/style/read-style.ts';
+import { StyleSession } from '../src/style/style-session.ts';
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
 
@@ -73,10 +76,30 @@ function speedCases(): BenchCase[] {
   ];
 }
 
-// The paper's hair (not draped, as before issue 16) beside the default, draped hair.
+/** A styled groom (examples/braid.coif.json) with physics on and the head still for 5 s: the most any key node moves. */
+function sagCase(prepared: PreparedHead): BenchCase {
+  const file = new URL('../examples/braid.coif.json', import.meta.url);
+  const doc = parseStyleDocument(readFileSync(file, 'utf8'), 'examples/braid.coif.json');
+  const model = StyleSession.replay(prepared, doc, { limit: 1, strandBudget: 0 }).model;
+  const count = model.keys.strandCount, nodes = model.keys.offsets()[1], rest = model.keys.positions();
+  const hair = new Float32Array(count).map((_, w) => model.wispOffsets[w + 1] - model.wispOffsets[w]);
+  return {
+    name: 'styled groom still for 5 s, physics on (examples/braid.coif.json)',
+    measure: () => {
+      const sim = new GuideSim({ sdf: bodySdf(prepared.head), buffers: prepared.buffers }, rest, nodes, count, new Uint8Array(count).fill(1), hair, LIVE_SETTINGS);
+      for (let s = 0; s < 5 / SIM_DT; s++) sim.step();
+      let most = 0;
+      for (let i = 0; i < rest.length; i += 3) most = Math.max(most, Math.hypot(sim.x[i] - rest[i], sim.x[i + 1] - rest[i + 1], sim.x[i + 2] - rest[i + 2]));
+      return { largestMoveMm: round(most * 10, 4), guides: count, nodes };
+    },
+  };
+}
+
+// The paper's hair (neither parted from the face nor draped, as before issue 16) beside the default hair.
 const cases: BenchCase[] = [
   ...speedCases(),
-  ...(await defaultHairs({ settleSteps: 0 })).flatMap((h) => drapeCases(h, ' undraped')),
+  sagCase(prepareHead(createMannequin(), DEFAULT_PARAMS.collisionResolution)),
+  ...(await defaultHairs({ settleSteps: 0, faceClear: 0 })).flatMap((h) => drapeCases(h, ' paper')),
   ...(await defaultHairs()).flatMap((h) => drapeCases(h, '')),
 ];
 for (const c of cases) {
