@@ -2,16 +2,18 @@
  * The editor's engine off the main thread, so that regrowing strands never
  * stalls the UI: each message is a request to the engine (src/editor/), and
  * each is answered `done` once its effect is whole, in the order they came;
- * but a pose for live physics is answered at once, with the hair in motion.
+ * but a pose for live physics is answered at once, with the hair in motion,
+ * and a bake's cancel stops the bake in progress.
  */
 import { EditorEngine } from '../editor/editor-engine.ts';
-import type { FromWorker, PoseMessage, ToWorker } from '../editor/editor-protocol.ts';
+import type { CancelBakeMessage, FromWorker, PoseMessage, ToWorker } from '../editor/editor-protocol.ts';
 
-const scope = self as unknown as { postMessage(m: FromWorker, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToWorker | PoseMessage>) => void) | null };
+const scope = self as unknown as { postMessage(m: FromWorker, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToWorker | PoseMessage | CancelBakeMessage>) => void) | null };
 const engine = new EditorEngine((message, transfer) => scope.postMessage(message, transfer));
 
 scope.onmessage = (e) => {
   const msg = e.data;
   if (msg.type === 'pose') { engine.pose(msg); return; }
+  if (msg.type === 'cancelBake') { engine.cancelBake(); return; }
   void engine.request(msg).then(() => scope.postMessage({ type: 'done' }));
 };

@@ -16,6 +16,7 @@ import { StyleSession, type ImportedHair, type LiveStroke } from '../style/style
 import { selectionStroke } from '../tools/selection-stroke.ts';
 import type { PoseMessage, ToWorker } from './editor-protocol.ts';
 import { LivePhysics } from './live-physics.ts';
+import { bakeAlembic } from './motion-bake.ts';
 import { RequestQueue } from './request-queue.ts';
 import { ScalpDraft } from './scalp-draft.ts';
 import { sendFlags, sendHair, sendHead, sendScalp, sendStrokeHair, type Send, type View } from './hair-messages.ts';
@@ -38,6 +39,8 @@ export class EditorEngine {
   private readonly scalp = new ScalpDraft();
   /** Live physics, while the app has it on. */
   private physics: LivePhysics | null = null;
+  /** The bake in progress is to stop. */
+  private bakeCancelled = false;
   private readonly queue = new RequestQueue();
   /** A stroke's samples are answered once the samples queued behind them are applied too. */
   private readonly sampleHair = this.queue.defer(() => this.sendSampleHair(), (err) => this.fail('strokeSample', err));
@@ -77,6 +80,11 @@ export class EditorEngine {
       }
     }
     this.send({ type: 'hairMotion', moving: false, stride: msg.stride, points: null, ms: { steps: 0, stepMs: 0, followMs: 0 } });
+  }
+
+  /** Stops the bake in progress, if there is one (beside the requests). */
+  cancelBake(): void {
+    this.bakeCancelled = true;
   }
 
   private fail(during: ToWorker['type'], err: unknown): void {
@@ -202,6 +210,16 @@ export class EditorEngine {
         this.endStroke(true);
         const files = exportGroom(this.requireSession().model, this.requirePrepared().head, msg.base, msg.options);
         this.send({ type: 'exported', files, ms: ms() }, files.map((f) => f.bytes.buffer as ArrayBuffer));
+        return;
+      }
+      case 'bake': {
+        this.endStroke(true);
+        this.bakeCancelled = false;
+        const file = await bakeAlembic(this.requireSession().groom, msg.base, msg.options, {
+          frame: (frame, frames) => this.send({ type: 'bakeProgress', frame, frames }),
+          cancelled: () => this.bakeCancelled,
+        });
+        this.send({ type: 'exported', files: [file], ms: ms() }, [file.bytes.buffer as ArrayBuffer]);
         return;
       }
       case 'select':

@@ -12,6 +12,7 @@ import type { RegionName, SelectionSpec } from '../tools/selection.ts';
 import type { ExportedFile, GroomExportOptions } from '../io/groom-export.ts';
 import type { Axes } from '../core/axes.ts';
 import type { ToolParams } from '../tools/tool-params.ts';
+import type { MotionBakeOptions } from './motion-bake.ts';
 
 export type ToWorker =
   /** The mannequin with fresh hair, or with the hair of `style` (a restored autosave). */
@@ -44,6 +45,8 @@ export type ToWorker =
   | { type: 'select'; selection: SelectionSpec | undefined; isolate: RegionName | null }
   /** The groom as interchange files named after `base` (see exportGroom). */
   | { type: 'export'; base: string; options: GroomExportOptions }
+  /** The groom's hair moving through a head motion, as animated Alembic named after `base` (see bakeAlembic): answered with bakeProgress after each frame, then exported. */
+  | { type: 'bake'; base: string; options: MotionBakeOptions }
   /** Live physics on or off (see LivePhysics): either way the next pose starts from rest. */
   | { type: 'physics'; on: boolean };
 
@@ -62,6 +65,9 @@ export interface PoseMessage {
   /** The dryer blowing (held down, stroking or not): its nozzle in the head frame and its parameters. */
   wind?: { sample: ToolSample; params: ToolParams<'dryer'> };
 }
+
+/** Stops the bake in progress (it fails as cancelled), beside the requests, as a pose is. */
+export interface CancelBakeMessage { type: 'cancelBake' }
 
 export interface StyleText { name: string; text: string }
 
@@ -157,7 +163,10 @@ export interface ErrorMessage {
 /** The files of an export, to download. */
 export interface ExportedMessage { type: 'exported'; files: ExportedFile[]; ms: number }
 
+/** Frames of a bake done so far, of `frames`. */
+export interface BakeProgressMessage { type: 'bakeProgress'; frame: number; frames: number }
+
 /** One request handled (or failed): the app is busy while requests are outstanding. */
 export interface DoneMessage { type: 'done' }
 
-export type FromWorker = HeadMessage | HairMessage | HairPatchMessage | HairMotionMessage | ScalpMessage | FlagsMessage | ExportedMessage | ErrorMessage | DoneMessage;
+export type FromWorker = HeadMessage | HairMessage | HairPatchMessage | HairMotionMessage | ScalpMessage | FlagsMessage | ExportedMessage | BakeProgressMessage | ErrorMessage | DoneMessage;
