@@ -19,17 +19,21 @@ export interface BeamParams {
   gravity: number;
 }
 
+const DOWN = [0, -1, 0] as const;
+
 /** Largest turn of one segment, radians: the model is a small-deflection one. */
 const MAX_TURN = 0.6;
 
 /**
  * Writes the segments + 1 nodes of one strand into `out` starting at point
  * `first`: root (rx, ry, rz), unit growth direction (dx, dy, dz), head frame cm.
+ * `down`: the unit direction the load pulls in (gravity's, -Y, unless a comb
+ * holds the hair another way).
  */
 export function bendCantilever(
   out: Float32Array, first: number,
   rx: number, ry: number, rz: number, dx: number, dy: number, dz: number,
-  params: BeamParams, constraint?: NodeConstraint,
+  params: BeamParams, constraint?: NodeConstraint, down: readonly [number, number, number] = DOWN,
 ): Float32Array {
   const k = params.segments;
   const d = params.length / k;
@@ -42,9 +46,10 @@ export function bendCantilever(
   for (let i = 1; i <= k; i++) {
     const hang = (k - i + 1) * d;
     const y = bend * hang * hang;
-    // Gravity (0, -1, 0) without its component along the segment: n |g_perp|, so a
-    // segment already hanging straight down is no longer bent (no overshoot).
-    let nx = ty * tx, ny = -1 + ty * ty, nz = ty * tz;
+    // The load without its component along the segment: n |g_perp|, so a
+    // segment already hanging straight along it is no longer bent (no overshoot).
+    const along = down[0] * tx + down[1] * ty + down[2] * tz;
+    let nx = down[0] - along * tx, ny = down[1] - along * ty, nz = down[2] - along * tz;
     let ex = tx * d + y * nx, ey = ty * d + y * ny, ez = tz * d + y * nz;
     // Clamp the turn of this segment to MAX_TURN.
     const perp = y * length3(nx, ny, nz);

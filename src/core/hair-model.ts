@@ -8,6 +8,9 @@ import type { HairArea } from './hair-area.ts';
 import { detectHairArea, validateHairArea } from './hair-area.ts';
 import type { GrowthDirections } from './growth-direction.ts';
 import { defaultGrowthDirections, facePull } from './growth-direction.ts';
+
+/** The way hair parted from the face is combed as it grows: back over the head, a little down (unit). */
+const COMB = [0, -0.316, -0.949] as const;
 import type { GrowthMap } from './growth-map.ts';
 import { buildGrowthMap } from './growth-map.ts';
 import type { ContourBuffers } from './contour-buffers.ts';
@@ -87,13 +90,16 @@ export function growHair(
   const gp = growth.positions, gd = growth.directions, gn = growth.normals;
   for (let w = 0; w < wispCount; w++) {
     const c = growth.wispOffsets[w] * 3;
-    // Hair parted away from the face leaves the scalp along it, so it lies back over the head rather than standing off
-    // the forehead, where its weight would tip it forward.
-    const lift = rootLift * (1 - facePull(gp[c + 2], params.faceClear));
+    // Hair parted away from the face leaves the scalp along it and is combed back over the head as it grows, rather
+    // than standing up off the forehead, where its weight would tip it forward over the face.
+    const f = facePull(gp[c + 2], params.faceClear);
+    const lift = rootLift * (1 - f);
     const cl = Math.cos(lift), sl = Math.sin(lift);
+    const dl = Math.hypot(f * COMB[0], -(1 - f) + f * COMB[1], f * COMB[2]);
+    const down = f > 0 ? [f * COMB[0] / dl, (-(1 - f) + f * COMB[1]) / dl, f * COMB[2] / dl] as const : undefined;
     bendCantilever(kp, w * nodes, gp[c], gp[c + 1], gp[c + 2],
       gd[c] * cl + gn[c] * sl, gd[c + 1] * cl + gn[c + 1] * sl, gd[c + 2] * cl + gn[c + 2] * sl,
-      params, collide);
+      params, collide, down);
   }
   const t2 = now();
 
