@@ -26,12 +26,13 @@ import { copyHairFile, LoadedFiles } from './loaded-files.ts';
 import { attachFileInputs, isHairFile } from './file-inputs.ts';
 import { createImportDialog } from './import-dialog.ts';
 import { attachShortcuts } from './shortcuts.ts';
-import { el } from './ui-kit.ts';
+import { downloadFile, el } from './ui-kit.ts';
 import type { FromWorker, HairMessage, ToWorker } from '../editor/editor-protocol.ts';
 import { hairHooks } from './coif-hooks.ts';
 import { createAppState, hasUnsavedStyle, isBusy, statusLine } from './app-state.ts';
 import { createPhysicsView } from './physics-view.ts';
 import { createPhysicsPanel } from './physics-panel.ts';
+import { MotionRecorder } from './motion-recorder.ts';
 import { sampleAt } from '../input/tool-driver.ts';
 
 /** Causes of a hair message that name themselves in the status bar; others show the operation they did. */
@@ -88,8 +89,11 @@ export function startApp(doc: Document): void {
       case 'exported':
         exportDialog.done(msg.files, msg.ms);
         break;
+      case 'bakeProgress':
+        exportDialog.progress(msg.frame, msg.frames);
+        break;
       case 'error':
-        if (msg.during === 'export') exportDialog.failed(msg.message);
+        if (msg.during === 'export' || msg.during === 'bake') exportDialog.failed(msg.message);
         else failed(msg.during, msg.message);
         break;
       case 'done':
@@ -228,11 +232,26 @@ export function startApp(doc: Document): void {
     changed: (on) => { physicsPanel.showPhysics(on); state.physics = on ? 'physics on' : ''; },
   });
   const deviceFrame = viewport.onFrame;
-  viewport.onFrame = (time, frame) => { deviceFrame?.(time, frame); physics.frame(); };
+  viewport.onFrame = (time, frame) => {
+    deviceFrame?.(time, frame);
+    physics.frame();
+    if (recorder.recording) recorder.frame(performance.now(), viewport.headOrientation().toArray());
+  };
   const physicsPanel = createPhysicsPanel($('devices-panel'), tools.params.settle, {
     physics: (on) => physics.set(on),
     settle: () => apply({ tool: 'settle', params: { ...tools.params.settle } as never, selection: selectionOf(tools), symmetry: tools.symmetry }),
+    record: () => { if (recorder.recording) stopRecording(); else { recorder.begin(); physicsPanel.showRecording(true, 'Recording the head’s motion: turn it with any device, then Stop.'); } },
   });
+
+  // ---- recording the head's motion, for an animated export (and as a file)
+  const recorder = new MotionRecorder();
+  recorder.onFull = () => { stopRecording(); notify('warning', 'The recording is full', 'It stopped at the most samples a head motion holds, and was saved.'); };
+  function stopRecording(): void {
+    const m = recorder.end();
+    if (!m) { physicsPanel.showRecording(false, 'Nothing was recorded: no frame was drawn.'); return; }
+    downloadFile(m.name, m.text, 'application/json');
+    physicsPanel.showRecording(false, `Recorded ${m.seconds.toFixed(1)} s (${m.samples} poses) as ${m.name}; File → Export can bake the hair moving through it.`);
+  }
 
   // ---- files
   const openStyle = (name: string, text: string) => post({ type: 'open', style: { name, text } });
@@ -280,7 +299,13 @@ export function startApp(doc: Document): void {
       viewport.invalidate();
     }
   });
-  const exportDialog = createExportDialog((options) => post({ type: 'export', base: state.headName === 'mannequin' ? 'coif-groom' : `${state.headName.replace(/\.[^.]+$/, '')}-groom`, options }));
+  const exportBase = () => state.headName === 'mannequin' ? 'coif-groom' : `${state.headName.replace(/\.[^.]+$/, '')}-groom`;
+  const exportDialog = createExportDialog({
+    exportGroom: (options) => post({ type: 'export', base: exportBase(), options }),
+    bake: (options) => post({ type: 'bake', base: exportBase(), options }),
+    cancelBake: () => worker.postMessage({ type: 'cancelBake' }),
+    recorded: () => recorder.last,
+  });
 
   // ---- menus and shortcuts
   const actions = {

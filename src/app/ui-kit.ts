@@ -63,3 +63,11 @@ export function labelledSelect(id: string, label: string, options: [string, stri
   for (const [v, text] of options) s.append(el('sl-option', { value: v }, text));
   return s;
 }
+
+/** Downloads `bytes` as the file `name` (the browser's download, as a link clicked). */
+export function downloadFile(name: string, bytes: BlobPart, type = 'application/octet-stream'): void {
+  const a = el('a', { href: URL.createObjectURL(new Blob([bytes], { type })), download: name }) as HTMLAnchorElement;
+  a.click();
+  // Let go of the bytes once the browser has them.
+  setTimeout(() => URL.revokeObjectURL(a.href), 60_000);
+}

@@ -75,8 +75,8 @@ export async function bakeAlembic(groom: BakeGroom, base: string, o: MotionBakeO
     if (progress.cancelled()) throw new BakeCancelled();
   }
   writer.finish();
-  const label = typeof o.motion === 'string' ? o.motion : 'motion';
-  return { name: `${base}-${label}.abc`, bytes: sink.bytes(), what: `${frames} frames of ${data.offsets.length - 1} ${guides ? 'guides' : 'strands'}, ${label}` };
+  const curves = (data.offsets.length - 1).toLocaleString('en');
+  return { name: `${base}-${typeof o.motion === 'string' ? o.motion : 'motion'}.abc`, bytes: sink.bytes(), what: `${frames} frames of ${curves} ${guides ? 'guides' : 'strands'} through ${motion.name}` };
 }
 
 function motionOf(m: BakeMotion): HeadMotion {

@@ -34,6 +34,7 @@ describe('animated Alembic from the editor (bake)', () => {
     expect(abc.objects[0]).toMatchObject({ name: 'Guides', guide: true });
     expect(abc.objects[0].data.offsets.length - 1).toBe(groom.model.keys.strandCount);
     expect(abc.motion[0]).toMatchObject({ samples: 3, timePerCycle: 1 / 12 });
+    expect(file.what).toBe(`3 frames of ${groom.model.keys.strandCount.toLocaleString('en')} guides through turntable`);
     // Every frame as the bake made it (it reuses its points: the archive must not end up with the last frame three times).
     const expected = Array.from(bake(groom, { motion: BUILTIN_MOTIONS.turntable, fps: 12, frames: 3, guides: true }), (f) => f.points.slice());
     for (let k = 0; k < 3; k++) expect(abc.positions(0, k)).toEqual(expected[k]);
