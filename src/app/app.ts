@@ -299,11 +299,12 @@ export function startApp(doc: Document): void {
       viewport.invalidate();
     }
   });
+  let bakes = 0;
   const exportBase = () => state.headName === 'mannequin' ? 'coif-groom' : `${state.headName.replace(/\.[^.]+$/, '')}-groom`;
   const exportDialog = createExportDialog({
     exportGroom: (options) => post({ type: 'export', base: exportBase(), options }),
-    bake: (options) => post({ type: 'bake', base: exportBase(), options }),
-    cancelBake: () => worker.postMessage({ type: 'cancelBake' }),
+    bake: (options) => post({ type: 'bake', id: ++bakes, base: exportBase(), options }),
+    cancelBake: () => worker.postMessage({ type: 'cancelBake', id: bakes }),
     recorded: () => recorder.last,
   });
 

@@ -14,6 +14,6 @@ const engine = new EditorEngine((message, transfer) => scope.postMessage(message
 scope.onmessage = (e) => {
   const msg = e.data;
   if (msg.type === 'pose') { engine.pose(msg); return; }
-  if (msg.type === 'cancelBake') { engine.cancelBake(); return; }
+  if (msg.type === 'cancelBake') { engine.cancelBake(msg.id); return; }
   void engine.request(msg).then(() => scope.postMessage({ type: 'done' }));
 };

@@ -39,8 +39,8 @@ export class EditorEngine {
   private readonly scalp = new ScalpDraft();
   /** Live physics, while the app has it on. */
   private physics: LivePhysics | null = null;
-  /** The bake in progress is to stop. */
-  private bakeCancelled = false;
+  /** Bakes up to this id are to stop (ids increase). */
+  private cancelledBakes = 0;
   private readonly queue = new RequestQueue();
   /** A stroke's samples are answered once the samples queued behind them are applied too. */
   private readonly sampleHair = this.queue.defer(() => this.sendSampleHair(), (err) => this.fail('strokeSample', err));
@@ -82,9 +82,9 @@ export class EditorEngine {
     this.send({ type: 'hairMotion', moving: false, stride: msg.stride, points: null, ms: { steps: 0, stepMs: 0, followMs: 0 } });
   }
 
-  /** Stops the bake in progress, if there is one (beside the requests). */
-  cancelBake(): void {
-    this.bakeCancelled = true;
+  /** Stops bake `id`, running or still waiting (beside the requests). */
+  cancelBake(id: number): void {
+    this.cancelledBakes = Math.max(this.cancelledBakes, id);
   }
 
   private fail(during: ToWorker['type'], err: unknown): void {
@@ -214,10 +214,9 @@ export class EditorEngine {
       }
       case 'bake': {
         this.endStroke(true);
-        this.bakeCancelled = false;
         const file = await bakeAlembic(this.requireSession().groom, msg.base, msg.options, {
           frame: (frame, frames) => this.send({ type: 'bakeProgress', frame, frames }),
-          cancelled: () => this.bakeCancelled,
+          cancelled: () => msg.id <= this.cancelledBakes,
         });
         this.send({ type: 'exported', files: [file], ms: ms() }, [file.bytes.buffer as ArrayBuffer]);
         return;

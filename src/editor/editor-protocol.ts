@@ -45,8 +45,12 @@ export type ToWorker =
   | { type: 'select'; selection: SelectionSpec | undefined; isolate: RegionName | null }
   /** The groom as interchange files named after `base` (see exportGroom). */
   | { type: 'export'; base: string; options: GroomExportOptions }
-  /** The groom's hair moving through a head motion, as animated Alembic named after `base` (see bakeAlembic): answered with bakeProgress after each frame, then exported. */
-  | { type: 'bake'; base: string; options: MotionBakeOptions }
+  /**
+   * The groom's hair moving through a head motion, as animated Alembic named
+   * after `base` (see bakeAlembic): answered with bakeProgress after each
+   * frame, then exported. `id`: increasing from bake to bake, for cancelBake.
+   */
+  | { type: 'bake'; id: number; base: string; options: MotionBakeOptions }
   /** Live physics on or off (see LivePhysics): either way the next pose starts from rest. */
   | { type: 'physics'; on: boolean };
 
@@ -66,8 +70,8 @@ export interface PoseMessage {
   wind?: { sample: ToolSample; params: ToolParams<'dryer'> };
 }
 
-/** Stops the bake in progress (it fails as cancelled), beside the requests, as a pose is. */
-export interface CancelBakeMessage { type: 'cancelBake' }
+/** Stops bake `id` (it fails as cancelled), beside the requests as a pose is, so also while it waits behind them. */
+export interface CancelBakeMessage { type: 'cancelBake'; id: number }
 
 export interface StyleText { name: string; text: string }
 

@@ -54,7 +54,8 @@ const MB = (bytes: number) => `${Math.ceil(bytes / 1e6).toLocaleString('en')} MB
  * `${base}-${motion}.abc`. Refuses, before any work, options out of range, a
  * recorded motion that is not a valid head motion (naming its file), and a
  * bake over BAKE_BUDGET_BYTES (saying what to choose instead). Yields to the
- * worker's other messages after each frame.
+ * worker's other messages after each frame, and stops where `progress` says
+ * it is cancelled: before the first frame, or after any.
  */
 export async function bakeAlembic(groom: BakeGroom, base: string, o: MotionBakeOptions, progress: BakeProgress): Promise<ExportedFile> {
   if (!(o.seconds > 0 && o.seconds <= BAKE_MAX_SECONDS)) throw new Error(`seconds is ${o.seconds}: a bake takes above 0 and at most ${BAKE_MAX_SECONDS} s`);
@@ -64,6 +65,8 @@ export async function bakeAlembic(groom: BakeGroom, base: string, o: MotionBakeO
   const data = (guides ? exportGuides : exportStrands)(groom.model, { units: 'cm', up: 'y' });
   const points = data.points.length / 3, bytes = bakeBytes(points, frames);
   if (bytes > BAKE_BUDGET_BYTES) throw new Error(overBudget(groom, o, frames, points));
+  // Cancelled while it waited behind other requests.
+  if (progress.cancelled()) throw new BakeCancelled();
 
   const sink = new GrowingSink(bytes + (1 << 20));
   const writer = new AlembicCurvesWriter([{ name: guides ? 'Guides' : 'Strands', data, guide: guides }], sink, { units: 'cm', fps: o.fps, startFrame: 1 });

@@ -2,7 +2,8 @@
  * Recording the head's motion and exporting the hair in motion, in the real
  * app in Chromium: Record motion while E turns the head, Stop downloads a
  * valid head motion; File → Export bakes the guides through it into an
- * animated Alembic archive with a sample a frame.
+ * animated Alembic archive with a sample a frame; a motion file that is not
+ * one is refused, naming it.
  */
 import { mkdirSync, readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -58,6 +59,10 @@ describe('recording head motion and exporting it animated', () => {
     await page.locator('#file-menu sl-menu-item[value="export"]').click();
     await choose(page, '#export-kind', 'animated');
     await choose(page, '#export-motion', 'recorded');
+    // A file that is not a head motion is refused, naming it, and the motion chosen stays.
+    await page.locator('#export-dialog input[type="file"]').setInputFiles({ name: 'spin.json', mimeType: 'application/json', buffer: Buffer.from('{"format":"coif-head-motion","version":1,"samples":[]}') });
+    await expect.poll(() => page.locator('.export-state').textContent()).toBe('spin.json: samples: no samples: a motion needs at least one. That file is not used.');
+    expect(await page.locator('#export-motion').evaluate((s) => (s as HTMLSelectElement).value)).toBe('recorded');
     await page.locator('#export-seconds input').fill('0.25');
     await page.locator('#export-fps input').fill('12');
     expect(await page.locator('#export-bake-curves').evaluate((s) => (s as HTMLSelectElement).value)).toBe('guides');

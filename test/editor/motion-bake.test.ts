@@ -23,7 +23,7 @@ const of = <T extends FromWorker['type']>(out: FromWorker[], type: T) => out.fil
 describe('animated Alembic from the editor (bake)', () => {
   it('bakes the guides through a motion into an archive with a sample a frame, each the bake\'s own frame, reporting each frame', async () => {
     const { engine, out } = await started();
-    await engine.request({ type: 'bake', base: 'coif-groom', options: GUIDES });
+    await engine.request({ type: 'bake', id: 1, base: 'coif-groom', options: GUIDES });
     expect(of(out, 'error')).toEqual([]);
     expect(of(out, 'bakeProgress').map((m) => [m.frame, m.frames])).toEqual([[1, 3], [2, 3], [3, 3]]);
     const [file] = of(out, 'exported')[0].files;
@@ -44,7 +44,7 @@ describe('animated Alembic from the editor (bake)', () => {
   it('bakes every strand through a recorded motion', async () => {
     const { engine, out } = await started();
     const text = writeHeadMotion([{ t: 0, q: [0, 0, 0, 1], p: [0, 0, 0] }, { t: 0.1, q: [0, Math.sin(0.2), 0, Math.cos(0.2)], p: [0, 0, 0] }]);
-    await engine.request({ type: 'bake', base: 'g', options: { motion: { name: 'head-motion.json', text }, seconds: 1 / 6, fps: 12, curves: 'strands' } });
+    await engine.request({ type: 'bake', id: 1, base: 'g', options: { motion: { name: 'head-motion.json', text }, seconds: 1 / 6, fps: 12, curves: 'strands' } });
     const [file] = of(out, 'exported')[0].files;
     expect(file.name).toBe('g-motion.abc');
     const abc = openAlembicCurves(file.bytes, file.name);
@@ -56,28 +56,36 @@ describe('animated Alembic from the editor (bake)', () => {
   it('refuses a bake over the budget before any work, saying why and what fits, and a bad recorded motion naming its file', async () => {
     const { engine, out } = await started();
     const history = engine.session!.document();
-    await engine.request({ type: 'bake', base: 'g', options: { motion: 'nod', seconds: 30, fps: 24, curves: 'strands' } });
+    await engine.request({ type: 'bake', id: 1, base: 'g', options: { motion: 'nod', seconds: 30, fps: 24, curves: 'strands' } });
     const [budget] = of(out, 'error');
     expect(budget.during).toBe('bake');
     expect(budget.message).toMatch(new RegExp(`^720 frames of every strand \\([\\d.]+ MB a frame\\) is about [\\d,]+ MB, more than the ${BAKE_BUDGET_BYTES / 1e6} MB an export in the browser may hold: choose Guides \\(about [\\d,]+ MB\\), or at most [\\d.]+ s at 24 fps, or bake every strand with coif simulate$`));
     expect(of(out, 'bakeProgress')).toEqual([]);
-    await engine.request({ type: 'bake', base: 'g', options: { motion: 'nod', seconds: 600, fps: 240, curves: 'guides' } });
+    await engine.request({ type: 'bake', id: 1, base: 'g', options: { motion: 'nod', seconds: 600, fps: 240, curves: 'guides' } });
     expect(of(out, 'error')[1].message).toMatch(/frames of the guides .* choose at most [\d.]+ s at 240 fps, or bake it with coif simulate/);
 
-    await engine.request({ type: 'bake', base: 'g', options: { ...GUIDES, motion: { name: 'spin.json', text: '{"format":"coif-head-motion","version":1,"samples":[]}' } } });
+    await engine.request({ type: 'bake', id: 1, base: 'g', options: { ...GUIDES, motion: { name: 'spin.json', text: '{"format":"coif-head-motion","version":1,"samples":[]}' } } });
     expect(of(out, 'error')[2].message).toBe('spin.json: samples: no samples: a motion needs at least one');
     expect(of(out, 'exported')).toEqual([]);
     expect(engine.session!.document()).toEqual(history);
   });
 
-  it('stops a bake when cancelled, between frames', async () => {
+  it('stops a bake when cancelled, between frames, or before its first frame when cancelled while it waits; a later bake goes on', async () => {
     const { engine, out } = await started();
-    const baking = engine.request({ type: 'bake', base: 'g', options: { ...GUIDES, seconds: 2 } });
+    const baking = engine.request({ type: 'bake', id: 1, base: 'g', options: { ...GUIDES, seconds: 2 } });
     while (of(out, 'bakeProgress').length === 0) await new Promise((r) => setTimeout(r, 0));
-    engine.cancelBake();
+    engine.cancelBake(1);
     await baking;
     expect(of(out, 'error')).toMatchObject([{ during: 'bake', message: 'the bake was cancelled' }]);
     expect(of(out, 'bakeProgress').length).toBeLessThan(24);
-    expect(of(out, 'exported')).toEqual([]);
+
+    out.length = 0;
+    const waiting = [engine.request({ type: 'undo' }), engine.request({ type: 'bake', id: 2, base: 'g', options: GUIDES })];
+    engine.cancelBake(2);
+    await Promise.all(waiting);
+    expect(of(out, 'error')).toMatchObject([{ during: 'bake', message: 'the bake was cancelled' }]);
+    expect(of(out, 'bakeProgress')).toEqual([]);
+    await engine.request({ type: 'bake', id: 3, base: 'g', options: GUIDES });
+    expect(of(out, 'exported')).toHaveLength(1);
   });
 });
