@@ -13,7 +13,7 @@ import { AlembicCurvesWriter } from '../io/alembic-curves.ts';
 import { exportGuides, exportStrands } from '../io/strand-export.ts';
 import { readInputFile } from '../io/read-input-file.ts';
 import { writeAtomicallyStreamed, type PositionedSink } from '../io/write-atomically.ts';
-import { bake, frameCount } from '../physics/bake.ts';
+import { bake, frameCount, MAX_BAKE_FPS, MAX_BAKE_SECONDS } from '../physics/bake.ts';
 import { BUILTIN_MOTIONS, HeadMotionError, MAX_HEAD_MOTION_BYTES, parseHeadMotion, recordedMotion, type HeadMotion } from '../physics/head-motion.ts';
 import { UsageError } from './usage-error.ts';
 import { loadHead, loadImportedHair, loadStyle } from './load-head.ts';
@@ -22,8 +22,6 @@ import { densityForHairs, parseHairs, refuseHairsOnImported } from './param-opti
 import { styleHairAreaCm2 } from './style-hair-area.ts';
 import { round } from './hair-stats.ts';
 
-export const MAX_SECONDS = 600;
-export const MAX_FPS = 240;
 /** Ten minutes at 24 fps: every frame costs simulation steps, however few the strands. */
 export const MAX_FRAMES = 14_400;
 /** Points over all frames: 6 GB of file (12 bytes a point), about 180 frames of the default 80,000 strands, a few minutes' work. */
@@ -34,8 +32,8 @@ export const SIMULATE_USAGE = `usage: coif simulate STYLE.coif.json -o OUT.abc [
                    the head's motion applied, so it plays as the hair turning with the head and swinging about it
   --motion M       turntable (default: a full turn about +Y every 4 s, still at each whole turn), nod (25° down and up
                    about +X each second), or a recorded head motion (coif-head-motion JSON, docs/head-motion.md)
-  --seconds S      how long, above 0 and at most ${MAX_SECONDS} (default 4)
-  --fps F          frames a second, 1 to ${MAX_FPS} (default 24); frame k is at k / F s, numbered from 1 in the file
+  --seconds S      how long, above 0 and at most ${MAX_BAKE_SECONDS} (default 4)
+  --fps F          frames a second, 1 to ${MAX_BAKE_FPS} (default 24); frame k is at k / F s, numbered from 1 in the file
   --guides         the guides (one key hair per wisp) only, rather than every strand
   --hairs N        regrow with about N strands (the groom kept), for a lighter, faster bake
   --head FILE      replay on this head instead of the one the style names
@@ -58,8 +56,8 @@ export async function simulateCommand(argv: string[], print: (line: string) => v
   }
   if (values.help) { print(SIMULATE_USAGE); return; }
   if (positionals.length !== 1) throw new UsageError(`give one style document (got ${positionals.length})`);
-  const seconds = number(values.seconds, '--seconds', (v) => v > 0 && v <= MAX_SECONDS, `above 0 and at most ${MAX_SECONDS} (seconds)`);
-  const fps = number(values.fps, '--fps', (v) => v >= 1 && v <= MAX_FPS, `1 to ${MAX_FPS} (frames a second)`);
+  const seconds = number(values.seconds, '--seconds', (v) => v > 0 && v <= MAX_BAKE_SECONDS, `above 0 and at most ${MAX_BAKE_SECONDS} (seconds)`);
+  const fps = number(values.fps, '--fps', (v) => v >= 1 && v <= MAX_BAKE_FPS, `1 to ${MAX_BAKE_FPS} (frames a second)`);
   const frames = frameCount(seconds, fps);
   if (frames > MAX_FRAMES) throw new UsageError(`--seconds ${seconds} at --fps ${fps} is ${frames.toLocaleString('en')} frames, more than the ${MAX_FRAMES.toLocaleString('en')} a bake may take: lower --seconds or --fps`);
   const out = values.output ?? (() => { throw new UsageError('-o OUT.abc is needed'); })();

@@ -9,23 +9,20 @@ import type { ExportedFile } from '../io/groom-export.ts';
 import { AlembicCurvesWriter } from '../io/alembic-curves.ts';
 import type { OgawaSink } from '../io/ogawa.ts';
 import { exportGuides, exportStrands } from '../io/strand-export.ts';
-import { bake, frameCount, type BakeGroom } from '../physics/bake.ts';
+import { bake, frameCount, MAX_BAKE_FPS, MAX_BAKE_SECONDS, type BakeGroom } from '../physics/bake.ts';
 import { BUILTIN_MOTIONS, parseHeadMotion, recordedMotion, type HeadMotion } from '../physics/head-motion.ts';
 
 /** The most an animated export may hold: a browser tab's memory, with room for the editor beside it. */
 export const BAKE_BUDGET_BYTES = 512e6;
-/** As `coif simulate` takes them. */
-export const BAKE_MAX_SECONDS = 600;
-export const BAKE_MAX_FPS = 240;
 
 /** A built-in motion, or a recorded one (a `coif-head-motion` document and the file it is named after). */
 export type BakeMotion = 'turntable' | 'nod' | { name: string; text: string };
 
 export interface MotionBakeOptions {
   motion: BakeMotion;
-  /** Above 0, at most BAKE_MAX_SECONDS. */
+  /** Above 0, at most MAX_BAKE_SECONDS. */
   seconds: number;
-  /** Frames a second, 1 to BAKE_MAX_FPS; frame k at k / fps s, numbered from 1 in the file. */
+  /** Frames a second, 1 to MAX_BAKE_FPS; frame k at k / fps s, numbered from 1 in the file. */
   fps: number;
   /** The key hairs alone (one a wisp) or every strand. */
   curves: 'guides' | 'strands';
@@ -58,8 +55,8 @@ const MB = (bytes: number) => `${Math.ceil(bytes / 1e6).toLocaleString('en')} MB
  * it is cancelled: before the first frame, or after any.
  */
 export async function bakeAlembic(groom: BakeGroom, base: string, o: MotionBakeOptions, progress: BakeProgress): Promise<ExportedFile> {
-  if (!(o.seconds > 0 && o.seconds <= BAKE_MAX_SECONDS)) throw new Error(`seconds is ${o.seconds}: a bake takes above 0 and at most ${BAKE_MAX_SECONDS} s`);
-  if (!(o.fps >= 1 && o.fps <= BAKE_MAX_FPS)) throw new Error(`fps is ${o.fps}: a bake takes 1 to ${BAKE_MAX_FPS} frames a second`);
+  if (!(o.seconds > 0 && o.seconds <= MAX_BAKE_SECONDS)) throw new Error(`seconds is ${o.seconds}: a bake takes above 0 and at most ${MAX_BAKE_SECONDS} s`);
+  if (!(o.fps >= 1 && o.fps <= MAX_BAKE_FPS)) throw new Error(`fps is ${o.fps}: a bake takes 1 to ${MAX_BAKE_FPS} frames a second`);
   const motion = motionOf(o.motion);
   const frames = frameCount(o.seconds, o.fps), guides = o.curves === 'guides';
   const data = (guides ? exportGuides : exportStrands)(groom.model, { units: 'cm', up: 'y' });

@@ -71,6 +71,10 @@ export const PREROLL_EASE_S = 1;
 export const PREROLL_HOLD_S = 1;
 const STEPS_PER_SECOND = Math.round(1 / SIM_DT);
 
+/** The longest bake and the most frames a second, for the command line and the app alike. */
+export const MAX_BAKE_SECONDS = 600;
+export const MAX_BAKE_FPS = 240;
+
 /** The frames `seconds` at `fps` make: one every 1 / fps s from 0, at least one. */
 export function frameCount(seconds: number, fps: number): number {
   return Math.max(1, Math.round(seconds * fps));
