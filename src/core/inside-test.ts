@@ -37,10 +37,12 @@ export class InsideTest {
     const b = this.bounds;
     if (x < b[0] || y < b[1] || z < b[2] || x > b[3] || y > b[4] || z > b[5]) return false;
     let votes = 0;
-    for (const d of DIRECTIONS) {
+    for (let k = 0; k < DIRECTIONS.length; k++) {
       this.ray.origin.set(x, y, z);
-      this.ray.direction.copy(d);
+      this.ray.direction.copy(DIRECTIONS[k]);
       if (this.bvh.raycast(this.ray, DoubleSide).length % 2 === 1) votes++;
+      // Two rays that agree are a majority: the third cannot change the answer.
+      if (k === 1 && votes !== 1) break;
     }
     return votes >= 2;
   }

@@ -66,7 +66,7 @@ export const DEFAULT_PARAMS: Readonly<ModelParams> = {
   rootAngle: 6,
   collisionResolution: 256,
   faceClear: 0.8,
-  settleSteps: 60,
+  settleSteps: 40,
   seed: 1,
 };
 
