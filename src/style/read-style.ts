@@ -250,6 +250,9 @@ const MIGRATIONS: Record<number, (doc: Record<string, Json>) => Record<string, J
   // Version 4 grows hair away from the face (params.faceClear), drapes it (params.settleSteps) and adds the
   // settle operation; older hair did neither.
   3: (doc) => ({ ...doc, version: 4, ...(doc.params === undefined || isObject(doc.params) ? { params: { ...doc.params, faceClear: 0, settleSteps: 0 } } : {}) }),
+  // Version 5 added the grooming toolbox (new brushes, modifiers, hair colour, parts, reference images), all
+  // optional: a version 4 document reads as it is.
+  4: (doc) => ({ ...doc, version: 5 }),
 };
 
 /** The imported hair a style starts from. */

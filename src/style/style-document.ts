@@ -12,7 +12,7 @@ import type { SignedAxis } from '../core/axes.ts';
 
 export const STYLE_FORMAT = 'coif-style';
 /** The version this build writes and the newest it reads. */
-export const STYLE_VERSION = 4;
+export const STYLE_VERSION = 5;
 
 export interface HeadReference {
   /** 'mannequin' for the built-in head, else the head file's name. */
