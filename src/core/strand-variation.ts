@@ -23,11 +23,13 @@ function pcgHash(v: number): number {
  * `value` (0..1) as strand `seed` has it: value × (1 + (2r − 1) × variation),
  * clamped to [0, 1], where r in [0, 1) is the strand's own for `what`. The seed's
  * float32 bits are hashed (the GPU takes it as an f32), once for the melanin and
- * again for the roughness; any index below 2^24 is exact as a float32.
+ * again for the roughness; any index below 2^24 is exact as a float32. `salt`
+ * (a u32, xored into those bits) gives another pattern: the groom's colour seed
+ * (src/core/hair-colour.ts); the renderers' is 0.
  */
-export function strandVaried(value: number, variation: number, seed: number, what: StrandVaried): number {
+export function strandVaried(value: number, variation: number, seed: number, what: StrandVaried, salt = 0): number {
   bits.setFloat32(0, seed, true);
-  const h1 = pcgHash(bits.getUint32(0, true));
+  const h1 = pcgHash((bits.getUint32(0, true) ^ salt) >>> 0);
   const h = what === 'melanin' ? h1 : pcgHash(h1);
   const r = (h >>> 8) / 16777216;
   return Math.min(1, Math.max(0, value * (1 + 2 * (r - 0.5) * variation)));

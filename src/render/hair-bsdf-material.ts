@@ -1,7 +1,7 @@
 /**
  * What a hair fibre is made of, for the physically based shading in
- * hair-bsdf.ts: absorption from melanin or from a colour (Chiang et al. 2016,
- * with the constants of Blender Cycles' Principled Hair BSDF), the uniform
+ * hair-bsdf.ts: absorption from melanin or from a colour (src/core/melanin.ts,
+ * re-exported here), the uniform
  * `HairShading` that a renderer uploads (its WGSL struct, its byte layout and
  * `packHairShading`), and `strandMaterial`, which gives each strand its own
  * seeded melanin and roughness and mixes the colour from root to tip. The
@@ -13,8 +13,11 @@
  * through its axis is 2), as in pbrt-v3 and Cycles.
  */
 import { strandVaried } from '../core/strand-variation.ts';
+import { absorptionFromColor, EUMELANIN_ABSORPTION, melaninQuantity, PHEOMELANIN_ABSORPTION } from '../core/melanin.ts';
 import type { Rgb, RenderSettings } from './render-settings.ts';
 import { PHYSICAL_SPECULAR } from './render-settings.ts';
+
+export * from '../core/melanin.ts';
 
 /** A strand's optical parameters, as `hairShade` takes them. */
 export interface HairMaterial {
@@ -55,44 +58,6 @@ export interface HairShading {
   melaninVariation: number;
   /** Blender's "Random Roughness": both roughnesses of a strand are scaled by a factor in 1 +- this. */
   roughnessVariation: number;
-}
-
-/** Cycles' absorption of eumelanin and pheomelanin per unit concentration (bsdf_principled_hair_sigma_from_concentration). */
-export const EUMELANIN_ABSORPTION: Rgb = [0.506, 0.841, 1.653];
-export const PHEOMELANIN_ABSORPTION: Rgb = [0.343, 0.733, 1.924];
-
-/** sigma_a of eumelanin and pheomelanin concentrations (Cycles' units, 0..infinity), per unit fibre radius. */
-export function absorptionFromMelanin(eumelanin: number, pheomelanin: number): Rgb {
-  return [0, 1, 2].map((k) => eumelanin * EUMELANIN_ABSORPTION[k] + pheomelanin * PHEOMELANIN_ABSORPTION[k]) as Rgb;
-}
-
-/** Blender's "Melanin" (0..1, perceptually even) as a melanin quantity 0..9.2, which "Melanin Redness" splits into eu- and pheomelanin. */
-export function melaninQuantity(melanin: number): number {
-  return -Math.log(Math.max(1 - melanin, 1e-4));
-}
-
-/** The eumelanin and pheomelanin concentrations of Blender's Melanin and Melanin Redness (0..1 each). */
-export function melaninConcentrations(melanin: number, redness: number): { eumelanin: number; pheomelanin: number } {
-  const q = melaninQuantity(melanin);
-  return { eumelanin: q * (1 - redness), pheomelanin: q * redness };
-}
-
-/** Chiang 2016 eq. 9: how the radial roughness b sets the colour of a mass of fibres of a given absorption. */
-export function chiangColourFactor(radialRoughness: number): number {
-  const b = radialRoughness;
-  return 5.969 + b * (-0.215 + b * (2.532 + b * (-10.73 + b * (5.574 + b * 0.245))));
-}
-
-/** sigma_a that makes a mass of fibres look `rgb` (linear, 0..1; Chiang's inversion, as Cycles' "Direct Coloring"). */
-export function absorptionFromColor(rgb: Rgb, radialRoughness: number): Rgb {
-  const f = chiangColourFactor(radialRoughness);
-  return rgb.map((c) => (Math.log(Math.min(1, Math.max(c, 1e-4))) / f) ** 2) as Rgb;
-}
-
-/** The colour of a mass of fibres of absorption `sigma` (the inverse of absorptionFromColor). */
-export function colorFromAbsorption(sigma: Rgb, radialRoughness: number): Rgb {
-  const f = chiangColourFactor(radialRoughness);
-  return sigma.map((s) => Math.exp(-Math.sqrt(s) * f)) as Rgb;
 }
 
 const LUMINANCE: Rgb = [0.2126, 0.7152, 0.0722];

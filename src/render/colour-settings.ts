@@ -1,0 +1,20 @@
+/**
+ * The groom's colour (src/core/hair-colour.ts) as render settings: the
+ * physically based shading takes its melanin at root and tip, the redness and
+ * the variation (it varies each strand as the groom's colour does with seed 0);
+ * the WebGL engine and other RGB-only consumers take `hairBase` and `hairTip`,
+ * the colours of that melanin. The shading has one redness: the root's.
+ * Paint is per strand, which these uniform settings do not carry.
+ */
+import { melaninColour, type HairColour } from '../core/hair-colour.ts';
+import type { RenderSettings } from './render-settings.ts';
+
+export type ColourSettings = Pick<RenderSettings, 'melanin' | 'tipMelanin' | 'redness' | 'melaninVariation' | 'hairBase' | 'hairTip'>;
+
+export function colourRenderSettings(c: HairColour): ColourSettings {
+  const tipMelanin = c.tipMelanin ?? c.melanin;
+  return {
+    melanin: c.melanin, tipMelanin, redness: c.redness, melaninVariation: c.variation,
+    hairBase: melaninColour(c.melanin, c.redness), hairTip: melaninColour(tipMelanin, c.tipRedness ?? c.redness),
+  };
+}
