@@ -16,6 +16,7 @@ import { OPERATION_TOOLS } from './operation.ts';
 import type { HeadReference, ScalpEdit, StyleDocument } from './style-document.ts';
 import { operationToJson, STYLE_FORMAT, STYLE_VERSION, type ImportedHairReference } from './style-document.ts';
 import { axesProblem, SIGNED_AXES, type SignedAxis } from '../core/axes.ts';
+import { MODIFIER_KINDS, MODIFIER_PARAMS, type Modifier, type ModifierKind } from '../tools/modifiers/modifier-params.ts';
 
 export class StyleError extends Error {
   constructor(readonly path: string, readonly reason: string) {
@@ -118,7 +119,11 @@ function selection(v: Json, path: string): SelectionSpec | undefined {
 }
 
 function toolParams(tool: ToolName, v: Json, path: string): Record<string, number | string> {
-  const specs = TOOL_PARAMS[tool] as Record<string, ParamSpec>;
+  return specParams(TOOL_PARAMS[tool], v, path);
+}
+
+/** Parameters by their specs (a tool's or a modifier's): each one given checked, each one left out at its default. */
+function specParams(specs: Record<string, ParamSpec>, v: Json, path: string): Record<string, number | string> {
   const o = v === undefined ? {} : object(v, path);
   onlyKeys(o, path, Object.keys(specs));
   const out: Record<string, number | string> = {};
@@ -172,6 +177,30 @@ function operation(v: Json, path: string): Operation {
       };
     }
   }
+}
+
+/** The most modifiers a style may list. */
+export const MAX_MODIFIERS = 64;
+
+function modifier(v: Json, path: string): Modifier {
+  const o = object(v, path);
+  onlyKeys(o, path, ['kind', 'enabled', 'seed', 'scope', 'params']);
+  const kind = o.kind as ModifierKind;
+  if (typeof kind !== 'string' || !MODIFIER_KINDS.includes(kind)) throw new StyleError(join(path, 'kind'), `unknown modifier ${describe(kind)} (modifiers: ${MODIFIER_KINDS.join(', ')})`);
+  const scope = selection(o.scope, join(path, 'scope'));
+  return {
+    kind, enabled: boolean(o.enabled, join(path, 'enabled'), true), seed: o.seed === undefined ? 1 : integer(o.seed, join(path, 'seed'), 0, 0xffffffff),
+    ...(scope ? { scope } : {}), params: specParams(MODIFIER_PARAMS[kind], o.params, join(path, 'params')),
+  } as Modifier;
+}
+
+function modifierList(v: Json, path: string): Modifier[] {
+  return array(v, path, 0, MAX_MODIFIERS).map((m, i) => modifier(m, join(path, i)));
+}
+
+/** Checks a modifier list made in code exactly as a document's would be, and returns a fresh copy. */
+export function checkModifiers(list: readonly Modifier[]): Modifier[] {
+  return modifierList(JSON.parse(JSON.stringify(list)), 'modifiers');
 }
 
 function headReference(v: Json, path: string): HeadReference {
@@ -284,7 +313,7 @@ export function readStyleDocument(json: Json): StyleDocument {
   if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) throw new StyleError('version', `must be a whole number from 1 (got ${describe(version)})`);
   if (version > STYLE_VERSION) throw new StyleError('version', `this document is version ${version}, newer than this Coif reads (up to ${STYLE_VERSION}); update Coif to open it`);
   for (let v = version; v < STYLE_VERSION; v++) o = MIGRATIONS[v](o);
-  onlyKeys(o, '', ['format', 'version', 'head', 'params', 'hair', 'scalp', 'operations']);
+  onlyKeys(o, '', ['format', 'version', 'head', 'params', 'hair', 'scalp', 'operations', 'modifiers']);
   const head = headReference(o.head, 'head');
   let params;
   const given = object(o.params ?? {}, 'params');
@@ -307,7 +336,8 @@ export function readStyleDocument(json: Json): StyleDocument {
     if (steps > MAX_REPLAY_STEPS) throw new StyleError(path ? join(join('operations', i), 'path') : join('operations', i), `the document asks to replay more than ${MAX_REPLAY_STEPS} operations and samples in all`);
   });
   const operations = ops.map((op, i) => operation(op, join('operations', i)));
-  return { head, params, ...(hair ? { hair } : {}), ...(scalp ? { scalp } : {}), operations };
+  const modifiers = o.modifiers === undefined ? [] : modifierList(o.modifiers, 'modifiers');
+  return { head, params, ...(hair ? { hair } : {}), ...(scalp ? { scalp } : {}), operations, ...(modifiers.length ? { modifiers } : {}) };
 }
 
 /** How deep a document's JSON may nest: a document needs 7 levels; JSON.parse holds a deep one whole, at tens of bytes a level. */

@@ -9,6 +9,7 @@ import type { HeadMesh } from '../core/head-mesh.ts';
 import type { Operation } from './operation.ts';
 import type { GrowthDirections } from '../core/growth-direction.ts';
 import type { SignedAxis } from '../core/axes.ts';
+import type { Modifier } from '../tools/modifiers/modifier-params.ts';
 
 export const STYLE_FORMAT = 'coif-style';
 /** The version this build writes and the newest it reads. */
@@ -58,6 +59,8 @@ export interface StyleDocument {
   hair?: ImportedHairReference;
   scalp?: ScalpEdit;
   operations: Operation[];
+  /** Applied in order over the operations' result, non-destructively (see tools/modifier-stack.ts). */
+  modifiers?: Modifier[];
 }
 
 export function headReference(head: HeadMesh, file?: string): HeadReference {
@@ -73,5 +76,6 @@ export function operationToJson(op: Operation): unknown {
 export function writeStyleDocument(doc: StyleDocument): string {
   const operations = doc.operations.map(operationToJson);
   const scalp = doc.scalp && (doc.scalp.area || doc.scalp.growth) ? { scalp: doc.scalp } : {};
-  return JSON.stringify({ format: STYLE_FORMAT, version: STYLE_VERSION, head: doc.head, params: doc.params, ...(doc.hair ? { hair: doc.hair } : {}), ...scalp, operations }, null, 1) + '\n';
+  const modifiers = doc.modifiers?.length ? { modifiers: doc.modifiers } : {};
+  return JSON.stringify({ format: STYLE_FORMAT, version: STYLE_VERSION, head: doc.head, params: doc.params, ...(doc.hair ? { hair: doc.hair } : {}), ...scalp, operations, ...modifiers }, null, 1) + '\n';
 }

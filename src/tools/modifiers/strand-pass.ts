@@ -1,0 +1,84 @@
+/**
+ * What every modifier shares: one strand at a time as the modifier sees it
+ * (its nodes, their arc lengths, a displacement per node to write, and a seed
+ * of its own), and the step that turns the displacements into new nodes that
+ * keep the strand's segment lengths.
+ */
+import { deriveSeed, hashUniform } from '../../core/random.ts';
+
+export interface StrandPass {
+  /** The points being modified; this strand's nodes are first .. first + count - 1. */
+  p: Float32Array;
+  first: number;
+  count: number;
+  /** The wisp the strand belongs to. */
+  wisp: number;
+  /** Arc length at each node, cm (scratch, `count` long), and the whole length. */
+  arc: Float64Array;
+  length: number;
+  /** The displacement of each node, xyz, cm: zero when the modifier begins; it writes what it wants. */
+  d: Float64Array;
+  /** This strand's random seed: the modifier's seed and the strand's root position, so other hair changing never changes it. */
+  seed: number;
+}
+
+const bits = new Float32Array(3), words = new Uint32Array(bits.buffer);
+
+/** The seed of the strand rooted at (x, y, z) under modifier `seed` of kind number `kind`. */
+export function strandSeed(seed: number, kind: number, x: number, y: number, z: number): number {
+  bits[0] = x; bits[1] = y; bits[2] = z;
+  return Math.floor(hashUniform(deriveSeed(seed, kind), words[0], words[1], words[2]) * 4294967296);
+}
+
+/** A uniform number in [-1, 1) for draw (a, b) of a strand's seed. */
+export function signed(seed: number, a: number, b: number): number {
+  return hashUniform(seed, a, b, 0) * 2 - 1;
+}
+
+/** How much of an effect shows at fraction t of the length: 0 up to `start`, then rising smoothly to 1 at the tip. */
+export function fadeIn(t: number, start: number): number {
+  const u = (t - start) / (1 - start);
+  return u <= 0 ? 0 : u >= 1 ? 1 : u * u * (3 - 2 * u);
+}
+
+/** The unit tangent at node j (the mean of the neighbouring segments) into out[0..2]. */
+export function tangent(s: StrandPass, j: number, out: Float64Array): void {
+  const p = s.p, a = (s.first + Math.max(0, j - 1)) * 3, b = (s.first + Math.min(s.count - 1, j + 1)) * 3;
+  const x = p[b] - p[a], y = p[b + 1] - p[a + 1], z = p[b + 2] - p[a + 2];
+  const l = Math.hypot(x, y, z) || 1;
+  out[0] = x / l; out[1] = y / l; out[2] = z / l;
+}
+
+/** Fills the pass's arc lengths from its nodes and zeroes its displacements. */
+export function measure(s: StrandPass): void {
+  const p = s.p, arc = s.arc;
+  arc[0] = 0;
+  for (let j = 1; j < s.count; j++) {
+    const o = (s.first + j) * 3;
+    arc[j] = arc[j - 1] + Math.hypot(p[o] - p[o - 3], p[o + 1] - p[o - 2], p[o + 2] - p[o - 1]);
+  }
+  s.length = arc[s.count - 1];
+  s.d.fill(0, 0, s.count * 3);
+}
+
+/**
+ * Moves each node toward its displaced place, keeping the length of the
+ * segment before it (follow the leader, from the root, which stays): the
+ * strand takes the displaced shape and its length, segment by segment.
+ */
+export function displace(s: StrandPass): void {
+  const p = s.p, d = s.d;
+  let o = s.first * 3;
+  // The node as it was before this pass, and the one before it as it is now.
+  let px = p[o], py = p[o + 1], pz = p[o + 2], qx = px, qy = py, qz = pz;
+  for (let j = 1; j < s.count; j++) {
+    o += 3;
+    const x = p[o], y = p[o + 1], z = p[o + 2];
+    const seg = Math.hypot(x - px, y - py, z - pz);
+    const tx = x + d[j * 3] - qx, ty = y + d[j * 3 + 1] - qy, tz = z + d[j * 3 + 2] - qz;
+    const tl = Math.hypot(tx, ty, tz);
+    if (tl > 0) { qx += tx * seg / tl; qy += ty * seg / tl; qz += tz * seg / tl; } else { qx += x - px; qy += y - py; qz += z - pz; }
+    p[o] = qx; p[o + 1] = qy; p[o + 2] = qz;
+    px = x; py = y; pz = z;
+  }
+}
