@@ -46,8 +46,26 @@ export interface HairModel {
   cut: Float32Array;
   /** Strands of wisp w: wispOffsets[w] .. wispOffsets[w + 1] - 1. */
   wispOffsets: Uint32Array;
+  /**
+   * Per wisp: its size along the hair as a share of what it grew to (the length
+   * brush; 1 as grown). Its key hair is `params.length` times it long, and strand
+   * i, with its cut, `length[i]` and `cut[i]` times it: the strand layout, which
+   * only the ratio of cut to length decides, stays as it is.
+   */
+  lengthScale: Float64Array;
+  /**
+   * Per wisp, -1..1: how far the clump brush drew its strands toward its key hair
+   * (1: the clump degree becomes 1, tips on the key) or loosened them (-1: degree
+   * -1); 0 as grown. See wispClump.
+   */
+  clump: Float64Array;
   clusters: Cluster[];
   growth: GrowthMap;
+}
+
+/** Segment length of wisp w's key hair, cm, for key hairs that grew `length` cm in `segments` segments. */
+export function keySegment(model: HairModel, w: number, length: number, segments: number): number {
+  return (length / segments) * model.lengthScale[w];
 }
 
 export interface StageTimes {
@@ -116,6 +134,7 @@ export function growHair(
   const model: HairModel = {
     strands: Strands.uniform(n, nodes), keys, growth, length, cut: length.slice(), clusters: [], pore,
     wisp: growth.wisp, region: growth.region, wispOffsets: growth.wispOffsets,
+    lengthScale: new Float64Array(wispCount).fill(1), clump: new Float64Array(wispCount),
   };
   const tShape = now();
   shapeKeys?.(model);

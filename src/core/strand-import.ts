@@ -115,6 +115,7 @@ export function importedModel(prepared: PreparedHead, strands: ImportedStrands, 
   const model: HairModel = {
     strands: Strands.uniform(n, nodes), keys, growth, length, cut: length.slice(), clusters: [], pore,
     wisp: growth.wisp, region: growth.region, wispOffsets,
+    lengthScale: new Float64Array(wispCount).fill(1), clump: new Float64Array(wispCount),
   };
   regrowWisps(model, Uint32Array.from({ length: wispCount }, (_, w) => w), params, prepared.buffers);
   return model;

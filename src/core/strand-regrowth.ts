@@ -1,13 +1,14 @@
 /**
- * Strands are derived data: each is regrown from its wisp's key hair (followKey),
- * pulled to its own segment length (follow-the-leader, with collision), and cut
- * to the length the scissors left it. A tool changes key hairs and cut lengths
+ * Strands are derived data: each is regrown from its wisp's key hair (followKey,
+ * with the wisp's clump), pulled to its own segment length (follow-the-leader,
+ * with collision; scaled by the wisp's lengthScale), and cut to the length the
+ * scissors left it. A tool changes key hairs and cut lengths
  * only, then regrows the strands of the wisps it touched; undo restores key hairs
  * and cut lengths and regrows the same way, so the strands come back bit for bit.
  */
 import type { HairModel } from './hair-model.ts';
 import type { ClumpParams } from './wisp.ts';
-import { firstNodeFollowing, followKey } from './wisp.ts';
+import { firstNodeFollowing, followKey, wispClump } from './wisp.ts';
 import { followTheLeader } from './follow-the-leader.ts';
 import type { ContourBuffers } from './contour-buffers.ts';
 
@@ -95,28 +96,30 @@ export function regrowWisps(model: HairModel, wisps: ArrayLike<number>, params: 
       if (changed === nodes) continue;
       grown.set(kp.subarray(a, a + n), a);
     }
+    const clump = wispClump(params, model.clump[w]), sized = model.lengthScale[w];
     for (let i = wispOffsets[w]; i < wispOffsets[w + 1]; i++) {
       const r = pore[i] * 3, scale = length[i] / params.length, o = so[i] * 3;
       const isCut = cut[i] < length[i];
-      const segment = length[i] / params.segments;
-      const full = isCut ? Math.min(Math.floor(cut[i] / segment), params.segments - 1) : params.segments;
+      // The layout and where the cut falls come from the lengths as grown; the length brush scales the segments.
+      const grownSegment = length[i] / params.segments, segment = grownSegment * sized;
+      const full = isCut ? Math.min(Math.floor(cut[i] / grownSegment), params.segments - 1) : params.segments;
       // Nodes before `from` stay; the tip of a cut strand comes from nodes full and full + 1.
       const from = changed > 0 ? firstNodeFollowing(changed, nodes, scale) : 0;
       if (from > full + (isCut ? 1 : 0)) continue;
       const ox = gp[r] - gp[c], oy = gp[r + 1] - gp[c + 1], oz = gp[r + 2] - gp[c + 2];
       if (!isCut) {
         // Whole strands are regrown where they lie.
-        followKey(sp, so[i], kp, ko[w], nodes, ox, oy, oz, scale, params, from);
+        followKey(sp, so[i], kp, ko[w], nodes, ox, oy, oz, scale, clump, from);
         followTheLeader(sp, so[i], nodes, segment, buffers, Math.max(1, from));
         continue;
       }
       if (from > 0) tmp.set(sp.subarray(o, o + from * 3));
-      followKey(tmp, 0, kp, ko[w], nodes, ox, oy, oz, scale, params, from);
+      followKey(tmp, 0, kp, ko[w], nodes, ox, oy, oz, scale, clump, from);
       followTheLeader(tmp, 0, nodes, segment, buffers, Math.max(1, from));
       // Cut: the full segments, then a last node exactly at the kept length.
       sp.set(tmp.subarray(from * 3, (full + 1) * 3), o + from * 3);
       if (so[i + 1] - so[i] === full + 2) {
-        const t = (cut[i] - full * segment) / segment, a = full * 3, e = o + (full + 1) * 3;
+        const t = (cut[i] - full * grownSegment) / grownSegment, a = full * 3, e = o + (full + 1) * 3;
         sp[e] = tmp[a] + (tmp[a + 3] - tmp[a]) * t;
         sp[e + 1] = tmp[a + 1] + (tmp[a + 4] - tmp[a + 1]) * t;
         sp[e + 2] = tmp[a + 2] + (tmp[a + 5] - tmp[a + 2]) * t;

@@ -19,6 +19,17 @@ export function clumpFactor(s: number, degree: number, rate: number): number {
 }
 
 /**
+ * The clump of a wisp the clump brush changed by `tighten` in [-1, 1]: the
+ * degree moved that share of the way toward 1 (or, below 0, toward -1).
+ * Untouched wisps get `clump` itself, so grown hair comes out as it did.
+ */
+export function wispClump(clump: ClumpParams, tighten: number): ClumpParams {
+  if (tighten === 0) return clump;
+  const d = clump.clumpDegree;
+  return { clumpDegree: d + tighten * (tighten > 0 ? 1 - d : 1 + d), clumpRate: clump.clumpRate };
+}
+
+/**
  * Writes `count` nodes of a strand into `out` at point `first`, following the
  * key polyline of `count` nodes at point `keyFirst` of `key`. (ox, oy, oz) is the
  * strand root minus the key root, cm. `lengthScale` in (0, 1] shortens the strand

@@ -33,7 +33,7 @@ export function drapeSettings(params: DrapeParams, gravity: number): SimSettings
 /**
  * Drapes the key hairs of the wisps where `active` is 1 (all others hold
  * still and are felt by the moving ones) and writes them into the model's key
- * hairs, whose segments are `segment` cm. Returns the simulation, for its energy.
+ * hairs, whose segments are `segment` cm (times the wisp's lengthScale). Returns the simulation, for its energy.
  */
 export function drapeKeys(
   head: HeadMesh, buffers: ContourBuffers, model: HairModel, active: Uint8Array, params: DrapeParams, gravity: number, segment: number,
@@ -50,7 +50,7 @@ export function drapeKeys(
     const a = ko[w] * 3;
     kp.set(out.subarray(a, a + nodes * 3), a);
     // The step keeps lengths to rounding; the key hairs keep them exactly, and the buffers have the last word on collision.
-    followTheLeader(kp, ko[w], nodes, segment, buffers);
+    followTheLeader(kp, ko[w], nodes, segment * model.lengthScale[w], buffers);
   }
   return sim;
 }

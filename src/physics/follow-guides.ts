@@ -7,7 +7,7 @@
  */
 import type { HairModel } from '../core/hair-model.ts';
 import type { RegrowthParams } from '../core/strand-regrowth.ts';
-import { followKey } from '../core/wisp.ts';
+import { followKey, wispClump } from '../core/wisp.ts';
 
 let scratch = new Float32Array(0);
 
@@ -29,11 +29,11 @@ export function followGuides(model: HairModel, keys: Float32Array, params: Regro
     const ox = gp[r] - gp[c], oy = gp[r + 1] - gp[c + 1], oz = gp[r + 2] - gp[c + 2];
     const scale = length[i] / params.length, count = so[i + 1] - so[i];
     if (count === nodes) {
-      followKey(out, so[i], keys, ko[w], nodes, ox, oy, oz, scale, params);
+      followKey(out, so[i], keys, ko[w], nodes, ox, oy, oz, scale, wispClump(params, model.clump[w]));
       continue;
     }
     // A cut strand: its full segments, then (as regrowWisps) a last node at the kept length along the next one.
-    followKey(tmp, 0, keys, ko[w], nodes, ox, oy, oz, scale, params);
+    followKey(tmp, 0, keys, ko[w], nodes, ox, oy, oz, scale, wispClump(params, model.clump[w]));
     const segment = length[i] / params.segments;
     const full = Math.min(Math.floor(cut[i] / segment), params.segments - 1);
     out.set(tmp.subarray(0, (full + 1) * 3), o);

@@ -16,6 +16,7 @@ import { OPERATION_TOOLS } from './operation.ts';
 import type { HeadReference, ScalpEdit, StyleDocument } from './style-document.ts';
 import { operationToJson, STYLE_FORMAT, STYLE_VERSION, type ImportedHairReference } from './style-document.ts';
 import { axesProblem, SIGNED_AXES, type SignedAxis } from '../core/axes.ts';
+import type { ColourDab, HairColour } from '../core/hair-colour.ts';
 import { MODIFIER_KINDS, MODIFIER_PARAMS, type Modifier, type ModifierKind } from '../tools/modifiers/modifier-params.ts';
 
 export class StyleError extends Error {
@@ -255,6 +256,36 @@ function scalpEdit(v: Json, path: string, head: HeadReference): ScalpEdit {
   return out;
 }
 
+/** The most colour dabs a document holds: hours of painting. */
+export const MAX_COLOUR_DABS = 100_000;
+
+/** The hair's colour: pigment 0..1 at root and tip, variation and seed, the dabs painted on the scalp. */
+function hairColour(v: Json, path: string): HairColour {
+  const o = object(v, path);
+  onlyKeys(o, path, ['melanin', 'redness', 'tipMelanin', 'tipRedness', 'variation', 'seed', 'paint']);
+  const unit = (key: string) => finite(o[key], join(path, key), 0, 1);
+  const out: HairColour = { melanin: unit('melanin'), redness: unit('redness'), variation: unit('variation'), seed: integer(o.seed, join(path, 'seed'), 0, 0xffffffff) };
+  if (o.tipMelanin !== undefined) out.tipMelanin = unit('tipMelanin');
+  if (o.tipRedness !== undefined) out.tipRedness = unit('tipRedness');
+  if (o.paint !== undefined) {
+    const pp = join(path, 'paint');
+    out.paint = array(o.paint, pp, 0, MAX_COLOUR_DABS).map((d, i): ColourDab => {
+      const dp = join(pp, i), od = object(d, dp);
+      onlyKeys(od, dp, ['centre', 'radius', 'melanin', 'redness', 'strength']);
+      return {
+        centre: vec3(od.centre, join(dp, 'centre')), radius: finite(od.radius, join(dp, 'radius'), 0.01, 100),
+        melanin: finite(od.melanin, join(dp, 'melanin'), 0, 1), redness: finite(od.redness, join(dp, 'redness'), 0, 1), strength: finite(od.strength, join(dp, 'strength'), 0, 1),
+      };
+    });
+  }
+  return out;
+}
+
+/** Checks a colour made in code as one read from a document would be; returns a fresh copy. */
+export function checkHairColour(c: HairColour): HairColour {
+  return hairColour(JSON.parse(JSON.stringify(c)), 'colour');
+}
+
 /**
  * Checks an operation made in code (the UI, tests) exactly as one read from a
  * document would be, and returns a fresh copy: what a session records can always
@@ -313,7 +344,7 @@ export function readStyleDocument(json: Json): StyleDocument {
   if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) throw new StyleError('version', `must be a whole number from 1 (got ${describe(version)})`);
   if (version > STYLE_VERSION) throw new StyleError('version', `this document is version ${version}, newer than this Coif reads (up to ${STYLE_VERSION}); update Coif to open it`);
   for (let v = version; v < STYLE_VERSION; v++) o = MIGRATIONS[v](o);
-  onlyKeys(o, '', ['format', 'version', 'head', 'params', 'hair', 'scalp', 'operations', 'modifiers']);
+  onlyKeys(o, '', ['format', 'version', 'head', 'params', 'hair', 'scalp', 'colour', 'operations', 'modifiers']);
   const head = headReference(o.head, 'head');
   let params;
   const given = object(o.params ?? {}, 'params');
@@ -327,6 +358,7 @@ export function readStyleDocument(json: Json): StyleDocument {
   }
   const hair = o.hair === undefined ? undefined : importedHair(o.hair, 'hair');
   const scalp = o.scalp === undefined ? undefined : scalpEdit(o.scalp, 'scalp', head);
+  const colour = o.colour === undefined ? undefined : hairColour(o.colour, 'colour');
   const ops = array(o.operations ?? [], 'operations', 0, MAX_REPLAY_STEPS);
   // Counted before any is checked, so that a document over the budget is refused at once.
   let steps = 0;
@@ -337,7 +369,7 @@ export function readStyleDocument(json: Json): StyleDocument {
   });
   const operations = ops.map((op, i) => operation(op, join('operations', i)));
   const modifiers = o.modifiers === undefined ? [] : modifierList(o.modifiers, 'modifiers');
-  return { head, params, ...(hair ? { hair } : {}), ...(scalp ? { scalp } : {}), operations, ...(modifiers.length ? { modifiers } : {}) };
+  return { head, params, ...(hair ? { hair } : {}), ...(scalp ? { scalp } : {}), ...(colour ? { colour } : {}), operations, ...(modifiers.length ? { modifiers } : {}) };
 }
 
 /** How deep a document's JSON may nest: a document needs 7 levels; JSON.parse holds a deep one whole, at tens of bytes a level. */

@@ -9,6 +9,7 @@ import type { HeadMesh } from '../core/head-mesh.ts';
 import type { Operation } from './operation.ts';
 import type { GrowthDirections } from '../core/growth-direction.ts';
 import type { SignedAxis } from '../core/axes.ts';
+import type { HairColour } from '../core/hair-colour.ts';
 import type { Modifier } from '../tools/modifiers/modifier-params.ts';
 
 export const STYLE_FORMAT = 'coif-style';
@@ -58,6 +59,8 @@ export interface StyleDocument {
   params: ModelParams;
   hair?: ImportedHairReference;
   scalp?: ScalpEdit;
+  /** The hair's colour (src/core/hair-colour.ts); absent: the viewer's own. */
+  colour?: HairColour;
   operations: Operation[];
   /** Applied in order over the operations' result, non-destructively (see tools/modifier-stack.ts). */
   modifiers?: Modifier[];
@@ -77,5 +80,5 @@ export function writeStyleDocument(doc: StyleDocument): string {
   const operations = doc.operations.map(operationToJson);
   const scalp = doc.scalp && (doc.scalp.area || doc.scalp.growth) ? { scalp: doc.scalp } : {};
   const modifiers = doc.modifiers?.length ? { modifiers: doc.modifiers } : {};
-  return JSON.stringify({ format: STYLE_FORMAT, version: STYLE_VERSION, head: doc.head, params: doc.params, ...(doc.hair ? { hair: doc.hair } : {}), ...scalp, operations, ...modifiers }, null, 1) + '\n';
+  return JSON.stringify({ format: STYLE_FORMAT, version: STYLE_VERSION, head: doc.head, params: doc.params, ...(doc.hair ? { hair: doc.hair } : {}), ...scalp, ...(doc.colour ? { colour: doc.colour } : {}), operations, ...modifiers }, null, 1) + '\n';
 }

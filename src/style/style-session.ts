@@ -15,9 +15,10 @@ import type { Operation } from './operation.ts';
 import { applyOperation } from './operation.ts';
 import { History } from './history.ts';
 import type { HeadReference, ScalpEdit, StyleDocument } from './style-document.ts';
+import type { HairColour } from '../core/hair-colour.ts';
 import { prepareHead } from '../core/hair-model.ts';
 import { validateHairArea } from '../core/hair-area.ts';
-import { checkOperation, checkSample, StyleError } from './read-style.ts';
+import { checkHairColour, checkOperation, checkSample, StyleError } from './read-style.ts';
 import { importedModel, importParams, type ImportedStrands } from '../core/strand-import.ts';
 import type { ImportedHairReference } from './style-document.ts';
 
@@ -37,6 +38,7 @@ export class StyleSession {
   readonly history: History;
   private readonly ops: Operation[] = [];
   private live: LiveStroke | null = null;
+  private hairColour: HairColour | undefined;
 
   private constructor(readonly prepared: PreparedHead, readonly head: HeadReference, readonly groom: Groom, history: HistoryOptions, readonly scalp?: ScalpEdit, readonly imported?: ImportedHair) {
     this.history = new History(history.limit, history.strandBudget);
@@ -80,6 +82,7 @@ export class StyleSession {
       }
     }
     const session = StyleSession.grow(prepared, doc.params, doc.head, history, doc.scalp, doc.hair ? imported : undefined);
+    if (doc.colour) session.setColour(doc.colour);
     doc.operations.forEach((op, i) => {
       try {
         session.apply(op);
@@ -93,10 +96,21 @@ export class StyleSession {
   get params(): ModelParams { return this.groom.params; }
   get model() { return this.groom.model; }
   get operations(): readonly Operation[] { return this.ops; }
+  /** The hair's colour as the document keeps it (src/core/hair-colour.ts); undefined: none chosen. */
+  get colour(): HairColour | undefined { return this.hairColour; }
+
+  /**
+   * Sets the hair's colour (checked as a document's is, and copied); undefined:
+   * none. It is kept beside the operations, not among them: it changes no strand, so
+   * undo leaves it, and it is kept when the hair regrows (withParams, withScalp).
+   */
+  setColour(colour: HairColour | undefined): void {
+    this.hairColour = colour && checkHairColour(colour);
+  }
 
   /** A copy: changing it changes nothing here. */
   document(): StyleDocument {
-    return structuredClone({ head: this.head, params: this.params, ...(this.imported ? { hair: this.imported.ref } : {}), ...(this.scalp ? { scalp: this.scalp } : {}), operations: this.ops });
+    return structuredClone({ head: this.head, params: this.params, ...(this.imported ? { hair: this.imported.ref } : {}), ...(this.scalp ? { scalp: this.scalp } : {}), ...(this.hairColour ? { colour: this.hairColour } : {}), operations: this.ops });
   }
 
   /** Applies one operation, all or nothing, as one undoable step. */

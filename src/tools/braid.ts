@@ -16,6 +16,7 @@ import { centralWisp } from '../core/cluster.ts';
 import { FramedPolyline } from '../core/framed-polyline.ts';
 import { walkCurve } from '../core/walk-curve.ts';
 import { followTheLeader } from '../core/follow-the-leader.ts';
+import { keySegment } from '../core/hair-model.ts';
 import type { Groom } from './groom.ts';
 import { setClusters, touchWisp } from './groom.ts';
 import type { SelectionSpec } from './selection.ts';
@@ -76,7 +77,6 @@ export function braid(groom: Groom, specs: readonly SelectionSpec[], params: Too
     }
   };
 
-  const segment = groom.params.length / groom.params.segments;
   const buffers = groom.prepared.buffers;
   const bundle = (1 - params.tightness) * a;
   clusters.forEach((c, k) => {
@@ -95,7 +95,7 @@ export function braid(groom: Groom, specs: readonly SelectionSpec[], params: Too
         out[0] += ox * g; out[1] += oy * g; out[2] += oz * g;
       };
       touchWisp(groom, w);
-      const out = keys.positionsForWrite();
+      const out = keys.positionsForWrite(), segment = keySegment(model, w, groom.params.length, groom.params.segments);
       // Steps short against the segment and the braid's period, so the walk never skips a turn.
       walkCurve(out, ko[w], count, segment, curve, Math.min(segment / 8, params.period / 32));
       followTheLeader(out, ko[w], count, segment, buffers);

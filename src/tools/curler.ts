@@ -13,6 +13,7 @@
 import { walkCurve } from '../core/walk-curve.ts';
 import { FramedPolyline } from '../core/framed-polyline.ts';
 import { followTheLeader } from '../core/follow-the-leader.ts';
+import { keySegment } from '../core/hair-model.ts';
 import { falloffWeight } from './falloff.ts';
 import { touchWisp } from './groom.ts';
 import type { StrokeStep } from './stroke-context.ts';
@@ -21,13 +22,13 @@ import type { ToolParams } from './tool-params.ts';
 export function curlerStep(s: StrokeStep, params: ToolParams<'curler'>): number {
   const { groom } = s;
   const keys = groom.model.keys, ko = keys.offsets(), kp = keys.positions();
-  const segment = groom.params.length / groom.params.segments;
   const [px, py, pz] = s.sample.position;
   const reach2 = params.radius * params.radius;
   const buffers = groom.prepared.buffers;
   let curled = 0;
   for (const w of s.wisps) {
     if (s.once[w]) continue;
+    const segment = keySegment(groom.model, w, groom.params.length, groom.params.segments);
     const first = ko[w], count = ko[w + 1] - first;
     // The node nearest the curler, within its reach.
     let j0 = -1, best = reach2;

@@ -1,8 +1,8 @@
 /**
  * What one operation changed, as the values before it (tldraw's reversible
- * diffs): the key hairs of the wisps it touched, cut lengths, locks, named
- * selection sets and braid clusters. Strands are derived from key hairs and cut
- * lengths, so regrowing them gives them back bit for bit; a record also keeps a
+ * diffs): the key hairs of the wisps it touched, cut lengths, the wisps' length
+ * scales and clumps, locks, named selection sets and braid clusters. Strands are
+ * derived from key hairs, cut lengths, length scales and clumps, so regrowing them gives them back bit for bit; a record also keeps a
  * copy of the touched wisps' strands, while the history's memory allows, so that
  * undo is a copy instead of a regrowth. Swapping a record with the model undoes
  * it and turns it into the record that redoes it.
@@ -23,6 +23,12 @@ export class EditRecord {
   /** Strands whose cut length changed, and those lengths. */
   readonly cutStrands: number[] = [];
   readonly cutValues: number[] = [];
+  /** Wisps whose length scale changed, and those scales (HairModel.lengthScale). */
+  readonly scaleWisps: number[] = [];
+  readonly scaleValues: number[] = [];
+  /** Wisps whose clump changed, and those clumps (HairModel.clump). */
+  readonly clumpWisps: number[] = [];
+  readonly clumpValues: number[] = [];
   /** Wisps whose lock changed, and those locks. */
   readonly lockWisps: number[] = [];
   readonly lockValues: number[] = [];
@@ -33,7 +39,7 @@ export class EditRecord {
 
   /** Bytes this record holds, for the history's report. */
   get bytes(): number {
-    return this.wisps.length * 4 + this.keyNodes.byteLength + this.strandBytes + this.cutStrands.length * 16 + this.lockWisps.length * 16;
+    return this.wisps.length * 4 + this.keyNodes.byteLength + this.strandBytes + this.cutStrands.length * 16 + (this.scaleWisps.length + this.clumpWisps.length + this.lockWisps.length) * 16;
   }
 
   get strandBytes(): number {
@@ -66,6 +72,6 @@ export class EditRecord {
   }
 
   get empty(): boolean {
-    return this.wisps.length === 0 && this.cutStrands.length === 0 && this.lockWisps.length === 0 && this.sets.size === 0 && this.clusters === null;
+    return this.wisps.length === 0 && this.cutStrands.length === 0 && this.scaleWisps.length === 0 && this.clumpWisps.length === 0 && this.lockWisps.length === 0 && this.sets.size === 0 && this.clusters === null;
   }
 }

@@ -1,7 +1,8 @@
 /**
  * The hair being styled: the model plus what styling adds to it (locks, saved
  * selection sets), and the bookkeeping that makes every change undoable. Tools
- * change key hairs, cut lengths, locks and sets only through the functions here,
+ * change key hairs, cut lengths, the wisps' length scales and clumps, locks and
+ * sets only through the functions here,
  * which log the old values into the current EditRecord and mark the wisps whose
  * strands must be regrown; `finishStep` regrows them.
  */
@@ -29,6 +30,8 @@ export interface Groom {
   /** Internal: stamps that find first touches in O(1). */
   recordStamp: Uint32Array;
   cutStamp: Uint32Array;
+  scaleStamp: Uint32Array;
+  clumpStamp: Uint32Array;
   lockStamp: Uint32Array;
   recordId: number;
   dirtyStamp: Uint32Array;
@@ -54,7 +57,7 @@ export function createGroom(prepared: PreparedHead, params: ModelParams, model: 
   return {
     prepared, params, model, locked: new Uint8Array(wisps), sets: new Map(), wispRadius, record: null,
     grownKeys: model.keys.positions().slice(),
-    recordStamp: new Uint32Array(wisps), cutStamp: new Uint32Array(model.length.length), lockStamp: new Uint32Array(wisps), recordId: 0, dirtyStamp: new Uint32Array(wisps), dirtyId: 1, dirty: [], recut: [],
+    recordStamp: new Uint32Array(wisps), cutStamp: new Uint32Array(model.length.length), scaleStamp: new Uint32Array(wisps), clumpStamp: new Uint32Array(wisps), lockStamp: new Uint32Array(wisps), recordId: 0, dirtyStamp: new Uint32Array(wisps), dirtyId: 1, dirty: [], recut: [],
   };
 }
 
@@ -120,6 +123,32 @@ export function setCut(groom: Groom, i: number, kept: number): void {
   markRecut(groom, model.wisp[i]);
 }
 
+/** Sets the length scale of wisp w (HairModel.lengthScale); its strands are regrown whole. The caller lays its key hair out anew. */
+export function setLengthScale(groom: Groom, w: number, scale: number): void {
+  const model = groom.model;
+  if (model.lengthScale[w] === scale) return;
+  if (groom.record && groom.scaleStamp[w] !== groom.recordId) {
+    groom.scaleStamp[w] = groom.recordId;
+    groom.record.scaleWisps.push(w);
+    groom.record.scaleValues.push(model.lengthScale[w]);
+  }
+  model.lengthScale[w] = scale;
+  markRecut(groom, w);
+}
+
+/** Sets the clump of wisp w (HairModel.clump); its strands are regrown whole. */
+export function setClump(groom: Groom, w: number, clump: number): void {
+  const model = groom.model;
+  if (model.clump[w] === clump) return;
+  if (groom.record && groom.clumpStamp[w] !== groom.recordId) {
+    groom.clumpStamp[w] = groom.recordId;
+    groom.record.clumpWisps.push(w);
+    groom.record.clumpValues.push(model.clump[w]);
+  }
+  model.clump[w] = clump;
+  markRecut(groom, w);
+}
+
 export function setLocked(groom: Groom, w: number, locked: boolean): void {
   const v = locked ? 1 : 0;
   if (groom.locked[w] === v) return;
@@ -162,6 +191,9 @@ export function swapRecord(groom: Groom, r: EditRecord): void {
   const ko = model.keys.offsets(), kp = model.keys.positionsForWrite();
   const copied = r.strandPoints !== null && r.cutStrands.length === 0 ? r.strandPoints : null;
   const sp = model.strands.positionsForWrite(), so = model.strands.offsets();
+  // Before the key hairs: a wisp whose strands come back copied needs no regrowth.
+  swapWispValues(groom, model.lengthScale, r.scaleWisps, r.scaleValues);
+  swapWispValues(groom, model.clump, r.clumpWisps, r.clumpValues);
   let at = 0, atStrand = 0;
   for (const w of r.wisps) {
     const a = ko[w] * 3, n = ko[w + 1] * 3 - a;
@@ -195,6 +227,14 @@ export function swapRecord(groom: Groom, r: EditRecord): void {
   }
   if (r.clusters !== null) { const t = model.clusters; model.clusters = r.clusters; r.clusters = t; }
   finishStep(groom);
+}
+
+function swapWispValues(groom: Groom, values: Float64Array, wisps: number[], logged: number[]): void {
+  for (let k = 0; k < wisps.length; k++) {
+    const w = wisps[k], t = values[w];
+    values[w] = logged[k]; logged[k] = t;
+    markRecut(groom, w);
+  }
 }
 
 function swapRange(a: Float32Array, ai: number, b: Float32Array, bi: number, n: number): void {

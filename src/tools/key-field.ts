@@ -6,6 +6,7 @@
  * stay bit for bit as they were.
  */
 import { followTheLeader } from '../core/follow-the-leader.ts';
+import { keySegment } from '../core/hair-model.ts';
 import type { Groom } from './groom.ts';
 import { touchWisp } from './groom.ts';
 
@@ -22,7 +23,6 @@ const v = new Float64Array(3);
 export function applyKeyField(groom: Groom, wisps: ArrayLike<number>, field: KeyField): number {
   const keys = groom.model.keys, ko = keys.offsets();
   const kp = keys.positionsForWrite();
-  const segment = groom.params.length / groom.params.segments;
   const buffers = groom.prepared.buffers;
   let moved = 0;
   for (let k = 0; k < wisps.length; k++) {
@@ -36,7 +36,7 @@ export function applyKeyField(groom: Groom, wisps: ArrayLike<number>, field: Key
       kp[o] += v[0]; kp[o + 1] += v[1]; kp[o + 2] += v[2];
     }
     if (from === 0) continue;
-    followTheLeader(keys.positionsForWrite(), first, count, segment, buffers, from);
+    followTheLeader(keys.positionsForWrite(), first, count, keySegment(groom.model, w, groom.params.length, groom.params.segments), buffers, from);
     moved++;
   }
   return moved;

@@ -73,7 +73,8 @@ export function scissorsStep(s: StrokeStep, params: ToolParams<'scissors'>): num
   const { model, params: mp } = s.groom;
   const kp = model.keys.positions(), ko = model.keys.offsets();
   const sp = model.strands.positions(), so = model.strands.offsets();
-  const segmentOf = (i: number) => model.length[i] / mp.segments;
+  // Cut lengths are kept as a share of the wisp's lengthScale (see HairModel).
+  const segmentOf = (i: number) => (model.length[i] / mp.segments) * model.lengthScale[model.wisp[i]];
   let cut = 0;
   for (const w of s.wisps) {
     // Strands stay near their key hair: skip wisps none of whose key segments, widened, meets the blade's box.
@@ -96,7 +97,8 @@ export function scissorsStep(s: StrokeStep, params: ToolParams<'scissors'>): num
         for (let k = 0; k < nt; k++) { const h = segmentHit(tris, k, px, py, pz, qx, qy, qz); if (h >= 0 && h < t) t = h; }
         if (t > 1) continue;
         const kept = Math.max(MIN_KEPT, (j - so[i]) * segment + t * Math.hypot(qx - px, qy - py, qz - pz));
-        if (kept < model.cut[i]) { setCut(s.groom, i, Math.fround(kept)); cut++; }
+        const sized = model.lengthScale[w];
+        if (kept < model.cut[i] * sized) { setCut(s.groom, i, Math.fround(kept / sized)); cut++; }
         break;
       }
     }

@@ -46,6 +46,7 @@ export function straightGroom(roots: [number, number, number][], opts: { length?
   const model: HairModel = {
     strands: Strands.uniform(n, nodes), keys, growth, length, cut: length.slice(), clusters: [],
     pore: Uint32Array.from({ length: n }, (_, i) => i), wisp, region: growth.region, wispOffsets,
+    lengthScale: new Float64Array(wisps).fill(1), clump: new Float64Array(wisps),
   };
   regrowWisps(model, Uint32Array.from({ length: wisps }, (_, w) => w), params, mannequinPrepared().buffers);
   return createGroom(mannequinPrepared(), params, model);
