@@ -6,6 +6,7 @@
  */
 import { REGION_COUNT } from './hair-area.ts';
 import { length3, type Vec3 } from './vec3.ts';
+import { partingSide, validateParts, type Parting } from './parting.ts';
 
 export interface RegionGrowth {
   /** Direction (head frame, need not be unit or tangent) the region's hair leans toward. */
@@ -23,6 +24,8 @@ export interface GrowthDirections {
   parting: { enabled: boolean; x: number };
   /** One entry per region (REGION_NAMES). */
   regions: RegionGrowth[];
+  /** Parting lines drawn on the scalp (the Part tool): hair near each flows away from it. */
+  parts?: Parting[];
 }
 
 /** Hair swept back from the face over the top, radiating from the crown whorl behind, sides and back falling down. */
@@ -55,6 +58,8 @@ const FACE_DEPTH = 7;
 export function facePull(pz: number, faceClear: number): number {
   return faceClear * Math.min(1, Math.max(0, pz / FACE_DEPTH));
 }
+
+const away = new Float64Array(4);
 
 /** Regions the parting acts on: fringe and top. */
 const PARTED = [true, true, true, true, false, false, false, false, false, false];
@@ -114,6 +119,14 @@ export function growthDirection(
       dz = dz / dl * (1 - front) + az / al * front;
     }
   }
+  // A drawn part is the stylist's word: it overrides the regions and the face near the line.
+  if (dirs.parts) {
+    for (const part of dirs.parts) {
+      if (partingSide(part, px, py, pz, nx, ny, nz, away) === 0) continue;
+      const w = away[3], l = length3(dx, dy, dz) || 1;
+      dx = dx / l * (1 - w) + away[0] * w; dy = dy / l * (1 - w) + away[1] * w; dz = dz / l * (1 - w) + away[2] * w;
+    }
+  }
   const dn = dx * nx + dy * ny + dz * nz;
   dx -= dn * nx; dy -= dn * ny; dz -= dn * nz;
   let dl = length3(dx, dy, dz);
@@ -129,6 +142,7 @@ export function validateGrowthDirections(d: GrowthDirections): void {
   if (!Number.isFinite(d.twist)) throw new Error('growth directions: twist must be a finite number');
   if (typeof d.parting?.enabled !== 'boolean' || !Number.isFinite(d.parting.x)) throw new Error('growth directions: parting needs enabled (boolean) and x (number)');
   if (!Array.isArray(d.regions) || d.regions.length !== REGION_COUNT) throw new Error(`growth directions: regions must have ${REGION_COUNT} entries`);
+  if (d.parts !== undefined) validateParts(d.parts);
   d.regions.forEach((r, i) => {
     if (!finite3(r.dir)) throw new Error(`growth directions: regions[${i}].dir must be three finite numbers`);
     if (!(r.weight >= 0 && r.weight <= 1)) throw new Error(`growth directions: regions[${i}].weight must be between 0 and 1`);

@@ -13,6 +13,7 @@ import { growthDirection } from './growth-direction.ts';
 import { createRandom, deriveSeed, type Random } from './random.ts';
 import { SpatialHash } from './spatial-hash.ts';
 import { length3 } from './vec3.ts';
+import { partingCode } from './parting.ts';
 
 export interface GrowthMap {
   /** Hair area, cm². */
@@ -73,7 +74,22 @@ export function buildGrowthMap(
     triOf[i] = k; bary[i * 2] = u; bary[i * 2 + 1] = v;
   }
 
-  // 2. Wisps: blue-noise centres among the pores, every pore joins its nearest centre.
+  // Unit normals at the pores (in dart order).
+  const nrm = head.normals;
+  const normals = new Float64Array(n * 3);
+  for (let i = 0; i < n; i++) {
+    const t = hairArea.triangles[triOf[i]] * 3;
+    const a = idx[t] * 3, b = idx[t + 1] * 3, c = idx[t + 2] * 3;
+    const u = bary[i * 2], v = bary[i * 2 + 1], l0 = 1 - u - v;
+    const nx = l0 * nrm[a] + u * nrm[b] + v * nrm[c];
+    const ny = l0 * nrm[a + 1] + u * nrm[b + 1] + v * nrm[c + 1];
+    const nz = l0 * nrm[a + 2] + u * nrm[b + 2] + v * nrm[c + 2];
+    const nl = length3(nx, ny, nz) || 1;
+    normals[i * 3] = nx / nl; normals[i * 3 + 1] = ny / nl; normals[i * 3 + 2] = nz / nl;
+  }
+
+  // 2. Wisps: blue-noise centres among the pores, every pore joins its nearest centre
+  // (on its own side of every drawn part).
   const wispCount = Math.max(1, Math.min(n, Math.round(n / wispSize)));
   const centres = chooseCentres(hash.points, n, wispCount, total, random);
   const centreHash = new SpatialHash(SPACING * Math.sqrt(total / wispCount), wispCount);
@@ -84,8 +100,13 @@ export function buildGrowthMap(
   const wispOfPore = new Uint32Array(n);
   const isCentre = new Uint8Array(n);
   for (let w = 0; w < wispCount; w++) { wispOfPore[centres[w]] = w; isCentre[centres[w]] = 1; }
+  const code = sideCodes(directions, hash.points, normals, n);
+  const sameSide = code && ((i: number) => (w: number) => code[centres[w]] === code[i]);
   for (let i = 0; i < n; i++) {
-    if (!isCentre[i]) wispOfPore[i] = centreHash.nearest(hash.points[i * 3], hash.points[i * 3 + 1], hash.points[i * 3 + 2]);
+    if (isCentre[i]) continue;
+    const x = hash.points[i * 3], y = hash.points[i * 3 + 1], z = hash.points[i * 3 + 2];
+    const w = sameSide ? centreHash.nearest(x, y, z, sameSide(i)) : -1;
+    wispOfPore[i] = w >= 0 ? w : centreHash.nearest(x, y, z);
   }
 
   // 3. Sort pores by wisp, centre first (counting sort; stable, so the order stays seeded).
@@ -102,20 +123,12 @@ export function buildGrowthMap(
     positions: new Float32Array(n * 3), normals: new Float32Array(n * 3), directions: new Float32Array(n * 3),
     triangle: new Uint32Array(n), region: new Uint8Array(n), wisp: new Uint32Array(n), wispOffsets,
   };
-  const nrm = head.normals;
   for (let j = 0; j < n; j++) {
     const i = order[j];
     const k = triOf[i];
-    const t = hairArea.triangles[k] * 3;
-    const a = idx[t] * 3, b = idx[t + 1] * 3, c = idx[t + 2] * 3;
-    const u = bary[i * 2], v = bary[i * 2 + 1], l0 = 1 - u - v;
     map.positions.set(hash.points.subarray(i * 3, i * 3 + 3), j * 3);
-    let nx = l0 * nrm[a] + u * nrm[b] + v * nrm[c];
-    let ny = l0 * nrm[a + 1] + u * nrm[b + 1] + v * nrm[c + 1];
-    let nz = l0 * nrm[a + 2] + u * nrm[b + 2] + v * nrm[c + 2];
-    const nl = length3(nx, ny, nz) || 1;
-    nx /= nl; ny /= nl; nz /= nl;
-    map.normals[j * 3] = nx; map.normals[j * 3 + 1] = ny; map.normals[j * 3 + 2] = nz;
+    const nx = normals[i * 3], ny = normals[i * 3 + 1], nz = normals[i * 3 + 2];
+    map.normals.set(normals.subarray(i * 3, i * 3 + 3), j * 3);
     map.triangle[j] = hairArea.triangles[k];
     map.region[j] = hairArea.regions[k];
     map.wisp[j] = wispOfPore[i];
@@ -123,6 +136,18 @@ export function buildGrowthMap(
       hash.points[i * 3], hash.points[i * 3 + 1], hash.points[i * 3 + 2], nx, ny, nz, faceClear);
   }
   return map;
+}
+
+/** Per pore, which side of every drawn part it lies on (see partingCode); null without parts. */
+function sideCodes(directions: GrowthDirections, points: Float32Array, normals: Float64Array, n: number): Float64Array | null {
+  const parts = directions.parts;
+  if (!parts || parts.length === 0) return null;
+  const code = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    const o = i * 3;
+    code[i] = partingCode(parts, points[o], points[o + 1], points[o + 2], normals[o], normals[o + 1], normals[o + 2]);
+  }
+  return code;
 }
 
 function pickTriangle(cdf: Float64Array, x: number): number {

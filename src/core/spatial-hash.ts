@@ -49,8 +49,8 @@ export class SpatialHash {
     return false;
   }
 
-  /** Index of the nearest stored point, searching outward ring by ring; -1 when empty. */
-  nearest(x: number, y: number, z: number): number {
+  /** Index of the nearest stored point (of those `accept` takes, given one), searching outward ring by ring; -1 when none. */
+  nearest(x: number, y: number, z: number, accept?: (j: number) => boolean): number {
     if (this.count === 0) return -1;
     const ix = Math.floor(x * this.inv), iy = Math.floor(y * this.inv), iz = Math.floor(z * this.inv);
     const p = this.points;
@@ -62,7 +62,7 @@ export class SpatialHash {
         for (let j = this.head[this.bucket(ix + dx, iy + dy, iz + dz)]; j >= 0; j = this.next[j]) {
           const ex = p[j * 3] - x, ey = p[j * 3 + 1] - y, ez = p[j * 3 + 2] - z;
           const d = ex * ex + ey * ey + ez * ez;
-          if (d < bestD || (d === bestD && j < best)) { bestD = d; best = j; }
+          if ((d < bestD || (d === bestD && j < best)) && (!accept || accept(j))) { bestD = d; best = j; }
         }
       }
       // Anything found within `ring` cells is nearer than all points beyond it.
@@ -71,7 +71,7 @@ export class SpatialHash {
     for (let j = 0; j < this.count; j++) {
       const ex = p[j * 3] - x, ey = p[j * 3 + 1] - y, ez = p[j * 3 + 2] - z;
       const d = ex * ex + ey * ey + ez * ez;
-      if (d < bestD) { bestD = d; best = j; }
+      if (d < bestD && (!accept || accept(j))) { bestD = d; best = j; }
     }
     return best;
   }

@@ -17,6 +17,7 @@ import type { HeadReference, ScalpEdit, StyleDocument } from './style-document.t
 import { operationToJson, STYLE_FORMAT, STYLE_VERSION, type ImportedHairReference } from './style-document.ts';
 import { axesProblem, SIGNED_AXES, type SignedAxis } from '../core/axes.ts';
 import type { ColourDab, HairColour } from '../core/hair-colour.ts';
+import { MAX_PART_POINTS, MAX_PARTS, PART_REACH, type Parting } from '../core/parting.ts';
 import { MODIFIER_KINDS, MODIFIER_PARAMS, type Modifier, type ModifierKind } from '../tools/modifiers/modifier-params.ts';
 
 export class StyleError extends Error {
@@ -222,6 +223,16 @@ function integer(v: Json, path: string, min: number, max: number): number {
   return n;
 }
 
+/** Parting lines drawn on the scalp. */
+function parts(v: Json, path: string): Parting[] {
+  return array(v, path, 0, MAX_PARTS).map((p, i) => {
+    const pp = join(path, i), o = object(p, pp);
+    onlyKeys(o, pp, ['points', 'reach']);
+    const points = array(o.points, join(pp, 'points'), 2, MAX_PART_POINTS).map((q, j) => vec3(q, join(join(pp, 'points'), j)));
+    return { points, reach: finite(o.reach, join(pp, 'reach'), PART_REACH.min, PART_REACH.max) };
+  });
+}
+
 /** The edited scalp: triangles of the named head, ascending, each with a region; growth directions whole. */
 function scalpEdit(v: Json, path: string, head: HeadReference): ScalpEdit {
   const o = object(v, path);
@@ -238,7 +249,7 @@ function scalpEdit(v: Json, path: string, head: HeadReference): ScalpEdit {
   }
   if (o.growth !== undefined) {
     const g = object(o.growth, join(path, 'growth'));
-    onlyKeys(g, join(path, 'growth'), ['whorl', 'twist', 'parting', 'regions']);
+    onlyKeys(g, join(path, 'growth'), ['whorl', 'twist', 'parting', 'regions', 'parts']);
     const gp = join(path, 'growth');
     const parting = object(g.parting, join(gp, 'parting'));
     onlyKeys(parting, join(gp, 'parting'), ['enabled', 'x']);
@@ -252,6 +263,7 @@ function scalpEdit(v: Json, path: string, head: HeadReference): ScalpEdit {
         return { dir: vec3(ro.dir, join(rp, 'dir')), weight: finite(ro.weight, join(rp, 'weight'), 0, 1) };
       }),
     };
+    if (g.parts !== undefined) out.growth.parts = parts(g.parts, join(gp, 'parts'));
   }
   return out;
 }
