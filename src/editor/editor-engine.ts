@@ -168,6 +168,11 @@ export class EditorEngine {
         this.sendHair(msg.settings.tool, ms());
         return;
       }
+      case 'modifiers': {
+        this.endStroke(true);
+        if (this.requireSession().setModifiers(msg.modifiers, msg.merge)) this.sendHair('modifiers', ms());
+        return;
+      }
       case 'undo':
       case 'redo': {
         this.endStroke(true);
@@ -179,8 +184,8 @@ export class EditorEngine {
         this.endStroke(true);
         const s = this.requireSession();
         let moved = false;
-        while (s.operations.length > msg.done && s.undo()) moved = true;
-        while (s.operations.length < msg.done && s.redo()) moved = true;
+        while (s.done.length > msg.done && s.undo()) moved = true;
+        while (s.done.length < msg.done && s.redo()) moved = true;
         if (moved) this.sendHair('history', ms());
         return;
       }
@@ -197,6 +202,14 @@ export class EditorEngine {
         this.scalpDrafted(s);
         return;
       }
+      case 'scalpPart':
+      case 'scalpPartsClear': {
+        this.endStroke(true);
+        const s = this.requireSession();
+        this.scalp.part(s, msg.type === 'scalpPart' ? { points: msg.points, reach: msg.reach } : null);
+        this.scalpDrafted(s);
+        return;
+      }
       case 'scalpReset': {
         this.endStroke(true);
         const s = this.requireSession();
@@ -208,7 +221,7 @@ export class EditorEngine {
       }
       case 'export': {
         this.endStroke(true);
-        const files = exportGroom(this.requireSession().model, this.requirePrepared().head, msg.base, msg.options);
+        const files = exportGroom(this.requireSession().shownModel(), this.requirePrepared().head, msg.base, msg.options);
         this.send({ type: 'exported', files, ms: ms() }, files.map((f) => f.bytes.buffer as ArrayBuffer));
         return;
       }

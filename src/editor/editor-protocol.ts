@@ -13,6 +13,7 @@ import type { ExportedFile, GroomExportOptions } from '../io/groom-export.ts';
 import type { Axes } from '../core/axes.ts';
 import type { ToolParams } from '../tools/tool-params.ts';
 import type { MotionBakeOptions } from './motion-bake.ts';
+import type { Modifier } from '../tools/modifiers/modifier-params.ts';
 
 export type ToWorker =
   /** The mannequin with fresh hair, or with the hair of `style` (a restored autosave). */
@@ -31,6 +32,8 @@ export type ToWorker =
   | { type: 'apply'; operation: Operation }
   /** Curl or fluff the whole selection at once (see selectionStroke). */
   | { type: 'applyToSelection'; settings: StrokeSettings & { tool: 'curler' | 'fluff' } }
+  /** The style's modifier list, replaced as one undoable step; `merge`: joins the last step when it changed the same (a slider dragged). */
+  | { type: 'modifiers'; modifiers: Modifier[]; merge?: boolean }
   | { type: 'undo' }
   | { type: 'redo' }
   /** Undo or redo until `done` operations are applied. */
@@ -39,6 +42,9 @@ export type ToWorker =
   | { type: 'scalpPaint'; mode: 'add' | 'remove' | 'region'; centre: Vec3; radius: number; region?: number }
   /** A region's hair leans toward `dir` (head frame), and regrows. */
   | { type: 'scalpGrowth'; region: number; dir: Vec3 }
+  /** A parting line drawn on the scalp (head frame): hair near it flows away from it, and regrows; or all parts removed. */
+  | { type: 'scalpPart'; points: Vec3[]; reach: number }
+  | { type: 'scalpPartsClear' }
   /** Back to the hair area and growth Coif proposes for this head. */
   | { type: 'scalpReset' }
   /** The selection to highlight and the region shown alone, if any (strand flags). */
@@ -116,6 +122,8 @@ export interface HairMessage {
   history: HistoryState;
   /** The style starts from imported hair (a strand file), not grown hair. */
   imported: boolean;
+  /** The style's modifiers, in order: `points` are the strands with them applied. */
+  modifiers: Modifier[];
   /** The style document, for autosave; absent while a stroke is still going. */
   document?: string;
   /** What made this hair ('grow', 'stroke', 'undo', ...) and how long it took, ms (a stroke: per sample, on average). */

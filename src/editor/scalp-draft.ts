@@ -7,6 +7,7 @@ import { REGION_NAMES } from '../core/hair-area.ts';
 import type { HairArea } from '../core/hair-area.ts';
 import { validateGrowthDirections, type GrowthDirections } from '../core/growth-direction.ts';
 import type { Vec3 } from '../core/vec3.ts';
+import type { Parting } from '../core/parting.ts';
 import type { ScalpEdit } from '../style/style-document.ts';
 import type { StyleSession } from '../style/style-session.ts';
 import { hairAreaOf, paintScalp, regionPerTriangle } from '../tools/scalp-paint.ts';
@@ -35,6 +36,14 @@ export class ScalpDraft {
     next.regions[region] = { dir, weight: 0.9 };
     validateGrowthDirections(next);
     if (!(Math.hypot(...dir) > 0)) throw new Error('a growth direction must not be zero');
+    this.growth = next;
+  }
+
+  /** A parting line on the scalp, or (null) none at all; a bad one throws and leaves the draft as it was. */
+  part(s: StyleSession, part: Parting | null): void {
+    const next = structuredClone(this.growth ?? s.prepared.directions);
+    next.parts = part ? [...next.parts ?? [], part] : [];
+    validateGrowthDirections(next);
     this.growth = next;
   }
 
