@@ -80,7 +80,7 @@ function hairFor(req: RenderRequest): HairModel | null {
     const params = req.hairs ? resolveParams({ density: densityFor(req.hairs) }, doc.params) : doc.params;
     if (prepared.bufferResolution !== params.collisionResolution) prepared = prepareHead(mannequin, params.collisionResolution);
     const imported = doc.hair && req.imported ? { ref: doc.hair, strands: { points: new Float32Array(fromBase64(req.imported.points).buffer), offsets: new Uint32Array(fromBase64(req.imported.offsets).buffer) } } : undefined;
-    model = StyleSession.replay(prepared, { ...doc, params }, { limit: 1, strandBudget: 0 }, imported).model;
+    model = StyleSession.replay(prepared, { ...doc, params }, { limit: 1, strandBudget: 0 }, imported).shownModel();
   } else {
     const params = resolveParams(req.hairs ? { density: densityFor(req.hairs) } : {});
     if (prepared.bufferResolution !== params.collisionResolution) prepared = prepareHead(mannequin, params.collisionResolution);

@@ -81,7 +81,7 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
   if (stream && headOut !== 'none') throw new UsageError(`-o ${out} is a pipe or a device: it takes the hair alone; give --head-out none`);
   await checkOutputs([{ file: stream ? out : base + EXPORT_FORMATS[format] }], inputs);
   const { session, head } = await replay(styleFile, doc, values.head ?? headFile, values.head !== undefined, hairs);
-  const files = exportGroom(session.model, head, base, {
+  const files = exportGroom(session.shownModel(), head, base, {
     format, units: values.units as Units, up: values.up as UpAxis, curves: values.guides ? 'guides' : values.all ? 'all' : 'strands', head: headOut as 'obj' | 'glb' | 'none',
   });
   if (stream) {
@@ -139,7 +139,7 @@ async function exportSceneCommand(values: ExportValues, styleFile: string, print
   const inputs = [...styleInputs(styleFile, doc), ...(head ? [{ file: head, what: 'the head' }] : [])];
   await checkOutputs([{ file: out }], inputs);
   const { session, head: mesh } = await replay(styleFile, doc, head ?? headFile, head !== undefined, hairs);
-  const bytes = exportScene(session.model, mesh, settings, {
+  const bytes = exportScene(session.shownModel(), mesh, settings, {
     units: values.units as Units, up: values.up as UpAxis, curves: values.guides ? 'guides' : values.all ? 'all' : 'strands',
   });
   await writeOutput(out, bytes);

@@ -8,7 +8,8 @@ import type { HairArea } from '../core/hair-area.ts';
 import { REGION_NAMES } from '../core/hair-area.ts';
 import { STRAND_HIDDEN, STRAND_LOCKED, STRAND_SELECTED } from '../core/strand-flags.ts';
 import { writeStyleDocument } from '../style/style-document.ts';
-import type { StyleSession } from '../style/style-session.ts';
+import type { SessionStep, StyleSession } from '../style/style-session.ts';
+import type { HistoryStep } from '../style/history.ts';
 import { operationLabel } from '../style/operation-label.ts';
 import { selectionMask, type RegionName, type SelectionSpec } from '../tools/selection.ts';
 import type { FromWorker } from './editor-protocol.ts';
@@ -28,6 +29,9 @@ export function sendScalp(send: Send, area: HairArea, growth: GrowthDirections):
   const triangles = area.triangles.slice(), regions = area.regions.slice();
   send({ type: 'scalp', triangles, regions, growth: structuredClone(growth) }, [triangles.buffer, regions.buffer]);
 }
+
+const stepLabel = (s: SessionStep) => (s.tool === 'modifiers' ? s.label : operationLabel(s));
+const redoLabel = (s: HistoryStep) => ('label' in s ? s.label : operationLabel(s.operation));
 
 /** Per strand, the flags of core/strand-flags.ts for `view`. */
 export function strandFlags(s: StyleSession, view: View): Uint8Array<ArrayBuffer> {
@@ -54,16 +58,16 @@ export function sendFlags(send: Send, s: StyleSession, view: View): void {
   send({ type: 'flags', flags }, [flags.buffer]);
 }
 
-/** The whole hair; `ms`: what the change took; `whole`: the change is done (the document goes with it, for autosave). */
+/** The whole hair as shown (the modifiers applied); `ms`: what the change took; `whole`: the change is done (the document goes with it, for autosave). */
 export function sendHair(send: Send, s: StyleSession, view: View, cause: string, ms: number, whole = true): void {
   const model = s.model;
-  const points = model.strands.positions().slice(), offsets = model.strands.offsets().slice();
+  const points = s.shownPoints().slice(), offsets = model.strands.offsets().slice();
   const keyPoints = model.keys.positions().slice(), keyOffsets = model.keys.offsets().slice(), wispOffsets = model.wispOffsets.slice();
   const flags = strandFlags(s, view);
-  const done = s.operations.map(operationLabel);
+  const done = s.done.map(stepLabel);
   send({
-    type: 'hair', points, offsets, keyPoints, keyOffsets, wispOffsets, flags, params: { ...s.params }, imported: !!s.imported,
-    history: { done, undone: s.history.redoOperations().map(operationLabel), fixed: done.length - s.history.undoCount },
+    type: 'hair', points, offsets, keyPoints, keyOffsets, wispOffsets, flags, params: { ...s.params }, imported: !!s.imported, modifiers: structuredClone([...s.modifiers]),
+    history: { done, undone: s.history.redoSteps().map(redoLabel), fixed: done.length - s.history.undoCount },
     ...(whole ? { document: writeStyleDocument(s.document()) } : {}),
     cause, ms,
   }, [points.buffer, offsets.buffer, keyPoints.buffer, keyOffsets.buffer, wispOffsets.buffer, flags.buffer]);
@@ -83,7 +87,7 @@ export function sendStrokeHair(send: Send, s: StyleSession, view: View, ms: numb
   // A run of wisps is a run of their strands.
   const strandRanges = new Uint32Array(wispRanges.length);
   for (let k = 0; k < wispRanges.length; k += 2) { strandRanges[k] = wo[wispRanges[k]]; strandRanges[k + 1] = wo[wispRanges[k] + wispRanges[k + 1]] - wo[wispRanges[k]]; }
-  const points = pointsOf(model.strands.positions(), model.strands.offsets(), strandRanges);
+  const points = pointsOf(s.shownPoints(strandRanges), model.strands.offsets(), strandRanges);
   const keyPoints = pointsOf(model.keys.positions(), model.keys.offsets(), wispRanges);
   send({ type: 'hairPatch', strands: strandRanges, points, wisps: wispRanges, keyPoints, ms }, [strandRanges.buffer, points.buffer, wispRanges.buffer, keyPoints.buffer]);
 }

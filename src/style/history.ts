@@ -1,16 +1,27 @@
 /**
  * A linear undo history of operations and the records of what they changed
- * (tldraw's HistoryManager, with data diffs instead of replays). Undo swaps a
- * record back into the hair and moves it to the redo stack; a new operation
- * clears the redo stack. The oldest steps are dropped beyond `limit`.
+ * (tldraw's HistoryManager, with data diffs instead of replays), and of changes
+ * to the modifier list. Undo swaps a record (or a list) back in and moves it to
+ * the redo stack; a new step clears the redo stack. The oldest steps are dropped beyond `limit`.
  */
 import type { EditRecord } from '../tools/edit-record.ts';
+import type { Modifier } from '../tools/modifiers/modifier-params.ts';
 import type { Operation } from './operation.ts';
 
-export interface HistoryStep {
+export interface OperationStep {
   operation: Operation;
   record: EditRecord;
 }
+
+/** A change of the modifier list: the list on its other side (undo and redo swap it with the current one), and what changed. */
+export interface ModifierStep {
+  modifiers: Modifier[];
+  label: string;
+}
+
+export type HistoryStep = OperationStep | ModifierStep;
+
+const strandBytes = (s: HistoryStep) => ('record' in s ? s.record.strandBytes : 0);
 
 export const DEFAULT_HISTORY_LIMIT = 1000;
 /** Bytes of strand copies the history keeps; beyond it the oldest steps drop theirs and undo regrows them. */
@@ -29,10 +40,11 @@ export class History {
     if (this.undoStack.length > this.limit) this.undoStack.shift();
     this.redoStack.length = 0;
     let kept = 0;
-    for (const s of this.undoStack) kept += s.record.strandBytes;
+    for (const s of this.undoStack) kept += strandBytes(s);
     for (let k = 0; kept > this.strandBudget && k < this.undoStack.length; k++) {
-      kept -= this.undoStack[k].record.strandBytes;
-      this.undoStack[k].record.dropStrands();
+      const s = this.undoStack[k];
+      kept -= strandBytes(s);
+      if ('record' in s) s.record.dropStrands();
     }
   }
 
@@ -49,9 +61,14 @@ export class History {
     return s;
   }
 
-  /** The operations redo would bring back, the next one first. */
-  redoOperations(): Operation[] {
-    return this.redoStack.map((s) => s.operation).reverse();
+  /** The steps redo would bring back, the next one first. */
+  redoSteps(): HistoryStep[] {
+    return [...this.redoStack].reverse();
+  }
+
+  /** The step undo would take back, while there is nothing to redo (a step that may still grow). */
+  lastStep(): HistoryStep | undefined {
+    return this.redoStack.length === 0 ? this.undoStack[this.undoStack.length - 1] : undefined;
   }
 
   get undoCount(): number { return this.undoStack.length; }
@@ -60,8 +77,7 @@ export class History {
   /** Bytes the records hold. */
   get bytes(): number {
     let b = 0;
-    for (const s of this.undoStack) b += s.record.bytes;
-    for (const s of this.redoStack) b += s.record.bytes;
+    for (const s of [...this.undoStack, ...this.redoStack]) if ('record' in s) b += s.record.bytes;
     return b;
   }
 

@@ -4,7 +4,7 @@
  * through this API. Every operation is all or nothing: one that fails is rolled
  * back before the error is passed on.
  */
-import type { PreparedHead } from '../core/hair-model.ts';
+import type { HairModel, PreparedHead } from '../core/hair-model.ts';
 import { growDrapedHair } from '../physics/grown-hair.ts';
 import type { ModelParams } from '../core/params.ts';
 import type { Groom } from '../tools/groom.ts';
@@ -18,7 +18,10 @@ import type { HeadReference, ScalpEdit, StyleDocument } from './style-document.t
 import type { HairColour } from '../core/hair-colour.ts';
 import { prepareHead } from '../core/hair-model.ts';
 import { validateHairArea } from '../core/hair-area.ts';
-import { checkHairColour, checkOperation, checkSample, StyleError } from './read-style.ts';
+import { checkHairColour, checkModifiers, checkOperation, checkSample, StyleError } from './read-style.ts';
+import type { Modifier } from '../tools/modifiers/modifier-params.ts';
+import { modifierChangeLabel } from '../tools/modifiers/modifier-label.ts';
+import { activeModifiers, evaluateModifiers, modifiedModel } from '../tools/modifier-stack.ts';
 import { importedModel, importParams, type ImportedStrands } from '../core/strand-import.ts';
 import type { ImportedHairReference } from './style-document.ts';
 
@@ -27,6 +30,9 @@ export interface ImportedHair {
   ref: ImportedHairReference;
   strands: ImportedStrands;
 }
+
+/** A step the session has done, as the history panel lists it: an operation, or a change of the modifier list. */
+export type SessionStep = Operation | { tool: 'modifiers'; label: string };
 
 /** How many steps the history keeps, and how many bytes of strand copies (see History). */
 export interface HistoryOptions {
@@ -37,6 +43,10 @@ export interface HistoryOptions {
 export class StyleSession {
   readonly history: History;
   private readonly ops: Operation[] = [];
+  private readonly steps: SessionStep[] = [];
+  private mods: Modifier[] = [];
+  /** The strands with the modifiers applied, kept for patches during a stroke. */
+  private shown: Float32Array | null = null;
   private live: LiveStroke | null = null;
   private hairColour: HairColour | undefined;
 
@@ -90,6 +100,7 @@ export class StyleSession {
         throw new StyleError(`operations[${i}]`, (e as Error).message);
       }
     });
+    session.mods = checkModifiers(doc.modifiers ?? []);
     return session;
   }
 
@@ -107,10 +118,53 @@ export class StyleSession {
   setColour(colour: HairColour | undefined): void {
     this.hairColour = colour && checkHairColour(colour);
   }
+  /** The steps done, in order: the operations and the changes of the modifier list. */
+  get done(): readonly SessionStep[] { return this.steps; }
+  get modifiers(): readonly Modifier[] { return this.mods; }
 
   /** A copy: changing it changes nothing here. */
   document(): StyleDocument {
-    return structuredClone({ head: this.head, params: this.params, ...(this.imported ? { hair: this.imported.ref } : {}), ...(this.scalp ? { scalp: this.scalp } : {}), ...(this.hairColour ? { colour: this.hairColour } : {}), operations: this.ops });
+    return structuredClone({
+      head: this.head, params: this.params, ...(this.imported ? { hair: this.imported.ref } : {}), ...(this.scalp ? { scalp: this.scalp } : {}), ...(this.hairColour ? { colour: this.hairColour } : {}), operations: this.ops,
+      ...(this.mods.length ? { modifiers: this.mods } : {}),
+    });
+  }
+
+  /**
+   * Replaces the modifier list, as one undoable step (a change of the list: no
+   * operation is replayed). `merge`: a change of the same kind right after the
+   * last one (a slider being dragged) joins that step. Returns whether anything changed.
+   */
+  setModifiers(list: readonly Modifier[], merge = false): boolean {
+    this.assertIdle();
+    const next = checkModifiers(list);
+    if (JSON.stringify(next) === JSON.stringify(this.mods)) return false;
+    const label = modifierChangeLabel(this.mods, next);
+    const last = this.history.lastStep();
+    if (!(merge && last && 'label' in last && last.label === label)) {
+      this.history.push({ modifiers: this.mods, label });
+      this.steps.push({ tool: 'modifiers', label });
+    }
+    this.mods = next;
+    return true;
+  }
+
+  /** The hair as shown, exported and rendered: the operations' result with the modifiers applied (the model itself without any). */
+  shownModel(): HairModel {
+    return modifiedModel(this.groom, this.mods);
+  }
+
+  /**
+   * The points of shownModel's strands, evaluated again only for the strands in
+   * the (first, count) runs of `runs` where given (the rest as last evaluated):
+   * the session's own array, changed by the next call; copy what you keep.
+   */
+  shownPoints(runs?: Uint32Array): Float32Array {
+    const base = this.model.strands.positions();
+    if (activeModifiers(this.mods).length === 0) return base;
+    if (this.shown?.length !== base.length) { this.shown = new Float32Array(base.length); runs = undefined; }
+    evaluateModifiers(this.groom, this.mods, this.shown, runs);
+    return this.shown;
   }
 
   /** Applies one operation, all or nothing, as one undoable step. */
@@ -128,6 +182,7 @@ export class StyleSession {
     }
     endRecord(this.groom);
     this.ops.push(op);
+    this.steps.push(op);
     this.history.push({ operation: op, record });
   }
 
@@ -145,6 +200,7 @@ export class StyleSession {
       if (!commit || stroke.samples.length === 0) { swapRecord(this.groom, record); return; }
       const op = { tool: settings.tool, params: settings.params, path: [...stroke.samples], selection: settings.selection, symmetry: settings.symmetry } as Operation;
       this.ops.push(op);
+      this.steps.push(op);
       this.history.push({ operation: op, record });
     });
     return this.live;
@@ -154,6 +210,8 @@ export class StyleSession {
     this.assertIdle();
     const step = this.history.takeUndo();
     if (!step) return false;
+    this.steps.pop();
+    if ('label' in step) { [step.modifiers, this.mods] = [this.mods, step.modifiers]; return true; }
     swapRecord(this.groom, step.record);
     this.ops.pop();
     return true;
@@ -163,8 +221,14 @@ export class StyleSession {
     this.assertIdle();
     const step = this.history.takeRedo();
     if (!step) return false;
+    if ('label' in step) {
+      [step.modifiers, this.mods] = [this.mods, step.modifiers];
+      this.steps.push({ tool: 'modifiers', label: step.label });
+      return true;
+    }
     swapRecord(this.groom, step.record);
     this.ops.push(step.operation);
+    this.steps.push(step.operation);
     return true;
   }
 
