@@ -50,7 +50,7 @@ export interface SetOperation {
 }
 
 export type Operation = StrokeOperation | BraidOperation | SettleOperation | LockOperation | SetOperation;
-export const OPERATION_TOOLS = ['comb', 'scissors', 'curler', 'dryer', 'brush', 'fluff', 'braid', 'settle', 'lock', 'set'] as const;
+export const OPERATION_TOOLS = ['comb', 'scissors', 'curler', 'dryer', 'brush', 'fluff', 'grab', 'length', 'puff', 'smooth', 'clump', 'braid', 'settle', 'lock', 'set'] as const;
 
 /** Applies one operation to the hair (the caller records and rolls back). */
 export function applyOperation(groom: Groom, op: Operation): void {

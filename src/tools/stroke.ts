@@ -2,9 +2,10 @@
  * A stroke: one tool dragged along a path, applied once per sample (Blender's
  * brush steps). It holds what lasts the whole stroke: the wisps its selection
  * allows (fixed at the start), the mirror passes, and the once-per-wisp marks.
- * Each sample changes key hairs (or cut lengths) and regrows the strands it touched.
- * The fields of a stroke and its mirror image are added up at the same node
- * positions, so a symmetric stroke gives a symmetric result whatever the order.
+ * Each sample changes key hairs (or cut lengths, length scales, clumps) and
+ * regrows the strands it touched. The fields of a stroke and its mirror image
+ * are added up at the same node positions, and their per-wisp amounts (length,
+ * clump) per wisp, so a symmetric stroke gives a symmetric result whatever the order.
  */
 import type { Groom } from './groom.ts';
 import { finishStep } from './groom.ts';
@@ -12,7 +13,7 @@ import type { SelectionSpec } from './selection.ts';
 import { mirrorSelection, selectedWisps } from './selection.ts';
 import type { ToolSample } from './tool-sample.ts';
 import { mirrorSample } from './tool-sample.ts';
-import type { StrokeStep } from './stroke-context.ts';
+import type { StrokeStep, WispAmount } from './stroke-context.ts';
 import type { ToolName, ToolParams } from './tool-params.ts';
 import type { KeyField } from './key-field.ts';
 import { applyKeyField } from './key-field.ts';
@@ -22,6 +23,11 @@ import { curlerStep } from './curler.ts';
 import { dryerStepField } from './dryer.ts';
 import { circularBrushField } from './circular-brush.ts';
 import { fluffField } from './fluffing.ts';
+import { grabField } from './grab.ts';
+import { applyLength, lengthAmount } from './length.ts';
+import { puffField } from './puff.ts';
+import { smoothField } from './smooth.ts';
+import { applyClump, clumpAmount, clumpCentreField } from './clump.ts';
 
 /** Tools applied along a dragged path (braid and settle act on parts of the hair at once). */
 export type StrokeTool = Exclude<ToolName, 'braid' | 'settle'>;
@@ -31,7 +37,7 @@ export type StrokeSettings = {
   [T in StrokeTool]: { tool: T; params: ToolParams<T>; selection?: SelectionSpec; symmetry: boolean }
 }[StrokeTool];
 
-interface Pass { wisps: Uint32Array; mask: Uint8Array; mirrored: boolean }
+interface Pass { wisps: Uint32Array; mask: Uint8Array; mirrored: boolean; grip: Float64Array }
 
 export class Stroke {
   readonly samples: ToolSample[] = [];
@@ -46,7 +52,7 @@ export class Stroke {
     const pass = (spec: SelectionSpec | undefined, mirrored: boolean): Pass => {
       const list = selectedWisps(groom, spec), mask = new Uint8Array(wisps);
       for (const w of list) mask[w] = 1;
-      return { wisps: list, mask, mirrored };
+      return { wisps: list, mask, mirrored, grip: new Float64Array(settings.tool === 'grab' ? wisps : 0) };
     };
     this.passes = [pass(settings.selection, false)];
     if (settings.symmetry) this.passes.push(pass(mirrorSelection(groom, settings.selection), true));
@@ -66,7 +72,7 @@ export class Stroke {
       groom: this.groom, wisps: pass.wisps, step: k, once: this.once,
       sample: pass.mirrored ? mirrorSample(sample) : sample,
       previous: previous && (pass.mirrored ? mirrorSample(previous) : previous),
-      handedness: pass.mirrored ? -1 : 1,
+      handedness: pass.mirrored ? -1 : 1, grip: pass.grip,
     }));
     let changed = 0;
     const p = this.settings.params;
@@ -82,12 +88,35 @@ export class Stroke {
         }
         break;
       }
+      case 'length': {
+        const params = p as ToolParams<'length'>;
+        changed = this.applyAmounts(steps.map((s) => lengthAmount(s, params)), (wisps, amount) => applyLength(this.groom, wisps, amount, params.shrink));
+        break;
+      }
+      case 'clump':
+        if ((p as ToolParams<'clump'>).mode === 'key') {
+          changed = this.applyAmounts(steps.map((s) => clumpAmount(s, p as ToolParams<'clump'>)), (wisps, amount) => applyClump(this.groom, wisps, amount));
+          break;
+        }
+        changed = this.applyFields(steps.map((s) => fieldOf(s, this.settings)));
+        break;
       default: changed = this.applyFields(steps.map((s) => fieldOf(s, this.settings)));
     }
     finishStep(this.groom);
     // Only samples that were applied are part of the stroke.
     this.samples.push(sample);
     return changed;
+  }
+
+  /** Applies the passes' per-wisp amounts, added up where passes share a wisp. */
+  private applyAmounts(amounts: WispAmount[], apply: (wisps: Uint32Array, amount: WispAmount) => number): number {
+    if (amounts.length === 1) return apply(this.passes[0].wisps, amounts[0]);
+    const masks = this.passes.map((p) => p.mask);
+    return apply(this.reach, (w) => {
+      let sum = 0;
+      for (let k = 0; k < amounts.length; k++) if (masks[k][w]) sum += amounts[k](w);
+      return sum;
+    });
   }
 
   private applyFields(fields: (KeyField | null)[]): number {
@@ -125,6 +154,10 @@ function fieldOf(s: StrokeStep, settings: StrokeSettings): KeyField | null {
     case 'dryer': return dryerStepField(s, p as ToolParams<'dryer'>);
     case 'brush': return circularBrushField(s, p as ToolParams<'brush'>);
     case 'fluff': return fluffField(s, p as ToolParams<'fluff'>);
-    case 'scissors': case 'curler': throw new Error(`${settings.tool} is not a field tool`);
+    case 'grab': return grabField(s, p as ToolParams<'grab'>);
+    case 'puff': return puffField(s, p as ToolParams<'puff'>);
+    case 'smooth': return smoothField(s, p as ToolParams<'smooth'>);
+    case 'clump': return clumpCentreField(s, p as ToolParams<'clump'>);
+    case 'scissors': case 'curler': case 'length': throw new Error(`${settings.tool} is not a field tool`);
   }
 }

@@ -40,6 +40,28 @@ export const TOOL_PARAMS = {
     max: { kind: 'number', min: 0, max: 10, default: 0.3, unit: 'cm' },
     seed: { kind: 'number', min: 0, max: 0xffffffff, default: 1, unit: '', integer: true },
   },
+  /** Snake hook: the hair within the reach at the stroke's start follows the drag, its tips by `strength` of the motion, less toward the root. */
+  grab: { radius: radius(3), strength: { kind: 'number', min: 0, max: 1, default: 1, unit: '' }, falloff: falloff('smooth') },
+  /**
+   * rate: how much the key hair nearest the brush's centre grows a step (below 0: shrinks), the wisp's strands in
+   * proportion; shrink: 'trim' shortens along the hair's path, 'scale' keeps its whole shape, smaller, toward the root.
+   */
+  length: {
+    radius: radius(3), rate: { kind: 'number', min: -5, max: 5, default: 0.5, unit: 'cm' }, falloff: falloff('smooth'),
+    shrink: { kind: 'choice', values: ['trim', 'scale'], default: 'trim' },
+  },
+  /** strength: the share of the way a step turns the hair's first part toward the scalp's normal at its root. */
+  puff: { radius: radius(4), strength: { kind: 'number', min: 0, max: 1, default: 0.3, unit: '' }, falloff: falloff('smooth') },
+  /** strength: the share of the way a step moves each key node toward the mean of its neighbours. */
+  smooth: { radius: radius(3), strength: { kind: 'number', min: 0, max: 1, default: 0.5, unit: '' }, falloff: falloff('smooth') },
+  /**
+   * mode 'key': strength is how far a step draws the wisp's strands toward its key hair (below 0: loosens them);
+   * 'centre': the share of the way a step moves key nodes toward the brush's axis (below 0: away from it).
+   */
+  clump: {
+    radius: radius(3), strength: { kind: 'number', min: -1, max: 1, default: 0.2, unit: '' }, falloff: falloff('smooth'),
+    mode: { kind: 'choice', values: ['key', 'centre'], default: 'key' },
+  },
   /** width: a, the half-width of the figure-eight (b = a / 2); period: braid length per full turn; start: along B from its root. */
   braid: {
     width: { kind: 'number', min: 0.2, max: 10, default: 1.5, unit: 'cm' },

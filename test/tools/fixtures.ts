@@ -63,6 +63,7 @@ export function snapshot(g: Groom) {
   return {
     strands: g.model.strands.positions().slice(), offsets: g.model.strands.offsets().slice(),
     keys: g.model.keys.positions().slice(), cut: g.model.cut.slice(), locked: g.locked.slice(),
+    lengthScale: g.model.lengthScale.slice(), clump: g.model.clump.slice(),
   };
 }
 
@@ -74,7 +75,7 @@ export function firstDifference(a: ArrayLike<number>, b: ArrayLike<number>): num
 }
 
 export function expectSameHair(a: ReturnType<typeof snapshot>, b: ReturnType<typeof snapshot>): void {
-  for (const k of ['strands', 'offsets', 'keys', 'cut', 'locked'] as const) {
+  for (const k of ['strands', 'offsets', 'keys', 'cut', 'locked', 'lengthScale', 'clump'] as const) {
     const at = firstDifference(a[k], b[k]);
     if (at >= 0) throw new Error(`${k} differ at ${at}: ${a[k][at]} vs ${b[k][at]}`);
   }
