@@ -68,10 +68,14 @@ export function measure(s: StrandPass): void {
  */
 export function displace(s: StrandPass): void {
   const p = s.p, d = s.d;
-  let o = s.first * 3;
+  // Nodes before the first displaced one stay exactly where they are.
+  let j = 1;
+  while (j < s.count && d[j * 3] === 0 && d[j * 3 + 1] === 0 && d[j * 3 + 2] === 0) j++;
+  if (j === s.count) return;
+  let o = (s.first + j - 1) * 3;
   // The node as it was before this pass, and the one before it as it is now.
   let px = p[o], py = p[o + 1], pz = p[o + 2], qx = px, qy = py, qz = pz;
-  for (let j = 1; j < s.count; j++) {
+  for (; j < s.count; j++) {
     o += 3;
     const x = p[o], y = p[o + 1], z = p[o + 2];
     const seg = Math.hypot(x - px, y - py, z - pz);
