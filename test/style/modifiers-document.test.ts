@@ -1,0 +1,99 @@
+import { describe, expect, it } from 'vitest';
+import { StyleSession } from '../../src/style/style-session.ts';
+import { headReference, writeStyleDocument, type StyleDocument } from '../../src/style/style-document.ts';
+import { parseStyleDocument, readStyleDocument, StyleError } from '../../src/style/read-style.ts';
+import type { Operation } from '../../src/style/operation.ts';
+import { defaultToolParams } from '../../src/tools/tool-params.ts';
+import { resolveParams } from '../../src/core/params.ts';
+import { newModifier, type Modifier } from '../../src/tools/modifiers/modifier-params.ts';
+import { firstDifference, mannequinPrepared, RESOLUTION } from '../tools/fixtures.ts';
+
+const params = resolveParams({ density: 12, wispSize: 12, length: 24, segments: 24, settleSteps: 0, collisionResolution: RESOLUTION });
+const head = () => headReference(mannequinPrepared().head);
+const OPS: Operation[] = [
+  { tool: 'set', name: 'fringe', selection: { regions: ['fringe left', 'fringe right'] } },
+  { tool: 'comb', params: defaultToolParams('comb'), path: [{ position: [5, 12, 4], direction: [0, 0, 1] }, { position: [8, -2, -4], direction: [0, 0, 1] }], symmetry: true },
+  { tool: 'curler', params: defaultToolParams('curler'), path: [{ position: [10, -6, -2], direction: [1, 0, 0] }], symmetry: false },
+];
+const MODS: Modifier[] = [
+  { ...newModifier('frizz', 3), scope: { set: 'fringe', invert: true } },
+  newModifier('noise', 5),
+  { ...newModifier('flyaways', 9), params: { fraction: 0.1, length: 0.4, lift: 2 } },
+];
+const doc = (modifiers: Modifier[]): StyleDocument => ({ head: head(), params, operations: OPS, modifiers });
+const sameArrays = (a: Float32Array, b: Float32Array) => expect(firstDifference(a, b)).toBe(-1);
+const pathOf = (f: () => unknown) => { try { f(); } catch (e) { if (e instanceof StyleError) return e.path; throw e; } return 'no error'; };
+
+describe('modifiers in the style document', () => {
+  const styled = StyleSession.replay(mannequinPrepared(), doc(MODS));
+
+  it('re-evaluate bit for bit like a replay: editing a parameter gives the strands replaying the whole document gives', () => {
+    const s = StyleSession.replay(mannequinPrepared(), doc(MODS));
+    const base = s.model.strands.positions().slice(), steps = s.done.length;
+    const edited = structuredClone(MODS);
+    (edited[1].params as { amount: number }).amount = 2.5;
+    edited[0].seed = 11;
+    expect(s.setModifiers(edited)).toBe(true);
+    // The tools' result stays as it was; no operation ran again.
+    sameArrays(s.model.strands.positions(), base);
+    expect(s.operations).toHaveLength(OPS.length);
+    expect(s.done).toHaveLength(steps + 1);
+    const replayed = StyleSession.replay(mannequinPrepared(), doc(edited));
+    sameArrays(s.shownModel().strands.positions(), replayed.shownModel().strands.positions());
+    sameArrays(s.shownPoints(), replayed.shownModel().strands.positions());
+    // And the edit showed: the strands differ from before it.
+    expect(firstDifference(s.shownPoints(), styled.shownPoints())).toBeGreaterThanOrEqual(0);
+  });
+
+  it('writes the list and reads it back the same', () => {
+    const text = writeStyleDocument(styled.document());
+    const read = parseStyleDocument(text, 'style.coif.json');
+    expect(read.modifiers).toEqual(MODS);
+    sameArrays(StyleSession.replay(mannequinPrepared(), read).shownPoints(), styled.shownPoints());
+    // No list, no field.
+    expect(JSON.parse(writeStyleDocument(doc([])))).not.toHaveProperty('modifiers');
+  });
+
+  it('refuses a bad modifier by its JSON path', () => {
+    const json = JSON.parse(writeStyleDocument(styled.document()));
+    const bad = (change: (m: Record<string, unknown>[]) => void) => { const j = structuredClone(json); change(j.modifiers); return pathOf(() => readStyleDocument(j)); };
+    expect(bad((m) => { m[1].kind = 'perm'; })).toBe('modifiers[1].kind');
+    expect(bad((m) => { (m[2].params as Record<string, unknown>).fraction = 2; })).toBe('modifiers[2].params.fraction');
+    expect(bad((m) => { (m[1].params as Record<string, unknown>).twirl = 1; })).toBe('modifiers[1].params.twirl');
+    expect(bad((m) => { m[0].scope = { regions: ['chin'] }; })).toBe('modifiers[0].scope.regions[0]');
+    expect(bad((m) => { m[0].seed = 1.5; })).toBe('modifiers[0].seed');
+    expect(bad((m) => { m[0].enabled = 'yes'; })).toBe('modifiers[0].enabled');
+    expect(bad((m) => { m[2].colour = 'red'; })).toBe('modifiers[2].colour');
+    expect(pathOf(() => readStyleDocument({ ...json, modifiers: {} }))).toBe('modifiers');
+    // The session checks a list from code as it checks a document's.
+    expect(pathOf(() => styled.setModifiers([{ ...MODS[0], params: { amount: -1, start: 0 } } as Modifier]))).toBe('modifiers[0].params.amount');
+  });
+
+  it('undoes and redoes a modifier edit as a change of the list, between operations', () => {
+    const s = StyleSession.grow(mannequinPrepared(), params, head());
+    s.apply(OPS[0]);
+    const plain = s.shownPoints().slice();
+    expect(s.setModifiers([MODS[1]])).toBe(true);
+    const noised = s.shownPoints().slice();
+    // A dragged slider: one step for all its changes.
+    const drag = (amount: number) => s.setModifiers([{ ...MODS[1], params: { ...MODS[1].params, amount } } as Modifier], true);
+    drag(1); drag(1.5); drag(2);
+    expect(s.done.map((d) => (d.tool === 'modifiers' ? d.label : d.tool))).toEqual(['set', 'Add noise', 'Noise · amount']);
+    const dragged = s.shownPoints().slice();
+    s.apply(OPS[1]);
+    expect(s.undo()).toBe(true);
+    sameArrays(s.shownPoints(), dragged);
+    expect(s.undo()).toBe(true);
+    expect(s.modifiers).toEqual([MODS[1]]);
+    sameArrays(s.shownPoints(), noised);
+    expect(s.undo()).toBe(true);
+    expect(s.modifiers).toEqual([]);
+    sameArrays(s.shownPoints(), plain);
+    expect(s.operations).toHaveLength(1);
+    expect(s.redo() && s.redo()).toBe(true);
+    sameArrays(s.shownPoints(), dragged);
+    expect(s.history.redoCount).toBe(1);
+    // No change, no step.
+    expect(s.setModifiers(s.modifiers)).toBe(false);
+  });
+});
