@@ -22,22 +22,56 @@ function expectMirrored(g: ReturnType<typeof pairs>): void {
     }
   }
   expect(worst).toBeLessThan(1e-5);
+  // Strands too (their roots lie mirrored, in another order within the wisp), with the wisps' lengths and clumps.
+  const sp = g.model.strands.positions(), so = g.model.strands.offsets(), wo = g.model.wispOffsets;
+  for (let w = 0; w < 6; w += 2) {
+    expect(g.model.lengthScale[w]).toBe(g.model.lengthScale[w + 1]);
+    expect(g.model.clump[w]).toBe(g.model.clump[w + 1]);
+    for (let i = wo[w]; i < wo[w + 1]; i++) {
+      const m = Array.from({ length: wo[w + 2] - wo[w + 1] }, (_, k) => wo[w + 1] + k)
+        .find((k) => Math.abs(sp[so[i] * 3] + sp[so[k] * 3]) < 1e-5 && Math.abs(sp[so[i] * 3 + 2] - sp[so[k] * 3 + 2]) < 1e-5)!;
+      expect(so[i + 1] - so[i]).toBe(so[m + 1] - so[m]);
+      for (let j = 0; j < so[i + 1] - so[i]; j++) {
+        const a = (so[i] + j) * 3, b = (so[m] + j) * 3;
+        worst = Math.max(worst, Math.abs(sp[a] + sp[b]), Math.abs(sp[a + 1] - sp[b + 1]), Math.abs(sp[a + 2] - sp[b + 2]));
+      }
+    }
+  }
+  expect(worst).toBeLessThan(1e-5);
+}
+
+/** Scalp normals leaning out from the mid plane, mirrored (the straight groom has none). */
+function leaningNormals(g: ReturnType<typeof pairs>): void {
+  const n = g.model.growth.normals, p = g.model.growth.positions;
+  for (let i = 0; i < n.length / 3; i++) n.set([Math.sign(p[i * 3]) * 0.6, 0.8, 0], i * 3);
 }
 
 describe('symmetry', () => {
-  const cases: [string, StrokeSettings, ToolSample[]][] = [
+  const cases: [string, StrokeSettings, ToolSample[], ((g: ReturnType<typeof pairs>) => void)?][] = [
     ['comb', { tool: 'comb', params: { ...defaultToolParams('comb'), radius: 2 }, symmetry: true }, path([[1, -5, 60], [3, -6, 60.5], [4, -8, 61]], [0, 0, 1])],
     ['circular brush', { tool: 'brush', params: { ...defaultToolParams('brush'), radius: 3 }, symmetry: true }, path([[3, -8, 60], [3, -8, 60], [3, -8, 60]], [0.3, 1, 0.2])],
     ['curler', { tool: 'curler', params: { ...defaultToolParams('curler'), radius: 3 }, symmetry: true }, path([[3, -6, 60]], [0.5, 0, 1])],
     ['dryer', { tool: 'dryer', params: defaultToolParams('dryer'), symmetry: true }, path([[8, -8, 60]], [-1, 0, 0.1])],
+    // The brushes' reach meets both sides of the mid plane.
+    ['grab', { tool: 'grab', params: { ...defaultToolParams('grab'), radius: 4 }, symmetry: true }, path([[1, -16, 60], [2, -17, 61], [4, -17, 63]], [0, 0, 1])],
+    ['grow', { tool: 'length', params: { ...defaultToolParams('length'), radius: 4, rate: 1 }, symmetry: true }, path([[1, -10, 60], [2, -10, 60]], [0, 0, 1])],
+    ['shrink', { tool: 'length', params: { ...defaultToolParams('length'), radius: 4, rate: -1, shrink: 'scale' }, symmetry: true }, path([[1, -10, 60], [2, -10, 60]], [0, 0, 1])],
+    ['puff', { tool: 'puff', params: { ...defaultToolParams('puff'), radius: 4, strength: 0.5 }, symmetry: true }, path([[1, -2, 60], [2, -3, 60]], [0, 0, 1]), leaningNormals],
+    ['smooth', { tool: 'smooth', params: { ...defaultToolParams('smooth'), radius: 4 }, symmetry: true }, path([[1, -8, 60], [2, -10, 60]], [0, 0, 1]), (g) => {
+      // Kinked hair to smooth: curls, mirrored.
+      new Stroke(g, { tool: 'curler', params: { ...defaultToolParams('curler'), radius: 3 }, symmetry: true }).add({ position: [3, -6, 60], direction: normalize([0.5, 0, 1]) });
+    }],
+    ['clump to the key hair', { tool: 'clump', params: { ...defaultToolParams('clump'), radius: 4, strength: 0.5 }, symmetry: true }, path([[1, -10, 60], [2, -10, 60]], [0, 0, 1])],
+    ['clump to the centre', { tool: 'clump', params: { ...defaultToolParams('clump'), radius: 4, mode: 'centre' }, symmetry: true }, path([[1, -10, 60], [3, -12, 60]], [0.2, 0, 1])],
   ];
-  for (const [name, settings, samples] of cases) {
+  for (const [name, settings, samples, prepare] of cases) {
     it(`${name}: a mirrored stroke gives the mirrored result`, () => {
       const g = pairs();
+      prepare?.(g);
       const before = snapshot(g);
       const stroke = new Stroke(g, settings);
       for (const s of samples) stroke.add({ position: s.position, direction: normalize(s.direction) });
-      expect(firstDifference(before.keys, g.model.keys.positions())).toBeGreaterThanOrEqual(0);
+      expect(firstDifference(before.keys, g.model.keys.positions()) >= 0 || firstDifference(before.strands, g.model.strands.positions()) >= 0).toBe(true);
       expectMirrored(g);
     });
   }
