@@ -20,7 +20,10 @@
  * constant/uniform", 1 = guide), groom_group_id (int32, uniform: 0, one
  * groom group; Unreal gives each group its own material, simulation and LOD,
  * so the wisps go in groom_clumpid, int32 uniform, instead), groom_root_uv
- * (float32[2], uniform) and groom_width (float32, vertex).
+ * (float32[2], uniform), groom_width (float32, vertex) and groom_color
+ * (float32[3], vertex: linear RGB). The strands' pigment goes beside them as
+ * the uniform float32 melanin, melaninRedness, tipMelanin and
+ * tipMelaninRedness (the USD primvars' names; Unreal leaves them).
  */
 import { OgawaData, OgawaGroup, OgawaMemorySink, OgawaReader, OgawaWriter, writeOgawa, type OgawaChild, type OgawaSink } from './ogawa.ts';
 import { checkStrandData, MAX_POINTS, strandCount, type StrandData } from './strand-data.ts';
@@ -325,6 +328,9 @@ function curvesProps({ data, guide }: AlembicCurvesObject, motion?: { P: SampleR
     geom.push(geomParam('width', 'vtx', POD.f32, 1, data.widths));
     arb.push(geomParam('groom_width', 'vtx', POD.f32, 1, data.widths));
   }
+  if (data.colors) arb.push(geomParam('groom_color', 'vtx', POD.f32, 3, data.colors, 'rgb'));
+  const pigment = data.pigment;
+  if (pigment) PIGMENT_PARAMS.forEach((name, k) => arb.push(geomParam(name, 'uni', POD.f32, 1, Float32Array.from({ length: n }, (_, i) => pigment[i * 4 + k]))));
   const user: Prop[] = [
     { name: 'groom_version_major', meta: '', kind: 'scalar', pod: POD.i16, extent: 1, values: new Int16Array([1]) },
     { name: 'groom_version_minor', meta: '', kind: 'scalar', pod: POD.i16, extent: 1, values: new Int16Array([5]) },
@@ -333,9 +339,12 @@ function curvesProps({ data, guide }: AlembicCurvesObject, motion?: { P: SampleR
   return [{ name: '.geom', meta: metadata({ schema: CURVES_SCHEMA, schemaBaseType: 'AbcGeom_GeomBase_v1' }), kind: 'compound', props: geom }];
 }
 
-/** A non-indexed geometry parameter: an array property with OTypedGeomParam's metadata (V2f reads as "vector"). */
-function geomParam(name: string, scope: 'uni' | 'vtx', pod: number, extent: number, values: Values): Prop {
-  const meta = metadata({ arrayExtent: '1', geoScope: scope, interpretation: extent === 2 ? 'vector' : '', isGeomParam: 'true', podExtent: String(extent), podName: POD_NAMES[pod] });
+/** StrandData.pigment's four numbers a strand, as the uniform parameters they are written as. */
+const PIGMENT_PARAMS = ['melanin', 'melaninRedness', 'tipMelanin', 'tipMelaninRedness'] as const;
+
+/** A non-indexed geometry parameter: an array property with OTypedGeomParam's metadata (V2f reads as "vector", C3f as "rgb"). */
+function geomParam(name: string, scope: 'uni' | 'vtx', pod: number, extent: number, values: Values, interpretation = extent === 2 ? 'vector' : ''): Prop {
+  const meta = metadata({ arrayExtent: '1', geoScope: scope, interpretation, isGeomParam: 'true', podExtent: String(extent), podName: POD_NAMES[pod] });
   return { name, meta, kind: 'array', pod, extent, values };
 }
 
@@ -586,8 +595,8 @@ export interface AlembicCurvesArchive {
 /**
  * Reads every ICurves object (schema "AbcGeom_Curve_v2") in an Alembic (Ogawa)
  * file, at sample 0: points (the control points, whatever the basis) and
- * counts, widths, root UVs (groom_root_uv, else uv), wisps (groom_clumpid) and
- * the guide flag (every curve has groom_guide = 1). Values are in the file's
+ * counts, widths, root UVs (groom_root_uv, else uv), wisps (groom_clumpid),
+ * colours (groom_color, per point or per curve), pigment, and the guide flag (every curve has groom_guide = 1). Values are in the file's
  * units. Throws StrandFileError naming the byte and the reason on anything malformed.
  */
 export function readAlembicCurves(bytes: Uint8Array, file: string): AlembicCurvesObject[] {
@@ -698,6 +707,13 @@ function readCurves(a: Archive, propsGroup: OgawaChild, name: string): Found {
   if (uv) data.rootUV = Float32Array.from(spread(a, uv, 2, offsets, 'curve'));
   const clump = arb.get('groom_clumpid');
   if (clump) data.wisps = Int32Array.from(spread(a, clump, 1, offsets, 'curve'));
+  const color = arb.get('groom_color');
+  if (color) data.colors = Float32Array.from(spread(a, color, 3, offsets, 'point'));
+  const pigment = PIGMENT_PARAMS.map((k) => arb.get(k));
+  if (pigment.every((h) => h)) {
+    data.pigment = new Float32Array(n * 4);
+    pigment.forEach((h, k) => Array.from(spread(a, h!, 1, offsets, 'curve')).forEach((v, i) => { data.pigment![i * 4 + k] = v; }));
+  }
   const guides = arb.get('groom_guide');
   return { object: { name, data, guide: n > 0 && !!guides && Array.from(spread(a, guides, 1, offsets, 'curve')).every((g) => g !== 0) }, P };
 }

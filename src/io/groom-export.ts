@@ -15,6 +15,7 @@ import { writeObjCurves } from './obj-curves.ts';
 import { writeUsdCurves } from './usd-curves.ts';
 import { writeAlembicCurves } from './alembic-curves.ts';
 import { writeHeadGlb, writeHeadObj } from './head-export.ts';
+import type { HairColour } from '../core/hair-colour.ts';
 
 /** Formats by name, and the file extension each is known by. */
 export const EXPORT_FORMATS = { usd: '.usda', abc: '.abc', hair: '.hair', data: '.data', obj: '.obj', ply: '.ply' } as const;
@@ -29,12 +30,15 @@ export interface GroomExportOptions extends ExportFrame {
 
 export interface ExportedFile { name: string; bytes: Uint8Array; what: string }
 
-/** The files for `base` (a name without extension): BASE.EXT, BASE.guides.EXT where a format holds one set, BASE.head.obj|glb. */
-export function exportGroom(model: HairModel, head: HeadMesh, base: string, o: GroomExportOptions): ExportedFile[] {
+/**
+ * The files for `base` (a name without extension): BASE.EXT, BASE.guides.EXT where a format holds one set, BASE.head.obj|glb.
+ * With `colour` (the style's), the hair carries it where the format has a place for it (not .data or .obj).
+ */
+export function exportGroom(model: HairModel, head: HeadMesh, base: string, o: GroomExportOptions, colour?: HairColour): ExportedFile[] {
   const frame: ExportFrame = { units: o.units, up: o.up };
   const sets: { name: string; data: StrandData; guide: boolean }[] = [];
-  if (o.curves !== 'guides') sets.push({ name: 'Strands', data: exportStrands(model, frame), guide: false });
-  if (o.curves !== 'strands') sets.push({ name: 'Guides', data: exportGuides(model, frame), guide: true });
+  if (o.curves !== 'guides') sets.push({ name: 'Strands', data: exportStrands(model, frame, colour), guide: false });
+  if (o.curves !== 'strands') sets.push({ name: 'Guides', data: exportGuides(model, frame, colour), guide: true });
   const ext = EXPORT_FORMATS[o.format];
   const what = sets.map((s) => `${s.data.offsets.length - 1} ${s.guide ? 'guides' : 'strands'}`).join(' and ');
   const files: ExportedFile[] = [];

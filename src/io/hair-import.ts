@@ -73,7 +73,16 @@ function joinSets(sets: { data: StrandData; guide: boolean }[], file: string): S
     for (let i = 1; i < s.data.offsets.length; i++) offsets.push(base + s.data.offsets[i]);
     at += s.data.points.length;
   }
-  return { points, offsets: Uint32Array.from(offsets) };
+  return { points, offsets: Uint32Array.from(offsets), ...joined(use, 'colors'), ...joined(use, 'pigment') };
+}
+
+/** The sets' colours (or pigment) one after another, where every set has them. */
+function joined(sets: { data: StrandData }[], key: 'colors' | 'pigment'): Partial<StrandData> {
+  if (!sets.every((s) => s.data[key])) return {};
+  const out = new Float32Array(sets.reduce((n, s) => n + s.data[key]!.length, 0));
+  let at = 0;
+  for (const s of sets) { out.set(s.data[key]!, at); at += s.data[key]!.length; }
+  return { [key]: out };
 }
 
 /** cm, m or mm from the hair's extent: a head of hair spans tens of centimetres. */

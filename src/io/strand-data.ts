@@ -19,6 +19,11 @@ export interface StrandData {
   wisps?: Int32Array;
   /** Per point: colour, linear RGB in 0..1, three numbers a point. */
   colors?: Float32Array;
+  /**
+   * Per strand: its pigment (src/core/hair-colour.ts), four numbers a strand:
+   * melanin and redness at the root, then at the tip, each 0..1.
+   */
+  pigment?: Float32Array;
 }
 
 /** A strand file that cannot be read: the file, where in it (a byte offset or a field) and why. */
@@ -52,4 +57,5 @@ export function checkStrandData(d: StrandData): void {
   per(d.regions, n, 'regions');
   per(d.wisps, n, 'wisps');
   per(d.colors, points * 3, 'colors');
+  per(d.pigment, n * 4, 'pigment');
 }

@@ -2,7 +2,8 @@
  * A groom as interchange files want it: the strands (and the guides, the key
  * hairs) of a HairModel, taken from the head frame (cm, y up, +z the face) to
  * the units and up axis asked for, with widths (root to tip), root UVs, region
- * and wisp per strand. The head mesh goes the same way, so the two line up.
+ * and wisp per strand, and where a colour is given each point's colour and each
+ * strand's pigment. The head mesh goes the same way, so the two line up.
  *
  * Root UV: u goes once round the head (0 at the back, 0.5 at the face, from
  * the angle about the vertical), v from the lowest root (0) to the highest (1).
@@ -11,6 +12,7 @@ import type { HairModel } from '../core/hair-model.ts';
 import type { HeadMesh } from '../core/head-mesh.ts';
 import type { Strands } from '../core/strands.ts';
 import type { StrandData } from './strand-data.ts';
+import { pointColours, strandPigments, type HairColour } from '../core/hair-colour.ts';
 
 export type Units = 'cm' | 'm' | 'mm';
 export type UpAxis = 'y' | 'z';
@@ -62,24 +64,32 @@ function rootUVs(strands: Strands): Float32Array {
   return uv;
 }
 
-/** The model's strands with their attributes, in `frame`. */
-export function exportStrands(model: HairModel, frame: ExportFrame): StrandData {
+/** Each point's colour and each strand's pigment (root then tip melanin and redness) of `colour` on `strands` (head frame: the paint's frame). */
+function colourOf(strands: Strands, colour: HairColour): Pick<StrandData, 'colors' | 'pigment'> {
+  const p = strandPigments(colour, strands.positions(), strands.offsets()), n = p.melanin.length;
+  const pigment = new Float32Array(n * 4);
+  for (let i = 0; i < n; i++) pigment.set([p.melanin[i], p.redness[i], p.tipMelanin[i], p.tipRedness[i]], i * 4);
+  return { colors: pointColours(p, strands.offsets()), pigment };
+}
+
+/** The model's strands with their attributes, in `frame`; with `colour`, their colours too. */
+export function exportStrands(model: HairModel, frame: ExportFrame, colour?: HairColour): StrandData {
   const s = model.strands;
   return {
     points: toFrame(s.positions().slice(), frame), offsets: s.offsets().slice(), widths: widthsOf(s, frame),
-    rootUV: rootUVs(s), regions: Int32Array.from(model.region), wisps: Int32Array.from(model.wisp),
+    rootUV: rootUVs(s), regions: Int32Array.from(model.region), wisps: Int32Array.from(model.wisp), ...(colour ? colourOf(s, colour) : {}),
   };
 }
 
-/** The guides: one key hair per wisp (wisp w's is guide w), in `frame`. */
-export function exportGuides(model: HairModel, frame: ExportFrame): StrandData {
+/** The guides: one key hair per wisp (wisp w's is guide w), in `frame`; with `colour`, each coloured as a strand rooted where it is. */
+export function exportGuides(model: HairModel, frame: ExportFrame, colour?: HairColour): StrandData {
   const k = model.keys, wisps = k.strandCount;
   // A wisp's region is its strands' (they all grow from one patch of scalp).
   const regions = new Int32Array(wisps);
   for (let w = 0; w < wisps; w++) regions[w] = model.wispOffsets[w] < model.wispOffsets[w + 1] ? model.region[model.wispOffsets[w]] : 0;
   return {
     points: toFrame(k.positions().slice(), frame), offsets: k.offsets().slice(), widths: widthsOf(k, frame),
-    rootUV: rootUVs(k), regions, wisps: Int32Array.from({ length: wisps }, (_, w) => w),
+    rootUV: rootUVs(k), regions, wisps: Int32Array.from({ length: wisps }, (_, w) => w), ...(colour ? colourOf(k, colour) : {}),
   };
 }
 

@@ -3,7 +3,9 @@
  * (the strands, and the guides with purpose "guide"): linear, nonperiodic
  * curves with curveVertexCounts, points, widths (vertex interpolation, root to
  * tip), extent, and per-curve primvars rootUV (texCoord2f), region and wisp
- * (int), with displayColor per point where the strands have colours. The
+ * (int), with displayColor per point where the strands have colours and
+ * their pigment as per-curve float primvars melanin, melaninRedness,
+ * tipMelanin and tipMelaninRedness (Blender's Principled Hair names). The
  * stage's metersPerUnit and upAxis say the units and the up axis. Reading
  * takes the BasisCurves prims of a file in this form. usd-scene.ts writes
  * the same prims into its stage with UsdText and writeCurvesPrim.
@@ -21,6 +23,16 @@ export interface UsdCurves { name: string; data: StrandData; guide: boolean }
 export interface CurvesPrimvar { name: string; value: number | ArrayLike<number> }
 
 const PRIM_NAME = /^[A-Za-z_][A-Za-z0-9_]*$/;
+
+/** StrandData.pigment's four numbers a strand, as the primvars they are written as. */
+const PIGMENT_PRIMVARS = ['melanin', 'melaninRedness', 'tipMelanin', 'tipMelaninRedness'] as const;
+
+/** The pigment's primvars, one value a curve each; none where the strands have no pigment. */
+function pigmentPrimvars(d: StrandData): CurvesPrimvar[] {
+  const p = d.pigment;
+  if (!p) return [];
+  return PIGMENT_PRIMVARS.map((name, k) => ({ name, value: Float32Array.from({ length: p.length / 4 }, (_, i) => p[i * 4 + k]) }));
+}
 
 /**
  * USD text written out a megabyte at a time: a groom's arrays run to hundreds of
@@ -86,8 +98,10 @@ export class UsdText {
  * Throws where the strands are malformed, a name is not a prim's or a primvar's,
  * or a per-curve primvar does not hold one value a curve.
  */
-export function writeCurvesPrim(out: UsdText, { name, data: d, guide }: UsdCurves, indent: string, primvars: readonly CurvesPrimvar[] = []): void {
+export function writeCurvesPrim(out: UsdText, { name, data: d, guide }: UsdCurves, indent: string, given: readonly CurvesPrimvar[] = []): void {
   checkStrandData(d);
+  // A primvar given by name takes the place of the pigment's of that name.
+  const primvars = [...pigmentPrimvars(d).filter((p) => !given.some((g) => g.name === p.name)), ...given];
   if (!PRIM_NAME.test(name)) throw new Error(`USD: "${name}" is not a prim name`);
   const n = d.offsets.length - 1;
   for (const p of primvars) {
@@ -196,6 +210,11 @@ export function readUsdCurves(bytes: Uint8Array, file: string): UsdCurves[] {
     data.regions = per('int[] primvars:region', counts.length, ints) as Int32Array | undefined;
     data.wisps = per('int[] primvars:wisp', counts.length, ints) as Int32Array | undefined;
     data.colors = per('color3f[] primvars:displayColor', total * 3, floats) as Float32Array | undefined;
+    const pigment = PIGMENT_PRIMVARS.map((pv) => per(`float[] primvars:${pv}`, counts.length, floats));
+    if (pigment.every((a) => a)) {
+      data.pigment = new Float32Array(counts.length * 4);
+      pigment.forEach((a, k) => a!.forEach((v, i) => { data.pigment![i * 4 + k] = v; }));
+    }
     for (const k of ['widths', 'rootUV', 'regions', 'wisps', 'colors'] as const) if (data[k] === undefined) delete data[k];
     out.push({ name, data, guide: /uniform token purpose = "guide"/.test(body) });
   }
