@@ -13,8 +13,8 @@ import type { ToolSample } from '../tools/tool-sample.ts';
 import { normalizeSample } from '../tools/tool-sample.ts';
 import type { Operation } from './operation.ts';
 import { OPERATION_TOOLS } from './operation.ts';
-import type { HeadReference, ScalpEdit, StyleDocument } from './style-document.ts';
-import { operationToJson, STYLE_FORMAT, STYLE_VERSION, type ImportedHairReference } from './style-document.ts';
+import type { HeadReference, ReferenceImage, ReferenceView, ScalpEdit, StyleDocument } from './style-document.ts';
+import { operationToJson, REFERENCE_VIEWS, STYLE_FORMAT, STYLE_VERSION, type ImportedHairReference } from './style-document.ts';
 import { axesProblem, SIGNED_AXES, type SignedAxis } from '../core/axes.ts';
 import type { ColourDab, HairColour } from '../core/hair-colour.ts';
 import { MAX_PART_POINTS, MAX_PARTS, PART_REACH, type Parting } from '../core/parting.ts';
@@ -313,6 +313,34 @@ export function checkSample(s: ToolSample, path = 'sample'): ToolSample {
   return sample([...s.position, ...s.direction], path);
 }
 
+/** A reference image's height (cm) and how far its centre may be from the head frame's origin (cm). */
+export const REFERENCE_SCALE = { min: 1, max: 500 };
+export const REFERENCE_REACH = 200;
+
+/** The reference photos: one a view at most, each naming its file. */
+function referenceList(v: Json, path: string): ReferenceImage[] {
+  const seen = new Set<string>();
+  return array(v, path, 0, REFERENCE_VIEWS.length).map((r, i): ReferenceImage => {
+    const rp = join(path, i), o = object(r, rp);
+    onlyKeys(o, rp, ['view', 'file', 'opacity', 'scale', 'offset', 'visible']);
+    const view = o.view as ReferenceView;
+    if (!REFERENCE_VIEWS.includes(view)) throw new StyleError(join(rp, 'view'), `must be one of ${REFERENCE_VIEWS.join(', ')} (got ${describe(o.view)})`);
+    if (seen.has(view)) throw new StyleError(join(rp, 'view'), `the ${view} view has a reference image already (one a view)`);
+    seen.add(view);
+    const offset = array(o.offset, join(rp, 'offset'), 2, 2).map((x, j) => finite(x, join(join(rp, 'offset'), j), -REFERENCE_REACH, REFERENCE_REACH));
+    return {
+      view, file: string(o.file, join(rp, 'file')), opacity: finite(o.opacity, join(rp, 'opacity'), 0, 1),
+      scale: finite(o.scale, join(rp, 'scale'), REFERENCE_SCALE.min, REFERENCE_SCALE.max), offset: [offset[0], offset[1]],
+      visible: boolean(o.visible, join(rp, 'visible'), true),
+    };
+  });
+}
+
+/** Checks reference images made in code (the app) as a document's are; returns a fresh copy. */
+export function checkReferences(list: readonly ReferenceImage[]): ReferenceImage[] {
+  return referenceList(JSON.parse(JSON.stringify(list)), 'references');
+}
+
 /** Migrations from each older version to the next. */
 const MIGRATIONS: Record<number, (doc: Record<string, Json>) => Record<string, Json>> = {
   // Version 2 added the optional edited `scalp`; a version 1 document has none and reads as it is.
@@ -356,7 +384,7 @@ export function readStyleDocument(json: Json): StyleDocument {
   if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) throw new StyleError('version', `must be a whole number from 1 (got ${describe(version)})`);
   if (version > STYLE_VERSION) throw new StyleError('version', `this document is version ${version}, newer than this Coif reads (up to ${STYLE_VERSION}); update Coif to open it`);
   for (let v = version; v < STYLE_VERSION; v++) o = MIGRATIONS[v](o);
-  onlyKeys(o, '', ['format', 'version', 'head', 'params', 'hair', 'scalp', 'colour', 'operations', 'modifiers']);
+  onlyKeys(o, '', ['format', 'version', 'head', 'params', 'hair', 'scalp', 'colour', 'operations', 'modifiers', 'references']);
   const head = headReference(o.head, 'head');
   let params;
   const given = object(o.params ?? {}, 'params');
@@ -381,7 +409,8 @@ export function readStyleDocument(json: Json): StyleDocument {
   });
   const operations = ops.map((op, i) => operation(op, join('operations', i)));
   const modifiers = o.modifiers === undefined ? [] : modifierList(o.modifiers, 'modifiers');
-  return { head, params, ...(hair ? { hair } : {}), ...(scalp ? { scalp } : {}), ...(colour ? { colour } : {}), operations, ...(modifiers.length ? { modifiers } : {}) };
+  const references = o.references === undefined ? [] : referenceList(o.references, 'references');
+  return { head, params, ...(hair ? { hair } : {}), ...(scalp ? { scalp } : {}), ...(colour ? { colour } : {}), operations, ...(modifiers.length ? { modifiers } : {}), ...(references.length ? { references } : {}) };
 }
 
 /** How deep a document's JSON may nest: a document needs 7 levels; JSON.parse holds a deep one whole, at tens of bytes a level. */

@@ -54,6 +54,26 @@ export interface ImportedHairReference {
   points: number;
 }
 
+/** The views a reference photo is shown in, as the app's views look at the head: front from +z, side from +x, back from -z. */
+export const REFERENCE_VIEWS = ['front', 'side', 'back'] as const;
+export type ReferenceView = typeof REFERENCE_VIEWS[number];
+
+/**
+ * A photo shown behind the head in its view, to style against. The document
+ * names its file and does not hold it: the app keeps the image beside the work.
+ */
+export interface ReferenceImage {
+  view: ReferenceView;
+  /** The image file's name. */
+  file: string;
+  opacity: number;
+  /** Its height, cm in the head frame. */
+  scale: number;
+  /** Its centre, cm right and up of the head frame's origin as its view sees it. */
+  offset: [number, number];
+  visible: boolean;
+}
+
 export interface StyleDocument {
   head: HeadReference;
   params: ModelParams;
@@ -64,6 +84,8 @@ export interface StyleDocument {
   operations: Operation[];
   /** Applied in order over the operations' result, non-destructively (see tools/modifier-stack.ts). */
   modifiers?: Modifier[];
+  /** Photos behind the head, one a view at most; they change no hair (the session does not keep them: the app does). */
+  references?: ReferenceImage[];
 }
 
 export function headReference(head: HeadMesh, file?: string): HeadReference {
@@ -80,5 +102,19 @@ export function writeStyleDocument(doc: StyleDocument): string {
   const operations = doc.operations.map(operationToJson);
   const scalp = doc.scalp && (doc.scalp.area || doc.scalp.growth) ? { scalp: doc.scalp } : {};
   const modifiers = doc.modifiers?.length ? { modifiers: doc.modifiers } : {};
-  return JSON.stringify({ format: STYLE_FORMAT, version: STYLE_VERSION, head: doc.head, params: doc.params, ...(doc.hair ? { hair: doc.hair } : {}), ...scalp, ...(doc.colour ? { colour: doc.colour } : {}), operations, ...modifiers }, null, 1) + '\n';
+  const references = doc.references?.length ? { references: doc.references } : {};
+  return JSON.stringify({ format: STYLE_FORMAT, version: STYLE_VERSION, head: doc.head, params: doc.params, ...(doc.hair ? { hair: doc.hair } : {}), ...scalp, ...(doc.colour ? { colour: doc.colour } : {}), operations, ...modifiers, ...references }, null, 1) + '\n';
+}
+
+/**
+ * Text writeStyleDocument wrote for a document without references, with
+ * `references` added, exactly as writing the document with them gives (they come
+ * last): the app adds its references to the editor's document without parsing it again.
+ */
+export function withReferences(text: string, references: readonly ReferenceImage[]): string {
+  if (!references.length) return text;
+  if (!text.endsWith('\n}\n')) throw new Error('withReferences: not a document as writeStyleDocument writes it');
+  // The entry as the writer indents it: the object's one field without its braces.
+  const entry = JSON.stringify({ references }, null, 1).slice(2, -2);
+  return `${text.slice(0, -3)},\n${entry}\n}\n`;
 }
