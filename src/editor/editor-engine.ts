@@ -22,6 +22,12 @@ import { ScalpDraft } from './scalp-draft.ts';
 import { sendFlags, sendHair, sendHead, sendScalp, sendStrokeHair, type Send, type View } from './hair-messages.ts';
 import { prepareFor, readHair, startImported, startSession, type Started } from './session-start.ts';
 
+/** A session and the head it was prepared on. */
+interface Regrown { session: StyleSession; prepared: PreparedHead }
+
+/** Regrowths an undo can go back through (each keeps a whole groom). */
+const MAX_EARLIER = 4;
+
 /** A stroke in progress: time spent applying its samples (ms), and how many. */
 interface Stroke { live: LiveStroke; tool: string; ms: number; samples: number }
 
@@ -37,6 +43,14 @@ export class EditorEngine {
   private stroke: Stroke | null = null;
   private view: View = { selection: undefined, isolate: null };
   private readonly scalp = new ScalpDraft();
+  /**
+   * Sessions replaced by a regrowth that starts a fresh history (a scalp edit,
+   * new parameters), newest last, with the head each was prepared on: an undo
+   * past a session's first step goes back to the one before; `later` holds what
+   * such undos left, for redo, until the next edit.
+   */
+  private readonly earlier: Regrown[] = [];
+  private later: Regrown[] = [];
   /** Live physics, while the app has it on. */
   private physics: LivePhysics | null = null;
   /** Bakes up to this id are to stop (ids increase). */
@@ -135,13 +149,13 @@ export class EditorEngine {
         this.endStroke(true);
         const s = this.requireSession();
         const ready = prepareFor(this.requirePrepared(), checked);
-        this.current = StyleSession.replay(ready, { ...s.document(), params: checked }, {}, s.imported);
-        this.prepared = ready;
+        this.regrown(StyleSession.replay(ready, { ...s.document(), params: checked }, {}, s.imported), ready);
         this.sendHair('params', ms());
         return;
       }
       case 'strokeBegin':
         this.endStroke(true);
+        this.later = [];
         this.stroke = { live: this.requireSession().beginStroke(msg.settings), tool: msg.settings.tool, ms: 0, samples: 0 };
         return;
       case 'strokeSample': {
@@ -158,11 +172,13 @@ export class EditorEngine {
         return;
       case 'apply':
         this.endStroke(true);
+        this.later = [];
         this.requireSession().apply(msg.operation);
         this.sendHair(msg.operation.tool, ms());
         return;
       case 'applyToSelection': {
         this.endStroke(true);
+        this.later = [];
         const s = this.requireSession();
         s.apply(selectionStroke(s.groom, msg.settings));
         this.sendHair(msg.settings.tool, ms());
@@ -173,11 +189,17 @@ export class EditorEngine {
         if (this.requireSession().setModifiers(msg.modifiers, msg.merge)) this.sendHair('modifiers', ms());
         return;
       }
+      case 'colour':
+        this.endStroke(true);
+        this.requireSession().setColour(msg.colour ?? undefined);
+        this.sendHair('colour', ms());
+        return;
       case 'undo':
       case 'redo': {
         this.endStroke(true);
         const s = this.requireSession();
         if (msg.type === 'undo' ? s.undo() : s.redo()) this.sendHair(msg.type, ms());
+        else if (this.stepRegrowth(msg.type)) this.sendHair(msg.type, ms());
         return;
       }
       case 'goto': {
@@ -213,7 +235,7 @@ export class EditorEngine {
       case 'scalpReset': {
         this.endStroke(true);
         const s = this.requireSession();
-        this.current = StyleSession.replay(this.requirePrepared(), { ...s.document(), scalp: undefined }, {}, s.imported);
+        this.regrown(StyleSession.replay(this.requirePrepared(), { ...s.document(), scalp: undefined }, {}, s.imported));
         this.scalp.clear();
         this.sendScalp(this.current);
         this.sendHair('scalp', ms());
@@ -221,7 +243,7 @@ export class EditorEngine {
       }
       case 'export': {
         this.endStroke(true);
-        const files = exportGroom(this.requireSession().shownModel(), this.requirePrepared().head, msg.base, msg.options);
+        const files = exportGroom(this.requireSession().shownModel(), this.requirePrepared().head, msg.base, msg.options, this.requireSession().colour);
         this.send({ type: 'exported', files, ms: ms() }, files.map((f) => f.bytes.buffer as ArrayBuffer));
         return;
       }
@@ -253,6 +275,8 @@ export class EditorEngine {
     this.current = next.session;
     this.headFile = headFile;
     this.hairFile = hair;
+    this.earlier.length = 0;
+    this.later = [];
     this.scalp.clear();
     this.sendScalp(next.session);
     this.sendHair(cause, performance.now() - t);
@@ -265,8 +289,30 @@ export class EditorEngine {
 
   private regrowScalp(): void {
     const s = this.requireSession(), t = performance.now();
-    this.current = s.withScalp(this.scalp.edit(s));
+    this.regrown(s.withScalp(this.scalp.edit(s)));
     this.sendHair('scalp', performance.now() - t);
+  }
+
+  /** `next` replaces the session with a fresh history; the one it replaces stays within an undo's reach. */
+  private regrown(next: StyleSession, prepared = this.requirePrepared()): void {
+    this.earlier.push({ session: this.requireSession(), prepared: this.requirePrepared() });
+    if (this.earlier.length > MAX_EARLIER) this.earlier.shift();
+    this.later = [];
+    this.current = next;
+    this.prepared = prepared;
+  }
+
+  /** An undo before the session's first step, or a redo after its last: to the session before (or after) a regrowth; false where there is none. */
+  private stepRegrowth(how: 'undo' | 'redo'): boolean {
+    const [from, to] = how === 'undo' ? [this.earlier, this.later] : [this.later, this.earlier];
+    const next = from.pop();
+    if (!next) return false;
+    to.push({ session: this.requireSession(), prepared: this.requirePrepared() });
+    this.current = next.session;
+    this.prepared = next.prepared;
+    this.scalp.clear();
+    this.sendScalp(next.session);
+    return true;
   }
 
   /** The session keeps the scalp it had; the overlay goes back to it. */

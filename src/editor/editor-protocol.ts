@@ -14,6 +14,7 @@ import type { Axes } from '../core/axes.ts';
 import type { ToolParams } from '../tools/tool-params.ts';
 import type { MotionBakeOptions } from './motion-bake.ts';
 import type { Modifier } from '../tools/modifiers/modifier-params.ts';
+import type { HairColour } from '../core/hair-colour.ts';
 
 export type ToWorker =
   /** The mannequin with fresh hair, or with the hair of `style` (a restored autosave). */
@@ -34,6 +35,8 @@ export type ToWorker =
   | { type: 'applyToSelection'; settings: StrokeSettings & { tool: 'curler' | 'fluff' } }
   /** The style's modifier list, replaced as one undoable step; `merge`: joins the last step when it changed the same (a slider dragged). */
   | { type: 'modifiers'; modifiers: Modifier[]; merge?: boolean }
+  /** The style's colour (src/core/hair-colour.ts), kept in its document beside the operations; null: none. */
+  | { type: 'colour'; colour: HairColour | null }
   | { type: 'undo' }
   | { type: 'redo' }
   /** Undo or redo until `done` operations are applied. */
@@ -124,6 +127,8 @@ export interface HairMessage {
   imported: boolean;
   /** The style's modifiers, in order: `points` are the strands with them applied. */
   modifiers: Modifier[];
+  /** The style's colour, where it has one. */
+  colour?: HairColour;
   /** The style document, for autosave; absent while a stroke is still going. */
   document?: string;
   /** What made this hair ('grow', 'stroke', 'undo', ...) and how long it took, ms (a stroke: per sample, on average). */

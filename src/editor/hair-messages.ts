@@ -68,6 +68,7 @@ export function sendHair(send: Send, s: StyleSession, view: View, cause: string,
   send({
     type: 'hair', points, offsets, keyPoints, keyOffsets, wispOffsets, flags, params: { ...s.params }, imported: !!s.imported, modifiers: structuredClone([...s.modifiers]),
     history: { done, undone: s.history.redoSteps().map(redoLabel), fixed: done.length - s.history.undoCount },
+    ...(s.colour ? { colour: s.colour } : {}),
     ...(whole ? { document: writeStyleDocument(s.document()) } : {}),
     cause, ms,
   }, [points.buffer, offsets.buffer, keyPoints.buffer, keyOffsets.buffer, wispOffsets.buffer, flags.buffer]);
