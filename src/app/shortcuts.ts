@@ -1,11 +1,14 @@
 /**
  * The keyboard: Ctrl+Z / Ctrl+Shift+Z (or Ctrl+Y) undo and redo, Ctrl+S save,
- * Ctrl+O open, Ctrl+Alt+N new, F12 render; number keys pick tools, [ and ]
+ * Ctrl+O open, Ctrl+Alt+N new, F12 render; number keys and the toolbar's
+ * letters (G grab, L length, U puff, S smooth, C clump) pick tools, [ and ]
  * shrink and grow the brush, X toggles symmetry, Z rendered shading, K key
  * hairs, W wisp colours, H hair, P live physics, Escape cancels a stroke; Numpad 1 / 3 / 7 front, side, top
  * (Ctrl: the other side), Home resets the view, arrow keys orbit.
  * Keys typed into a field stay with the field.
  */
+import { TOOLBAR } from './toolbar-tools.ts';
+
 /** What one [ or ] press scales the brush's reach by. */
 export const RADIUS_STEP = 1.15;
 
@@ -20,6 +23,8 @@ export interface ShortcutActions {
 
 const FIELDS = 'input, textarea, select, sl-input, sl-range, sl-select, sl-color-picker, sl-textarea, sl-radio-group, sl-switch';
 const STEP = Math.PI / 12;
+/** The letters that pick tools, lower case, to the toolbar's key. */
+const TOOL_LETTERS = new Map(TOOLBAR.filter((t) => /^[A-Z]$/.test(t.key)).map((t) => [t.key.toLowerCase(), t.key]));
 
 export function attachShortcuts(a: ShortcutActions): void {
   window.addEventListener('keydown', (e) => {
@@ -57,5 +62,7 @@ export function attachShortcuts(a: ShortcutActions): void {
       case 'w': return run(a.wisps);
       case 'p': return run(a.physics);
     }
+    const letter = TOOL_LETTERS.get(key);
+    if (letter) return run(() => a.tool(letter));
   });
 }

@@ -7,7 +7,7 @@ export interface ToolInfo {
   id: AppTool;
   label: string;
   icon: string;
-  /** The number key that picks it. */
+  /** The key that picks it: a digit, or a letter (shown as a capital). */
   key: string;
   help: string;
 }
@@ -20,6 +20,11 @@ export const TOOLBAR: ToolInfo[] = [
   { id: 'dryer', label: 'Dryer', icon: 'wind', key: '5', help: 'Drag: blows the hair away from you, strongest close to the nozzle' },
   { id: 'brush', label: 'Round brush', icon: 'brush', key: '6', help: 'Drag: the hair turns about the brush barrel' },
   { id: 'fluff', label: 'Fluff', icon: 'hurricane', key: '7', help: 'Click or drag to add volume and disorder' },
+  { id: 'grab', label: 'Grab', icon: 'hand-index', key: 'G', help: 'Drag hair: the lock under the pointer follows, its tips most (snake hook)' },
+  { id: 'length', label: 'Grow / shrink', icon: 'arrows-vertical', key: 'L', help: 'Click or drag over hair to lengthen it (a negative rate shortens it); nothing is cut' },
+  { id: 'puff', label: 'Puff', icon: 'cloud', key: 'U', help: 'Click or drag near the roots: the hair lifts off the scalp, for volume' },
+  { id: 'smooth', label: 'Smooth', icon: 'water', key: 'S', help: 'Click or drag over hair to relax kinks and noise along it' },
+  { id: 'clump', label: 'Clump', icon: 'funnel', key: 'C', help: 'Click or drag to pull the strands of each lock together (or toward the brush’s centre)' },
   { id: 'braid', label: 'Braid', icon: 'link-45deg', key: '8', help: 'Choose three parts of the hair, then weave them' },
   { id: 'scalp', label: 'Scalp', icon: 'palette2', key: '0', help: 'Paint where hair grows and its regions, or drag to set a region’s growth direction; the hair regrows' },
   { id: 'camera', label: 'Camera', icon: 'camera', key: '9', help: 'Drag to orbit, right-drag to pan, wheel to zoom (with any tool: right- or middle-drag orbits, Shift pans)' },
@@ -45,6 +50,9 @@ export const PARAM_HELP: Record<string, string> = {
   length: 'Length of the woven part',
   tightness: 'How tightly the three parts are bundled',
   tie: 'Length of the tie that closes the braid',
+  rate: 'How much the hair grows with each step of the stroke; below 0 it shrinks',
+  shrink: 'Trim: the hair shortens along its path; scale: its whole shape, smaller, toward the root',
+  mode: 'Key: strands draw together about each lock’s key hair; centre: the hair draws in toward the brush’s centre',
   steps: 'How long the hair falls and sways (steps of 1/60 s) before it keeps its shape',
   bend: 'Stiffness toward the shape it had: 0 hangs limp',
   volume: 'How much the hair keeps its volume against itself',

@@ -8,6 +8,9 @@
  *    through every layer of hair behind it;
  *  - dryer: the nozzle stands off the hair toward the viewer and blows along the ray;
  *  - circular brush: the barrel lies across the drag, in the view plane;
+ *  - grab: the hair taken moves with the pointer at the depth it was taken at,
+ *    whatever passes under the pointer; the other brushes point along the ray
+ *    (the clump's axis);
  *  - select and scalp: paint the head, seen through the hair.
  * A press off the hair and head does nothing (it may start an orbit instead).
  */
@@ -53,6 +56,8 @@ export function attachMouseTool(view: PointerView, host: MouseToolHost, driver: 
   const canvas = view.element;
   let down: { id: number } | null = null;
   let last: { x: number; y: number; point: Vector3; depth: number } | null = null;
+  /** The grab's depth along the ray while it holds hair, else null. */
+  let grabbed: number | null = null;
 
   const painting = () => { const k = host.mode().kind; return k === 'paint' || k === 'growth'; };
   // Select and scalp brushes paint the scalp itself, seen through the hair.
@@ -80,12 +85,14 @@ export function attachMouseTool(view: PointerView, host: MouseToolHost, driver: 
     last = null;
     frame(pick, true);
     last = { x: e.clientX, y: e.clientY, point: pick.point, depth: depthOf(pick) };
+    grabbed = mode.kind === 'stroke' && mode.tool === 'grab' ? last.depth : null;
     view.interacting = true;
     canvas.setPointerCapture(e.pointerId);
   });
 
   canvas.addEventListener('pointermove', (e) => {
-    const pick = pickAt(e.clientX, e.clientY, last?.depth);
+    const hit = pickAt(e.clientX, e.clientY, last?.depth);
+    const pick: Pick = down && grabbed !== null ? { on: 'air', ray: hit.ray, point: view.cameraInHead().position.clone().addScaledVector(hit.ray, grabbed) } : hit;
     view.showCursor(host.reach() > 0 ? pick : null, host.reach());
     if (!down || e.pointerId !== down.id || !last) return;
     if (Math.hypot(e.clientX - last.x, e.clientY - last.y) < DRAG_PX) return;
@@ -100,6 +107,7 @@ export function attachMouseTool(view: PointerView, host: MouseToolHost, driver: 
     driver.update({ pose: { position: [0, 0, 0], orientation: [0, 0, 0, 1] }, apply: false });
     down = null;
     last = null;
+    grabbed = null;
     view.interacting = false;
     view.invalidate();
   };

@@ -2,7 +2,7 @@
  * Tool poses and the apply button to strokes: the one place where any device's
  * input becomes styling. A stroke begins when the tool moves with the button
  * held and ends when it is let go; a press without a move is a click, which
- * applies the puff, curl or tuft tools once. Painting tools (select, scalp)
+ * applies the curler, dryer, fluff, length, puff, smooth and clump tools once. Painting tools (select, scalp)
  * dab the head at the point the device gives for the pose.
  *
  * A device sends a frame when its tool has moved enough to matter (pixels for
@@ -48,13 +48,13 @@ export interface ToolFrame {
 }
 
 /** Tools a click applies; the others only act along a drag. */
-const CLICK_TOOLS: ReadonlySet<StrokeTool> = new Set(['curler', 'dryer', 'fluff']);
+const CLICK_TOOLS: ReadonlySet<StrokeTool> = new Set(['curler', 'dryer', 'fluff', 'length', 'puff', 'smooth', 'clump']);
 
 const q = new Quaternion(), v = new Vector3();
 
 /**
- * A pose as the tool's sample: the comb, scissors and dryer point along the
- * tool, the curler winds toward its back (toward the user), the round brush's
+ * A pose as the tool's sample: the comb, scissors, dryer and the brushes (grab,
+ * length, puff, smooth, clump: its axis) point along the tool, the curler winds toward its back (toward the user), the round brush's
  * barrel lies along the tool's right.
  */
 export function sampleAt(tool: StrokeTool, pose: Pose): ToolSample {

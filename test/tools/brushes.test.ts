@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { Stroke, type StrokeSettings } from '../../src/tools/stroke.ts';
 import { defaultToolParams } from '../../src/tools/tool-params.ts';
 import type { ToolSample } from '../../src/tools/tool-sample.ts';
-import { applyOperation, type Operation } from '../../src/style/operation.ts';
+import { applyOperation, type Operation, type StrokeOperation } from '../../src/style/operation.ts';
 import { StyleSession } from '../../src/style/style-session.ts';
 import { headReference, writeStyleDocument } from '../../src/style/style-document.ts';
 import { parseStyleDocument } from '../../src/style/read-style.ts';
@@ -218,7 +218,7 @@ describe('clump', () => {
   });
 });
 
-const BRUSH_OPS: Operation[] = [
+const BRUSH_OPS: StrokeOperation[] = [
   { tool: 'grab', params: { ...defaultToolParams('grab'), radius: 4 }, path: line([6, -8, -9], [9, -12, -11], 4), symmetry: true },
   { tool: 'length', params: { ...defaultToolParams('length'), radius: 5, rate: 1 }, path: line([-8, -6, -8], [-8, -10, -8], 3), symmetry: false },
   { tool: 'length', params: { ...defaultToolParams('length'), radius: 5, rate: -1, shrink: 'scale' }, path: line([0, -14, -14], [4, -14, -14], 3), symmetry: true },
@@ -253,7 +253,7 @@ describe('undo, redo and replay', () => {
     for (const smp of line([-6, -10, -9], [-8, -14, -6], 5, [0, 0, 3])) live.add(smp);
     live.end();
     const text = writeStyleDocument(s.document());
-    const again = StyleSession.replay(mannequinPrepared(), parseStyleDocument(text));
+    const again = StyleSession.replay(mannequinPrepared(), parseStyleDocument(text, 'brushes.coif.json'));
     expectSameHair(snapshot(again.groom), snapshot(s.groom));
     expect(again.operations.map((o) => o.tool)).toEqual([...BRUSH_OPS.map((o) => o.tool), 'grab']);
   });
