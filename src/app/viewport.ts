@@ -26,6 +26,8 @@ import { RenderedShading } from './viewport/rendered-shading.ts';
 import { XrPlacer } from './viewport/xr-placement.ts';
 import { createArrow, createCursor, createToolGlyph, setArrow } from './viewport/overlays.ts';
 import { HeadDrawable } from './viewport/head-drawable.ts';
+import { ReferenceBackdrop, type BackdropLayer } from './viewport/reference-backdrop.ts';
+import type { ReferenceView } from '../style/style-document.ts';
 
 export { REGION_COLOURS } from './viewport/overlays.ts';
 
@@ -59,6 +61,7 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
   private readonly cursor: Group;
   private readonly arrow: LineSegments;
   private readonly head = new HeadDrawable(this.model);
+  private readonly backdrop = new ReferenceBackdrop(this.model);
   /** A final render is in progress on the same renderer: the view keeps to quick lines. */
   finalRendering = false;
   shading: Shading = 'quick';
@@ -186,6 +189,12 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
   setHairColour(base: RenderSettings['hairBase'], tip: RenderSettings['hairTip']): void {
     this.settings = { ...this.settings, hairBase: base, hairTip: tip };
     this.hair.setColour(base, tip);
+    this.invalidate();
+  }
+
+  /** The reference photo behind the head in `view`, or none (null). */
+  setReference(view: ReferenceView, layer: BackdropLayer | null): void {
+    this.backdrop.set(view, layer);
     this.invalidate();
   }
 
@@ -328,8 +337,10 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
     const plan = this.hair.moving ? { ...planned, all: false, timed: false } : planned;
     const t = performance.now();
     this.hair.show(hairShown, plan.stride);
+    // The renderer's image has no backdrop: while a reference photo shows, the view draws quick lines.
+    const backdrop = this.backdrop.aim(xr ? null : this.camera.getWorldDirection(new Vector3()).applyQuaternion(this.model.quaternion.clone().invert()));
     // A headset draws each eye itself: the rendered shading (one image) and a GPU wait per frame have no place there.
-    if (this.shading === 'rendered' && plan.timed && !this.hair.flagged && !this.finalRendering) this.drawRendered();
+    if (this.shading === 'rendered' && plan.timed && !this.hair.flagged && !this.finalRendering && !backdrop) this.drawRendered();
     else this.renderer.render(this.scene, this.camera);
     if (plan.timed) this.timeFullFrame(t);
     this.scheduler.finish(plan, performance.now() - t);

@@ -26,7 +26,7 @@ import { prepareFor, readHair, startImported, startSession, type Started } from 
 interface Regrown { session: StyleSession; prepared: PreparedHead }
 
 /** Regrowths an undo can go back through (each keeps a whole groom). */
-const MAX_EARLIER = 4;
+const MAX_EARLIER = 3;
 
 /** A stroke in progress: time spent applying its samples (ms), and how many. */
 interface Stroke { live: LiveStroke; tool: string; ms: number; samples: number }
@@ -237,7 +237,7 @@ export class EditorEngine {
         const s = this.requireSession();
         this.regrown(StyleSession.replay(this.requirePrepared(), { ...s.document(), scalp: undefined }, {}, s.imported));
         this.scalp.clear();
-        this.sendScalp(this.current);
+        this.sendScalp(this.requireSession());
         this.sendHair('scalp', ms());
         return;
       }
