@@ -22,8 +22,12 @@ import { ScalpDraft } from './scalp-draft.ts';
 import { sendFlags, sendHair, sendHead, sendScalp, sendStrokeHair, type Send, type View } from './hair-messages.ts';
 import { prepareFor, readHair, startImported, startSession, type Started } from './session-start.ts';
 
-/** A session and the head it was prepared on. */
-interface Regrown { session: StyleSession; prepared: PreparedHead }
+/**
+ * A session, the head it was prepared on, and how many steps it had done when
+ * a regrowth made it (`base`: an undo there goes to the session before) or when
+ * an undo left it (`at`: a redo there comes back to it).
+ */
+interface Regrown { session: StyleSession; prepared: PreparedHead; base: number; at: number }
 
 /** Regrowths an undo can go back through (each keeps a whole groom). */
 const MAX_EARLIER = 3;
@@ -51,6 +55,8 @@ export class EditorEngine {
    */
   private readonly earlier: Regrown[] = [];
   private later: Regrown[] = [];
+  /** The current session's done steps when a regrowth made it: the regrowth is the step before them. */
+  private base = 0;
   /** Live physics, while the app has it on. */
   private physics: LivePhysics | null = null;
   /** Bakes up to this id are to stop (ids increase). */
@@ -198,8 +204,11 @@ export class EditorEngine {
       case 'redo': {
         this.endStroke(true);
         const s = this.requireSession();
-        if (msg.type === 'undo' ? s.undo() : s.redo()) this.sendHair(msg.type, ms());
-        else if (this.stepRegrowth(msg.type)) this.sendHair(msg.type, ms());
+        const regrowth = msg.type === 'undo'
+          ? s.done.length <= this.base && this.earlier.length > 0
+          : this.later.length > 0 && this.later.at(-1)!.at === s.done.length;
+        if (regrowth) this.stepRegrowth(msg.type);
+        if (regrowth || (msg.type === 'undo' ? s.undo() : s.redo())) this.sendHair(msg.type, ms());
         return;
       }
       case 'goto': {
@@ -277,6 +286,7 @@ export class EditorEngine {
     this.hairFile = hair;
     this.earlier.length = 0;
     this.later = [];
+    this.base = 0;
     this.scalp.clear();
     this.sendScalp(next.session);
     this.sendHair(cause, performance.now() - t);
@@ -295,24 +305,29 @@ export class EditorEngine {
 
   /** `next` replaces the session with a fresh history; the one it replaces stays within an undo's reach. */
   private regrown(next: StyleSession, prepared = this.requirePrepared()): void {
-    this.earlier.push({ session: this.requireSession(), prepared: this.requirePrepared() });
+    this.earlier.push(this.here());
     if (this.earlier.length > MAX_EARLIER) this.earlier.shift();
     this.later = [];
     this.current = next;
     this.prepared = prepared;
+    this.base = next.done.length;
   }
 
-  /** An undo before the session's first step, or a redo after its last: to the session before (or after) a regrowth; false where there is none. */
-  private stepRegrowth(how: 'undo' | 'redo'): boolean {
+  private here(): Regrown {
+    const session = this.requireSession();
+    return { session, prepared: this.requirePrepared(), base: this.base, at: session.done.length };
+  }
+
+  /** Undoes or redoes a regrowth: back to the session before it, or forward to the one after. */
+  private stepRegrowth(how: 'undo' | 'redo'): void {
     const [from, to] = how === 'undo' ? [this.earlier, this.later] : [this.later, this.earlier];
-    const next = from.pop();
-    if (!next) return false;
-    to.push({ session: this.requireSession(), prepared: this.requirePrepared() });
+    const next = from.pop()!;
+    to.push(this.here());
     this.current = next.session;
     this.prepared = next.prepared;
+    this.base = next.base;
     this.scalp.clear();
     this.sendScalp(next.session);
-    return true;
   }
 
   /** The session keeps the scalp it had; the overlay goes back to it. */
