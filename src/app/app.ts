@@ -34,6 +34,9 @@ import { createPhysicsView } from './physics-view.ts';
 import { createPhysicsPanel } from './physics-panel.ts';
 import { MotionRecorder } from './motion-recorder.ts';
 import { sampleAt } from '../input/tool-driver.ts';
+import { createReferencePanel, referencesIn } from './reference-panel.ts';
+import { REFERENCE_VIEWS, withReferences, type ReferenceImage } from '../style/style-document.ts';
+import { loadReferences } from './autosave.ts';
 
 /** Causes of a hair message that name themselves in the status bar; others show the operation they did. */
 const NAMED_CAUSES = ['grow', 'new', 'restore', 'open', 'params', 'scalp', 'undo', 'redo', 'history', 'cancel'];
@@ -106,6 +109,9 @@ export function startApp(doc: Document): void {
 
   function hairArrived(msg: HairMessage): void {
     files.hairArrived(msg.cause, msg.imported);
+    // The reference images are the app's: a style opened or restored brings its own, and the editor's document takes them.
+    if (msg.cause === 'open' || msg.cause === 'restore') void references.adopt(opening);
+    if (msg.document) { editorDocument = msg.document; msg.document = withReferences(msg.document, references.list()); }
     state.hair = msg;
     state.history = msg.history;
     viewport.setHair(msg);
@@ -125,6 +131,16 @@ export function startApp(doc: Document): void {
     }
     if (msg.document) keeper.saveStyle(msg.document, msg.history.done.length, files.head?.name, files.hair?.name, msg.document === state.cleanDocument);
   }
+
+  /** The style's references changed: the document as the editor last wrote it takes them, and is autosaved. */
+  function referencesChanged(): void {
+    if (!state.hair?.document || editorDocument === undefined) return;
+    state.hair.document = withReferences(editorDocument, references.list());
+    keeper.saveStyle(state.hair.document, state.history.done.length, files.head?.name, files.hair?.name, state.hair.document === state.cleanDocument);
+  }
+  /** The document as the editor wrote it (without references), and the references of the style being opened or restored. */
+  let editorDocument: string | undefined;
+  let opening: ReferenceImage[] = [];
 
   function failed(during: ToWorker['type'], message: string): void {
     state.lastError = message;
@@ -147,12 +163,13 @@ export function startApp(doc: Document): void {
     },
     restore(saved, stored) {
       const style = { name: 'autosave', text: saved.style };
+      opening = referencesIn(saved.style);
       const hairText = saved.hair ? { hair: copyHairFile(saved.hair) } : {};
       files.restoring(saved.head, saved.hair, stored);
       if (saved.head) post({ type: 'loadHead', name: saved.head.name, bytes: saved.head.bytes.slice(0), params: { ...params }, style, ...hairText });
       else post({ type: 'init', params: { ...params }, style, ...hairText });
     },
-    current: () => ({ style: state.hair?.document, operations: state.history.done.length, head: files.head, hair: files.hair, savedToFile: !!state.hair?.document && !hasUnsavedStyle(state) }),
+    current: () => ({ style: state.hair?.document, operations: state.history.done.length, head: files.head, hair: files.hair, savedToFile: !!state.hair?.document && !hasUnsavedStyle(state), references: references.files() }),
     mayReplace: (what) => mayReplace(what),
   });
   const files = new LoadedFiles({ head: (h) => keeper.saveHead(h), hair: (h) => keeper.saveHair(h) });
@@ -212,6 +229,11 @@ export function startApp(doc: Document): void {
   const paramPanel = createParamPanel($('params'), params, (p) => post({ type: 'params', params: p }), colour, (c) => {
     viewport.setHairColour(c.base, c.tip);
   });
+  const referenceRoot = el('section', { id: 'reference-panel', 'aria-label': 'Reference images' });
+  doc.querySelector('.sidebar-scroll')!.append(referenceRoot);
+  const references = createReferencePanel(referenceRoot, {
+    show: (v, layer) => viewport.setReference(v, layer), saveFile: (v, f) => keeper.saveReference(v, f), changed: referencesChanged, notify,
+  }, loadReferences(REFERENCE_VIEWS));
   const historyPanel = createHistoryPanel($('history-panel'), (n) => post({ type: 'goto', done: n }));
   setTool('comb');
 
@@ -254,7 +276,7 @@ export function startApp(doc: Document): void {
   }
 
   // ---- files
-  const openStyle = (name: string, text: string) => post({ type: 'open', style: { name, text } });
+  const openStyle = (name: string, text: string) => { opening = referencesIn(text); post({ type: 'open', style: { name, text } }); };
   function loadHead(name: string, bytes: ArrayBuffer): void {
     files.headSent({ name, bytes: bytes.slice(0) });
     post({ type: 'loadHead', name, bytes, params: { ...params } }, [bytes]);

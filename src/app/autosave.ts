@@ -7,6 +7,7 @@
  */
 import { createStore, del, entries, get, set } from 'idb-keyval';
 import type { HairFileText } from '../editor/editor-protocol.ts';
+import type { ReferenceView } from '../style/style-document.ts';
 
 export interface HeadFile { name: string; bytes: ArrayBuffer }
 
@@ -79,6 +80,30 @@ export function autosaveHair(hair: HairFileText | undefined): Promise<void> {
 /** The head the style is made on (undefined: the mannequin). */
 export function autosaveHead(head: HeadFile | undefined): Promise<void> {
   return inOrder(() => (head ? set('head', head, store) : del('head', store)));
+}
+
+/** A reference photo as it was loaded (the style document names it by `name`). */
+export interface ReferenceFile { name: string; type: string; bytes: ArrayBuffer }
+
+const referenceKey = (view: ReferenceView) => `reference ${view}`;
+
+/** The photo shown behind the head in `view` (undefined: none). */
+export function autosaveReference(view: ReferenceView, file: ReferenceFile | undefined): Promise<void> {
+  return inOrder(() => (file ? set(referenceKey(view), file, store) : del(referenceKey(view), store)));
+}
+
+/** The reference photos kept, by view; none where storage refuses (the style still names them: they show as missing). */
+export async function loadReferences(views: readonly ReferenceView[]): Promise<Partial<Record<ReferenceView, ReferenceFile>>> {
+  try {
+    const out: Partial<Record<ReferenceView, ReferenceFile>> = {};
+    for (const view of views) {
+      const f = await get<ReferenceFile>(referenceKey(view), store);
+      if (f && typeof f.name === 'string' && f.bytes instanceof ArrayBuffer) out[view] = f;
+    }
+    return out;
+  } catch {
+    return {};
+  }
 }
 
 /** Sets saved work aside, with why it could not be restored, before anything is autosaved over it. */

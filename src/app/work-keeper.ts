@@ -13,15 +13,20 @@
  */
 import type { SlAlert } from '@shoelace-style/shoelace';
 import {
-  autosaveHair, autosaveHead, autosaveStyle, discardUnrestored, keepUnrestored, loadWork, unrestoredWork,
-  type HeadFile, type SavedWork, type UnrestoredWork,
+  autosaveHair, autosaveHead, autosaveReference, autosaveStyle, discardUnrestored, keepUnrestored, loadWork, unrestoredWork,
+  type HeadFile, type ReferenceFile, type SavedWork, type UnrestoredWork,
 } from './autosave.ts';
+import type { ReferenceView } from '../style/style-document.ts';
 import { claimAutosave } from './autosave-tab.ts';
 import { downloadLink, noticeButton, type Notify } from './notice.ts';
 import type { HairFileText } from '../editor/editor-protocol.ts';
 
 /** The work as it is now, for the writes a tab makes when it takes the slot over. */
-export interface CurrentWork { style?: string; operations: number; head?: HeadFile; hair?: HairFileText; savedToFile: boolean }
+export interface CurrentWork {
+  style?: string; operations: number; head?: HeadFile; hair?: HairFileText; savedToFile: boolean;
+  /** The reference photos by view (undefined: none there). */
+  references: Record<ReferenceView, ReferenceFile | undefined>;
+}
 
 export interface WorkKeeperHost {
   notify: Notify;
@@ -43,7 +48,7 @@ export interface KeeperState {
   writing: number;
 }
 
-type WriteKind = 'style' | 'head' | 'hair' | 'set aside';
+type WriteKind = 'style' | 'head' | 'hair' | 'reference' | 'set aside';
 
 /** The files of work set aside, as links to download. */
 function downloads(work: { style: string; head?: HeadFile; hair?: HairFileText }): HTMLElement[] {
@@ -100,6 +105,7 @@ export function createWorkKeeper(host: WorkKeeperHost) {
     return Promise.all([
       wrote('head', autosaveHead(now.head)),
       wrote('hair', autosaveHair(now.hair)),
+      ...Object.entries(now.references).map(([view, file]) => wrote('reference', autosaveReference(view as ReferenceView, file))),
       ...(now.style === undefined ? [] : [wrote('style', autosaveStyle(now.style, now.operations, now.head?.name, now.hair?.name, now.savedToFile))]),
     ]);
   }
@@ -207,6 +213,7 @@ export function createWorkKeeper(host: WorkKeeperHost) {
     },
     saveHead(head: HeadFile | undefined): void { if (mayWrite()) wrote('head', autosaveHead(head)).catch(() => undefined); },
     saveHair(hair: HairFileText | undefined): void { if (mayWrite()) wrote('hair', autosaveHair(hair)).catch(() => undefined); },
+    saveReference(view: ReferenceView, file: ReferenceFile | undefined): void { if (mayWrite()) wrote('reference', autosaveReference(view, file)).catch(() => undefined); },
     state: (): KeeperState => ({ writer, paused, failing: [...failed.values()].at(-1) ?? null, failures: warning?.count ?? 0, unrestored: kept.size, writing }),
     /** A few words for the status bar while the work is not being kept. */
     status(): string {

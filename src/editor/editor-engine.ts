@@ -322,7 +322,8 @@ export class EditorEngine {
   private stepRegrowth(how: 'undo' | 'redo'): void {
     const [from, to] = how === 'undo' ? [this.earlier, this.later] : [this.later, this.earlier];
     const next = from.pop()!;
-    to.push(this.here());
+    // Left by an undo, a session is redone from the done steps the one before it had when it was made.
+    to.push(how === 'undo' ? { ...this.here(), at: next.at } : this.here());
     this.current = next.session;
     this.prepared = next.prepared;
     this.base = next.base;
