@@ -1,4 +1,5 @@
 import { defineConfig } from 'vite';
+import { ISOLATION_HEADERS } from './src/server/static-server.ts';
 
 export default defineConfig({
   build: {
@@ -9,4 +10,7 @@ export default defineConfig({
     rollupOptions: { input: { main: 'index.html', render: 'render.html', phone: 'phone.html' } },
   },
   worker: { format: 'es' },
+  // Cross-origin isolated as the Node server serves it, so regrowth may share memory with its workers.
+  server: { headers: ISOLATION_HEADERS },
+  preview: { headers: ISOLATION_HEADERS },
 });

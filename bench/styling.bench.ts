@@ -2,8 +2,9 @@
  * Benchmark of the styling stage on the 144,360-strand mannequin model: the
  * median time of one brush step (one tool application over 1 cm of stroke,
  * including regrowing the strands it touched and collision) over 100 steps per
- * tool, and the time to undo and redo. One JSON object per line with "case" and
- * "ms" (the median). Run: npm run bench
+ * tool, and the time to undo and redo. One JSON object per line with "case",
+ * "ms" (the median) and "threads" (regrowth's threads: BENCH_THREADS, by default
+ * one per core). Run: npm run bench
  */
 import { createMannequin } from '../src/core/mannequin.ts';
 import { hairAreaCm2 } from '../src/core/hair-area.ts';
@@ -15,6 +16,8 @@ import { headReference } from '../src/style/style-document.ts';
 import { defaultToolParams } from '../src/tools/tool-params.ts';
 import type { StrokeSettings } from '../src/tools/stroke.ts';
 import type { ToolSample } from '../src/tools/tool-sample.ts';
+import { startRegrowthThreads } from '../src/cli/regrowth-threads.ts';
+import { availableParallelism } from 'node:os';
 
 const STRANDS = 144_360, STEPS = Number(process.env.BENCH_STEPS ?? 100);
 const stats = (xs: number[]) => {
@@ -22,7 +25,9 @@ const stats = (xs: number[]) => {
   const r = (x: number) => Math.round(x * 100) / 100;
   return { ms: r(s[Math.floor(s.length / 2)]), min: r(s[0]), p90: r(s[Math.floor(s.length * 0.9)]), runs: s.length };
 };
-const emit = (o: Record<string, unknown>) => process.stdout.write(JSON.stringify(o) + '\n');
+const threads = Number(process.env.BENCH_THREADS ?? availableParallelism());
+if (threads > 1) await startRegrowthThreads(threads - 1);
+const emit = (o: Record<string, unknown>) => process.stdout.write(JSON.stringify({ ...o, threads }) + '\n');
 
 const head = createMannequin();
 const prepared0 = prepareHead(head, 256);

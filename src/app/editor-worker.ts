@@ -7,6 +7,15 @@
  */
 import { EditorEngine } from '../editor/editor-engine.ts';
 import type { CancelBakeMessage, FromWorker, PoseMessage, ToWorker } from '../editor/editor-protocol.ts';
+import { RegrowthPool } from '../core/regrowth-pool.ts';
+
+// Cross-origin isolated (the Node server and Vite send COOP and COEP), regrowth shares the hair with
+// workers of its own; elsewhere SharedArrayBuffer is missing, the hair lives on plain arrays, and it all
+// runs here. Atomics.wait, which the pool waits with, is allowed in a worker.
+if (globalThis.crossOriginIsolated) {
+  const count = Math.min(Math.max(0, navigator.hardwareConcurrency - 1), 7);
+  new RegrowthPool(Array.from({ length: count }, () => new Worker(new URL('../core/regrowth-worker.ts', import.meta.url), { type: 'module' }))).install();
+}
 
 const scope = self as unknown as { postMessage(m: FromWorker, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToWorker | PoseMessage | CancelBakeMessage>) => void) | null };
 const engine = new EditorEngine((message, transfer) => scope.postMessage(message, transfer));

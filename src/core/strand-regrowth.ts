@@ -11,6 +11,7 @@ import type { ClumpParams } from './wisp.ts';
 import { firstNodeFollowing, followKey, wispClump } from './wisp.ts';
 import { followTheLeader } from './follow-the-leader.ts';
 import type { ContourBuffers } from './contour-buffers.ts';
+import { shareableFloat32 } from './strands.ts';
 
 export interface RegrowthParams extends ClumpParams {
   /** Key hair length, cm (the uncut length of the longest strands). */
@@ -50,7 +51,7 @@ export function relayoutStrands(model: HairModel, segments: number, candidates: 
   const total = off[n] * 3;
   // Cuts leave the array at its first size, so undoing them can move points back up in place.
   const backing = new Float32Array(oldPts.buffer, oldPts.byteOffset, (oldPts.buffer.byteLength - oldPts.byteOffset) / 4);
-  const pts = shrinkOnly || growOnly && backing.length >= total ? backing : new Float32Array(total);
+  const pts = shrinkOnly || growOnly && backing.length >= total ? backing : shareableFloat32(total);
   const runs: [number, number][] = [];
   let run = 0;
   for (const i of [...changed, n]) { if (i > run) runs.push([run, i]); run = i + 1; }
@@ -69,15 +70,31 @@ export function relayoutStrands(model: HairModel, segments: number, candidates: 
 
 let scratch = new Float32Array(0);
 
+/** What regrowth reads and writes of a model. */
+export type RegrowthModel = Pick<HairModel, 'keys' | 'strands' | 'length' | 'cut' | 'pore' | 'wispOffsets' | 'lengthScale' | 'clump'> & { growth: Pick<HairModel['growth'], 'positions'> };
+
+/** Regrows the wisps as regrowWisps does, elsewhere (over threads: core/regrowth-pool.ts); false where it cannot, and nothing changed. */
+export type WispRegrower = (model: RegrowthModel, wisps: ArrayLike<number>, params: RegrowthParams, buffers: ContourBuffers, grown?: Float32Array) => boolean;
+let regrower: WispRegrower | null = null;
+
+/** Every regrowWisps goes to `r` first (null: all on this thread). */
+export function setWispRegrower(r: WispRegrower | null): void { regrower = r; }
+
 /**
  * Regrows every strand of the given wisps from its key hair; the layout must
  * match the cut lengths. With `grown` (the key hairs as they were when the
  * strands were last regrown), only what follows the first changed key node is
  * recomputed: earlier strand nodes would come out the same, bit for bit, since
  * each node depends only on the nodes before it. `grown` is then brought up to
- * date. A wisp whose `grown` root is NaN is regrown whole.
+ * date. A wisp whose `grown` root is NaN is regrown whole. Wisps are independent
+ * of each other, so the installed WispRegrower may share them out over threads.
  */
-export function regrowWisps(model: HairModel, wisps: ArrayLike<number>, params: RegrowthParams, buffers: ContourBuffers, grown?: Float32Array): void {
+export function regrowWisps(model: RegrowthModel, wisps: ArrayLike<number>, params: RegrowthParams, buffers: ContourBuffers, grown?: Float32Array): void {
+  if (!regrower || !regrower(model, wisps, params, buffers, grown)) regrowWispsHere(model, wisps, params, buffers, grown);
+}
+
+/** regrowWisps on this thread. */
+export function regrowWispsHere(model: RegrowthModel, wisps: ArrayLike<number>, params: RegrowthParams, buffers: ContourBuffers, grown?: Float32Array): void {
   const nodes = params.segments + 1;
   if (scratch.length < nodes * 3) scratch = new Float32Array(nodes * 3);
   const tmp = scratch;

@@ -4,6 +4,23 @@
  * Coordinates are in the head frame (cm).
  */
 import { length3 } from './vec3.ts';
+
+/**
+ * A zeroed Float32Array on a SharedArrayBuffer where there is one (Node, a
+ * cross-origin-isolated page), so that regrowth threads can write it in place
+ * (core/regrowth-pool.ts); a plain one elsewhere.
+ */
+export function shareableFloat32(length: number): Float32Array {
+  return typeof SharedArrayBuffer === 'function' ? new Float32Array(new SharedArrayBuffer(length * 4)) : new Float32Array(length);
+}
+
+/** A copy of `a` as shareableFloat32 makes it. */
+export function shareableCopy(a: Float32Array): Float32Array {
+  const out = shareableFloat32(a.length);
+  out.set(a);
+  return out;
+}
+
 export class Strands {
   private points: Float32Array;
   private strandOffsets: Uint32Array;
@@ -19,7 +36,7 @@ export class Strands {
   static uniform(strandCount: number, pointsPerStrand: number): Strands {
     const offsets = new Uint32Array(strandCount + 1);
     for (let i = 0; i <= strandCount; i++) offsets[i] = i * pointsPerStrand;
-    return new Strands(new Float32Array(strandCount * pointsPerStrand * 3), offsets);
+    return new Strands(shareableFloat32(strandCount * pointsPerStrand * 3), offsets);
   }
 
   get strandCount(): number {

@@ -16,6 +16,13 @@ const MIME: Record<string, string> = {
   '.glb': 'model/gltf-binary', '.gltf': 'model/gltf+json', '.obj': 'text/plain', '.wasm': 'application/wasm', '.ico': 'image/x-icon',
 };
 
+/**
+ * Cross-origin isolation: a page served with these may share memory with its
+ * workers (SharedArrayBuffer), which regrowth over threads needs
+ * (core/regrowth-pool.ts). The app loads nothing from other origins.
+ */
+export const ISOLATION_HEADERS = { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' } as const;
+
 export function createStaticServer(root: string): Server {
   const server = createServer(staticFiles(root));
   capConnections(server);
@@ -54,6 +61,7 @@ export function staticFiles(root: string, only?: ReadonlySet<string>): (req: Inc
       if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
       const body = await readFile(file);
       res.writeHead(200, {
+        ...ISOLATION_HEADERS,
         'Content-Type': MIME[extname(file).toLowerCase()] ?? 'application/octet-stream',
         // Hashed assets never change; the page itself always revalidates.
         'Cache-Control': path.startsWith('/assets/') ? 'public, max-age=31536000, immutable' : 'no-cache',

@@ -10,6 +10,7 @@ import type { PreparedHead, HairModel } from '../core/hair-model.ts';
 import type { ModelParams } from '../core/params.ts';
 import type { Cluster } from '../core/cluster.ts';
 import { regrowWisps, relayoutStrands } from '../core/strand-regrowth.ts';
+import { shareableCopy } from '../core/strands.ts';
 import { EditRecord } from './edit-record.ts';
 import type { SelectionSpec } from './selection.ts';
 
@@ -56,7 +57,8 @@ export function createGroom(prepared: PreparedHead, params: ModelParams, model: 
   }
   return {
     prepared, params, model, locked: new Uint8Array(wisps), sets: new Map(), wispRadius, record: null,
-    grownKeys: model.keys.positions().slice(),
+    // Shared where it can be, as regrowth threads bring it up to date (core/regrowth-pool.ts).
+    grownKeys: shareableCopy(model.keys.positions()),
     recordStamp: new Uint32Array(wisps), cutStamp: new Uint32Array(model.length.length), scaleStamp: new Uint32Array(wisps), clumpStamp: new Uint32Array(wisps), lockStamp: new Uint32Array(wisps), recordId: 0, dirtyStamp: new Uint32Array(wisps), dirtyId: 1, dirty: [], recut: [],
   };
 }

@@ -35,6 +35,16 @@ describe('the static server', () => {
     expect((await get(port, '/')).status).toBe(404);
   });
 
+  it('serves the app cross-origin isolated (COOP and COEP), so its workers may share memory', async () => {
+    const port = await serve(createStaticServer(builtApp()));
+    for (const path of ['/', '/index.html', '/assets/main-x1.js']) {
+      const res = await fetch(`http://127.0.0.1:${port}${path}`);
+      expect(res.status).toBe(200);
+      expect(res.headers.get('cross-origin-opener-policy')).toBe('same-origin');
+      expect(res.headers.get('cross-origin-embedder-policy')).toBe('require-corp');
+    }
+  });
+
   it('closes connections from one address over its cap, and others still get through', async () => {
     const port = await serve(createStaticServer(builtApp()));
     /** A connection from `from`, and whether the server closed it within a moment. */
