@@ -18,7 +18,7 @@ const OPS: Operation[] = [
 const MODS: Modifier[] = [
   { ...newModifier('frizz', 3), scope: { set: 'fringe', invert: true } },
   newModifier('noise', 5),
-  { ...newModifier('flyaways', 9), params: { fraction: 0.1, length: 0.4, lift: 2 } },
+  { ...newModifier('flyaways', 9), params: { fraction: 0.1, length: 0.4, lift: 2 } } as Modifier,
 ];
 const doc = (modifiers: Modifier[]): StyleDocument => ({ head: head(), params, operations: OPS, modifiers });
 const sameArrays = (a: Float32Array, b: Float32Array) => expect(firstDifference(a, b)).toBe(-1);

@@ -2,6 +2,7 @@
  * Clump variation: each strand drawn toward its wisp's key hair (at the same
  * length along it) or pushed away from it, by a share of its own.
  */
+import { length3 } from '../../core/vec3.ts';
 import type { HairModel } from '../../core/hair-model.ts';
 import type { ModifierParams } from './modifier-params.ts';
 import { fadeIn, signed, type StrandPass } from './strand-pass.ts';
@@ -14,14 +15,14 @@ export function clumpVariation(s: StrandPass, q: ModifierParams<'clump'>, model:
   const d = s.d, p = s.p;
   // Walk the key hair alongside the strand: segment k of it, and the key length before that segment.
   let k = 0, before = 0;
-  let seg = kn > 1 ? Math.hypot(kp[(k0 + 1) * 3] - kp[k0 * 3], kp[(k0 + 1) * 3 + 1] - kp[k0 * 3 + 1], kp[(k0 + 1) * 3 + 2] - kp[k0 * 3 + 2]) : 0;
+  let seg = kn > 1 ? length3(kp[(k0 + 1) * 3] - kp[k0 * 3], kp[(k0 + 1) * 3 + 1] - kp[k0 * 3 + 1], kp[(k0 + 1) * 3 + 2] - kp[k0 * 3 + 2]) : 0;
   for (let j = 1; j < s.count; j++) {
     const at = s.arc[j];
     while (k + 2 < kn && before + seg < at) {
       before += seg;
       k++;
       const a = (k0 + k) * 3;
-      seg = Math.hypot(kp[a + 3] - kp[a], kp[a + 4] - kp[a + 1], kp[a + 5] - kp[a + 2]);
+      seg = length3(kp[a + 3] - kp[a], kp[a + 4] - kp[a + 1], kp[a + 5] - kp[a + 2]);
     }
     const w = share * fadeIn(at / s.length, q.start);
     if (w === 0) continue;

@@ -3,6 +3,7 @@
  * and phase drawn per strand, in a frame carried along the strand with as
  * little turn as possible.
  */
+import { length3 } from '../../core/vec3.ts';
 import type { ModifierParams } from './modifier-params.ts';
 import { fadeIn, signed, tangent, type StrandPass } from './strand-pass.ts';
 
@@ -21,7 +22,7 @@ export function curlVariation(s: StrandPass, q: ModifierParams<'curl'>): void {
     tangent(s, j, t);
     const along = ex * t[0] + ey * t[1] + ez * t[2];
     ex -= along * t[0]; ey -= along * t[1]; ez -= along * t[2];
-    const l = Math.hypot(ex, ey, ez);
+    const l = length3(ex, ey, ez);
     if (l < 1e-9) continue;
     ex /= l; ey /= l; ez /= l;
     const r = radius * fadeIn(s.arc[j] / s.length, q.start);

@@ -2,6 +2,7 @@
  * Flyaways: a seeded share of the strands whose tip part strays from the
  * groom, lifted away from the head (from the cranium's centre) and to a side of its own.
  */
+import { length3 } from '../../core/vec3.ts';
 import { CRANIUM_CENTRE } from '../../core/hair-area.ts';
 import { hashUniform } from '../../core/random.ts';
 import type { ModifierParams } from './modifier-params.ts';
@@ -19,9 +20,9 @@ export function flyaways(s: StrandPass, q: ModifierParams<'flyaways'>): void {
     if (u <= 0) continue;
     const o = (s.first + j) * 3;
     let x = p[o] - CRANIUM_CENTRE[0], y = p[o + 1] - CRANIUM_CENTRE[1], z = p[o + 2] - CRANIUM_CENTRE[2];
-    const l = Math.hypot(x, y, z) || 1;
+    const l = length3(x, y, z) || 1;
     x = x / l + rx; y = y / l + ry; z = z / l + rz;
-    const a = q.lift * u * u / (Math.hypot(x, y, z) || 1);
+    const a = q.lift * u * u / (length3(x, y, z) || 1);
     d[j * 3] = a * x; d[j * 3 + 1] = a * y; d[j * 3 + 2] = a * z;
   }
 }

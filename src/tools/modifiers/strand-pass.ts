@@ -4,6 +4,7 @@
  * of its own), and the step that turns the displacements into new nodes that
  * keep the strand's segment lengths.
  */
+import { length3 } from '../../core/vec3.ts';
 import { deriveSeed, hashUniform } from '../../core/random.ts';
 
 export interface StrandPass {
@@ -35,6 +36,12 @@ export function signed(seed: number, a: number, b: number): number {
   return hashUniform(seed, a, b, 0) * 2 - 1;
 }
 
+/** Three numbers in [-1, 1] for draw a of a strand's seed into out[0..2], from one hash (10 bits each: plenty for a jitter, a third of the cost). */
+export function signed3(seed: number, a: number, out: Float64Array): void {
+  const h = hashUniform(seed, a, 0, 2) * 4294967296;
+  out[0] = (h & 1023) / 511.5 - 1; out[1] = ((h >>> 10) & 1023) / 511.5 - 1; out[2] = ((h >>> 20) & 1023) / 511.5 - 1;
+}
+
 /** How much of an effect shows at fraction t of the length: 0 up to `start`, then rising smoothly to 1 at the tip. */
 export function fadeIn(t: number, start: number): number {
   const u = (t - start) / (1 - start);
@@ -45,7 +52,7 @@ export function fadeIn(t: number, start: number): number {
 export function tangent(s: StrandPass, j: number, out: Float64Array): void {
   const p = s.p, a = (s.first + Math.max(0, j - 1)) * 3, b = (s.first + Math.min(s.count - 1, j + 1)) * 3;
   const x = p[b] - p[a], y = p[b + 1] - p[a + 1], z = p[b + 2] - p[a + 2];
-  const l = Math.hypot(x, y, z) || 1;
+  const l = length3(x, y, z) || 1;
   out[0] = x / l; out[1] = y / l; out[2] = z / l;
 }
 
@@ -55,7 +62,7 @@ export function measure(s: StrandPass): void {
   arc[0] = 0;
   for (let j = 1; j < s.count; j++) {
     const o = (s.first + j) * 3;
-    arc[j] = arc[j - 1] + Math.hypot(p[o] - p[o - 3], p[o + 1] - p[o - 2], p[o + 2] - p[o - 1]);
+    arc[j] = arc[j - 1] + length3(p[o] - p[o - 3], p[o + 1] - p[o - 2], p[o + 2] - p[o - 1]);
   }
   s.length = arc[s.count - 1];
   s.d.fill(0, 0, s.count * 3);
@@ -78,9 +85,9 @@ export function displace(s: StrandPass): void {
   for (; j < s.count; j++) {
     o += 3;
     const x = p[o], y = p[o + 1], z = p[o + 2];
-    const seg = Math.hypot(x - px, y - py, z - pz);
+    const seg = length3(x - px, y - py, z - pz);
     const tx = x + d[j * 3] - qx, ty = y + d[j * 3 + 1] - qy, tz = z + d[j * 3 + 2] - qz;
-    const tl = Math.hypot(tx, ty, tz);
+    const tl = length3(tx, ty, tz);
     if (tl > 0) { qx += tx * seg / tl; qy += ty * seg / tl; qz += tz * seg / tl; } else { qx += x - px; qy += y - py; qz += z - pz; }
     p[o] = qx; p[o + 1] = qy; p[o + 2] = qz;
     px = x; py = y; pz = z;
