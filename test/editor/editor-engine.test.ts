@@ -157,29 +157,59 @@ describe('editor engine', () => {
     expect(out.length).toBe(quiet);
   });
 
-  it('undoes and redoes across a scalp edit, keeping the edited scalp', async () => {
+  it('undoes and redoes a scalp edit as one step, and the steps around it', async () => {
     const { engine, out } = await started();
     await engine.request({ type: 'apply', operation: combOp([5, 12, 4], [8, -2, -4]) });
+    const before = lastHair(out);
     await engine.request(BARE);
     const regrown = lastHair(out);
     expect(regrown.history.done).toEqual(['Comb']);
+    expect(regrown.points.length).toBeLessThan(before.points.length);
     await engine.request({ type: 'apply', operation: combOp([-5, 12, 4], [-8, -2, -4]) });
     const combed = lastHair(out);
     await engine.request({ type: 'undo' });
     expect(samePoints(lastHair(out), regrown)).toBe(true);
     expect(lastHair(out).document).toBe(regrown.document);
+    // Nothing done since the regrowth: the next undo takes the scalp edit back, whole.
+    const scalps = of(out, 'scalp').length;
     await engine.request({ type: 'undo' });
-    const bare = lastHair(out);
-    expect(bare.history).toEqual({ done: [], undone: ['Comb', 'Comb'], fixed: 0 });
-    // The edited scalp stays: the hair is what that scalp grows with no operation.
-    const grown: FromWorker[] = [];
-    const replayed = new EditorEngine((m) => grown.push(m));
-    await replayed.request({ type: 'init', params: PARAMS, style: { name: 'bare.coif.json', text: bare.document! } });
-    expect(lastHair(grown).cause).toBe('restore');
-    expect(samePoints(lastHair(grown), bare)).toBe(true);
-    expect(bare.points.length).toBeLessThan(of(out, 'hair')[0].points.length);
-    await engine.request({ type: 'goto', done: 2 });
-    expect(samePoints(lastHair(out), combed)).toBe(true);
-    expect(lastHair(out).document).toBe(combed.document);
+    expect(samePoints(lastHair(out), before)).toBe(true);
+    expect(lastHair(out).document).toBe(before.document);
+    expect(lastHair(out).document).not.toContain('"scalp"');
+    expect(of(out, 'scalp').length).toBe(scalps + 1);
+    await engine.request({ type: 'undo' });
+    expect(lastHair(out).history.done).toEqual([]);
+    // Redo comes forward through the comb, the scalp edit and the comb after it.
+    for (const expected of [before, regrown, combed]) {
+      await engine.request({ type: 'redo' });
+      expect(samePoints(lastHair(out), expected)).toBe(true);
+      expect(lastHair(out).document).toBe(expected.document);
+    }
+    // A new step after undoing the scalp edit leaves nothing to redo into.
+    await engine.request({ type: 'undo' });
+    await engine.request({ type: 'undo' });
+    await engine.request({ type: 'apply', operation: combOp([0, 12, 6], [0, 0, 10]) });
+    const fresh = lastHair(out);
+    await engine.request({ type: 'redo' });
+    expect(lastHair(out)).toBe(fresh);
+    expect(fresh.document).not.toContain('"scalp"');
+  });
+
+  it('undoes a parting line drawn on the scalp', async () => {
+    const { engine, out } = await started();
+    const grown = lastHair(out);
+    await engine.request({ type: 'scalpPart', points: [[2, 11, 8], [2, 12, 2], [2, 11.5, -3]], reach: 3 });
+    const parted = lastHair(out);
+    expect(parted.document).toContain('"parts"');
+    expect(samePoints(parted, grown)).toBe(false);
+    await expect(engine.request({ type: 'scalpPart', points: [[2, 11, 8]], reach: 3 })).resolves.toBeUndefined();
+    expect(of(out, 'error').at(-1)!.message).toMatch(/parts\[1\]\.points must hold 2/);
+    expect(lastHair(out)).toBe(parted);
+    await engine.request({ type: 'undo' });
+    expect(samePoints(lastHair(out), grown)).toBe(true);
+    await engine.request({ type: 'redo' });
+    expect(samePoints(lastHair(out), parted)).toBe(true);
+    await engine.request({ type: 'scalpPartsClear' });
+    expect(lastHair(out).document).toContain('"parts": []');
   });
 });
