@@ -3,10 +3,15 @@
  * Where none is found, the test command gets the Debian package `chromium`
  * itself when it runs as root with apt (as on a fresh CI machine); otherwise
  * it stops at once with one line saying what to install. The path found is
- * passed to the tests (and the CLI they run) as CHROMIUM_PATH.
+ * passed to the tests (and the CLI they run) as CHROMIUM_PATH. The app is
+ * built once here for every test file that serves it (see app-harness.ts).
  */
 import { execFileSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { build } from 'vite';
+import type { TestProject } from 'vitest/node';
 import { findChromium, missingChromium } from '../src/cli/find-chromium.ts';
 
 function installChromium(): void {
@@ -16,7 +21,14 @@ function installChromium(): void {
   execFileSync('apt-get', ['install', '-y', '-qq', 'chromium'], { stdio: 'inherit', env });
 }
 
-export default function setup(): void {
+declare module 'vitest' {
+  export interface ProvidedContext {
+    /** The built app (vite build), served by every browser test's harness. */
+    appBuild: string;
+  }
+}
+
+export default async function setup(project: TestProject): Promise<() => void> {
   let chromium = findChromium();
   if (!chromium && process.getuid?.() === 0 && existsSync('/usr/bin/apt-get')) {
     try {
@@ -32,4 +44,8 @@ export default function setup(): void {
     process.exit(1);
   }
   process.env.CHROMIUM_PATH = chromium;
+  const outDir = mkdtempSync(join(tmpdir(), 'coif-app-'));
+  await build({ logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+  project.provide('appBuild', outDir);
+  return () => rmSync(outDir, { recursive: true, force: true });
 }

@@ -1,13 +1,11 @@
 /**
- * Builds the real app, serves it with the real server code and opens it in the
- * system Chromium (WebGL2 on SwiftShader, so it runs on machines without a GPU).
+ * Serves the real app (built once by the test run's global setup) with the
+ * real server code and opens it in the system Chromium (WebGL2 on
+ * SwiftShader, so it runs on machines without a GPU).
  */
-import { mkdtempSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import type { AddressInfo } from 'node:net';
 import type { Server } from 'node:http';
-import { build } from 'vite';
+import { inject } from 'vitest';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { createStaticServer } from '../../src/server/static-server.ts';
 import { createTrackerRelay } from '../../src/server/tracker-relay.ts';
@@ -24,9 +22,7 @@ export interface AppHarness {
 }
 
 export async function startApp(): Promise<AppHarness> {
-  const outDir = mkdtempSync(join(tmpdir(), 'coif-app-'));
-  await build({ logLevel: 'warn', build: { outDir, emptyOutDir: true } });
-  const server: Server = createStaticServer(outDir);
+  const server: Server = createStaticServer(inject('appBuild'));
   const relayLog: string[] = [];
   const relay = createTrackerRelay({ log: (line) => relayLog.push(line) });
   relay.attach(server);
