@@ -3,7 +3,8 @@
  * head frame (cm; the direction is a unit vector). A stroke is a list of them.
  * Per tool the direction means: comb, fluffing: unused (the motion gives the
  * direction); scissors: the blade (sweep) or the cutting plane's normal (plane);
- * curler: the side the hair wraps toward; dryer: the nozzle; circular brush: the barrel axis.
+ * curler: the side the hair wraps toward; dryer: the nozzle; circular brush: the barrel axis;
+ * grab, length, puff, smooth: unused; clump: the brush's axis (mode centre).
  */
 import type { Vec3 } from '../core/vec3.ts';
 
