@@ -6,6 +6,7 @@ import { bridgeCommand, BRIDGE_USAGE } from './bridge-command.ts';
 import { exportCommand, EXPORT_USAGE } from './export-command.ts';
 import { importCommand, IMPORT_USAGE } from './import-command.ts';
 import { simulateCommand, SIMULATE_USAGE } from './simulate-command.ts';
+import { regrowOverThreads } from './regrowth-threads.ts';
 import { UsageError } from './usage-error.ts';
 
 const USAGE = `usage: coif <command> [options]
@@ -39,6 +40,8 @@ export async function main(argv: string[]): Promise<number> {
   const print = (line: string) => process.stdout.write(line + '\n');
   const warn = (line: string) => process.stderr.write(line + '\n');
   const [command, ...rest] = argv;
+  // These grow or style hair: its strands regrow over a thread per core.
+  if (command === 'model' || command === 'apply' || command === 'export' || command === 'import' || command === 'render') regrowOverThreads();
   try {
     switch (command) {
       case 'model': await modelCommand(rest, print); return 0;

@@ -8,15 +8,27 @@ import { RegrowthPool } from '../core/regrowth-pool.ts';
 
 /**
  * Starts `workers` regrowth threads (default: one per core besides this one)
- * and installs the pool; resolves once every worker is ready. The workers do
- * not keep the process alive.
+ * and installs the pool. It regrows at once: workers still starting just take
+ * no part yet. `ready` resolves once every worker has started (and rejects if
+ * one fails to, which leaves its share to the others). The workers do not keep
+ * the process alive.
  */
-export async function startRegrowthThreads(workers = availableParallelism() - 1): Promise<RegrowthPool> {
+export function startRegrowthThreads(workers = availableParallelism() - 1): { pool: RegrowthPool; ready: Promise<void> } {
   const threads = Array.from({ length: Math.max(0, workers) }, () => new Worker(new URL('./regrowth-thread.mjs', import.meta.url)));
-  await Promise.all(threads.map((t) => new Promise<void>((resolve, reject) => {
+  const ready = Promise.all(threads.map((t) => new Promise<void>((resolve, reject) => {
     t.once('message', () => resolve());
     t.once('error', reject);
-  })));
-  for (const t of threads) t.unref();
-  return new RegrowthPool(threads).install();
+    t.unref();
+  }))).then(() => {});
+  return { pool: new RegrowthPool(threads).install(), ready };
+}
+
+let started: RegrowthPool | null = null;
+
+/** startRegrowthThreads once per process, for the commands that grow or style hair; a thread that fails to start is left out. */
+export function regrowOverThreads(): void {
+  if (started) return;
+  const s = startRegrowthThreads();
+  s.ready.catch(() => {});
+  started = s.pool;
 }

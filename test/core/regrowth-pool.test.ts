@@ -8,7 +8,12 @@ import { setCut, finishStep, type Groom } from '../../src/tools/groom.ts';
 import { expectSameHair, headGroom, snapshot } from '../tools/fixtures.ts';
 
 let pool: RegrowthPool;
-beforeAll(async () => { pool = await startRegrowthThreads(1); pool.uninstall(); });
+beforeAll(async () => {
+  const started = startRegrowthThreads(1);
+  pool = started.pool;
+  pool.uninstall();
+  await started.ready;
+});
 afterAll(() => pool.uninstall());
 
 /** Runs `f` with regrowth over the pool; returns how many wisps the worker regrew. */
