@@ -13,6 +13,9 @@ import { Viewport } from './viewport.ts';
 import { createInputDevices } from './input-devices.ts';
 import { createToolPanel, selectionOf } from './tool-panel.ts';
 import { createParamPanel } from './param-panel.ts';
+import { createColourPanel } from './colour-panel.ts';
+import { colourRenderSettings } from '../render/colour-settings.ts';
+import type { HairColour } from '../core/hair-colour.ts';
 import { createHistoryPanel } from './history-panel.ts';
 import { createRenderDialog } from './render-dialog.ts';
 import { createExportDialog } from './export-dialog.ts';
@@ -37,6 +40,7 @@ import { sampleAt } from '../input/tool-driver.ts';
 import { createReferencePanel, referencesIn } from './reference-panel.ts';
 import { REFERENCE_VIEWS, withReferences, type ReferenceImage } from '../style/style-document.ts';
 import { loadReferences } from './autosave.ts';
+import { createModifierPanel } from './modifier-panel.ts';
 
 /** Causes of a hair message that name themselves in the status bar; others show the operation they did. */
 const NAMED_CAUSES = ['grow', 'new', 'restore', 'open', 'params', 'scalp', 'undo', 'redo', 'history', 'cancel'];
@@ -115,8 +119,11 @@ export function startApp(doc: Document): void {
     state.hair = msg;
     state.history = msg.history;
     viewport.setHair(msg);
+    colourPanel.show(msg.colour);
+    showRenderedColour(msg.colour);
     historyPanel.show(msg.history);
     paramPanel.show(msg.params);
+    modifierPanel.show(msg.modifiers);
     Object.assign(params, msg.params);
     if (msg.cause !== 'stroke sample') {
       const label = NAMED_CAUSES.includes(msg.cause) ? msg.cause : msg.history.done.at(-1) ?? msg.cause;
@@ -234,12 +241,27 @@ export function startApp(doc: Document): void {
   const references = createReferencePanel(referenceRoot, {
     show: (v, layer) => viewport.setReference(v, layer), saveFile: (v, f) => keeper.saveReference(v, f), changed: referencesChanged, notify,
   }, loadReferences(REFERENCE_VIEWS));
+  // The style's colour: its panel after the hair's; the view draws each strand in it, the rendered shading its root and tip.
+  const colourRoot = el('section', { id: 'colour-panel', 'aria-label': 'Colour' });
+  $('params').closest('section')!.after(colourRoot);
+  const showRenderedColour = (c: HairColour | null | undefined) => {
+    const s = c ? colourRenderSettings(c) : { hairBase: colour.base, hairTip: colour.tip };
+    viewport.setHairColour(s.hairBase, s.hairTip);
+  };
+  const colourPanel = createColourPanel(colourRoot, {
+    preview: (c) => { if (state.hair) viewport.setStyleColour(c ?? undefined, state.hair); showRenderedColour(c); },
+    commit: (c) => post({ type: 'colour', colour: c }),
+  });
   const historyPanel = createHistoryPanel($('history-panel'), (n) => post({ type: 'goto', done: n }));
+  const modifierRoot = el('section', { id: 'modifier-panel', 'aria-label': 'Modifiers' });
+  doc.querySelector('.sidebar-scroll')!.append(modifierRoot);
+  const modifierPanel = createModifierPanel(modifierRoot, { change: (modifiers, merge) => post({ type: 'modifiers', modifiers, merge }), selection: () => selectionOf(tools, false) });
   setTool('comb');
 
   // ---- gestures
   const targets = createToolTargets({
     tools, viewport, post, strokeSettings, scalp: () => state.scalp,
+    colour: colourPanel,
     selectionPainted: () => { $('select-spots').textContent = `${tools.spots.length} painted spots`; sendSelection(); },
   });
   const input = createInputDevices(viewport, $('devices-panel'), { apply: targets.apply, select: targets.select, reach: targets.reach, notify });
@@ -310,7 +332,7 @@ export function startApp(doc: Document): void {
     if (!state.hair) throw new Error('the hair is still growing');
     const settings = resolveRenderSettings({
       width: choice.size, height: choice.size, filter: choice.filter,
-      hairBase: colour.base, hairTip: colour.tip, camera: viewport.cameraSettings(), lights: viewport.lightsInHead(LIGHT_PRESETS[choice.lights]),
+      ...(state.hair.colour ? colourRenderSettings(state.hair.colour) : { hairBase: colour.base, hairTip: colour.tip }), camera: viewport.cameraSettings(), lights: viewport.lightsInHead(LIGHT_PRESETS[choice.lights]),
     }, FINAL);
     // The view draws quick lines meanwhile: its rendered shading shares the renderer's light maps.
     viewport.finalRendering = true;

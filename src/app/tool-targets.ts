@@ -1,7 +1,7 @@
 /**
  * What every device's tool does in the editor (see src/input/tool-driver.ts):
  * the active tool's reach and mode, strokes sent to the editor, the selection
- * painted on the scalp, scalp paint and growth drags.
+ * painted on the scalp, scalp paint and growth drags, and colour painted on the scalp.
  */
 import { Vector3 } from 'three';
 import { REGION_NAMES } from '../core/hair-area.ts';
@@ -22,6 +22,8 @@ export interface ToolTargetHost {
   scalp(): ScalpMessage | null;
   /** A spot was painted onto the selection. */
   selectionPainted(): void;
+  /** The colour brush (the Colour panel's): while it is on, any tool's presses paint colour on the scalp. */
+  colour: { readonly painting: boolean; readonly radius: number; dab(at: [number, number, number]): void; strokeDone(): void };
 }
 
 /** The region of head triangle `face` on `scalp`, or -1 where no hair grows. */
@@ -52,7 +54,9 @@ export function scaleReach(tools: EditorTools, factor: number): boolean {
 /** The apply button's target, and the select button's (it paints the selection, whichever tool is chosen); with the tool's reach. */
 export function createToolTargets(host: ToolTargetHost): { apply: ToolTarget; select: ToolTarget; reach(): number } {
   const { tools, viewport, post } = host;
+  const colour = host.colour;
   const reach = (): number => {
+    if (colour.painting) return colour.radius;
     if (tools.tool === 'select') return tools.selectRadius;
     if (tools.tool === 'scalp') return tools.scalp.radius;
     if (tools.tool === 'braid') return tools.params.braid.width as number;
@@ -60,7 +64,7 @@ export function createToolTargets(host: ToolTargetHost): { apply: ToolTarget; se
   };
   const mode = (): ToolMode => {
     const t = tools.tool;
-    if (t === 'select') return { kind: 'paint' };
+    if (t === 'select' || colour.painting) return { kind: 'paint' };
     if (t === 'scalp') return tools.scalp.mode === 'growth' ? { kind: 'growth' } : { kind: 'paint' };
     if (isHairTool(t) && t !== 'braid' && t !== 'settle') return { kind: 'stroke', tool: t };
     return { kind: 'none' };
@@ -84,12 +88,13 @@ export function createToolTargets(host: ToolTargetHost): { apply: ToolTarget; se
       post({ type: 'scalpGrowth', region, dir: [dir.x, dir.y, dir.z] });
     },
     paint: (at) => {
+      if (colour.painting) { colour.dab([at.point.x, at.point.y, at.point.z]); return; }
       if (tools.tool !== 'scalp') { paintSelection(at.point); return; }
       const { mode: how, region, radius } = tools.scalp;
       if (how === 'growth') return;
       post({ type: 'scalpPaint', mode: how, centre: [at.point.x, at.point.y, at.point.z], radius, ...(region === 'auto' ? {} : { region: REGION_NAMES.indexOf(region) }) });
     },
-    idle: () => viewport.showArrow(null),
+    idle: () => { viewport.showArrow(null); colour.strokeDone(); },
   };
   return { apply, select: { ...apply, mode: () => ({ kind: 'paint' }), paint: (at) => paintSelection(at.point) }, reach };
 }

@@ -14,6 +14,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { HairRenderer } from '../render/hair-renderer.ts';
 import { INTERACTIVE, resolveRenderSettings, type RenderSettings } from '../render/render-settings.ts';
 import type { HairMessage, HairPatchMessage, HeadMessage } from '../editor/editor-protocol.ts';
+import type { HairColour } from '../core/hair-colour.ts';
 import type { Pick, PointerView } from '../input/mouse-tool.ts';
 import type { HeadSurface } from '../input/six-dof-tool.ts';
 import type { HeadPoint } from '../input/tool-driver.ts';
@@ -182,6 +183,12 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
 
   setKeyHairsVisible(v: boolean): void {
     this.hair.setKeyHairsVisible(v);
+    this.invalidate();
+  }
+
+  /** The style's colour on `hair`, each strand its own in the quick lines (a preview while it is edited); undefined: the one colour of setHairColour. */
+  setStyleColour(colour: HairColour | undefined, hair: HairMessage): void {
+    this.hair.setStyleColour(colour, hair.points, hair.offsets);
     this.invalidate();
   }
 

@@ -2,7 +2,8 @@
  * Strands drawn as shaded line segments: Kajiya-Kay diffuse and specular from the
  * strand tangent (REFERENCE "Shading"), darker toward the root for depth: the
  * viewport's quick look while the hair or the view moves. Selected hair is tinted
- * with the accent colour and locked hair with a cool grey.
+ * with the accent colour and locked hair with a cool grey. The hair is one
+ * colour, or each point its own (the groom's colour: setStrandColours).
  */
 import { BufferAttribute, BufferGeometry, Color, LineSegments, ShaderMaterial, Vector3 } from 'three';
 
@@ -19,12 +20,15 @@ const vertexShader = /* glsl */ `
   attribute float along;
   attribute float flag;
   attribute float tint;
+  attribute vec3 strandColour;
   varying vec3 vTangent;
   varying float vFlag;
   varying float vTint;
   varying vec3 vView;
   varying float vAlong;
+  varying vec3 vColour;
   void main() {
+    vColour = strandColour;
     vec4 viewPos = modelViewMatrix * vec4(position, 1.0);
     vTangent = normalize(mat3(modelViewMatrix) * tangent);
     vView = -viewPos.xyz;
@@ -43,11 +47,13 @@ const fragmentShader = /* glsl */ `
   uniform float shininess;
   uniform float showSelection;
   uniform float showWisps;
+  uniform float useStrandColour;
   varying vec3 vTangent;
   varying float vFlag;
   varying float vTint;
   varying vec3 vView;
   varying float vAlong;
+  varying vec3 vColour;
   float kajiyaKay(vec3 T, vec3 L, vec3 E, out float spec) {
     float tl = dot(T, L), te = dot(T, E);
     float sinTL = sqrt(max(0.0, 1.0 - tl * tl)), sinTE = sqrt(max(0.0, 1.0 - te * te));
@@ -62,7 +68,7 @@ const fragmentShader = /* glsl */ `
     float d2 = kajiyaKay(T, fillDir, E, s2);
     // Roots sit in the shade of the hair above them.
     float depth = mix(0.45, 1.0, smoothstep(0.0, 0.35, vAlong));
-    vec3 c = color * (0.25 + 0.75 * d1 + 0.3 * d2) * depth + vec3(specular * (s1 + 0.3 * s2)) * depth;
+    vec3 c = mix(color, vColour, useStrandColour) * (0.25 + 0.75 * d1 + 0.3 * d2) * depth + vec3(specular * (s1 + 0.3 * s2)) * depth;
     // Each wisp in its own hue, shaded as the hair is.
     vec3 hue = clamp(abs(mod(vTint * 6.0 + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0);
     c = mix(c, hue * (0.3 + 0.7 * d1) * depth + vec3(specular * s1) * depth, showWisps);
@@ -205,8 +211,24 @@ export function createHairMaterial(look: HairLook = DEFAULT_LOOK): ShaderMateria
       shininess: { value: look.shininess },
       showSelection: { value: 1 },
       showWisps: { value: 0 },
+      useStrandColour: { value: 0 },
     },
   });
+}
+
+/** A linear colour (0..1) as these lines' `color` takes it: display gamma, brightened as the Kajiya-Kay terms darken it. */
+export const lineColour = (linear: number): number => linear ** (1 / 2.2) * 1.6;
+
+/**
+ * Each point's own colour (linear RGB, three numbers a point, as hair-colour.ts
+ * computes them) in place of the material's one colour; null: that one colour again.
+ */
+export function setStrandColours(g: BufferGeometry, material: ShaderMaterial, colours: Float32Array | null): void {
+  material.uniforms.useStrandColour.value = colours ? 1 : 0;
+  if (!colours) { g.deleteAttribute('strandColour'); return; }
+  const out = new Float32Array(colours.length);
+  for (let i = 0; i < colours.length; i++) out[i] = lineColour(colours[i]);
+  g.setAttribute('strandColour', new BufferAttribute(out, 3));
 }
 
 /** One hue per wisp (strands wispOffsets[w] .. wispOffsets[w + 1] - 1), from a hash of w so neighbours differ. */

@@ -2,12 +2,14 @@
  * The hair as the view draws it: the strands as shaded lines (with their flags,
  * wisp tints and levels of detail) and the key hairs, in the head frame (cm),
  * and what the picker needs of them: the key hairs' nodes and which wisps are hidden.
+ * With the style's colour, each strand is drawn in its own (src/core/hair-colour.ts).
  * While live physics moves the hair, a share of the strands in motion is drawn
  * instead of the style's strands, which stay as they are (the picker keeps to them).
  */
 import { BufferAttribute, BufferGeometry, type Color, type Group, LineBasicMaterial, LineSegments } from 'three';
-import { createHairLines, createHairMaterial, moveHairGeometry, patchHairGeometry, sameLayout, setStrandFlags, setWispTints } from '../../render/hair-lines.ts';
+import { createHairLines, createHairMaterial, lineColour, moveHairGeometry, patchHairGeometry, sameLayout, setStrandColours, setStrandFlags, setWispTints } from '../../render/hair-lines.ts';
 import { STRAND_HIDDEN, STRAND_SELECTED } from '../../core/strand-flags.ts';
+import { paintDab, paintedPigments, pointColours, variedPigments, type HairColour, type StrandPigments } from '../../core/hair-colour.ts';
 import type { RenderSettings } from '../../render/render-settings.ts';
 import type { HairMessage, HairPatchMessage } from '../../editor/editor-protocol.ts';
 
@@ -30,6 +32,8 @@ export class HairDrawables {
   keyHairsVisible = false;
   /** The hair in motion: every stride-th strand, with their offsets in its own points. */
   private motion: { lines: LineSegments; stride: number; offsets: Uint32Array } | null = null;
+  /** The style's colour as drawn: each point's linear RGB, and the painted pigment it came from, for the strands rooted at `roots`. */
+  private colour: { colour: HairColour; roots: Float32Array; painted: StrandPigments; points: Float32Array } | null = null;
 
   constructor(private readonly parent: Group) {}
 
@@ -56,6 +60,7 @@ export class HairDrawables {
     this.motion = { lines, stride, offsets };
     this.motionFlags();
     setWispTints(lines.geometry, offsets, this.wispOffsets.map((s) => Math.ceil(s / stride)));
+    if (this.colour) setStrandColours(lines.geometry, this.material, everyNthPoints(this.colour.points, this.offsets, stride, 3));
     this.parent.add(lines);
   }
 
@@ -95,6 +100,37 @@ export class HairDrawables {
     setWispTints(this.lines!.geometry, msg.offsets, msg.wispOffsets);
     this.setFlags(msg.flags);
     this.setKeyHairs(msg.keyPoints, msg.keyOffsets);
+    this.setStyleColour(msg.colour, msg.points, msg.offsets);
+  }
+
+  /**
+   * Draws each strand in `colour` (the style's; undefined: the one colour of
+   * setColour). Painted pigment is kept while the colour and the roots stay the
+   * same, so a colour that only adds dabs paints just those.
+   */
+  setStyleColour(colour: HairColour | undefined, points: Float32Array, offsets: Uint32Array): void {
+    if (!this.lines) return;
+    if (!colour) {
+      this.colour = null;
+      setStrandColours(this.lines.geometry, this.material, null);
+      return;
+    }
+    const roots = new Float32Array((offsets.length - 1) * 3);
+    for (let s = 0; s + 1 < offsets.length; s++) roots.set(points.subarray(offsets[s] * 3, offsets[s] * 3 + 3), s * 3);
+    const was = this.colour, dabs = colour.paint ?? [], had = was?.colour.paint ?? [];
+    if (was && sameArray(was.roots, roots) && JSON.stringify(was.colour) === JSON.stringify(colour)) {
+      if (!this.lines.geometry.getAttribute('strandColour')) setStrandColours(this.lines.geometry, this.material, was.points);
+      return;
+    }
+    const unpainted = (c: HairColour) => JSON.stringify({ ...c, paint: undefined, variation: 0, seed: 0 });
+    let painted: StrandPigments;
+    if (was && unpainted(was.colour) === unpainted(colour) && sameArray(was.roots, roots) && dabs.length >= had.length && JSON.stringify(dabs.slice(0, had.length)) === JSON.stringify(had)) {
+      painted = was.painted;
+      for (const dab of dabs.slice(had.length)) paintDab(painted, points, offsets, dab);
+    } else painted = paintedPigments(colour, points, offsets);
+    const colours = pointColours(variedPigments(painted, colour.variation, colour.seed), offsets);
+    this.colour = { colour: structuredClone(colour), roots, painted, points: colours };
+    setStrandColours(this.lines.geometry, this.material, colours);
   }
 
   /** Some strands moved during a stroke (see patchHairGeometry); `hair` is the message they are patched into too. */
@@ -140,9 +176,9 @@ export class HairDrawables {
     if (this.keys) this.keys.visible = v;
   }
 
-  /** The quick lines' colour: the display average of root and tip (linear light). */
+  /** The quick lines' colour where the style has none: the display average of root and tip (linear light). */
   setColour(base: RenderSettings['hairBase'], tip: RenderSettings['hairTip']): void {
-    const mid = base.map((b, i) => ((b + tip[i]) / 2) ** (1 / 2.2) * 1.6) as [number, number, number];
+    const mid = base.map((b, i) => lineColour((b + tip[i]) / 2)) as [number, number, number];
     (this.material.uniforms.color.value as Color).setRGB(...mid);
   }
 
@@ -176,6 +212,15 @@ export function everyNth(offsets: Uint32Array, stride: number): Uint32Array {
   for (let k = 0; k < n; k++) out[k + 1] = out[k] + offsets[k * stride + 1] - offsets[k * stride];
   return out;
 }
+
+/** The values (`width` a point) of strands 0, stride, 2 stride… of `offsets`, one strand after another. */
+function everyNthPoints(values: Float32Array, offsets: Uint32Array, stride: number, width: number): Float32Array {
+  const kept = everyNth(offsets, stride), out = new Float32Array(kept[kept.length - 1] * width);
+  for (let k = 0; k + 1 < kept.length; k++) out.set(values.subarray(offsets[k * stride] * width, offsets[k * stride + 1] * width), kept[k] * width);
+  return out;
+}
+
+const sameArray = (a: Float32Array, b: Float32Array) => a.length === b.length && a.every((v, i) => v === b[i]);
 
 /** Per wisp (strands wispOffsets[w] .. wispOffsets[w + 1] - 1): 1 where its strands are hidden; a wisp's strands share their flags. */
 export function hiddenWisps(flags: Uint8Array, wispOffsets: Uint32Array): Uint8Array {
