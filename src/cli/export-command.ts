@@ -83,7 +83,7 @@ export async function exportCommand(argv: string[], print: (line: string) => voi
   const { session, head } = await replay(styleFile, doc, values.head ?? headFile, values.head !== undefined, hairs);
   const files = exportGroom(session.shownModel(), head, base, {
     format, units: values.units as Units, up: values.up as UpAxis, curves: values.guides ? 'guides' : values.all ? 'all' : 'strands', head: headOut as 'obj' | 'glb' | 'none',
-  });
+  }, session.colour);
   if (stream) {
     if (files.length > 1) throw new UsageError(`-o ${out} is a pipe or a device: it takes one file, and ${format} puts the guides in another; give --guides, or --format usd or abc`);
     files[0].name = out;
