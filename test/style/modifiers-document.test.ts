@@ -7,6 +7,8 @@ import { defaultToolParams } from '../../src/tools/tool-params.ts';
 import { resolveParams } from '../../src/core/params.ts';
 import { newModifier, type Modifier } from '../../src/tools/modifiers/modifier-params.ts';
 import { firstDifference, mannequinPrepared, RESOLUTION } from '../tools/fixtures.ts';
+import { EditorEngine } from '../../src/editor/editor-engine.ts';
+import type { FromWorker, HairMessage, HairPatchMessage } from '../../src/editor/editor-protocol.ts';
 
 const params = resolveParams({ density: 12, wispSize: 12, length: 24, segments: 24, settleSteps: 0, collisionResolution: RESOLUTION });
 const head = () => headReference(mannequinPrepared().head);
@@ -95,5 +97,40 @@ describe('modifiers in the style document', () => {
     expect(s.history.redoCount).toBe(1);
     // No change, no step.
     expect(s.setModifiers(s.modifiers)).toBe(false);
+  });
+});
+
+describe('modifiers in the editor', () => {
+  it('shows, patches and documents the strands with the modifiers applied; goto crosses modifier steps', async () => {
+    const out: FromWorker[] = [];
+    const engine = new EditorEngine((m) => out.push(m));
+    const hair = () => out.filter((m): m is HairMessage => m.type === 'hair').at(-1)!;
+    await engine.request({ type: 'init', params });
+    const plain = hair();
+    expect(plain.modifiers).toEqual([]);
+    await engine.request({ type: 'modifiers', modifiers: [MODS[1]] });
+    const noised = hair();
+    expect(noised).toMatchObject({ cause: 'modifiers', modifiers: [MODS[1]], history: { done: ['Add noise'], undone: [], fixed: 0 } });
+    expect(firstDifference(noised.points, plain.points)).toBeGreaterThanOrEqual(0);
+    sameArrays(noised.points, engine.session!.shownModel().strands.positions());
+    expect(parseStyleDocument(noised.document!, 'autosave').modifiers).toEqual([MODS[1]]);
+    // A stroke's patches carry its strands with the modifiers applied.
+    await engine.request({ type: 'strokeBegin', settings: { tool: 'comb', params: defaultToolParams('comb'), symmetry: false } });
+    await Promise.all([0, 1, 2, 3].map((k) => engine.request({ type: 'strokeSample', sample: { position: [5, 12 - 3 * k, 4 - 2 * k], direction: [0, 0, 1] } })));
+    const patch = out.filter((m): m is HairPatchMessage => m.type === 'hairPatch').at(-1)!;
+    const shown = engine.session!.shownModel().strands, so = shown.offsets();
+    let at = 0;
+    for (let r = 0; r < patch.strands.length; r += 2) {
+      const a = so[patch.strands[r]] * 3, b = so[patch.strands[r] + patch.strands[r + 1]] * 3;
+      sameArrays(patch.points.subarray(at, at + b - a), shown.positions().subarray(a, b));
+      at += b - a;
+    }
+    expect(at).toBe(patch.points.length);
+    expect(at).toBeGreaterThan(0);
+    await engine.request({ type: 'strokeEnd', commit: true });
+    expect(hair().history.done).toEqual(['Add noise', 'Comb']);
+    await engine.request({ type: 'goto', done: 0 });
+    expect(hair()).toMatchObject({ modifiers: [], history: { done: [], undone: ['Add noise', 'Comb'] } });
+    sameArrays(hair().points, plain.points);
   });
 });
