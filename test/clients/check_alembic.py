@@ -1,13 +1,14 @@
 """Checks an Alembic groom with the Alembic library itself (PyPI alembic3d).
 
-Run as: python test/clients/check_alembic.py FILE STRANDS POINTS
+Run as: python test/clients/check_alembic.py FILE STRANDS POINTS [--colour]
 FILE's ICurves objects (strands and guides) must hold STRANDS curves and POINTS points in all, with
 widths, and carry Unreal's groom attributes ("Alembic for Grooms" 1.5) with
 their types and scopes: groom_version_major/minor (int16 scalars, 1 and 5, in
 the ICurves' .userProperties, where Unreal reads groom-wide values) and, in
 .arbGeomParams, groom_guide (int16/int32, uniform, 0 or 1), groom_group_id
 (int32, uniform), groom_clumpid (int32, uniform: the wisps), groom_root_uv
-(float32[2], uniform). Exits 0 when all hold,
+(float32[2], uniform); with --colour, groom_color too (float32[3], vertex,
+one a point, each channel in 0..1). Exits 0 when all hold,
 1 with the failures listed otherwise.
 """
 import sys
@@ -22,7 +23,7 @@ def curves_objects(obj):
         yield from curves_objects(child)
 
 
-def check(path, strands, points):
+def check(path, strands, points, colour=False):
     problems = []
     curves = list(curves_objects(Abc.IArchive(path).getTop()))
     if not curves:
@@ -66,6 +67,16 @@ def check(path, strands, points):
             count = len(Abc.IArrayProperty(arb, prop).getValue())  # elements, whatever their extent
             if count != n:
                 problems.append(f"{name}: {prop} holds {count} values for {n} curves")
+        if colour:
+            h = arb.getPropertyHeader("groom_color") if arb.valid() else None
+            if h is None or not h.isArray() or h.getDataType().getPod() != Util.POD.kFloat32POD or h.getDataType().getExtent() != 3:
+                problems.append(f"{name}: .arbGeomParams lacks groom_color as float32[3]")
+            elif h.getMetaData().get("geoScope") != "vtx":
+                problems.append(f"{name}: groom_color is not per vertex (geoScope {h.getMetaData().get('geoScope')!r})")
+            else:
+                rgb = list(Abc.IC3fArrayProperty(arb, "groom_color").getValue())
+                if len(rgb) != p or not all(0 <= c[k] <= 1 for c in rgb for k in range(3)):
+                    problems.append(f"{name}: groom_color holds {len(rgb)} colours for {p} points, or one outside 0..1")
         if arb.valid() and arb.getPropertyHeader("groom_guide") is not None:
             guides = set(Abc.IArrayProperty(arb, "groom_guide").getValue())
             if not guides <= {0, 1}:
@@ -79,10 +90,11 @@ def check(path, strands, points):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
-        sys.exit("usage: check_alembic.py FILE STRANDS POINTS")
+    colour = sys.argv[4:] == ["--colour"]
+    if len(sys.argv) != 4 and not colour:
+        sys.exit("usage: check_alembic.py FILE STRANDS POINTS [--colour]")
     try:
-        found = check(sys.argv[1], int(sys.argv[2]), int(sys.argv[3]))
+        found = check(sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), colour)
     except Exception as e:  # the library refusing the file is a failure like any other
         found = [f"alembic3d could not read it: {e}"]
     for line in found:

@@ -1,15 +1,20 @@
 """Opens a .usda that `coif export` wrote with Pixar's usd-core and checks it.
 
-Usage: python check_usd.py FILE STRANDS POINTS [GUIDES]  (POINTS -1: any)
+Usage: python check_usd.py FILE STRANDS POINTS [GUIDES] [--colour]  (POINTS -1: any)
 Runs every validator usd-core registers (UsdValidation) on the stage, then
 checks the BasisCurves: counts, points, widths per vertex, the per-curve
-primvars, the extent, the stage's up axis and units. Exits 0 when all pass.
+primvars, the extent, the stage's up axis and units; with --colour, the
+hair's colour too: displayColor per vertex and the pigment primvars melanin,
+melaninRedness, tipMelanin and tipMelaninRedness per curve, each in 0..1.
+Exits 0 when all pass.
 """
 import sys
 from pxr import Usd, UsdGeom, UsdValidation
 
-path, strands, points = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-guides = int(sys.argv[4]) if len(sys.argv) > 4 else None
+colour = "--colour" in sys.argv
+args = [a for a in sys.argv[1:] if a != "--colour"]
+path, strands, points = args[0], int(args[1]), int(args[2])
+guides = int(args[3]) if len(args) > 3 else None
 problems = []
 
 stage = Usd.Stage.Open(path)
@@ -45,6 +50,15 @@ def check_curves(prim_path, curves, pts):
         pv = api.GetPrimvar(name)
         if not pv or pv.GetInterpolation() != UsdGeom.Tokens.uniform or len(pv.Get()) != count:
             problems.append(f"{prim_path}: primvars:{name} is missing or not one per curve")
+    if colour:
+        pv = api.GetPrimvar("displayColor")
+        if not pv or pv.GetInterpolation() != UsdGeom.Tokens.vertex or pv.GetTypeName() != "color3f[]" or len(pv.Get()) != len(p):
+            problems.append(f"{prim_path}: primvars:displayColor is missing or not a color3f per vertex")
+        for name in ("melanin", "melaninRedness", "tipMelanin", "tipMelaninRedness"):
+            pv = api.GetPrimvar(name)
+            values = pv.Get() if pv else None
+            if values is None or pv.GetInterpolation() != UsdGeom.Tokens.uniform or len(values) != len(counts) or not all(0 <= v <= 1 for v in values):
+                problems.append(f"{prim_path}: primvars:{name} is missing, not one per curve or not in 0..1")
     # The extent authored must hold every point.
     extent = c.GetExtentAttr().Get()
     computed = UsdGeom.Boundable.ComputeExtentFromPlugins(c, Usd.TimeCode.Default())

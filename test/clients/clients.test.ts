@@ -138,3 +138,27 @@ describe.skipIf(!PYTHON)('a `coif simulate` bake in the tools people use', () =>
     expect(got.objects.Strands.first[frames]).not.toEqual(got.objects.Strands.first[1]);
   });
 });
+
+describe.skipIf(!PYTHON)('a coloured groom in the tools people use', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'coif-clients-'));
+  const style = join(dir, 'coloured.coif.json'), usda = join(dir, 'coloured.usda'), abc = join(dir, 'coloured.abc');
+  beforeAll(async () => {
+    const doc = JSON.parse(readFileSync('examples/braid.coif.json', 'utf8'));
+    doc.colour = { melanin: 0.7, redness: 0.4, tipMelanin: 0.3, variation: 0.2, seed: 5, paint: [{ centre: [0, 12, 2], radius: 3, melanin: 0.1, redness: 0.8, strength: 0.9 }] };
+    writeFileSync(style, JSON.stringify(doc));
+    await coif('export', style, '-o', usda, '--hairs', '1500');
+    await coif('export', style, '-o', abc, '--hairs', '1500');
+  }, 120_000);
+
+  it('USD: displayColor per vertex and the melanin primvars per curve, as usd-core reads them', async () => {
+    const [strands] = readUsdCurves(new Uint8Array(readFileSync(usda)), usda);
+    const { stdout } = await check('check_usd.py', usda, strands.data.offsets.length - 1, strands.data.points.length / 3, '--colour');
+    expect(stdout.trim().endsWith('ok')).toBe(true);
+  });
+
+  it('Alembic: groom_color per vertex, as the Alembic library reads it', async () => {
+    const [strands] = readAlembicCurves(new Uint8Array(readFileSync(abc)), abc);
+    const { stdout } = await check('check_alembic.py', abc, strands.data.offsets.length - 1, strands.data.points.length / 3, '--colour');
+    expect(stdout).toContain('groom attributes present');
+  });
+});
