@@ -228,6 +228,7 @@ export function startApp(doc: Document): void {
       clusters: tools.braidParts.map((p) => (p.length ? { regions: [...p] } : {})) as never,
     }),
     resetScalp: () => post({ type: 'scalpReset' }),
+    clearParts: () => post({ type: 'scalpPartsClear' }),
     applyToSelection: () => {
       const tool = tools.tool as 'curler' | 'fluff';
       post({ type: 'applyToSelection', settings: strokeSettings(tool) as StrokeSettings & { tool: 'curler' | 'fluff' } });

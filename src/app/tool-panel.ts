@@ -68,6 +68,8 @@ export interface ToolPanelActions {
   /** Curl or fluff all of the selection at once. */
   applyToSelection(): void;
   resetScalp(): void;
+  /** Removes every parting line drawn on the scalp. */
+  clearParts(): void;
 }
 
 // Shoelace separates a multiple select's values with spaces, so region names travel with a dash.
@@ -116,7 +118,7 @@ export function createToolPanel(root: HTMLElement, t: EditorTools, actions: Tool
       appendRegions(region, true);
       region.addEventListener('sl-change', () => { t.scalp.region = region.value === 'auto' ? 'auto' : regionOf(region.value); });
       root.append(group, numberField({ id: 'scalp-radius', label: 'Brush radius', help: 'Radius of the scalp brush', min: 0.3, max: 8, unit: 'cm', value: t.scalp.radius, live: true, onChange: (v) => { t.scalp.radius = v; } }),
-        region, el('p', { class: 'hint' }, 'The hair regrows after each change (this starts a new undo history, as a parameter change does). H shows or hides the hair.'),
+        region, el('p', { class: 'hint' }, 'The hair regrows after each change; Ctrl+Z takes a change back. H shows or hides the hair.'),
         button('scalp-reset', 'Reset scalp', 'Back to the hair area and growth Coif proposes for this head', actions.resetScalp));
       return;
     }
@@ -126,6 +128,7 @@ export function createToolPanel(root: HTMLElement, t: EditorTools, actions: Tool
       if (tool === 'curler' || tool === 'fluff') {
         root.append(button('apply-selection', tool === 'curler' ? 'Curl the selection' : 'Fluff the selection', 'Apply to every selected wisp at once', actions.applyToSelection, 'primary'));
       }
+      if (tool === 'part') root.append(button('parts-clear', 'Clear parts', 'Remove every parting line drawn on the scalp; the hair regrows', actions.clearParts));
       if (tool === 'braid') {
         const names = ['Left part (A)', 'Middle part (B)', 'Right part (C)'];
         t.braidParts.forEach((part, i) => root.append(regionSelect(`braid-${'abc'[i]}`, names[i], part, (v) => { t.braidParts[i] = v; }, 'The regions this part of the braid is made of')));

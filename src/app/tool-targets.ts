@@ -9,7 +9,13 @@ import type { StrokeSettings, StrokeTool } from '../tools/stroke.ts';
 import type { HeadPoint, ToolMode, ToolTarget } from '../input/tool-driver.ts';
 import type { EditorTools } from './tool-panel.ts';
 import { isHairTool } from './toolbar-tools.ts';
-import { TOOL_PARAMS, type ParamSpec } from '../tools/tool-params.ts';
+import { isScalpTool, TOOL_PARAMS, type ParamSpec } from '../tools/tool-params.ts';
+import { MAX_PART_POINTS } from '../core/parting.ts';
+import type { Vec3 } from '../core/vec3.ts';
+import { selectionOf } from './tool-panel.ts';
+
+/** Spacing of a drawn parting line's points, cm. */
+const PART_STEP = 0.3;
 import type { ScalpMessage, ToWorker } from '../editor/editor-protocol.ts';
 import type { Viewport } from './viewport.ts';
 
@@ -66,6 +72,7 @@ export function createToolTargets(host: ToolTargetHost): { apply: ToolTarget; se
     const t = tools.tool;
     if (t === 'select' || colour.painting) return { kind: 'paint' };
     if (t === 'scalp') return tools.scalp.mode === 'growth' ? { kind: 'growth' } : { kind: 'paint' };
+    if (isScalpTool(t)) return { kind: 'paint' };
     if (isHairTool(t) && t !== 'braid' && t !== 'settle') return { kind: 'stroke', tool: t };
     return { kind: 'none' };
   };
@@ -74,6 +81,30 @@ export function createToolTargets(host: ToolTargetHost): { apply: ToolTarget; se
     if (last && c.distanceTo(new Vector3(...last.centre)) < tools.selectRadius / 2) return;
     tools.spots.push({ centre: [c.x, c.y, c.z], radius: tools.selectRadius });
     host.selectionPainted();
+  };
+  /** The parting line being drawn: head-frame points, pressed to let go. */
+  let line: Vector3[] = [];
+  const drawPart = (p: Vector3): void => {
+    const last = line.at(-1);
+    if (last && p.distanceTo(last) < PART_STEP || line.length >= MAX_PART_POINTS) return;
+    line.push(p.clone());
+    if (line.length >= 2) viewport.showArrow(line[0], p);
+  };
+  const finishPart = (): void => {
+    const points = line.map((p): Vec3 => [p.x, p.y, p.z]);
+    line = [];
+    if (points.length < 2) return;
+    const reach = Number(tools.params.part.radius);
+    post({ type: 'scalpPart', points, reach });
+    // A line off the mid plane has its mirror image; one along it is its own.
+    if (tools.symmetry && points.some(([x]) => Math.abs(x) > reach / 2)) post({ type: 'scalpPart', points: points.map(([x, y, z]): Vec3 => [-x, y, z]), reach });
+  };
+  /** A dab of the add or delete brush, and its mirror image with symmetry; delete keeps locked and unselected hair. */
+  const dab = (tool: 'add' | 'delete', p: Vector3): void => {
+    const radius = Number(tools.params[tool].radius);
+    const centres: Vec3[] = tools.symmetry && Math.abs(p.x) > radius / 2 ? [[p.x, p.y, p.z], [-p.x, p.y, p.z]] : [[p.x, p.y, p.z]];
+    const keep = tool === 'delete' ? { keep: { ...(selectionOf(tools) ? { selection: selectionOf(tools) } : {}) } } : {};
+    for (const centre of centres) post({ type: 'scalpPaint', mode: tool === 'add' ? 'add' : 'remove', centre, radius, ...keep });
   };
   const apply: ToolTarget = {
     mode,
@@ -89,12 +120,14 @@ export function createToolTargets(host: ToolTargetHost): { apply: ToolTarget; se
     },
     paint: (at) => {
       if (colour.painting) { colour.dab([at.point.x, at.point.y, at.point.z]); return; }
+      if (tools.tool === 'part') { drawPart(at.point); return; }
+      if (tools.tool === 'add' || tools.tool === 'delete') { dab(tools.tool, at.point); return; }
       if (tools.tool !== 'scalp') { paintSelection(at.point); return; }
       const { mode: how, region, radius } = tools.scalp;
       if (how === 'growth') return;
       post({ type: 'scalpPaint', mode: how, centre: [at.point.x, at.point.y, at.point.z], radius, ...(region === 'auto' ? {} : { region: REGION_NAMES.indexOf(region) }) });
     },
-    idle: () => { viewport.showArrow(null); colour.strokeDone(); },
+    idle: () => { viewport.showArrow(null); colour.strokeDone(); if (tools.tool === 'part') finishPart(); },
   };
   return { apply, select: { ...apply, mode: () => ({ kind: 'paint' }), paint: (at) => paintSelection(at.point) }, reach };
 }

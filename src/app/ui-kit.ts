@@ -27,7 +27,7 @@ import '@shoelace-style/shoelace/dist/components/tooltip/tooltip.js';
 import type { SlSelect } from '@shoelace-style/shoelace';
 import { registerIconLibrary } from '@shoelace-style/shoelace/dist/utilities/icon-library.js';
 
-const icons = import.meta.glob('/node_modules/@shoelace-style/shoelace/dist/assets/icons/{arrow-clockwise,arrow-counterclockwise,arrows-vertical,brush,camera,cloud,cursor,distribute-vertical,exclamation-triangle,funnel,hand-index,hurricane,image,info-circle,link-45deg,palette2,phone,scissors,tornado,water,wind}.svg', { query: '?url', import: 'default', eager: true }) as Record<string, string>;
+const icons = import.meta.glob('/node_modules/@shoelace-style/shoelace/dist/assets/icons/{arrow-clockwise,arrow-counterclockwise,arrows-vertical,brush,camera,cloud,cursor,distribute-vertical,eraser,exclamation-triangle,funnel,hand-index,hurricane,image,info-circle,link-45deg,palette2,phone,plus-circle,scissors,signpost-split,tornado,water,wind}.svg', { query: '?url', import: 'default', eager: true }) as Record<string, string>;
 const byName = new Map(Object.entries(icons).map(([path, url]) => [path.slice(path.lastIndexOf('/') + 1, -4), url]));
 
 registerIconLibrary('default', { resolver: (name) => byName.get(name) ?? '' });

@@ -223,7 +223,7 @@ export class EditorEngine {
       case 'scalpPaint': {
         this.endStroke(true);
         const s = this.requireSession();
-        if (this.scalp.paint(s, msg.mode, msg.centre, msg.radius, msg.region)) this.scalpDrafted(s);
+        if (this.scalp.paint(s, msg.mode, msg.centre, msg.radius, msg.region, msg.keep)) this.scalpDrafted(s);
         return;
       }
       case 'scalpGrowth': {

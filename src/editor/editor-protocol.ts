@@ -16,6 +16,9 @@ import type { MotionBakeOptions } from './motion-bake.ts';
 import type { Modifier } from '../tools/modifiers/modifier-params.ts';
 import type { HairColour } from '../core/hair-colour.ts';
 
+/** Hair a dab that leaves the scalp bare must leave: locked hair, and hair outside `selection` where one is given. */
+export interface KeepHair { selection?: SelectionSpec }
+
 export type ToWorker =
   /** The mannequin with fresh hair, or with the hair of `style` (a restored autosave). */
   | { type: 'init'; params: ModelParams; style?: StyleText; hair?: HairFileText }
@@ -42,7 +45,7 @@ export type ToWorker =
   /** Undo or redo until `done` operations are applied. */
   | { type: 'goto'; done: number }
   /** A dab of the scalp brush: hair grows there, or not, or in another region; the hair regrows. */
-  | { type: 'scalpPaint'; mode: 'add' | 'remove' | 'region'; centre: Vec3; radius: number; region?: number }
+  | { type: 'scalpPaint'; mode: 'add' | 'remove' | 'region'; centre: Vec3; radius: number; region?: number; keep?: KeepHair }
   /** A region's hair leans toward `dir` (head frame), and regrows. */
   | { type: 'scalpGrowth'; region: number; dir: Vec3 }
   /** A parting line drawn on the scalp (head frame): hair near it flows away from it, and regrows; or all parts removed. */

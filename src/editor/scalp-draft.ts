@@ -1,7 +1,8 @@
 /**
  * The scalp being edited (the hair area per head triangle, the growth
  * directions) ahead of the hair regrown from it: dabs land here at once, and
- * the session takes the draft when the hair regrows (see ScalpEdit).
+ * the session takes the draft when the hair regrows (see ScalpEdit). Hair that
+ * a dab must keep is that of the session's groom, which the draft's dabs do not change until then.
  */
 import { REGION_NAMES } from '../core/hair-area.ts';
 import type { HairArea } from '../core/hair-area.ts';
@@ -10,7 +11,8 @@ import type { Vec3 } from '../core/vec3.ts';
 import type { Parting } from '../core/parting.ts';
 import type { ScalpEdit } from '../style/style-document.ts';
 import type { StyleSession } from '../style/style-session.ts';
-import { hairAreaOf, paintScalp, regionPerTriangle } from '../tools/scalp-paint.ts';
+import { hairAreaOf, heldTriangles, paintScalp, regionPerTriangle } from '../tools/scalp-paint.ts';
+import type { KeepHair } from './editor-protocol.ts';
 
 export class ScalpDraft {
   /** Per head triangle (see paintScalp); null until the first dab since the draft was cleared. */
@@ -24,9 +26,10 @@ export class ScalpDraft {
   }
 
   /** A dab of the scalp brush (head frame, cm); whether it changed anything. */
-  paint(s: StyleSession, mode: 'add' | 'remove' | 'region', centre: Vec3, radius: number, region?: number): boolean {
+  paint(s: StyleSession, mode: 'add' | 'remove' | 'region', centre: Vec3, radius: number, region?: number, keep?: KeepHair): boolean {
     this.area ??= regionPerTriangle(s.prepared.head, s.prepared.hairArea);
-    return paintScalp(s.prepared.head, this.area, mode, centre, radius, region) > 0;
+    const held = keep ? heldTriangles(s.groom, this.area.length, keep.selection) : undefined;
+    return paintScalp(s.prepared.head, this.area, mode, centre, radius, region, held) > 0;
   }
 
   /** Region `region` leans toward `dir` (head frame); a bad one throws and leaves the draft as it was. */

@@ -14,7 +14,7 @@ import { mirrorSelection, selectedWisps } from './selection.ts';
 import type { ToolSample } from './tool-sample.ts';
 import { mirrorSample } from './tool-sample.ts';
 import type { StrokeStep, WispAmount } from './stroke-context.ts';
-import type { ToolName, ToolParams } from './tool-params.ts';
+import type { ScalpTool, ToolName, ToolParams } from './tool-params.ts';
 import type { KeyField } from './key-field.ts';
 import { applyKeyField } from './key-field.ts';
 import { combField } from './comb.ts';
@@ -29,8 +29,8 @@ import { puffField } from './puff.ts';
 import { smoothField } from './smooth.ts';
 import { applyClump, clumpAmount, clumpCentreField } from './clump.ts';
 
-/** Tools applied along a dragged path (braid and settle act on parts of the hair at once). */
-export type StrokeTool = Exclude<ToolName, 'braid' | 'settle'>;
+/** Tools applied along a dragged path (braid and settle act on parts of the hair at once, the scalp tools on the scalp). */
+export type StrokeTool = Exclude<ToolName, 'braid' | 'settle' | ScalpTool>;
 
 /** A stroke tool with its parameters, the selection it may touch, and whether its mirror image (across x = 0) applies too. */
 export type StrokeSettings = {

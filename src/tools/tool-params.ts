@@ -4,12 +4,14 @@
  * way wherever it comes from.
  */
 import { FALLOFFS } from './falloff.ts';
+import { PART_REACH } from '../core/parting.ts';
 
 export type ParamSpec =
   | { kind: 'number'; min: number; max: number; default: number; unit: string; integer?: boolean }
   | { kind: 'choice'; values: readonly string[]; default: string };
 
 const radius = (d: number) => ({ kind: 'number', min: 0.1, max: 100, default: d, unit: 'cm' }) as const;
+const scalpDab = { kind: 'number', min: 0.3, max: 8, default: 1.5, unit: 'cm' } as const;
 const falloff = (d: typeof FALLOFFS[number]) => ({ kind: 'choice', values: FALLOFFS, default: d }) as const;
 
 export const TOOL_PARAMS = {
@@ -77,10 +79,20 @@ export const TOOL_PARAMS = {
     bend: { kind: 'number', min: 0, max: 1, default: 0.25, unit: '' },
     volume: { kind: 'number', min: 0, max: 1, default: 0.5, unit: '' },
   },
+  /** Scalp brushes: they edit the scalp (saved with it) and the hair regrows. radius: how far from the drawn line hair turns away. */
+  part: { radius: { kind: 'number', min: PART_REACH.min, max: PART_REACH.max, default: 4, unit: 'cm' } },
+  /** A dab that grows hair on the scalp within radius, at the groom's density. */
+  add: { radius: scalpDab },
+  /** A dab that leaves the scalp bare within radius (but not under locked or unselected hair). */
+  delete: { radius: scalpDab },
 } as const satisfies Record<string, Record<string, ParamSpec>>;
 
 export type ToolName = keyof typeof TOOL_PARAMS;
 export const TOOL_NAMES = Object.keys(TOOL_PARAMS) as ToolName[];
+/** The tools that edit the scalp rather than the hair. */
+export const SCALP_TOOLS = ['part', 'add', 'delete'] as const;
+export type ScalpTool = typeof SCALP_TOOLS[number];
+export const isScalpTool = (t: string): t is ScalpTool => (SCALP_TOOLS as readonly string[]).includes(t);
 
 type Value<S> = S extends { kind: 'choice'; values: readonly (infer V)[] } ? V : number;
 /** The resolved parameters of tool T. */
