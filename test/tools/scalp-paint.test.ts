@@ -1,6 +1,8 @@
 /** Editing the hair area by brush, and hair grown from the edited scalp through the style document. */
 import { describe, expect, it } from 'vitest';
-import { hairAreaOf, paintScalp, regionPerTriangle } from '../../src/tools/scalp-paint.ts';
+import { hairAreaOf, heldTriangles, paintScalp, regionPerTriangle } from '../../src/tools/scalp-paint.ts';
+import { setLocked } from '../../src/tools/groom.ts';
+import { selectionMask, type RegionName } from '../../src/tools/selection.ts';
 import { REGION_NAMES } from '../../src/core/hair-area.ts';
 import { resolveParams } from '../../src/core/params.ts';
 import { defaultGrowthDirections } from '../../src/core/growth-direction.ts';
@@ -64,6 +66,37 @@ describe('scalp painting', () => {
     const replayed = StyleSession.replay(prepared, parseStyleDocument(text, 'scalp.coif.json'));
     expectSameHair(snapshot(replayed.groom), snapshot(edited.groom));
     expect(writeStyleDocument(replayed.document())).toBe(text);
+  });
+
+  it('leaves the scalp under locked hair, and under unselected hair, when a delete dab takes hair away', () => {
+    const s = StyleSession.grow(prepared, params, headReference(head));
+    const g = s.groom, m = g.model, wisps = m.wispOffsets.length - 1;
+    // Lock every wisp rooted right of the mid plane near the top.
+    const rootOf = (w: number) => m.growth.positions.subarray(m.pore[m.wispOffsets[w]] * 3, m.pore[m.wispOffsets[w]] * 3 + 3);
+    for (let w = 0; w < wisps; w++) if (rootOf(w)[0] > 0) setLocked(g, w, true);
+    const triangles = head.indices.length / 3;
+    const held = heldTriangles(g, triangles);
+    const per = regionPerTriangle(head, prepared.hairArea);
+    expect(paintScalp(head, per, 'remove', top, 4, undefined, held)).toBeGreaterThan(5);
+    let kept = 0, gone = 0;
+    for (let i = 0; i < m.strands.strandCount; i++) {
+      const t = m.growth.triangle[m.pore[i]];
+      if (Math.hypot(...[0, 1, 2].map((k) => m.growth.positions[m.pore[i] * 3 + k] - top[k])) > 3) continue;
+      if (g.locked[m.wisp[i]]) { expect(per[t]).toBeGreaterThanOrEqual(0); kept++; } else if (per[t] < 0) gone++;
+    }
+    expect(kept).toBeGreaterThan(10);
+    expect(gone).toBeGreaterThan(10);
+    // With a selection, the hair outside it is held too: every triangle rooting an unselected or locked wisp.
+    const spec = { regions: ['fringe right', 'top right', 'side right', 'back right'] as RegionName[] };
+    const right = heldTriangles(g, triangles, spec), selected = selectionMask(g, spec);
+    let outside = 0, free = 0;
+    for (let i = 0; i < m.strands.strandCount; i++) {
+      const w = m.wisp[i], t = m.growth.triangle[m.pore[i]];
+      if ((!selected[w] || g.locked[w]) && !right[t]) outside++;
+      if (selected[w] && !g.locked[w] && !right[t]) free++;
+    }
+    expect(outside).toBe(0);
+    expect(free).toBeGreaterThan(10);
   });
 
   it('refuses a scalp edit naming triangles the head lacks, out of order, or an empty area', () => {
