@@ -4,7 +4,9 @@
  * after editing a modifier's parameter (the session's setModifiers and the
  * strands as shown; no stroke replays), for each modifier alone and the five
  * together, and for a stroke's patch of 64 wisps. One JSON object per line
- * with "case" and "ms" (the median). Run: npm run bench:modifiers
+ * with "case" and "ms" (the median wall time) and "cpuMs" (the median time
+ * on this thread's CPU, which a machine shared with other work inflates less).
+ * Run: npm run bench:modifiers
  */
 import { createMannequin } from '../src/core/mannequin.ts';
 import { prepareHead } from '../src/core/hair-model.ts';
@@ -25,26 +27,29 @@ const params = resolveParams({ density: STRANDS / hairAreaCm2(head, prepared.hai
 const session = StyleSession.grow(prepared, params, headReference(head), { strandBudget: 0 });
 const strands = session.model.strands.strandCount, points = session.model.strands.pointCount;
 
-/** Re-evaluation after editing the seed of the list's first modifier, RUNS times. */
-function edits(list: Modifier[]): number[] {
-  const times: number[] = [];
+/** The median wall and CPU times of `run(r)` for r = 1 .. RUNS, after one run to warm up. */
+function timed(run: (r: number) => void): { ms: number; cpuMs: number } {
+  const wall: number[] = [], cpu: number[] = [];
   for (let r = 0; r <= RUNS; r++) {
-    const edited = list.map((m, k) => (k === 0 ? { ...m, seed: m.seed + r + 1 } : m));
-    const t = performance.now();
-    session.setModifiers(edited);
-    session.shownPoints();
-    if (r > 0) times.push(performance.now() - t);
+    const t = performance.now(), c = process.cpuUsage();
+    run(r);
+    const used = process.cpuUsage(c);
+    if (r > 0) { wall.push(performance.now() - t); cpu.push((used.user + used.system) / 1000); }
   }
-  return times;
+  return { ms: median(wall), cpuMs: median(cpu) };
 }
 
-for (const kind of MODIFIER_KINDS) emit({ case: `edit ${kind}`, ms: median(edits([newModifier(kind)])), strands, points });
+/** Re-evaluation after editing the seed of the list's first modifier. */
+const edits = (list: Modifier[]) => timed((r) => {
+  session.setModifiers(list.map((m, k) => (k === 0 ? { ...m, seed: m.seed + r + 1 } : m)));
+  session.shownPoints();
+});
+
+for (const kind of MODIFIER_KINDS) emit({ case: `edit ${kind}`, ...edits([newModifier(kind)]), strands, points });
 const all = MODIFIER_KINDS.map((k, i) => newModifier(k, i + 1));
-emit({ case: 'edit all five', ms: median(edits(all)), strands, points });
+emit({ case: 'edit all five', ...edits(all), strands, points });
 
 // A stroke's patch: the strands of 64 wisps, evaluated alone.
 const wo = session.model.wispOffsets, w0 = Math.floor((wo.length - 1) / 2);
 const runs = Uint32Array.of(wo[w0], wo[w0 + 64] - wo[w0]);
-const patch: number[] = [];
-for (let r = 0; r <= RUNS; r++) { const t = performance.now(); session.shownPoints(runs); if (r > 0) patch.push(performance.now() - t); }
-emit({ case: 'patch of 64 wisps, all five', ms: median(patch), strands: runs[1] });
+emit({ case: 'patch of 64 wisps, all five', ...timed(() => session.shownPoints(runs)), strands: runs[1] });

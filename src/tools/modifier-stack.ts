@@ -62,12 +62,14 @@ export function evaluateModifiers(groom: Groom, list: readonly Modifier[], out: 
       const w = model.wisp[i], root = model.pore[i] * 3;
       pass.first = so[i]; pass.count = so[i + 1] - so[i]; pass.wisp = w;
       if (pass.count < 2) continue;
+      let measured = false;
       for (let k = 0; k < active.length; k++) {
         if (!masks[k][w]) continue;
         const m = active[k];
+        if (!measured) { measure(pass); measured = true; }
+        if (!(pass.length > 0)) break;
         pass.seed = strandSeed(m.seed, kinds[k], gp[root], gp[root + 1], gp[root + 2]);
-        measure(pass);
-        if (!(pass.length > 0)) continue;
+        pass.d.fill(0, 0, pass.count * 3);
         (APPLY[m.kind] as (s: StrandPass, q: ModifierParams<ModifierKind>, model: HairModel) => void)(pass, m.params, model);
         displace(pass);
       }

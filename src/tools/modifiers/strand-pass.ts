@@ -17,7 +17,7 @@ export interface StrandPass {
   /** Arc length at each node, cm (scratch, `count` long), and the whole length. */
   arc: Float64Array;
   length: number;
-  /** The displacement of each node, xyz, cm: zero when the modifier begins; it writes what it wants. */
+  /** The displacement of each node, xyz, cm: zero when a modifier begins; it writes what it wants. */
   d: Float64Array;
   /** This strand's random seed: the modifier's seed and the strand's root position, so other hair changing never changes it. */
   seed: number;
@@ -56,7 +56,7 @@ export function tangent(s: StrandPass, j: number, out: Float64Array): void {
   out[0] = x / l; out[1] = y / l; out[2] = z / l;
 }
 
-/** Fills the pass's arc lengths from its nodes and zeroes its displacements. */
+/** Fills the pass's arc lengths from its nodes (once a strand: displace keeps them). */
 export function measure(s: StrandPass): void {
   const p = s.p, arc = s.arc;
   arc[0] = 0;
@@ -65,7 +65,6 @@ export function measure(s: StrandPass): void {
     arc[j] = arc[j - 1] + length3(p[o] - p[o - 3], p[o + 1] - p[o - 2], p[o + 2] - p[o - 1]);
   }
   s.length = arc[s.count - 1];
-  s.d.fill(0, 0, s.count * 3);
 }
 
 /**
