@@ -35,9 +35,9 @@ const params = resolveParams({ density: STRANDS / hairAreaCm2(head, prepared0.ha
 const session = StyleSession.grow(prepared0, params, headReference(head));
 const strands = session.model.strands.strandCount;
 
-/** Samples 1 cm apart on a loop around the head at height y, radius r (cm), the tool pointing `dir(angle)`. */
-function loop(y: number, r: number, count: number, dir: (a: number) => Vec3): ToolSample[] {
-  return Array.from({ length: count }, (_, k) => { const a = k / r; return { position: [r * Math.sin(a), y, r * Math.cos(a)], direction: dir(a) }; });
+/** Samples 1 cm apart on a loop around the head at height y, radius r (cm), from angle `start` (0: the face), the tool pointing `dir(angle)`. */
+function loop(y: number, r: number, count: number, dir: (a: number) => Vec3, start = 0): ToolSample[] {
+  return Array.from({ length: count }, (_, k) => { const a = start + k / r; return { position: [r * Math.sin(a), y, r * Math.cos(a)], direction: dir(a) }; });
 }
 const up = (): Vec3 => [0, 1, 0];
 const inward = (a: number): Vec3 => [-Math.sin(a), 0, -Math.cos(a)];
@@ -52,6 +52,12 @@ const tools: [StrokeSettings, ToolSample[]][] = [
   [{ tool: 'dryer', params: defaultToolParams('dryer'), symmetry: false }, loop(0, 18, STEPS + 1, inward)],
   [{ tool: 'brush', params: defaultToolParams('brush'), symmetry: false }, loop(-4, 11, STEPS + 1, up)],
   [{ tool: 'fluff', params: defaultToolParams('fluff'), symmetry: false }, loop(0, 11, STEPS + 1, up)],
+  // Grab takes hold of the hair at the surface where the stroke starts (the back of the head) and drags it along.
+  [{ tool: 'grab', params: defaultToolParams('grab'), symmetry: false }, loop(-4, 10, STEPS + 1, up, Math.PI)],
+  [{ tool: 'length', params: defaultToolParams('length'), symmetry: false }, loop(-3, 11, STEPS + 1, up)],
+  [{ tool: 'puff', params: defaultToolParams('puff'), symmetry: false }, loop(0, 11, STEPS + 1, up)],
+  [{ tool: 'smooth', params: defaultToolParams('smooth'), symmetry: false }, loop(-4, 11, STEPS + 1, up)],
+  [{ tool: 'clump', params: defaultToolParams('clump'), symmetry: false }, loop(-6, 11, STEPS + 1, up)],
 ];
 
 // Warm-up: JIT every tool once on a short stroke, then put the hair back.
