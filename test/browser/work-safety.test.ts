@@ -11,6 +11,8 @@ import { startApp, type AppHarness } from './app-harness.ts';
 import { reloadSaved, settle, state } from './page-steps.ts';
 import { hasShared, PEER } from '../shared-assets.ts';
 import { join } from 'node:path';
+import { mkdirSync } from 'node:fs';
+import { PNG } from 'pngjs';
 
 
 /** A record of the app's autosave store (IndexedDB "coif", store "autosave"), or every key with `key` undefined. */
@@ -283,6 +285,85 @@ describe('never losing work', () => {
     await settle(page);
     await page.setInputFiles('#hair-file', { name: 'x.hair', mimeType: 'application/octet-stream', buffer: Buffer.from('HAIR') });
     await expect.poll(() => page.locator('#import-unsaved').isVisible()).toBe(true);
+    expect((page as Page & { errors: string[] }).errors).toEqual([]);
+    await page.close();
+  });
+
+  it('shows a reference photo behind the head in its view only, and keeps it and its settings over a reload', { timeout: 240_000 }, async () => {
+    mkdirSync('test-output', { recursive: true });
+    const page = await app.open();
+    await settle(page);
+    // Few strands: each frame of the software GPU draws them all.
+    await setParams(page, { density: 10 });
+    await settle(page);
+    const photo = new PNG({ width: 48, height: 64 });
+    for (let i = 0; i < photo.data.length; i += 4) photo.data.set([0, 255, 0, 255], i);
+    const front = async () => {
+      await page.evaluate(() => Promise.all([...document.querySelectorAll('sl-alert')].map((a) => (a as HTMLElement & { hide(): Promise<void> }).hide())));
+      await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+      await page.keyboard.press('Numpad1');
+    };
+    /** The canvas, saved as `name`: its pixels of the photo's green, and whether the head's centre shows it. */
+    const green = async (name: string) => {
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      const shot = PNG.sync.read(await page.locator('#viewport canvas').screenshot({ path: `test-output/${name}.png` }));
+      const box = (await page.locator('#viewport canvas').boundingBox())!;
+      const [cx, cy] = await page.evaluate(() => window.coif.project(0, 2, 8));
+      const isGreen = (i: number) => shot.data[i + 1] > shot.data[i] + 30 && shot.data[i + 1] > shot.data[i + 2] + 30;
+      let n = 0, level = 0;
+      for (let i = 0; i < shot.data.length; i += 4) if (isGreen(i)) { n++; level += shot.data[i + 1]; }
+      const centre = (Math.round(cy - box.y) * shot.width + Math.round(cx - box.x)) * 4;
+      return { n, level: n ? level / n : 0, centre: isGreen(centre) };
+    };
+    const refs = async () => JSON.parse((await page.evaluate(() => window.coif.document()))!).references;
+
+    await front();
+    // A file that is no image is refused by name, and nothing changes.
+    await page.setInputFiles('#reference-file', { name: 'notes.png', mimeType: 'image/png', buffer: Buffer.from('not a picture') });
+    await expect.poll(() => notices(page, 'could not be loaded').first().textContent(), { timeout: 60_000 }).toContain('notes.png is not a PNG, JPEG or WebP image');
+    expect(await refs()).toBeUndefined();
+    await page.setInputFiles('#reference-file', { name: 'front.png', mimeType: 'image/png', buffer: PNG.sync.write(photo) });
+    await expect.poll(() => page.textContent('#reference-status'), { timeout: 60_000 }).toContain('front.png, 48 × 64 pixels');
+    expect(await refs()).toEqual([{ view: 'front', file: 'front.png', opacity: 0.6, scale: 32, offset: [0, 0], visible: true }]);
+    // 32 cm high: around the head, which covers it.
+    const shown = await green('reference-front');
+    expect(shown.n).toBeGreaterThan(5000);
+    expect(shown.centre).toBe(false);
+    await page.keyboard.press('Numpad3');
+    expect((await green('reference-side')).n).toBe(0);
+
+    // Opacity near its low end: fainter, and the document has it.
+    await front();
+    const range = page.locator('#reference-opacity');
+    await range.scrollIntoViewIfNeeded();
+    const box = (await range.boundingBox())!;
+    await page.mouse.click(box.x + box.width * 0.25, box.y + box.height / 2);
+    await expect.poll(async () => (await refs())[0].opacity, { timeout: 60_000 }).toBeLessThan(0.35);
+    const opacity = (await refs())[0].opacity;
+    await front();
+    const faint = await green('reference-faint');
+    expect(faint.level).toBeLessThan(shown.level - 30);
+
+    // Back after a reload: the photo, its settings, and where it shows.
+    await reloadSaved(page);
+    await settle(page);
+    await expect.poll(() => page.textContent('#reference-status'), { timeout: 60_000 }).toContain('front.png, 48 × 64 pixels');
+    expect((await refs())[0]).toMatchObject({ file: 'front.png', opacity });
+    await front();
+    const restored = await green('reference-restored');
+    expect(restored.n).toBeGreaterThan(5000);
+    expect(Math.abs(restored.level - faint.level)).toBeLessThan(10);
+    await page.screenshot({ path: 'test-output/reference-panel.png' });
+
+    // A style that names a photo not at hand opens, says so, and keeps its settings; the photo at hand stays.
+    const doc = JSON.parse((await page.evaluate(() => window.coif.document()))!);
+    doc.references.push({ view: 'side', file: 'gone.jpg', opacity: 0.5, scale: 30, offset: [1, 2], visible: true });
+    await page.evaluate((t) => window.coif.loadStyle('with-side.coif.json', t), JSON.stringify(doc));
+    await settle(page);
+    await expect.poll(() => notices(page, 'not at hand').first().textContent(), { timeout: 60_000 }).toContain('gone.jpg (side)');
+    expect(await refs()).toEqual(doc.references);
+    await front();
+    expect((await green('reference-opened')).n).toBeGreaterThan(5000);
     expect((page as Page & { errors: string[] }).errors).toEqual([]);
     await page.close();
   });
