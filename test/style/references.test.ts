@@ -44,7 +44,7 @@ describe('reference images in the style document', () => {
     expect(bad((o) => { o.references[0].file = ''; })).toMatch(/^references\[0\]\.file: must be a name/);
     expect(bad((o) => { o.references[0].visible = 'yes'; })).toMatch(/^references\[0\]\.visible: must be true or false/);
     expect(bad((o) => { o.references[0].bytes = 'AAAA'; })).toMatch(/^references\[0\]\.bytes: unknown field/);
-    expect(bad((o) => { o.references = { view: 'front' }; })).toMatch(/^references: must be a list/);
+    expect(bad((o) => { (o as Record<string, unknown>).references = { view: 'front' }; })).toMatch(/^references: must be a list/);
     expect(bad((o) => { o.references.push({ ...o.references[0], view: 'side' }, { ...o.references[0], view: 'side' }); })).toMatch(/^references: must hold 0 to 3 entries/);
   });
 
