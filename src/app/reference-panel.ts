@@ -183,7 +183,8 @@ export function createReferencePanel(root: HTMLElement, host: ReferenceHost, sto
 
   return {
     list: () => checkReferences(REFERENCE_VIEWS.flatMap((v) => refs.get(v) ?? [])),
-    files: () => Object.fromEntries(REFERENCE_VIEWS.map((v) => [v, at(v)?.file])) as Record<ReferenceView, ReferenceFile | undefined>,
+    // Photos held but not named (the saved work's, while it is set aside) are kept too: a retry finds them.
+    files: () => Object.fromEntries(REFERENCE_VIEWS.map((v) => [v, held.get(v)?.file])) as Record<ReferenceView, ReferenceFile | undefined>,
     async adopt(list) {
       const mine = ++adoptions;
       refs.clear();
