@@ -43,8 +43,8 @@ export interface HairColour {
   paint?: ColourDab[];
 }
 
-/** Dark brown, with the renderers' default variation. */
-export const DEFAULT_HAIR_COLOUR: Readonly<HairColour> = { melanin: 0.8, redness: 0.4, variation: 0.1, seed: 0 };
+/** Medium brown, near the viewer's own root colour, with the renderers' default variation. */
+export const DEFAULT_HAIR_COLOUR: Readonly<HairColour> = { melanin: 0.5, redness: 0.3, variation: 0.1, seed: 0 };
 
 /** Blender's default Radial Roughness, at which colours are taken (Chiang's colour of a mass of fibres depends on it). */
 export const COLOUR_RADIAL_ROUGHNESS = 0.3;
