@@ -118,16 +118,14 @@ export class HairDrawables {
     const roots = new Float32Array((offsets.length - 1) * 3);
     for (let s = 0; s + 1 < offsets.length; s++) roots.set(points.subarray(offsets[s] * 3, offsets[s] * 3 + 3), s * 3);
     const was = this.colour, dabs = colour.paint ?? [], had = was?.colour.paint ?? [];
-    if (was && sameArray(was.roots, roots) && JSON.stringify(was.colour) === JSON.stringify(colour)) {
-      if (!this.lines.geometry.getAttribute('strandColour')) setStrandColours(this.lines.geometry, this.material, was.points);
+    // The pigment painted so far holds where the colour only adds dabs (the variation comes after the paint).
+    const kept = was && samePigment(was.colour, colour) && sameArray(was.roots, roots) && dabs.length >= had.length && JSON.stringify(dabs.slice(0, had.length)) === JSON.stringify(had) ? was : null;
+    if (kept && dabs.length === had.length && kept.colour.variation === colour.variation && kept.colour.seed === colour.seed) {
+      if (!this.lines.geometry.getAttribute('strandColour')) setStrandColours(this.lines.geometry, this.material, kept.points);
       return;
     }
-    const unpainted = (c: HairColour) => JSON.stringify({ ...c, paint: undefined, variation: 0, seed: 0 });
-    let painted: StrandPigments;
-    if (was && unpainted(was.colour) === unpainted(colour) && sameArray(was.roots, roots) && dabs.length >= had.length && JSON.stringify(dabs.slice(0, had.length)) === JSON.stringify(had)) {
-      painted = was.painted;
-      for (const dab of dabs.slice(had.length)) paintDab(painted, points, offsets, dab);
-    } else painted = paintedPigments(colour, points, offsets);
+    const painted = kept ? kept.painted : paintedPigments(colour, points, offsets);
+    if (kept) for (const dab of dabs.slice(had.length)) paintDab(painted, points, offsets, dab);
     const colours = pointColours(variedPigments(painted, colour.variation, colour.seed), offsets);
     this.colour = { colour: structuredClone(colour), roots, painted, points: colours };
     setStrandColours(this.lines.geometry, this.material, colours);
@@ -220,6 +218,9 @@ function everyNthPoints(values: Float32Array, offsets: Uint32Array, stride: numb
   return out;
 }
 
+/** The same pigment before paint and variation. */
+const samePigment = (a: HairColour, b: HairColour) =>
+  a.melanin === b.melanin && a.redness === b.redness && a.tipMelanin === b.tipMelanin && a.tipRedness === b.tipRedness;
 const sameArray = (a: Float32Array, b: Float32Array) => a.length === b.length && a.every((v, i) => v === b[i]);
 
 /** Per wisp (strands wispOffsets[w] .. wispOffsets[w + 1] - 1): 1 where its strands are hidden; a wisp's strands share their flags. */
