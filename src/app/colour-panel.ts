@@ -81,7 +81,7 @@ export function createColourPanel(root: HTMLElement, host: ColourHost): ColourPa
     clear.textContent = `Clear paint (${c.paint?.length ?? 0})`;
   }
 
-  /** A change from a control: shown now, given to the editor when let go (sl-change: see commitOnRelease). */
+  /** A change from a control: shown now, given to the editor when the control is let go (commit). */
   function set(next: HairColour): void {
     colour = next;
     host.preview(colour);
