@@ -55,7 +55,7 @@ export function evaluateModifiers(groom: Groom, list: readonly Modifier[], out: 
   if (active.length === 0) return;
   const masks = active.map((m) => scopeMask(groom, m));
   const kinds = active.map((m) => MODIFIER_KINDS.indexOf(m.kind));
-  const pass: StrandPass = { p: out, first: 0, count: 0, wisp: 0, arc: new Float64Array(nodes), length: 0, d: new Float64Array(nodes * 3), seed: 0 };
+  const pass: StrandPass = { p: out, first: 0, count: 0, wisp: 0, arc: new Float64Array(nodes), length: 0, d: new Float64Array(nodes * 3), seed: 0, buffers: groom.prepared.buffers };
   const gp = model.growth.positions;
   for (let r = 0; r < spans.length; r += 2) {
     for (let i = spans[r]; i < spans[r] + spans[r + 1]; i++) {

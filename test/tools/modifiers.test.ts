@@ -2,7 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { evaluateModifiers, modifiedModel } from '../../src/tools/modifier-stack.ts';
 import { MODIFIER_KINDS, newModifier, type Modifier, type ModifierKind } from '../../src/tools/modifiers/modifier-params.ts';
 import type { Groom } from '../../src/tools/groom.ts';
-import { straightGroom } from './fixtures.ts';
+import { headGroom, straightGroom } from './fixtures.ts';
+import { isInside } from '../../src/core/contour-buffers.ts';
 
 const X = 40;
 /** A grid of n x n roots, far from the head. */
@@ -198,5 +199,14 @@ describe('modifiers', () => {
       expect(part.subarray(a, b)).toEqual(whole.subarray(a, b));
     }
     expect(part.subarray(0, o[4] * 3).every((v) => v === 0)).toBe(true);
+  });
+
+  it('keeps hair on the head out of it, as the tools do', () => {
+    const h = headGroom({ density: 8, wispSize: 8, segments: 20 });
+    const inside = (pts: Float32Array) => { let n = 0; for (let k = 0; k < pts.length; k += 3) if (isInside(h.prepared.buffers, pts[k], pts[k + 1], pts[k + 2])) n++; return n; };
+    const base = inside(h.model.strands.positions());
+    const out = shown(h, [mod('noise', { amount: 4, scale: 4, start: 0 }), mod('curl', { radius: 2, start: 0 }), mod('frizz', { amount: 1, start: 0 })]);
+    expect(inside(out)).toBeLessThanOrEqual(base);
+    expect(segmentChange(h, out)).toBeLessThan(1e-5);
   });
 });

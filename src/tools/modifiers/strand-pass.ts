@@ -5,6 +5,8 @@
  * keep the strand's segment lengths.
  */
 import { length3 } from '../../core/vec3.ts';
+import { pushOut, SKIN_MARGIN, type ContourBuffers } from '../../core/contour-buffers.ts';
+import { collisionWith, settleNode } from '../../core/follow-the-leader.ts';
 import { deriveSeed, hashUniform } from '../../core/random.ts';
 
 export interface StrandPass {
@@ -21,6 +23,8 @@ export interface StrandPass {
   d: Float64Array;
   /** This strand's random seed: the modifier's seed and the strand's root position, so other hair changing never changes it. */
   seed: number;
+  /** The body the nodes are kept out of, as the tools keep them. */
+  buffers: ContourBuffers;
 }
 
 const bits = new Float32Array(3), words = new Uint32Array(bits.buffer);
@@ -69,8 +73,8 @@ export function measure(s: StrandPass): void {
 
 /**
  * Moves each node toward its displaced place, keeping the length of the
- * segment before it (follow the leader, from the root, which stays): the
- * strand takes the displaced shape and its length, segment by segment.
+ * segment before it (follow the leader, from the root, which stays) and out
+ * of the body: the strand takes the displaced shape and its length, segment by segment.
  */
 export function displace(s: StrandPass): void {
   const p = s.p, d = s.d;
@@ -87,8 +91,10 @@ export function displace(s: StrandPass): void {
     const seg = length3(x - px, y - py, z - pz);
     const tx = x + d[j * 3] - qx, ty = y + d[j * 3 + 1] - qy, tz = z + d[j * 3 + 2] - qz;
     const tl = length3(tx, ty, tz);
-    if (tl > 0) { qx += tx * seg / tl; qy += ty * seg / tl; qz += tz * seg / tl; } else { qx += x - px; qy += y - py; qz += z - pz; }
-    p[o] = qx; p[o + 1] = qy; p[o + 2] = qz;
+    const ux = tl > 0 ? tx * seg / tl : x - px, uy = tl > 0 ? ty * seg / tl : y - py, uz = tl > 0 ? tz * seg / tl : z - pz;
+    p[o] = qx + ux; p[o + 1] = qy + uy; p[o + 2] = qz + uz;
+    if (pushOut(s.buffers, p, s.first + j, SKIN_MARGIN)) settleNode(p, s.first + j, seg, collisionWith(s.buffers), ux, uy, uz);
+    qx = p[o]; qy = p[o + 1]; qz = p[o + 2];
     px = x; py = y; pz = z;
   }
 }
