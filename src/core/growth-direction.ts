@@ -59,7 +59,7 @@ export function facePull(pz: number, faceClear: number): number {
   return faceClear * Math.min(1, Math.max(0, pz / FACE_DEPTH));
 }
 
-const away = new Float64Array(4);
+const away = new Float64Array(7);
 
 /** Regions the parting acts on: fringe and top. */
 const PARTED = [true, true, true, true, false, false, false, false, false, false];
@@ -119,12 +119,15 @@ export function growthDirection(
       dz = dz / dl * (1 - front) + az / al * front;
     }
   }
-  // A drawn part is the stylist's word: it overrides the regions and the face near the line.
+  // A drawn part is the stylist's word: near its line hair leaves it sideways, keeping only the way it ran along it.
   if (dirs.parts) {
     for (const part of dirs.parts) {
       if (partingSide(part, px, py, pz, nx, ny, nz, away) === 0) continue;
       const w = away[3], l = length3(dx, dy, dz) || 1;
-      dx = dx / l * (1 - w) + away[0] * w; dy = dy / l * (1 - w) + away[1] * w; dz = dz / l * (1 - w) + away[2] * w;
+      const along = (dx * away[4] + dy * away[5] + dz * away[6]) / l;
+      dx = dx / l * (1 - w) + (away[0] + along * away[4]) * w;
+      dy = dy / l * (1 - w) + (away[1] + along * away[5]) * w;
+      dz = dz / l * (1 - w) + (away[2] + along * away[6]) * w;
     }
   }
   const dn = dx * nx + dy * ny + dz * nz;

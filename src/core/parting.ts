@@ -53,8 +53,8 @@ const near = new Float64Array(8);
  * The side of `part` a scalp point (p, unit normal n) lies on: 1 or 2, or 0
  * where the part does not split hair (beyond its reach or its ends). With
  * `away`, the unit direction from the line toward the point, in the scalp's
- * tangent plane, goes into away[0..2] and the part's pull (1 at the line,
- * fading to 0 at its reach) into away[3].
+ * tangent plane, goes into away[0..2], the part's pull (1 at the line,
+ * fading to 0 at its reach) into away[3] and the line's unit tangent into away[4..6].
  */
 export function partingSide(part: Parting, px: number, py: number, pz: number, nx: number, ny: number, nz: number, away?: Float64Array): number {
   nearestOnParting(part, px, py, pz, near);
@@ -71,6 +71,7 @@ export function partingSide(part: Parting, px: number, py: number, pz: number, n
     // Full pull over the first half of the reach, then a smooth fade.
     const t = Math.max(0, 2 * d / part.reach - 1);
     away[3] = 1 - t * t * (3 - 2 * t);
+    away[4] = near[3]; away[5] = near[4]; away[6] = near[5];
   }
   return side;
 }

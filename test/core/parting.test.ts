@@ -32,9 +32,9 @@ describe('parting', () => {
     // Up is the scalp normal: +x and -x are the two sides; beyond the reach, neither.
     expect(partingSide(part, 1, 0, 4, 0, 1, 0)).not.toBe(partingSide(part, -1, 0, 4, 0, 1, 0));
     expect(partingSide(part, 5, 0, 4, 0, 1, 0)).toBe(0);
-    const away = new Float64Array(4);
+    const away = new Float64Array(7);
     partingSide(part, -1, 0, 4, 0, 1, 0, away);
-    expect([...away]).toEqual([-1, 0, 0, 1]);
+    expect([...away]).toEqual([-1, 0, 0, 1, 0, 0, 1]);
   });
 
   it('is saved with the scalp and checked by JSON path when read', () => {
