@@ -74,9 +74,12 @@ export function paintedPigments(colour: HairColour, points: Float32Array, offset
   return out;
 }
 
-/** Paints one dab over `pigments` in place (what paintedPigments does for each): a dab is added without going through the others again. */
-export function paintDab(pigments: StrandPigments, points: Float32Array, offsets: Uint32Array, dab: ColourDab): void {
-  const [cx, cy, cz] = dab.centre, r2 = dab.radius * dab.radius;
+/**
+ * Paints one dab over `pigments` in place (what paintedPigments does for each): a
+ * dab is added without going through the others again. Returns the strands it changed.
+ */
+export function paintDab(pigments: StrandPigments, points: Float32Array, offsets: Uint32Array, dab: ColourDab): number[] {
+  const [cx, cy, cz] = dab.centre, r2 = dab.radius * dab.radius, changed: number[] = [];
   for (let s = 0; s + 1 < offsets.length; s++) {
     if (offsets[s + 1] === offsets[s]) continue;
     const i = offsets[s] * 3, dx = points[i] - cx, dy = points[i + 1] - cy, dz = points[i + 2] - cz;
@@ -88,7 +91,9 @@ export function paintDab(pigments: StrandPigments, points: Float32Array, offsets
     pigments.redness[s] += (dab.redness - pigments.redness[s]) * w;
     pigments.tipMelanin[s] += (dab.melanin - pigments.tipMelanin[s]) * w;
     pigments.tipRedness[s] += (dab.redness - pigments.tipRedness[s]) * w;
+    changed.push(s);
   }
+  return changed;
 }
 
 /** The colour seed as strandVaried's salt: 0 stays 0 (the renderers' own pattern). */
@@ -117,19 +122,26 @@ export function strandPigments(colour: HairColour, points: Float32Array, offsets
  * point's index, then taken to a colour as melaninColour does.
  */
 export function pointColours(pigments: StrandPigments, offsets: Uint32Array, radialRoughness = COLOUR_RADIAL_ROUGHNESS): Float32Array {
-  const out = new Float32Array(offsets[offsets.length - 1] * 3), f = chiangColourFactor(radialRoughness);
-  const [e0, e1, e2] = EUMELANIN_ABSORPTION, [p0, p1, p2] = PHEOMELANIN_ABSORPTION;
-  for (let s = 0; s + 1 < offsets.length; s++) {
-    const first = offsets[s], n = offsets[s + 1] - first;
-    const m0 = pigments.melanin[s], dm = pigments.tipMelanin[s] - m0, r0 = pigments.redness[s], dr = pigments.tipRedness[s] - r0;
-    for (let k = 0; k < n; k++) {
-      const t = n > 1 ? k / (n - 1) : 0, q = melaninQuantity(m0 + dm * t), r = r0 + dr * t, at = (first + k) * 3;
-      out[at] = Math.exp(-Math.sqrt(q * ((1 - r) * e0 + r * p0)) * f);
-      out[at + 1] = Math.exp(-Math.sqrt(q * ((1 - r) * e1 + r * p1)) * f);
-      out[at + 2] = Math.exp(-Math.sqrt(q * ((1 - r) * e2 + r * p2)) * f);
-    }
-  }
+  const out = new Float32Array(offsets[offsets.length - 1] * 3);
+  for (let s = 0; s + 1 < offsets.length; s++) strandPointColours(pigments, offsets, s, out, radialRoughness);
   return out;
+}
+
+/** pointColours for strand `s` alone, written into `out` (three numbers a point of all the strands). */
+export function strandPointColours(pigments: StrandPigments, offsets: Uint32Array, s: number, out: Float32Array, radialRoughness = COLOUR_RADIAL_ROUGHNESS): void {
+  const f = chiangColourFactor(radialRoughness);
+  const [e0, e1, e2] = EUMELANIN_ABSORPTION, [p0, p1, p2] = PHEOMELANIN_ABSORPTION;
+  const first = offsets[s], n = offsets[s + 1] - first;
+  const m0 = pigments.melanin[s], dm = pigments.tipMelanin[s] - m0, r0 = pigments.redness[s], dr = pigments.tipRedness[s] - r0;
+  // A strand of one pigment root to tip (no gradient) is one colour: taken once.
+  const points = dm === 0 && dr === 0 ? Math.min(n, 1) : n;
+  for (let k = 0; k < points; k++) {
+    const t = n > 1 ? k / (n - 1) : 0, q = melaninQuantity(m0 + dm * t), r = r0 + dr * t, at = (first + k) * 3;
+    out[at] = Math.exp(-Math.sqrt(q * ((1 - r) * e0 + r * p0)) * f);
+    out[at + 1] = Math.exp(-Math.sqrt(q * ((1 - r) * e1 + r * p1)) * f);
+    out[at + 2] = Math.exp(-Math.sqrt(q * ((1 - r) * e2 + r * p2)) * f);
+  }
+  for (let k = points; k < n; k++) out.copyWithin((first + k) * 3, first * 3, first * 3 + 3);
 }
 
 /** Each point's linear RGB of `colour` on these strands. */

@@ -231,6 +231,19 @@ export function setStrandColours(g: BufferGeometry, material: ShaderMaterial, co
   g.setAttribute('strandColour', new BufferAttribute(out, 3));
 }
 
+/** Strands `strands` of `colours` (as setStrandColours takes them) written over the colours drawn, and only those uploaded. */
+export function patchStrandColours(g: BufferGeometry, offsets: Uint32Array, colours: Float32Array, strands: readonly number[]): void {
+  const attr = g.getAttribute('strandColour') as BufferAttribute | undefined;
+  if (!attr) return;
+  const out = attr.array as Float32Array;
+  for (const s of strands) {
+    const a = offsets[s] * 3, b = offsets[s + 1] * 3;
+    for (let i = a; i < b; i++) out[i] = lineColour(colours[i]);
+    attr.addUpdateRange(a, b - a);
+  }
+  attr.needsUpdate = true;
+}
+
 /** One hue per wisp (strands wispOffsets[w] .. wispOffsets[w + 1] - 1), from a hash of w so neighbours differ. */
 export function setWispTints(g: BufferGeometry, offsets: Uint32Array, wispOffsets: Uint32Array): void {
   const n = offsets[offsets.length - 1];

@@ -100,6 +100,27 @@ describe('the viewer', () => {
     await waitForHair(page);
   });
 
+  it('gives the style its own colour from the Colour panel, drawn and kept in the document', async () => {
+    const hasColour = () => page.evaluate(() => (window.coif.document() ?? '').includes('"colour"'));
+    expect(await hasColour()).toBe(false);
+    const before = await page.locator('#viewport canvas').screenshot();
+    await page.locator('#colour-style').scrollIntoViewIfNeeded();
+    await page.locator('#colour-style').click();
+    await page.waitForFunction(() => (window.coif.document() ?? '').includes('"colour"'), undefined, { timeout: 60_000 });
+    await waitForHair(page);
+    expect(JSON.parse((await page.evaluate(() => window.coif.document()))!).colour).toMatchObject({ melanin: 0.5, redness: 0.3, variation: 0.1 });
+    // The lightest melanin: the hair turns pale.
+    const box = (await page.locator('#colour-melanin').boundingBox())!;
+    await page.mouse.click(box.x + 2, box.y + box.height / 2);
+    await page.waitForFunction(() => JSON.parse(window.coif.document() ?? '{}').colour?.melanin === 0, undefined, { timeout: 60_000 });
+    await waitForHair(page);
+    const pale = await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer-colour.png` });
+    expect(countDifferent(before, pale)).toBeGreaterThan(10_000);
+    await page.locator('#colour-style').click();
+    await page.waitForFunction(() => !(window.coif.document() ?? '').includes('"colour"'), undefined, { timeout: 60_000 });
+    await waitForHair(page);
+  }, 240_000);
+
   it('shows the hair of a style document, and refuses a broken one naming the field', async () => {
     const loadStyle = (name: string, text: string) => page.evaluate(([n, t]) => window.coif.loadStyle(n, t), [name, text]);
     const plain = await page.locator('#viewport canvas').screenshot();

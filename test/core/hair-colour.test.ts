@@ -67,6 +67,12 @@ describe('hair colour', () => {
     }
   });
 
+  it('colours a strand of one pigment root to tip in that pigment\'s colour at every point', () => {
+    const { points, offsets } = strands(4, 6);
+    const rgb = strandColours({ ...brown, variation: 0 }, points, offsets), want = melaninColour(Math.fround(0.6), Math.fround(0.3));
+    for (let i = 0; i < 24; i++) for (let k = 0; k < 3; k++) expect(rgb[i * 3 + k]).toBe(Math.fround(want[k]));
+  });
+
   it('paints the strands rooted under a dab, fully at its centre, fading to its rim, and no others', () => {
     const { points, offsets } = strands(11, 3);
     const dab = { centre: [5, 10, 0] as [number, number, number], radius: 3, melanin: 0.1, redness: 0.9, strength: 1 };
@@ -79,7 +85,8 @@ describe('hair colour', () => {
     for (const s of [0, 1, 2, 8, 9, 10]) expect(p.melanin[s]).toBe(Math.fround(0.6));
     // A dab added later is the same as one painted with the rest.
     const q = paintedPigments(brown, points, offsets);
-    paintDab(q, points, offsets, dab);
+    // It tells which strands it painted: those rooted within 3 cm of x = 5.
+    expect(paintDab(q, points, offsets, dab)).toEqual([3, 4, 5, 6, 7]);
     expect(q).toEqual(p);
     // Half strength: half way there.
     expect(paintedPigments({ ...brown, paint: [{ ...dab, strength: 0.5 }] }, points, offsets).melanin[5]).toBeCloseTo(0.35, 6);

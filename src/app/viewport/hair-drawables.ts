@@ -7,9 +7,9 @@
  * instead of the style's strands, which stay as they are (the picker keeps to them).
  */
 import { BufferAttribute, BufferGeometry, type Color, type Group, LineBasicMaterial, LineSegments } from 'three';
-import { createHairLines, createHairMaterial, lineColour, moveHairGeometry, patchHairGeometry, sameLayout, setStrandColours, setStrandFlags, setWispTints } from '../../render/hair-lines.ts';
+import { createHairLines, createHairMaterial, lineColour, moveHairGeometry, patchHairGeometry, patchStrandColours, sameLayout, setStrandColours, setStrandFlags, setWispTints } from '../../render/hair-lines.ts';
 import { STRAND_HIDDEN, STRAND_SELECTED } from '../../core/strand-flags.ts';
-import { paintDab, paintedPigments, pointColours, variedPigments, type HairColour, type StrandPigments } from '../../core/hair-colour.ts';
+import { paintDab, paintedPigments, pointColours, strandPointColours, variedPigments, type HairColour, type StrandPigments } from '../../core/hair-colour.ts';
 import type { RenderSettings } from '../../render/render-settings.ts';
 import type { HairMessage, HairPatchMessage } from '../../editor/editor-protocol.ts';
 
@@ -124,8 +124,16 @@ export class HairDrawables {
       if (!this.lines.geometry.getAttribute('strandColour')) setStrandColours(this.lines.geometry, this.material, kept.points);
       return;
     }
+    if (kept && kept.colour.variation === colour.variation && kept.colour.seed === colour.seed) {
+      // Only dabs were added (a stroke being painted): only the strands they touch are coloured again.
+      const changed = [...new Set(dabs.slice(had.length).flatMap((dab) => paintDab(kept.painted, points, offsets, dab)))];
+      const varied = variedPigments(kept.painted, colour.variation, colour.seed);
+      for (const s of changed) strandPointColours(varied, offsets, s, kept.points);
+      kept.colour = structuredClone(colour);
+      patchStrandColours(this.lines.geometry, offsets, kept.points, changed);
+      return;
+    }
     const painted = kept ? kept.painted : paintedPigments(colour, points, offsets);
-    if (kept) for (const dab of dabs.slice(had.length)) paintDab(painted, points, offsets, dab);
     const colours = pointColours(variedPigments(painted, colour.variation, colour.seed), offsets);
     this.colour = { colour: structuredClone(colour), roots, painted, points: colours };
     setStrandColours(this.lines.geometry, this.material, colours);
