@@ -19,6 +19,7 @@ import { styleHairAreaCm2 } from './style-hair-area.ts';
 import { LOOK_OPTIONS, lightPreset, lookSettings } from './render-options.ts';
 import { FINAL, resolveRenderSettings } from '../render/render-settings.ts';
 import { exportScene } from '../io/scene-export.ts';
+import { withStyleColour } from '../render/colour-settings.ts';
 import { cameraAxes } from '../io/usd-scene.ts';
 
 export const EXPORT_USAGE = `usage: coif export STYLE.coif.json -o FILE [--format F] [--up y|z] [--units cm|m|mm] [--guides|--all] [--head FILE] [--head-out obj|glb|none] [--hairs N]
@@ -125,7 +126,8 @@ async function exportSceneCommand(values: ExportValues, styleFile: string, print
   if (unused.length) throw new UsageError(`${unused.map((k) => `--${k}`).join(', ')}: a scene has no highlight colour nor backdrop (the other renderer's hair shader and world give them)`);
   const hairs = parseHairs(values.hairs as string | undefined);
   const lights = lightPreset(values.lights as string | undefined);
-  const settings = resolveRenderSettings({ ...(lights ? { lights } : {}), ...lookSettings(values), ...imageSize(values.size as string | undefined) });
+  const asked = { ...(lights ? { lights } : {}), ...lookSettings(values), ...imageSize(values.size as string | undefined) };
+  const settings = resolveRenderSettings(asked);
   const { position, target, up = [0, 1, 0] } = settings.camera;
   try {
     cameraAxes(position, target, up);
@@ -139,7 +141,8 @@ async function exportSceneCommand(values: ExportValues, styleFile: string, print
   const inputs = [...styleInputs(styleFile, doc), ...(head ? [{ file: head, what: 'the head' }] : [])];
   await checkOutputs([{ file: out }], inputs);
   const { session, head: mesh } = await replay(styleFile, doc, head ?? headFile, head !== undefined, hairs);
-  const bytes = exportScene(session.shownModel(), mesh, settings, {
+  // The style's colour where the options give none (as coif render takes it).
+  const bytes = exportScene(session.shownModel(), mesh, doc.colour ? resolveRenderSettings(withStyleColour(asked, doc.colour)) : settings, {
     units: values.units as Units, up: values.up as UpAxis, curves: values.guides ? 'guides' : values.all ? 'all' : 'strands',
   });
   await writeOutput(out, bytes);

@@ -18,3 +18,11 @@ export function colourRenderSettings(c: HairColour): ColourSettings {
     hairBase: melaninColour(c.melanin, c.redness), hairTip: melaninColour(tipMelanin, c.tipRedness ?? c.redness),
   };
 }
+
+/** Render settings that say what colour the hair is: given any of them, a request's colour is its own. */
+const COLOUR_FIELDS = ['hairBase', 'hairTip', 'melanin', 'tipMelanin', 'redness', 'melaninVariation'] as const;
+
+/** `settings` (a request's) over the style's colour, where they give no colour of their own. */
+export function withStyleColour(settings: Partial<RenderSettings>, colour: HairColour | undefined): Partial<RenderSettings> {
+  return colour && !COLOUR_FIELDS.some((k) => settings[k] !== undefined) ? { ...colourRenderSettings(colour), ...settings } : settings;
+}

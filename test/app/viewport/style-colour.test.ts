@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { Group } from 'three';
-import { colourRenderSettings } from '../../../src/render/colour-settings.ts';
+import { colourRenderSettings, withStyleColour } from '../../../src/render/colour-settings.ts';
 import { resolveRenderSettings } from '../../../src/render/render-settings.ts';
 import { hairShadingFromSettings } from '../../../src/render/hair-bsdf.ts';
 import { lineColour } from '../../../src/render/hair-lines.ts';
@@ -18,6 +18,13 @@ describe('the groom\'s colour for the renderers', () => {
     expect(s.hairTip).toEqual(melaninColour(0.2, 0.7));
     const u = hairShadingFromSettings(s);
     expect([u.rootMelanin, u.tipMelanin]).toEqual([0.7, 0.2]);
+  });
+
+  it('is what coif render and the scene take where the options give no colour of their own', () => {
+    expect(withStyleColour({ width: 64 }, colour)).toEqual({ ...colourRenderSettings(colour), width: 64 });
+    expect(withStyleColour({ hairBase: [0.5, 0.4, 0.3] }, colour)).toEqual({ hairBase: [0.5, 0.4, 0.3] });
+    expect(withStyleColour({ melanin: 0.1 }, colour)).toEqual({ melanin: 0.1 });
+    expect(withStyleColour({ width: 64 }, undefined)).toEqual({ width: 64 });
   });
 
   it('draws each point of the quick lines in its colour, repainting only new dabs as a full repaint would', () => {
