@@ -26,7 +26,7 @@ const stats = (xs: number[]) => {
   return { ms: r(s[Math.floor(s.length / 2)]), min: r(s[0]), p90: r(s[Math.floor(s.length * 0.9)]), runs: s.length };
 };
 const threads = Number(process.env.BENCH_THREADS ?? availableParallelism());
-if (threads > 1) await startRegrowthThreads(threads - 1).ready;
+if (threads > 1) await startRegrowthThreads(threads - 1).ready();
 const emit = (o: Record<string, unknown>) => process.stdout.write(JSON.stringify({ ...o, threads }) + '\n');
 
 const head = createMannequin();

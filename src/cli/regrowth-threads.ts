@@ -5,30 +5,46 @@
 import { Worker } from 'node:worker_threads';
 import { availableParallelism } from 'node:os';
 import { RegrowthPool } from '../core/regrowth-pool.ts';
+import { setWispRegrower } from '../core/strand-regrowth.ts';
 
 /**
  * Starts `workers` regrowth threads (default: one per core besides this one)
  * and installs the pool. It regrows at once: workers still starting just take
- * no part yet. `ready` resolves once every worker has started (and rejects if
- * one fails to, which leaves its share to the others). Once started, the
- * workers do not keep the process alive.
+ * no part yet, and none keeps the process alive (a command that fails at once
+ * exits at once). `ready()` waits until every worker has started, holding the
+ * process meanwhile, and rejects if one fails to (its share goes to the others).
  */
-export function startRegrowthThreads(workers = availableParallelism() - 1): { pool: RegrowthPool; ready: Promise<void> } {
+export function startRegrowthThreads(workers = availableParallelism() - 1): { pool: RegrowthPool; ready: () => Promise<void> } {
   const threads = Array.from({ length: Math.max(0, workers) }, () => new Worker(new URL('./regrowth-thread.mjs', import.meta.url)));
-  // A worker holds the process only until it has started, so that `ready` can be awaited.
-  const ready = Promise.all(threads.map((t) => new Promise<void>((resolve, reject) => {
-    t.once('message', () => { t.unref(); resolve(); });
-    t.once('error', (e) => { t.unref(); reject(e); });
-  }))).then(() => {});
+  // A worker is held (ref) only while ready() waits for it to start.
+  const waiting = new Set(threads);
+  const started = threads.map((t) => {
+    t.unref();
+    const done = () => { waiting.delete(t); t.unref(); };
+    const up = new Promise<void>((resolve, reject) => {
+      t.once('message', () => { done(); resolve(); });
+      t.once('error', (e) => { done(); reject(e); });
+    });
+    // Unless ready() is asked, a worker that fails to start is only left out.
+    up.catch(() => {});
+    return up;
+  });
+  const ready = () => {
+    for (const t of waiting) t.ref();
+    return Promise.all(started).then(() => {});
+  };
   return { pool: new RegrowthPool(threads).install(), ready };
 }
 
-let started: RegrowthPool | null = null;
+let asked = false;
 
-/** startRegrowthThreads once per process, for the commands that grow or style hair; a thread that fails to start is left out. */
+/**
+ * For the commands that grow or style hair: the threads start with the first
+ * regrowth (which runs here while they start), so a command that regrows
+ * nothing, or fails first, starts none.
+ */
 export function regrowOverThreads(): void {
-  if (started) return;
-  const s = startRegrowthThreads();
-  s.ready.catch(() => {});
-  started = s.pool;
+  if (asked) return;
+  asked = true;
+  setWispRegrower((...call) => startRegrowthThreads().pool.regrow(...call));
 }

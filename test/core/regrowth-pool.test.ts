@@ -12,7 +12,7 @@ beforeAll(async () => {
   const started = startRegrowthThreads(1);
   pool = started.pool;
   pool.uninstall();
-  await started.ready;
+  await started.ready();
 });
 afterAll(() => pool.uninstall());
 
