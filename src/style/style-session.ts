@@ -20,7 +20,7 @@ import { prepareHead } from '../core/hair-model.ts';
 import { validateHairArea } from '../core/hair-area.ts';
 import { checkHairColour, checkModifiers, checkOperation, checkSample, StyleError } from './read-style.ts';
 import type { Modifier } from '../tools/modifiers/modifier-params.ts';
-import { modifierChangeLabel } from '../tools/modifiers/modifier-label.ts';
+import { firstChange, modifierChangeLabel } from '../tools/modifiers/modifier-label.ts';
 import { activeModifiers, evaluateModifiers, modifiedModel } from '../tools/modifier-stack.ts';
 import { importedModel, importParams, type ImportedStrands } from '../core/strand-import.ts';
 import type { ImportedHairReference } from './style-document.ts';
@@ -47,6 +47,12 @@ export class StyleSession {
   private mods: Modifier[] = [];
   /** The strands with the modifiers applied, kept for patches during a stroke. */
   private shown: Float32Array | null = null;
+  /** Counts the changes of the tools' result, which the cached prefix below must have been made from. */
+  private baseVersion = 0;
+  /** Where the last change of the list began: the modifiers before it are as they were. */
+  private editedAt = 0;
+  /** The strands with the first modifiers applied (`key`: those modifiers), so that a later one's edit (a slider dragged) runs the rest alone. */
+  private prefix: { key: string; base: number; points: Float32Array } | null = null;
   private live: LiveStroke | null = null;
   private hairColour: HairColour | undefined;
 
@@ -140,6 +146,7 @@ export class StyleSession {
     const next = checkModifiers(list);
     if (JSON.stringify(next) === JSON.stringify(this.mods)) return false;
     const label = modifierChangeLabel(this.mods, next);
+    this.editedAt = firstChange(this.mods, next);
     const last = this.history.lastStep();
     if (!(merge && last && 'label' in last && last.label === label)) {
       this.history.push({ modifiers: this.mods, label });
@@ -163,7 +170,18 @@ export class StyleSession {
     const base = this.model.strands.positions();
     if (activeModifiers(this.mods).length === 0) return base;
     if (this.shown?.length !== base.length) { this.shown = new Float32Array(base.length); runs = undefined; }
-    evaluateModifiers(this.groom, this.mods, this.shown, runs);
+    // A stroke changes the tools' result sample by sample: no prefix is kept meanwhile.
+    const k = runs || this.live ? 0 : Math.min(this.editedAt, this.mods.length);
+    if (k === 0) { evaluateModifiers(this.groom, this.mods, this.shown, runs); return this.shown; }
+    const key = JSON.stringify(this.mods.slice(0, k));
+    let p = this.prefix;
+    if (!p || p.key !== key || p.base !== this.baseVersion || p.points.length !== base.length) {
+      const points = p?.points.length === base.length ? p.points : new Float32Array(base.length);
+      evaluateModifiers(this.groom, this.mods.slice(0, k), points);
+      p = this.prefix = { key, base: this.baseVersion, points };
+    }
+    // The stack runs modifier after modifier on each strand, so continuing it from the prefix gives the same strands bit for bit.
+    evaluateModifiers(this.groom, this.mods.slice(k), this.shown, undefined, p.points);
     return this.shown;
   }
 
@@ -173,6 +191,7 @@ export class StyleSession {
     // Checked as a document's would be, and copied, so the caller cannot change what was recorded.
     const op = checkOperation(operation);
     const record = beginRecord(this.groom, this.history.strandBudget > 0);
+    this.baseVersion++;
     try {
       applyOperation(this.groom, op);
     } catch (e) {
@@ -194,8 +213,10 @@ export class StyleSession {
     const settings = checked as StrokeSettings;
     const stroke = new Stroke(this.groom, settings);
     beginRecord(this.groom, this.history.strandBudget > 0);
+    this.baseVersion++;
     this.live = new LiveStroke(stroke, (commit) => {
       this.live = null;
+      this.baseVersion++;
       const record = endRecord(this.groom);
       if (!commit || stroke.samples.length === 0) { swapRecord(this.groom, record); return; }
       const op = { tool: settings.tool, params: settings.params, path: [...stroke.samples], selection: settings.selection, symmetry: settings.symmetry } as Operation;
@@ -211,7 +232,8 @@ export class StyleSession {
     const step = this.history.takeUndo();
     if (!step) return false;
     this.steps.pop();
-    if ('label' in step) { [step.modifiers, this.mods] = [this.mods, step.modifiers]; return true; }
+    if ('label' in step) { this.swapModifiers(step); return true; }
+    this.baseVersion++;
     swapRecord(this.groom, step.record);
     this.ops.pop();
     return true;
@@ -222,10 +244,11 @@ export class StyleSession {
     const step = this.history.takeRedo();
     if (!step) return false;
     if ('label' in step) {
-      [step.modifiers, this.mods] = [this.mods, step.modifiers];
+      this.swapModifiers(step);
       this.steps.push({ tool: 'modifiers', label: step.label });
       return true;
     }
+    this.baseVersion++;
     swapRecord(this.groom, step.record);
     this.ops.push(step.operation);
     this.steps.push(step.operation);
@@ -246,6 +269,11 @@ export class StyleSession {
   withScalp(scalp: ScalpEdit): StyleSession {
     this.assertIdle();
     return StyleSession.replay(this.prepared, { ...this.document(), scalp }, {}, this.imported);
+  }
+
+  private swapModifiers(step: { modifiers: Modifier[] }): void {
+    this.editedAt = firstChange(this.mods, step.modifiers);
+    [step.modifiers, this.mods] = [this.mods, step.modifiers];
   }
 
   private assertIdle(): void {

@@ -39,11 +39,15 @@ function scopeMask(groom: Groom, m: Modifier): Uint8Array {
 
 /**
  * Writes the groom's strands with `list` applied into `out` (as long as the
- * strands' points), for the strands in the (first, count) runs of `runs`, or all.
+ * strands' points), for the strands in the (first, count) runs of `runs`, or
+ * all. `from`: the strands to apply it to, in the strands' layout (another
+ * list's result: the stack continued); the groom's own by default.
  */
-export function evaluateModifiers(groom: Groom, list: readonly Modifier[], out: Float32Array, runs?: Uint32Array): void {
-  const model = groom.model, base = model.strands.positions(), so = model.strands.offsets();
-  if (out.length !== base.length) throw new Error(`evaluateModifiers: the output holds ${out.length / 3} points, the strands ${base.length / 3}`);
+export function evaluateModifiers(groom: Groom, list: readonly Modifier[], out: Float32Array, runs?: Uint32Array, from?: Float32Array): void {
+  const model = groom.model, base = from ?? model.strands.positions(), so = model.strands.offsets();
+  if (out.length !== base.length || base.length !== model.strands.positions().length) {
+    throw new Error(`evaluateModifiers: the output holds ${out.length / 3} points, the input ${base.length / 3}, the strands ${model.strands.pointCount}`);
+  }
   const spans = runs ?? Uint32Array.of(0, model.strands.strandCount);
   let nodes = 0;
   for (let r = 0; r < spans.length; r += 2) {
@@ -62,11 +66,11 @@ export function evaluateModifiers(groom: Groom, list: readonly Modifier[], out: 
       const w = model.wisp[i], root = model.pore[i] * 3;
       pass.first = so[i]; pass.count = so[i + 1] - so[i]; pass.wisp = w;
       if (pass.count < 2) continue;
-      let measured = false;
       for (let k = 0; k < active.length; k++) {
         if (!masks[k][w]) continue;
         const m = active[k];
-        if (!measured) { measure(pass); measured = true; }
+        // Measured again for each modifier, so a run of the stack split anywhere gives the same strands.
+        measure(pass);
         if (!(pass.length > 0)) break;
         pass.seed = strandSeed(m.seed, kinds[k], gp[root], gp[root + 1], gp[root + 2]);
         pass.d.fill(0, 0, pass.count * 3);

@@ -47,6 +47,21 @@ describe('modifiers in the style document', () => {
     expect(firstDifference(s.shownPoints(), styled.shownPoints())).toBeGreaterThanOrEqual(0);
   });
 
+  it('continues the stack from the modifiers before an edit, bit for bit, and not once the tools\' result changed', () => {
+    const s = StyleSession.replay(mannequinPrepared(), doc(MODS));
+    s.shownPoints();
+    const lift = (lift: number) => { const m = structuredClone(s.modifiers) as Modifier[]; (m[2].params as { lift: number }).lift = lift; return m; };
+    for (const l of [4, 6]) {
+      s.setModifiers(lift(l), true);
+      // Only the last modifier ran again, from the first two's result; a replay runs them all.
+      sameArrays(s.shownPoints(), StyleSession.replay(mannequinPrepared(), doc(lift(l))).shownPoints());
+    }
+    s.apply(OPS[1]);
+    sameArrays(s.shownPoints(), s.shownModel().strands.positions());
+    expect(s.undo() && s.undo()).toBe(true);
+    sameArrays(s.shownPoints(), StyleSession.replay(mannequinPrepared(), doc(MODS)).shownPoints());
+  });
+
   it('writes the list and reads it back the same', () => {
     const text = writeStyleDocument(styled.document());
     const read = parseStyleDocument(text, 'style.coif.json');

@@ -7,10 +7,16 @@ export const MODIFIER_LABELS: Record<ModifierKind, string> = {
 
 const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
 
+/** The index of the first modifier that differs between two lists (the shorter one's length where one begins the other). */
+export function firstChange(a: readonly Modifier[], b: readonly Modifier[]): number {
+  let i = 0;
+  while (i < a.length && i < b.length && same(a[i], b[i])) i++;
+  return i;
+}
+
 /** What changed from `before` to `after`, by the first modifier that differs. */
 export function modifierChangeLabel(before: readonly Modifier[], after: readonly Modifier[]): string {
-  let i = 0;
-  while (i < before.length && i < after.length && same(before[i], after[i])) i++;
+  const i = firstChange(before, after);
   if (after.length > before.length) return `Add ${MODIFIER_LABELS[after[i].kind].toLowerCase()}`;
   if (after.length < before.length) return `Remove ${MODIFIER_LABELS[before[i].kind].toLowerCase()}`;
   const a = before[i], b = after[i];

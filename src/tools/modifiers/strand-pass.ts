@@ -60,7 +60,7 @@ export function tangent(s: StrandPass, j: number, out: Float64Array): void {
   out[0] = x / l; out[1] = y / l; out[2] = z / l;
 }
 
-/** Fills the pass's arc lengths from its nodes (once a strand: displace keeps them). */
+/** Fills the pass's arc lengths from its nodes. */
 export function measure(s: StrandPass): void {
   const p = s.p, arc = s.arc;
   arc[0] = 0;
