@@ -2,8 +2,11 @@
  * Benchmark of the modifier stack on the 144,360-strand mannequin groom
  * (as bench/styling.bench.ts grows it): the median time to re-evaluate
  * after editing a modifier's parameter (the session's setModifiers and the
- * strands as shown; no stroke replays), for each modifier alone and the five
- * together, and for a stroke's patch of 64 wisps. One JSON object per line
+ * strands as shown; no stroke replays), for each modifier alone, the first
+ * and the last of the five together (the last runs alone, from the first
+ * four's kept result), and for a stroke's patch of 64 wisps; beside them, once, what
+ * replaying the document (growing the hair again, three strokes, the five
+ * modifiers) takes, which an edit does not need. One JSON object per line
  * with "case" and "ms" (the median wall time) and "cpuMs" (the median time
  * on this thread's CPU, which a machine shared with other work inflates less).
  * Run: npm run bench:modifiers
@@ -15,6 +18,7 @@ import { resolveParams } from '../src/core/params.ts';
 import { StyleSession } from '../src/style/style-session.ts';
 import { headReference } from '../src/style/style-document.ts';
 import { MODIFIER_KINDS, newModifier, type Modifier } from '../src/tools/modifiers/modifier-params.ts';
+import { defaultToolParams } from '../src/tools/tool-params.ts';
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 9);
 const emit = (o: Record<string, unknown>) => process.stdout.write(JSON.stringify(o) + '\n');
@@ -39,17 +43,26 @@ function timed(run: (r: number) => void): { ms: number; cpuMs: number } {
   return { ms: median(wall), cpuMs: median(cpu) };
 }
 
-/** Re-evaluation after editing the seed of the list's first modifier. */
-const edits = (list: Modifier[]) => timed((r) => {
-  session.setModifiers(list.map((m, k) => (k === 0 ? { ...m, seed: m.seed + r + 1 } : m)));
+/** Re-evaluation after editing the seed of the list's modifier `at`. */
+const edits = (list: Modifier[], at = 0) => timed((r) => {
+  session.setModifiers(list.map((m, k) => (k === at ? { ...m, seed: m.seed + r + 1 } : m)));
   session.shownPoints();
 });
 
 for (const kind of MODIFIER_KINDS) emit({ case: `edit ${kind}`, ...edits([newModifier(kind)]), strands, points });
 const all = MODIFIER_KINDS.map((k, i) => newModifier(k, i + 1));
-emit({ case: 'edit all five', ...edits(all), strands, points });
+emit({ case: 'edit the first of five', ...edits(all), strands, points });
+emit({ case: 'edit the last of five', ...edits(all, all.length - 1), strands, points });
 
 // A stroke's patch: the strands of 64 wisps, evaluated alone.
 const wo = session.model.wispOffsets, w0 = Math.floor((wo.length - 1) / 2);
 const runs = Uint32Array.of(wo[w0], wo[w0 + 64] - wo[w0]);
 emit({ case: 'patch of 64 wisps, all five', ...timed(() => session.shownPoints(runs)), strands: runs[1] });
+
+// What an edit would cost were it replayed: the hair grown again, the strokes applied, the modifiers evaluated.
+const comb = { tool: 'comb', params: defaultToolParams('comb'), symmetry: false } as const;
+for (const x of [-6, 0, 6]) session.apply({ ...comb, path: [{ position: [x, 12, 6], direction: [0, 0, 1] }, { position: [x, 4, -6], direction: [0, 0, 1] }] });
+const t = performance.now(), c = process.cpuUsage();
+StyleSession.replay(prepared, session.document(), { strandBudget: 0 }).shownPoints();
+const used = process.cpuUsage(c);
+emit({ case: 'replay of the document (for comparison)', ms: Math.round(performance.now() - t), cpuMs: Math.round((used.user + used.system) / 1000), runs: 1 });
