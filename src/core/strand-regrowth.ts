@@ -86,8 +86,9 @@ export function setWispRegrower(r: WispRegrower | null): void { regrower = r; }
  * strands were last regrown), only what follows the first changed key node is
  * recomputed: earlier strand nodes would come out the same, bit for bit, since
  * each node depends only on the nodes before it. `grown` is then brought up to
- * date. A wisp whose `grown` root is NaN is regrown whole. Wisps are independent
- * of each other, so the installed WispRegrower may share them out over threads.
+ * date. A wisp whose `grown` root is NaN is regrown whole. Wisps (each listed
+ * once) are independent of each other, so the installed WispRegrower may share
+ * them out over threads.
  */
 export function regrowWisps(model: RegrowthModel, wisps: ArrayLike<number>, params: RegrowthParams, buffers: ContourBuffers, grown?: Float32Array): void {
   if (!regrower || !regrower(model, wisps, params, buffers, grown)) regrowWispsHere(model, wisps, params, buffers, grown);
