@@ -8,6 +8,11 @@ import { resolveParams } from '../../src/core/params.ts';
 import { newModifier, type Modifier } from '../../src/tools/modifiers/modifier-params.ts';
 import { firstDifference, mannequinPrepared, RESOLUTION } from '../tools/fixtures.ts';
 import { EditorEngine } from '../../src/editor/editor-engine.ts';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { exportGroom } from '../../src/io/groom-export.ts';
+import { coif } from '../cli/run-coif.ts';
 import type { FromWorker, HairMessage, HairPatchMessage } from '../../src/editor/editor-protocol.ts';
 
 const params = resolveParams({ density: 12, wispSize: 12, length: 24, segments: 24, settleSteps: 0, collisionResolution: RESOLUTION });
@@ -147,5 +152,18 @@ describe('modifiers in the editor', () => {
     await engine.request({ type: 'goto', done: 0 });
     expect(hair()).toMatchObject({ modifiers: [], history: { done: [], undone: ['Add noise', 'Comb'] } });
     sameArrays(hair().points, plain.points);
+  });
+});
+
+describe('modifiers in coif export', () => {
+  it('exports the strands with the modifiers applied', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'coif-modifiers-')), style = join(dir, 'frizzed.coif.json'), out = join(dir, 'frizzed.ply');
+    writeFileSync(style, writeStyleDocument(doc(MODS)));
+    await coif('export', style, '-o', out, '--head-out', 'none');
+    const s = StyleSession.replay(mannequinPrepared(), doc(MODS));
+    const options = { format: 'ply', units: 'cm', up: 'y', curves: 'strands', head: 'none' } as const;
+    const file = readFileSync(out);
+    expect(file.equals(Buffer.from(exportGroom(s.shownModel(), mannequinPrepared().head, 'frizzed', options)[0].bytes))).toBe(true);
+    expect(file.equals(Buffer.from(exportGroom(s.model, mannequinPrepared().head, 'frizzed', options)[0].bytes))).toBe(false);
   });
 });
