@@ -4,7 +4,8 @@
  * after editing a modifier's parameter (the session's setModifiers and the
  * strands as shown; no stroke replays), for each modifier alone, the first
  * and the last of the five together (the last runs alone, from the first
- * four's kept result), and for a stroke's patch of 64 wisps; beside them, once, what
+ * four's kept result), for a stroke's patch of 64 wisps, and after a comb
+ * stroke (its wisps alone, with the stroke applied); beside them, once, what
  * replaying the document (growing the hair again, three strokes, the five
  * modifiers) takes, which an edit does not need. One JSON object per line
  * with "case" and "ms" (the median wall time) and "cpuMs" (the median time
@@ -31,10 +32,11 @@ const params = resolveParams({ density: STRANDS / hairAreaCm2(head, prepared.hai
 const session = StyleSession.grow(prepared, params, headReference(head), { strandBudget: 0 });
 const strands = session.model.strands.strandCount, points = session.model.strands.pointCount;
 
-/** The median wall and CPU times of `run(r)` for r = 1 .. RUNS, after one run to warm up. */
-function timed(run: (r: number) => void): { ms: number; cpuMs: number } {
+/** The median wall and CPU times of `run(r)` for r = 1 .. RUNS, after one run to warm up; `before(r)` runs untimed first. */
+function timed(run: (r: number) => void, before?: (r: number) => void): { ms: number; cpuMs: number } {
   const wall: number[] = [], cpu: number[] = [];
   for (let r = 0; r <= RUNS; r++) {
+    before?.(r);
     const t = performance.now(), c = process.cpuUsage();
     run(r);
     const used = process.cpuUsage(c);
@@ -59,9 +61,12 @@ const wo = session.model.wispOffsets, w0 = Math.floor((wo.length - 1) / 2);
 const runs = Uint32Array.of(wo[w0], wo[w0 + 64] - wo[w0]);
 emit({ case: 'patch of 64 wisps, all five', ...timed(() => session.shownPoints(runs)), strands: runs[1] });
 
-// What an edit would cost were it replayed: the hair grown again, the strokes applied, the modifiers evaluated.
+// After a comb stroke, only the wisps it changed are evaluated again.
 const comb = { tool: 'comb', params: defaultToolParams('comb'), symmetry: false } as const;
-for (const x of [-6, 0, 6]) session.apply({ ...comb, path: [{ position: [x, 12, 6], direction: [0, 0, 1] }, { position: [x, 4, -6], direction: [0, 0, 1] }] });
+const stroke = (x: number) => session.apply({ ...comb, path: [{ position: [x, 12, 6], direction: [0, 0, 1] }, { position: [x, 4, -6], direction: [0, 0, 1] }] });
+emit({ case: 'after a comb stroke, all five', ...timed(() => session.shownPoints(), (r) => stroke((r % 7) * 3 - 9)), strands, points });
+
+// What an edit would cost were it replayed: the hair grown again, the strokes applied, the modifiers evaluated.
 const t = performance.now(), c = process.cpuUsage();
 StyleSession.replay(prepared, session.document(), { strandBudget: 0 }).shownPoints();
 const used = process.cpuUsage(c);

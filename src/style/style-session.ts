@@ -21,7 +21,8 @@ import { validateHairArea } from '../core/hair-area.ts';
 import { checkHairColour, checkModifiers, checkOperation, checkSample, StyleError } from './read-style.ts';
 import type { Modifier } from '../tools/modifiers/modifier-params.ts';
 import { firstChange, modifierChangeLabel } from '../tools/modifiers/modifier-label.ts';
-import { activeModifiers, evaluateModifiers, modifiedModel } from '../tools/modifier-stack.ts';
+import { activeModifiers, evaluateModifiers, modifiedModel, wispStrandRuns } from '../tools/modifier-stack.ts';
+import type { EditRecord } from '../tools/edit-record.ts';
 import { importedModel, importParams, type ImportedStrands } from '../core/strand-import.ts';
 import type { ImportedHairReference } from './style-document.ts';
 
@@ -53,6 +54,10 @@ export class StyleSession {
   private editedAt = 0;
   /** The strands with the first modifiers applied (`key`: those modifiers), so that a later one's edit (a slider dragged) runs the rest alone. */
   private prefix: { key: string; base: number; points: Float32Array } | null = null;
+  /** What `shown` was last evaluated for in whole: the modifiers and the strands' layout. */
+  private shownOf: { key: string; offsets: Uint32Array } | null = null;
+  /** The wisps whose strands the tools changed since then (null: not known), which alone are evaluated again. */
+  private stale: number[] | null = null;
   private live: LiveStroke | null = null;
   private hairColour: HairColour | undefined;
 
@@ -169,10 +174,19 @@ export class StyleSession {
   shownPoints(runs?: Uint32Array): Float32Array {
     const base = this.model.strands.positions();
     if (activeModifiers(this.mods).length === 0) return base;
-    if (this.shown?.length !== base.length) { this.shown = new Float32Array(base.length); runs = undefined; }
-    // A stroke changes the tools' result sample by sample: no prefix is kept meanwhile.
-    const k = runs || this.live ? 0 : Math.min(this.editedAt, this.mods.length);
-    if (k === 0) { evaluateModifiers(this.groom, this.mods, this.shown, runs); return this.shown; }
+    if (this.shown?.length !== base.length) { this.shown = new Float32Array(base.length); runs = undefined; this.shownOf = null; }
+    if (runs) { evaluateModifiers(this.groom, this.mods, this.shown, runs); return this.shown; }
+    const whole = JSON.stringify(this.mods), offsets = this.model.strands.offsets();
+    // After a tool's step with the same modifiers, only the wisps it changed (a stroke changes them sample by sample: not meanwhile).
+    if (!this.live && this.stale && this.shownOf?.key === whole && this.shownOf.offsets === offsets) {
+      if (this.stale.length) evaluateModifiers(this.groom, this.mods, this.shown, wispStrandRuns(this.model, this.stale));
+      this.stale = [];
+      return this.shown;
+    }
+    this.shownOf = { key: whole, offsets };
+    this.stale = [];
+    const k = this.live ? 0 : Math.min(this.editedAt, this.mods.length);
+    if (k === 0) { evaluateModifiers(this.groom, this.mods, this.shown); return this.shown; }
     const key = JSON.stringify(this.mods.slice(0, k));
     let p = this.prefix;
     if (!p || p.key !== key || p.base !== this.baseVersion || p.points.length !== base.length) {
@@ -191,15 +205,16 @@ export class StyleSession {
     // Checked as a document's would be, and copied, so the caller cannot change what was recorded.
     const op = checkOperation(operation);
     const record = beginRecord(this.groom, this.history.strandBudget > 0);
-    this.baseVersion++;
     try {
       applyOperation(this.groom, op);
     } catch (e) {
       endRecord(this.groom);
       swapRecord(this.groom, record);
+      this.baseChanged(null);
       throw e;
     }
     endRecord(this.groom);
+    this.baseChanged(record);
     this.ops.push(op);
     this.steps.push(op);
     this.history.push({ operation: op, record });
@@ -216,8 +231,8 @@ export class StyleSession {
     this.baseVersion++;
     this.live = new LiveStroke(stroke, (commit) => {
       this.live = null;
-      this.baseVersion++;
       const record = endRecord(this.groom);
+      this.baseChanged(record);
       if (!commit || stroke.samples.length === 0) { swapRecord(this.groom, record); return; }
       const op = { tool: settings.tool, params: settings.params, path: [...stroke.samples], selection: settings.selection, symmetry: settings.symmetry } as Operation;
       this.ops.push(op);
@@ -233,8 +248,8 @@ export class StyleSession {
     if (!step) return false;
     this.steps.pop();
     if ('label' in step) { this.swapModifiers(step); return true; }
-    this.baseVersion++;
     swapRecord(this.groom, step.record);
+    this.baseChanged(step.record);
     this.ops.pop();
     return true;
   }
@@ -248,8 +263,8 @@ export class StyleSession {
       this.steps.push({ tool: 'modifiers', label: step.label });
       return true;
     }
-    this.baseVersion++;
     swapRecord(this.groom, step.record);
+    this.baseChanged(step.record);
     this.ops.push(step.operation);
     this.steps.push(step.operation);
     return true;
@@ -269,6 +284,17 @@ export class StyleSession {
   withScalp(scalp: ScalpEdit): StyleSession {
     this.assertIdle();
     return StyleSession.replay(this.prepared, { ...this.document(), scalp }, {}, this.imported);
+  }
+
+  /**
+   * The tools' result changed, as `record` says (null: in ways not known): a
+   * change of cut lengths, selection sets or braid clusters can reach any strand
+   * shown, other changes only the strands of the wisps they touched.
+   */
+  private baseChanged(record: EditRecord | null): void {
+    this.baseVersion++;
+    if (!record || !this.stale || record.cutStrands.length || record.sets.size || record.clusters !== null) { this.stale = null; return; }
+    for (const list of [record.wisps, record.scaleWisps, record.clumpWisps]) for (const w of list) this.stale.push(w);
   }
 
   private swapModifiers(step: { modifiers: Modifier[] }): void {

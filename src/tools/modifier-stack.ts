@@ -81,6 +81,16 @@ export function evaluateModifiers(groom: Groom, list: readonly Modifier[], out: 
   }
 }
 
+/** The strands of `wisps` (any order, repeats allowed) as (first, count) runs, ascending. */
+export function wispStrandRuns(model: HairModel, wisps: readonly number[]): Uint32Array {
+  const wo = model.wispOffsets, runs: number[] = [];
+  for (const w of [...new Set(wisps)].sort((a, b) => a - b)) {
+    const last = runs.length - 2;
+    if (last >= 0 && runs[last] + runs[last + 1] === wo[w]) runs[last + 1] += wo[w + 1] - wo[w]; else runs.push(wo[w], wo[w + 1] - wo[w]);
+  }
+  return Uint32Array.from(runs);
+}
+
 /** The model as it is shown: the tools' result with `list` applied (the model itself when no modifier is on). */
 export function modifiedModel(groom: Groom, list: readonly Modifier[]): HairModel {
   const model = groom.model;

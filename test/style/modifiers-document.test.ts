@@ -61,9 +61,18 @@ describe('modifiers in the style document', () => {
       // Only the last modifier ran again, from the first two's result; a replay runs them all.
       sameArrays(s.shownPoints(), StyleSession.replay(mannequinPrepared(), doc(lift(l))).shownPoints());
     }
+    // After a tool's step only the wisps it changed are evaluated again, the same as all of them.
     s.apply(OPS[1]);
     sameArrays(s.shownPoints(), s.shownModel().strands.positions());
-    expect(s.undo() && s.undo()).toBe(true);
+    const stroke = s.beginStroke({ tool: 'comb', params: defaultToolParams('comb'), symmetry: false });
+    for (let k = 0; k < 4; k++) stroke.add({ position: [-5, 12 - 3 * k, 4 - 2 * k], direction: [0, 0, 1] });
+    stroke.end();
+    sameArrays(s.shownPoints(), s.shownModel().strands.positions());
+    s.apply({ tool: 'scissors', params: { radius: 16, blade: 'sweep' }, path: [{ position: [0, -4, -16], direction: [1, 0, 0] }, { position: [0, -4, 16], direction: [1, 0, 0] }], symmetry: false });
+    sameArrays(s.shownPoints(), s.shownModel().strands.positions());
+    for (let k = 0; k < 3; k++) { expect(s.undo()).toBe(true); sameArrays(s.shownPoints(), s.shownModel().strands.positions()); }
+    // And the lifts' step: the list as the document has it.
+    expect(s.undo()).toBe(true);
     sameArrays(s.shownPoints(), StyleSession.replay(mannequinPrepared(), doc(MODS)).shownPoints());
   });
 
