@@ -12,8 +12,6 @@ import type { ToolParams } from './tool-params.ts';
 import type { ToolSample } from './tool-sample.ts';
 
 const NOZZLE = 1;
-/** cos of the last cone asked, in radians, and the cone in degrees. */
-let coneOf = NaN, coneCos = NaN;
 
 /** The wind at (x, y, z) written into out; false outside the cone. */
 export function dryerField(sample: ToolSample, kappa: number, reach: number, coneDeg: number, falloff: Falloff, x: number, y: number, z: number, out: Float64Array): boolean {
@@ -22,11 +20,8 @@ export function dryerField(sample: ToolSample, kappa: number, reach: number, con
   const d = Math.sqrt(rx * rx + ry * ry + rz * rz);
   if (d === 0 || d > reach) return false;
   const cos = (rx * dx + ry * dy + rz * dz) / d;
-  const cone = coneDeg * Math.PI / 180;
-  // Most nodes in reach are well off the cone: the cosine says so without acos (the margin is far above rounding).
-  if (coneDeg !== coneOf) { coneOf = coneDeg; coneCos = Math.cos(cone); }
-  if (cos < coneCos - 1e-9) return false;
   const angle = Math.acos(Math.min(1, cos));
+  const cone = coneDeg * Math.PI / 180;
   if (angle >= cone) return false;
   const f = kappa * falloffWeight(falloff, angle / cone) / Math.max(d, NOZZLE) ** 2;
   if (f === 0) return false;
