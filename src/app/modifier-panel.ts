@@ -116,7 +116,7 @@ export function createModifierPanel(root: HTMLElement, host: ModifierHost): { sh
     });
 
     const fields = Object.entries(MODIFIER_PARAMS[m.kind] as Record<string, ParamSpec & { kind: 'number' }>).map(([name, spec]) => numberField({
-      id: `${id}-${name}`, label: labelOf(name), help: `${MODIFIER_LABELS[m.kind]}: ${name}`, min: spec.min, max: spec.max, unit: spec.unit,
+      id: `${id}-${name}`, label: labelOf(name), help: `${MODIFIER_LABELS[m.kind]}, ${labelOf(name).toLowerCase()}: ${spec.min} to ${spec.max}${spec.unit ? ` ${spec.unit}` : ''}`, min: spec.min, max: spec.max, unit: spec.unit,
       value: (m.params as Record<string, number>)[name], live: true,
       onChange: (v) => edit(k, (x) => { (x.params as Record<string, number>)[name] = v; }, true),
     }));
