@@ -16,6 +16,14 @@ const NOZZLE = 1;
 /** The wind at (x, y, z) written into out; false outside the cone. */
 export function dryerField(sample: ToolSample, kappa: number, reach: number, coneDeg: number, falloff: Falloff, x: number, y: number, z: number, out: Float64Array): boolean {
   const [px, py, pz] = sample.position, [dx, dy, dz] = sample.direction;
+  return wind(px, py, pz, dx, dy, dz, kappa, reach, coneDeg, falloff, x, y, z, out);
+}
+
+/** dryerField with the nozzle (p) and its direction (d) as numbers: a step evaluates it at every key node. */
+function wind(
+  px: number, py: number, pz: number, dx: number, dy: number, dz: number,
+  kappa: number, reach: number, coneDeg: number, falloff: Falloff, x: number, y: number, z: number, out: Float64Array,
+): boolean {
   const rx = x - px, ry = y - py, rz = z - pz;
   const d = Math.sqrt(rx * rx + ry * ry + rz * rz);
   if (d === 0 || d > reach) return false;
@@ -30,5 +38,7 @@ export function dryerField(sample: ToolSample, kappa: number, reach: number, con
 }
 
 export function dryerStepField(s: StrokeStep, params: ToolParams<'dryer'>): KeyField {
-  return (x, y, z, _w, _j, out) => dryerField(s.sample, params.strength, params.radius, params.cone, params.falloff, x, y, z, out);
+  const [px, py, pz] = s.sample.position, [dx, dy, dz] = s.sample.direction;
+  const { strength, radius, cone, falloff } = params;
+  return (x, y, z, _w, _j, out) => wind(px, py, pz, dx, dy, dz, strength, radius, cone, falloff, x, y, z, out);
 }
