@@ -10,6 +10,8 @@ export class FramedPolyline {
   private readonly e2: Float64Array;
   private readonly arc: Float64Array;
   private readonly n: number;
+  /** The segment the last lookup found. */
+  private last = 0;
 
   constructor(src: Float32Array, first: number, count: number, toward: readonly number[]) {
     const n = this.n = count;
@@ -46,9 +48,12 @@ export class FramedPolyline {
   at(u: number, p: Float64Array, e1: Float64Array, e2: Float64Array): void {
     const n = this.n, arc = this.arc;
     if (n < 2) { for (let k = 0; k < 3; k++) { p[k] = this.pts[k]; e1[k] = this.e1[k]; e2[k] = this.e2[k]; } return; }
-    let i = 0;
-    // Segments are short and u grows, so a linear scan from the start is cheap enough.
+    // The segment holding u: the first i with arc[i + 1] >= u (or the last), searched from the one found last,
+    // as callers walk along the curve.
+    let i = Math.min(this.last, n - 2);
+    while (i > 0 && arc[i] >= u) i--;
     while (i < n - 2 && arc[i + 1] < u) i++;
+    this.last = i;
     const len = arc[i + 1] - arc[i] || 1;
     const t = (u - arc[i]) / len;
     const tc = Math.min(1, t);

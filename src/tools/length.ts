@@ -8,11 +8,10 @@
  * either trims it along its own path or scales its whole shape toward the root.
  * The scissors stay the tool for an exact cut.
  */
-import { FramedPolyline } from '../core/framed-polyline.ts';
 import { followTheLeader } from '../core/follow-the-leader.ts';
 import { keySegment } from '../core/hair-model.ts';
 import { PARAM_RANGES } from '../core/params.ts';
-import { walkCurve } from '../core/walk-curve.ts';
+import { walkPolyline } from '../core/walk-curve.ts';
 import type { Groom } from './groom.ts';
 import { setLengthScale, touchWisp } from './groom.ts';
 import type { StrokeStep, WispAmount } from './stroke-context.ts';
@@ -23,9 +22,6 @@ import { wispWeight } from './wisp-reach.ts';
 export function lengthAmount(s: StrokeStep, params: ToolParams<'length'>): WispAmount {
   return (w) => params.rate * wispWeight(s.groom, w, s.sample.position, params.radius, params.falloff);
 }
-
-const ALONG = [1, 0, 0] as const;
-const e1 = new Float64Array(3), e2 = new Float64Array(3);
 
 /** Changes the length of each of `wisps` by amount(w) cm, its key hair within the model's limits; returns how many changed. */
 export function applyLength(groom: Groom, wisps: ArrayLike<number>, amount: WispAmount, shrink: ToolParams<'length'>['shrink']): number {
@@ -50,8 +46,8 @@ export function applyLength(groom: Groom, wisps: ArrayLike<number>, amount: Wisp
       }
     } else {
       // The hair's path as it was, continued straight past the tip.
-      const path = new FramedPolyline(kp, first, count, ALONG);
-      walkCurve(kp, first, count, segment, (u, out) => path.at(u, out, e1, e2), segment / 8);
+      const path = Float64Array.from(kp.subarray(first * 3, (first + count) * 3));
+      walkPolyline(kp, first, count, segment, path, count);
     }
     followTheLeader(kp, first, count, segment, groom.prepared.buffers);
     changed++;
