@@ -109,17 +109,27 @@ export function touchWisp(groom: Groom, w: number): void {
   r.keepStrands(model.strands.positions().subarray(so[model.wispOffsets[w]] * 3, so[model.wispOffsets[w + 1]] * 3));
 }
 
+/**
+ * Logs `old`, the value at index i before this record, into one of the
+ * record's value lists, the first time the record changes it (stamps find that
+ * in O(1)); true when it did.
+ */
+function logValue(groom: Groom, stamp: Uint32Array, i: number, list: (r: EditRecord) => [number[], number[]], old: number): boolean {
+  const r = groom.record;
+  if (!r || stamp[i] === groom.recordId) return false;
+  stamp[i] = groom.recordId;
+  const [at, values] = list(r);
+  at.push(i);
+  values.push(old);
+  return true;
+}
+
 /** Sets the kept length of strand i, cm. */
 export function setCut(groom: Groom, i: number, kept: number): void {
   const model = groom.model;
   if (model.cut[i] === kept) return;
-  if (groom.record && groom.cutStamp[i] !== groom.recordId) {
-    groom.cutStamp[i] = groom.recordId;
-    groom.record.cutStrands.push(i);
-    groom.record.cutValues.push(model.cut[i]);
-    // The strand layout changes, so copied strands no longer fit it.
-    groom.record.dropStrands();
-  }
+  // The strand layout changes, so copied strands no longer fit it.
+  if (logValue(groom, groom.cutStamp, i, (r) => [r.cutStrands, r.cutValues], model.cut[i])) groom.record!.dropStrands();
   model.cut[i] = kept;
   groom.recut.push(i);
   markRecut(groom, model.wisp[i]);
@@ -129,11 +139,7 @@ export function setCut(groom: Groom, i: number, kept: number): void {
 export function setLengthScale(groom: Groom, w: number, scale: number): void {
   const model = groom.model;
   if (model.lengthScale[w] === scale) return;
-  if (groom.record && groom.scaleStamp[w] !== groom.recordId) {
-    groom.scaleStamp[w] = groom.recordId;
-    groom.record.scaleWisps.push(w);
-    groom.record.scaleValues.push(model.lengthScale[w]);
-  }
+  logValue(groom, groom.scaleStamp, w, (r) => [r.scaleWisps, r.scaleValues], model.lengthScale[w]);
   model.lengthScale[w] = scale;
   markRecut(groom, w);
 }
@@ -142,11 +148,7 @@ export function setLengthScale(groom: Groom, w: number, scale: number): void {
 export function setClump(groom: Groom, w: number, clump: number): void {
   const model = groom.model;
   if (model.clump[w] === clump) return;
-  if (groom.record && groom.clumpStamp[w] !== groom.recordId) {
-    groom.clumpStamp[w] = groom.recordId;
-    groom.record.clumpWisps.push(w);
-    groom.record.clumpValues.push(model.clump[w]);
-  }
+  logValue(groom, groom.clumpStamp, w, (r) => [r.clumpWisps, r.clumpValues], model.clump[w]);
   model.clump[w] = clump;
   markRecut(groom, w);
 }
@@ -154,11 +156,7 @@ export function setClump(groom: Groom, w: number, clump: number): void {
 export function setLocked(groom: Groom, w: number, locked: boolean): void {
   const v = locked ? 1 : 0;
   if (groom.locked[w] === v) return;
-  if (groom.record && groom.lockStamp[w] !== groom.recordId) {
-    groom.lockStamp[w] = groom.recordId;
-    groom.record.lockWisps.push(w);
-    groom.record.lockValues.push(groom.locked[w]);
-  }
+  logValue(groom, groom.lockStamp, w, (r) => [r.lockWisps, r.lockValues], groom.locked[w]);
   groom.locked[w] = v;
 }
 
