@@ -4,9 +4,8 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { startApp, waitForHair, type AppHarness } from './app-harness.ts';
-import { reloadSaved, state } from './page-steps.ts';
+import { LIGHT_DENSITY, reloadSaved, setDensity, state } from './page-steps.ts';
 import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
-import { DEFAULT_PARAMS } from '../../src/core/params.ts';
 
 const OUT = 'test-output';
 
@@ -95,9 +94,9 @@ describe('the viewer', () => {
     const after = await state(page);
     expect(after.strands).toBeLessThan(before.strands * 0.2);
     expect(after.params.density).toBe(10);
-    await page.evaluate((p) => window.coif.setParams(p), { density: DEFAULT_PARAMS.density });
-    await page.waitForFunction((n) => window.coif.state().strands === n, before.strands, { timeout: 60_000 });
-    await waitForHair(page);
+    // Past the checks of the default hair the app opened with, the tests work on less of it.
+    await setDensity(page);
+    expect((await state(page)).strands).toBeGreaterThan(before.strands * 0.2);
   });
 
   it('gives the style its own colour from the Colour panel, drawn and kept in the document', async () => {
@@ -124,13 +123,16 @@ describe('the viewer', () => {
   it('shows the hair of a style document, and refuses a broken one naming the field', async () => {
     const loadStyle = (name: string, text: string) => page.evaluate(([n, t]) => window.coif.loadStyle(n, t), [name, text]);
     const plain = await page.locator('#viewport canvas').screenshot();
-    const text = readFileSync('examples/braid.coif.json', 'utf8');
-    const doc = JSON.parse(text);
+    // The example at the tests' density: the document's own params are what it grows with.
+    const doc = JSON.parse(readFileSync('examples/braid.coif.json', 'utf8'));
+    doc.params.density = LIGHT_DENSITY;
+    const text = JSON.stringify(doc);
     await loadStyle('braid.coif.json', text);
     await waitForHair(page);
     const s = await state(page);
     expect(s.error).toBe('');
-    expect(s.strands).toBeGreaterThan(70_000);
+    expect(s.params).toMatchObject(doc.params);
+    expect(s.strands).toBeGreaterThan(15_000);
     // 42 segments a strand, fewer where the scissors cut.
     expect(s.nodes).toBeLessThan(s.strands * (doc.params.segments + 1) * 0.95);
     const styled = await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer-style.png` });
@@ -168,12 +170,14 @@ describe('the viewer', () => {
   });
 
   it('refuses a broken head file with a message naming it, and keeps the head it had', async () => {
+    const before = await state(page);
     await page.setInputFiles('#head-file', { name: 'broken.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from('glTF this is not a real file') });
     await page.waitForFunction(() => document.getElementById('message')!.textContent !== '', undefined, { timeout: 30_000 });
     expect(await page.textContent('#message')).toMatch(/^broken\.glb: /);
     const s = await state(page);
     expect(s.head).toBe('mannequin');
-    expect(s.strands).toBeGreaterThan(70_000);
+    expect(s.strands).toBe(before.strands);
+    expect(s.strands).toBeGreaterThan(0);
     await page.setInputFiles('#head-file', { name: 'empty.obj', mimeType: 'text/plain', buffer: Buffer.alloc(0) });
     await page.waitForFunction(() => /empty\.obj/.test(document.getElementById('message')!.textContent ?? ''), undefined, { timeout: 30_000 });
     expect(await page.textContent('#message')).toContain('empty.obj: the file is empty');
@@ -184,7 +188,7 @@ describe('the viewer', () => {
     await page.waitForFunction(() => window.coif.state().head === 'LeePerrySmith.glb', undefined, { timeout: 60_000 });
     await waitForHair(page);
     const s = await state(page);
-    expect(s.strands).toBeGreaterThan(40_000);
+    expect(s.strands).toBeGreaterThan(10_000);
     expect(await page.textContent('#message')).toBe('');
     await page.locator('#viewport canvas').screenshot({ path: `${OUT}/viewer-lee-perry-smith.png` });
     // The head file is kept with the work: a reload restores the hair on it.

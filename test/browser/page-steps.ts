@@ -1,6 +1,7 @@
 /** Steps a test takes in the real app's page: its state, waiting for it, and strokes with the pointer. */
 import type { Page } from 'playwright-core';
 import { STRAND_HIDDEN, STRAND_SELECTED } from '../../src/core/strand-flags.ts';
+import { DEFAULT_PARAMS } from '../../src/core/params.ts';
 import { waitForHair } from './app-harness.ts';
 
 export type Vec = [number, number, number];
@@ -25,6 +26,15 @@ export async function reloadSaved(page: Page): Promise<void> {
 export async function settle(page: Page): Promise<void> {
   await page.waitForFunction(() => !window.coif.state().busy, undefined, { timeout: 120_000, polling: 100 });
   await waitForHair(page);
+}
+
+/** A quarter of the default density (about 20,000 strands instead of 80,000), for tests that need hair but not the default's: each regrowth and frame on a software GPU costs in proportion. */
+export const LIGHT_DENSITY = DEFAULT_PARAMS.density / 4;
+
+/** Regrows the hair at `density` pores/cm² and waits until it is drawn (the request keeps the app busy until the new hair comes, which restarts hairFrames). */
+export async function setDensity(page: Page, density = LIGHT_DENSITY): Promise<void> {
+  await page.evaluate((d) => window.coif.setParams({ density: d }), density);
+  await settle(page);
 }
 
 /** Waits until the editor has answered everything, with the hair hidden (the scalp tool). */
