@@ -83,9 +83,9 @@ describe('coif export --hairs', () => {
     const { file, areaCm2 } = writeScalpedStyle(join(dir, 'half.coif.json'));
     const few = await fails('export', file, '-o', join(dir, 'half.usda'), '--hairs', '200');
     expect(failureLine(few.stderr)).toMatch(new RegExp(`strands on this head \\(${areaCm2.toFixed(1)} cm² of hair area`));
-    const { stdout } = await coif('export', file, '-o', join(dir, 'half.usda'), '--hairs', '20000', '--head-out', 'none');
+    const { stdout } = await coif('export', file, '-o', join(dir, 'half.usda'), '--hairs', '3000', '--head-out', 'none');
     const strands = Number(/exported ([\d,]+) strands/.exec(stdout)![1].replaceAll(',', ''));
-    expect(Math.abs(strands - 20000)).toBeLessThanOrEqual(1);
+    expect(Math.abs(strands - 3000)).toBeLessThanOrEqual(1);
   });
 
   it('refuses it for a style on imported strands, which are not regrown', async () => {

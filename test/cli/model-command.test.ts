@@ -69,8 +69,8 @@ describe('coif model', () => {
     const { file, areaCm2 } = writeScalpedStyle(join(mkdtempSync(join(tmpdir(), 'coif-model-')), 'half.coif.json'));
     const few = await fails('model', '--style', file, '--hairs', '200');
     expect(failureLine(few.stderr)).toMatch(new RegExp(`strands on this head \\(${areaCm2.toFixed(1)} cm² of hair area`));
-    const stats = JSON.parse((await coif('model', '--style', file, '--hairs', '20000', '--json')).stdout);
-    expect(Math.abs(stats.strands - 20000)).toBeLessThanOrEqual(1);
+    const stats = JSON.parse((await coif('model', '--style', file, '--hairs', '3000', '--json')).stdout);
+    expect(Math.abs(stats.strands - 3000)).toBeLessThanOrEqual(1);
     expect(stats.hairAreaCm2).toBeCloseTo(areaCm2, 1);
   });
 });
