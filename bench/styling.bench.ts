@@ -12,6 +12,7 @@ import { prepareHead } from '../src/core/hair-model.ts';
 import { resolveParams } from '../src/core/params.ts';
 import type { Vec3 } from '../src/core/vec3.ts';
 import { StyleSession } from '../src/style/style-session.ts';
+import { ScalpDraft } from '../src/editor/scalp-draft.ts';
 import { headReference } from '../src/style/style-document.ts';
 import { defaultToolParams } from '../src/tools/tool-params.ts';
 import type { StrokeSettings } from '../src/tools/stroke.ts';
@@ -110,3 +111,22 @@ for (let r = 0; r < 5; r++) {
 emit({ case: 'braid (back left, nape, back right)', ...stats(braidTimes), strands });
 emit({ case: 'undo braid', ...stats(braidUndo), strands });
 emit({ case: 'history memory', ms: 0, steps: session.history.undoCount + session.history.redoCount, bytes: session.history.bytes });
+
+// The scalp brushes (delete, add on the bare forehead, part): a dab or a line drafts the scalp at once; the hair then regrows
+// from it (grown and draped) with the style replayed, here on a session with no operations.
+const scalpSession = StyleSession.grow(prepared0, params, headReference(head));
+const scalpEdits: [string, (d: ScalpDraft) => void][] = [
+  ['delete hair dab', (d) => d.paint(scalpSession, 'remove', [0, 12, 2], defaultToolParams('delete').radius, undefined, {})],
+  ['add hair dab', (d) => d.paint(scalpSession, 'add', [0, 8, 10], defaultToolParams('add').radius)],
+  ['part line', (d) => d.part(scalpSession, { points: [[3, 11.5, 6], [3, 12, 2], [3, 11.5, -2]], reach: defaultToolParams('part').radius })],
+];
+for (const [name, edit] of scalpEdits) {
+  const draft = new ScalpDraft();
+  let t = performance.now();
+  edit(draft);
+  const drafted = performance.now() - t;
+  t = performance.now();
+  const regrown = scalpSession.withScalp(draft.edit(scalpSession));
+  emit({ case: `scalp brush ${name}, drafted`, ms: Math.round(drafted * 100) / 100, strands });
+  emit({ case: `scalp brush ${name}, hair regrown`, ms: Math.round(performance.now() - t), strands: regrown.model.strands.strandCount });
+}
