@@ -13,14 +13,14 @@ import { mkdirSync, readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { headPose, settle, state, stats } from './page-steps.ts';
+import { headPose, setDensity, settle, state, stats } from './page-steps.ts';
 import { parseHeadMotion } from '../../src/physics/head-motion.ts';
 import { openAlembicCurves } from '../../src/io/alembic-curves.ts';
 
 const OUT = 'test-output';
 const wait = (ms: number) => new Promise((r) => setTimeout(r, ms));
-/** Strands drawn at every level of detail (LOD_STRIDES' coarsest is 16), spread over the head. */
-const SAMPLED = [0, 16 * 500, 16 * 1500, 16 * 2500, 16 * 3500, 16 * 4500];
+/** Strands drawn at every level of detail (LOD_STRIDES' coarsest is 16), spread over the head's (about 20,000 at LIGHT_DENSITY). */
+const SAMPLED = [0, 16 * 125, 16 * 375, 16 * 625, 16 * 875, 16 * 1125];
 const shown = (page: Page) => page.evaluate((ids) => ids.map((i) => window.coif.shownStrand(i)), SAMPLED);
 const styled = (page: Page) => page.evaluate((ids) => ids.map((i) => window.coif.strand(i)), SAMPLED);
 const physics = (page: Page) => page.evaluate(() => window.coif.physics());
@@ -83,7 +83,9 @@ describe('live physics, settle and the hair in motion in the app', () => {
     app = await startApp();
     page = await app.open();
     await settle(page);
-  });
+    await setDensity(page);
+    expect((await state(page)).strands).toBeGreaterThan(SAMPLED.at(-1)!);
+  }, 240_000);
   afterAll(async () => { await app?.close(); });
 
   it('turns the hair with the head like a helmet with Physics off, swings it with Physics on, and shows the style again once the head stops', async () => {

@@ -13,7 +13,7 @@ import type { Page } from 'playwright-core';
 import { Quaternion, Vector3 } from 'three';
 import { WebSocket } from 'ws';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { drag, headPose, settle, state, stats, type Stats } from './page-steps.ts';
+import { drag, headPose, setDensity, settle, state, stats, type Stats } from './page-steps.ts';
 import { orientationLooking } from '../../src/input/pose.ts';
 import type { ToolSample } from '../../src/tools/tool-sample.ts';
 
@@ -55,9 +55,10 @@ describe('two-handed styling', () => {
     app = await startApp();
     page = await app.open('?xr=emulate');
     await settle(page);
+    await setDensity(page);
     grown = await stats(page);
     await page.waitForFunction(() => !!window.coif.pairing().code, undefined, { timeout: 10_000 });
-  });
+  }, 240_000);
   afterAll(async () => { await app?.close(); });
 
   it('refuses a client that has not paired, and one with a wrong code: the head does not move', async () => {
