@@ -27,10 +27,12 @@ describe('coif render', () => {
     expect(other).toBeGreaterThan(96 * 96 * 0.1);
   });
 
-  // Both engines: WebGPU draws strands at their real width, so the crown is hair only at a real density (the default's).
-  it.each(['webgpu', 'webgl'])('takes the hair colour, background and camera from the command line (%s)', async (engine) => {
+  // Both engines: WebGPU draws strands at their real width, so the crown is hair only at a real density (the default's:
+  // at a quarter of it blonde came out only 1.2 times as bright); WebGL draws each as lines a pixel wide, so a quarter
+  // of the default is hair enough there (2.3 times as bright).
+  it.each([['webgpu', []], ['webgl', ['--hairs', '20000']]])('takes the hair colour, background and camera from the command line (%s)', async (engine, hairs) => {
     const dark = join(dir, `dark-${engine}.png`), blonde = join(dir, `blonde-${engine}.png`);
-    const common = ['--size', '64', '--filter', '1', '--engine', engine, '--background', '#204060', '--camera', '0,4,90', '--target', '0,2,0'];
+    const common = ['--size', '64', '--filter', '1', '--engine', engine, '--background', '#204060', '--camera', '0,4,90', '--target', '0,2,0', ...hairs];
     await coif('render', '-o', dark, ...common, '--hair-color', '#201008');
     await coif('render', '-o', blonde, ...common, '--hair-color', '#e0c080', '--tip-color', '#f0d8a0');
     const a = PNG.sync.read(readFileSync(dark)), b = PNG.sync.read(readFileSync(blonde));
