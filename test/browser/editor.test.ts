@@ -5,7 +5,10 @@
  * keyboard shortcuts, the rendered shading. Each test starts in the same page
  * from the freshly grown hair (or from the styled session, saved to a file) and
  * does the work it needs itself, so any one runs alone (`-t`) and a failure
- * stays in its test. Each step saves a screenshot in test-output/.
+ * stays in its test. Each step saves a screenshot in test-output/. The app
+ * opens with the default hair; the session then styles a quarter of its
+ * density (LIGHT_DENSITY), so the strand counts asked for below are a quarter
+ * of the default's (the curler's test excepted).
  */
 import { mkdirSync, readFileSync } from 'node:fs';
 import { afterAll, beforeAll, beforeEach, describe, expect, it } from 'vitest';
@@ -14,7 +17,8 @@ import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
 import { STRAND_HIDDEN, STRAND_LOCKED } from '../../src/core/strand-flags.ts';
 import { RADIUS_STEP } from '../../src/app/shortcuts.ts';
-import { autosaved, drag, quiet, reloadSaved, screenOf, settle, startOver, state, stats, type Stats, type Vec } from './page-steps.ts';
+import { DEFAULT_PARAMS } from '../../src/core/params.ts';
+import { autosaved, drag, LIGHT_DENSITY, quiet, reloadSaved, screenOf, setDensity, settle, startOver, state, stats, type State, type Stats, type Vec } from './page-steps.ts';
 
 const OUT = 'test-output';
 const shot = (page: Page, name: string) => page.screenshot({ path: `${OUT}/editor-${name}.png` });
@@ -70,7 +74,9 @@ const SESSION_MS = 300_000;
 describe('a styling session', () => {
   let app: AppHarness;
   let page: Page;
-  /** The grown hair's style document. */
+  /** The app as it opened, with the default hair. */
+  let opened: State;
+  /** The grown hair's style document, at the session's density. */
   let grownStyle: string;
   let session: { text: string; tips: number[] } | undefined;
   /** The styled session: made once, by the test that saves it or else by the first that needs it. */
@@ -91,8 +97,10 @@ describe('a styling session', () => {
     app = await startApp();
     page = await app.open();
     await settle(page);
+    opened = await state(page);
+    await setDensity(page);
     grownStyle = (await page.evaluate(() => window.coif.document()))!;
-  });
+  }, SESSION_MS);
   afterAll(async () => { await app?.close(); });
 
   describe('from the grown hair', () => {
@@ -100,10 +108,12 @@ describe('a styling session', () => {
 
     it('opens with the mannequin, the comb, an empty history and no errors', async () => {
       await shot(page, '0-open');
+      expect(opened.strands).toBeGreaterThan(70_000);
+      expect(opened.history.done).toEqual([]);
       const s = await state(page);
       expect(s.tool).toBe('comb');
       expect(s.history.done).toEqual([]);
-      expect(s.strands).toBeGreaterThan(70_000);
+      expect(s.params.density).toBe(LIGHT_DENSITY);
       expect(await page.locator('#history li').allTextContents()).toEqual(['Grown hair']);
       expect((page as Page & { errors: string[] }).errors).toEqual([]);
     });
@@ -146,7 +156,7 @@ describe('a styling session', () => {
       await comb(page);
       await shot(page, '1-comb');
       const after = await stats(page);
-      expect(moved(grown, after, 0.5)).toBeGreaterThan(500);
+      expect(moved(grown, after, 0.5)).toBeGreaterThan(125);
       // Far from the stroke (the nape, under the head) nothing moved.
       expect(moved(grown, after, 0.5)).toBeLessThan(after.tips.length / 3 * 0.6);
       for (let i = 0; i < after.lengths.length; i += 97) expect(after.lengths[i]).toBeCloseTo(grown.lengths[i], 1);
@@ -165,7 +175,7 @@ describe('a styling session', () => {
       await settle(page);
       await shot(page, '11b-isolated');
       const shown = (await flags()).filter((f) => !(f & STRAND_HIDDEN)).length;
-      expect(shown).toBeGreaterThan(1000);
+      expect(shown).toBeGreaterThan(250);
       expect(shown).toBeLessThan((await flags()).length * 0.3);
       // A comb across the whole head changes the isolated region only; pressed on its hair, as hidden hair is not picked.
       const before = await stats(page);
@@ -186,7 +196,7 @@ describe('a styling session', () => {
         const d = Math.hypot(after.tips[s * 3] - before.tips[s * 3], after.tips[s * 3 + 1] - before.tips[s * 3 + 1], after.tips[s * 3 + 2] - before.tips[s * 3 + 2]);
         if (d > 0) { if (f[s] & STRAND_HIDDEN) movedHidden++; else movedShown++; }
       }
-      expect(movedShown).toBeGreaterThan(50);
+      expect(movedShown).toBeGreaterThan(12);
       expect(movedHidden).toBe(0);
     });
 
@@ -218,8 +228,9 @@ describe('a styling session', () => {
         expect(after.lengths[i]).toBeLessThanOrEqual(before.lengths[i] + 1e-3);
         if (after.lengths[i] < before.lengths[i] - 1) shorter++;
       }
-      expect(shorter).toBeGreaterThan(1000);
-      expect(totalLength(after)).toBeLessThan(totalLength(before) * 0.97);
+      expect(shorter).toBeGreaterThan(250);
+      // About 2.3% of all the length at this density (3% at the default's); none cut is 0.
+      expect(totalLength(after)).toBeLessThan(totalLength(before) * 0.985);
       expect((await state(page)).history.done).toEqual(['Comb', 'Cut']);
     }, SESSION_MS);
 
@@ -242,8 +253,10 @@ describe('a styling session', () => {
       expect((await stats(page)).lengths).toEqual(undone.lengths);
     }, SESSION_MS);
 
+    // At the default density: at a quarter of it the click on the cheek's sparse hair curls nothing.
     it('curls the hair it is clicked on, keeping every strand its length', async () => {
-      await startOver(page, await sessionUpTo(2));
+      const doc = JSON.parse(await sessionUpTo(2));
+      await startOver(page, JSON.stringify({ ...doc, params: { ...doc.params, density: DEFAULT_PARAMS.density, wispSize: DEFAULT_PARAMS.wispSize } }));
       const before = await stats(page);
       await curl(page);
       await shot(page, '4-curl');
@@ -259,7 +272,7 @@ describe('a styling session', () => {
       await paint(page);
       expect((await state(page)).tool).toBe('select');
       const painted = await stats(page);
-      expect(painted.selected).toBeGreaterThan(100);
+      expect(painted.selected).toBeGreaterThan(25);
       await lock(page, 'lock');
       const locked = await stats(page);
       expect(locked.locked).toBe(painted.selected);
@@ -276,7 +289,7 @@ describe('a styling session', () => {
       }
       expect(lockedCount).toBe(locked.locked);
       expect(lockedMoved).toBe(0);
-      expect(moved(locked, combed, 0.5)).toBeGreaterThan(100);
+      expect(moved(locked, combed, 0.5)).toBeGreaterThan(25);
       // Unlock with nothing selected: all hair.
       await lock(page, 'unlock');
       expect((await stats(page)).locked).toBe(0);
@@ -290,7 +303,7 @@ describe('a styling session', () => {
       await settle(page);
       await shot(page, '6-braid');
       expect((await state(page)).history.done.at(-1)).toMatch(/^Braid/);
-      expect(moved(before, await stats(page), 1)).toBeGreaterThan(1000);
+      expect(moved(before, await stats(page), 1)).toBeGreaterThan(250);
     }, SESSION_MS);
   });
 
