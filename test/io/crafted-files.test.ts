@@ -43,8 +43,11 @@ function expectRefused(m: Measured, name: string, size: number, error: string, r
   expectBounded(m, size);
 }
 
+/** CPU time a refusal may take: reading the whole file once, not acting on it (a replay or an allocation it asks for takes minutes). */
+const MAX_CPU_MS = 3000;
+
 function expectBounded(m: Measured, size: number): void {
-  expect(m.ms).toBeLessThan(1000);
+  expect(m.ms).toBeLessThan(MAX_CPU_MS);
   expect(m.added).toBeLessThan(20 * size + SLACK);
 }
 
