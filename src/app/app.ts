@@ -25,6 +25,7 @@ import { createViewActions } from './view-actions.ts';
 import { createWorkKeeper } from './work-keeper.ts';
 import { createUnsavedGuard } from './unsaved-guard.ts';
 import { notify } from './notice.ts';
+import { paramsFromAddress } from './address-params.ts';
 import { copyHairFile, LoadedFiles } from './loaded-files.ts';
 import { attachFileInputs, isHairFile } from './file-inputs.ts';
 import { createImportDialog } from './import-dialog.ts';
@@ -56,6 +57,9 @@ export function startApp(doc: Document): void {
   const $ = (id: string) => doc.getElementById(id)!;
   const state = createAppState();
   const { params, colour, tools } = state;
+  const address = paramsFromAddress(location.search, params);
+  Object.assign(params, address.params);
+  if (address.error) notify('warning', 'A parameter in the address was left out', `${address.error}; the hair grows with the defaults.`);
   const viewport = new Viewport($('viewport'));
   const view = createViewActions(viewport);
   const setHairVisible = view.setHairVisible;

@@ -7,7 +7,7 @@ import { mkdirSync, readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { drag, reloadSaved, setDensity, settle, state, stats } from './page-steps.ts';
+import { drag, LIGHT_DENSITY, reloadSaved, settle, state, stats } from './page-steps.ts';
 import { hasShared, PEER } from '../shared-assets.ts';
 import { join } from 'node:path';
 import { readUsdCurves } from '../../src/io/usd-curves.ts';
@@ -21,9 +21,8 @@ describe('exporting from the app', () => {
   beforeAll(async () => {
     mkdirSync(OUT, { recursive: true });
     app = await startApp();
-    page = await app.open();
+    page = await app.open(`?density=${LIGHT_DENSITY}`);
     await settle(page);
-    await setDensity(page);
   }, 240_000);
   afterAll(async () => { await app?.close(); });
 

@@ -13,7 +13,7 @@ import { mkdirSync, readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { headPose, setDensity, settle, state, stats } from './page-steps.ts';
+import { headPose, LIGHT_DENSITY, settle, state, stats } from './page-steps.ts';
 import { parseHeadMotion } from '../../src/physics/head-motion.ts';
 import { openAlembicCurves } from '../../src/io/alembic-curves.ts';
 
@@ -81,9 +81,8 @@ describe('live physics, settle and the hair in motion in the app', () => {
   beforeAll(async () => {
     mkdirSync(OUT, { recursive: true });
     app = await startApp();
-    page = await app.open();
+    page = await app.open(`?density=${LIGHT_DENSITY}`);
     await settle(page);
-    await setDensity(page);
     expect((await state(page)).strands).toBeGreaterThan(SAMPLED.at(-1)!);
   }, 240_000);
   afterAll(async () => { await app?.close(); });

@@ -37,10 +37,8 @@ describe('the grooming toolbox', () => {
   beforeAll(async () => {
     mkdirSync(OUT, { recursive: true });
     app = await startApp();
-    page = await app.open();
-    await settle(page);
     // A lighter head of hair (about 18,000 strands): each step regrows and redraws less on the CPU.
-    await page.evaluate(() => window.coif.setParams({ density: 30 }));
+    page = await app.open('?density=30');
     await settle(page);
     grownStyle = (await page.evaluate(() => window.coif.document()))!;
   });

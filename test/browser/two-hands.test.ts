@@ -13,7 +13,7 @@ import type { Page } from 'playwright-core';
 import { Quaternion, Vector3 } from 'three';
 import { WebSocket } from 'ws';
 import { startApp, type AppHarness } from './app-harness.ts';
-import { drag, headPose, setDensity, settle, state, stats, type Stats } from './page-steps.ts';
+import { drag, headPose, LIGHT_DENSITY, settle, state, stats, type Stats } from './page-steps.ts';
 import { orientationLooking } from '../../src/input/pose.ts';
 import type { ToolSample } from '../../src/tools/tool-sample.ts';
 
@@ -53,9 +53,8 @@ describe('two-handed styling', () => {
   beforeAll(async () => {
     mkdirSync(OUT, { recursive: true });
     app = await startApp();
-    page = await app.open('?xr=emulate');
+    page = await app.open(`?xr=emulate&density=${LIGHT_DENSITY}`);
     await settle(page);
-    await setDensity(page);
     grown = await stats(page);
     await page.waitForFunction(() => !!window.coif.pairing().code, undefined, { timeout: 10_000 });
   }, 240_000);

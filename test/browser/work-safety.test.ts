@@ -52,6 +52,7 @@ describe('never losing work', () => {
   afterAll(async () => { await app?.close(); });
 
   it('keeps saved work whose files storage lost, offers all of it, and lets it go only when discarded', async () => {
+    // Opened as a user would: the fresh hair a reload grows must differ from the style saved here.
     const page = await app.open();
     await settle(page);
     await setParams(page, { density: 10 });
@@ -140,9 +141,7 @@ describe('never losing work', () => {
   });
 
   it('does not write over storage it could not read', { timeout: 180_000 }, async () => {
-    const page = await app.open();
-    await settle(page);
-    await setParams(page, { density: 10 });
+    const page = await app.open('?density=10');
     await settle(page);
     const style = await savedStyle(page);
     // The next start finds the database refusing reads (as a broken or over-quota store does).
@@ -291,10 +290,8 @@ describe('never losing work', () => {
 
   it('shows a reference photo behind the head in its view only, and keeps it and its settings over a reload', { timeout: 240_000 }, async () => {
     mkdirSync('test-output', { recursive: true });
-    const page = await app.open();
-    await settle(page);
     // Few strands: each frame of the software GPU draws them all.
-    await setParams(page, { density: 10 });
+    const page = await app.open('?density=10');
     await settle(page);
     const photo = new PNG({ width: 48, height: 64 });
     for (let i = 0; i < photo.data.length; i += 4) photo.data.set([0, 255, 0, 255], i);
