@@ -17,6 +17,7 @@ import type { HeadReference, ReferenceImage, ReferenceView, ScalpEdit, StyleDocu
 import { operationToJson, REFERENCE_VIEWS, STYLE_FORMAT, STYLE_VERSION, type ImportedHairReference } from './style-document.ts';
 import { axesProblem, SIGNED_AXES, type SignedAxis } from '../core/axes.ts';
 import type { ColourDab, HairColour } from '../core/hair-colour.ts';
+import { describe, fieldChecks, isObject, join, type Json } from './json-fields.ts';
 import { MAX_PART_POINTS, MAX_PARTS, PART_REACH, type Parting } from '../core/parting.ts';
 import { MODIFIER_KINDS, MODIFIER_PARAMS, type Modifier, type ModifierKind } from '../tools/modifiers/modifier-params.ts';
 
@@ -27,50 +28,7 @@ export class StyleError extends Error {
   }
 }
 
-type Json = unknown;
-const isObject = (v: Json): v is Record<string, Json> => typeof v === 'object' && v !== null && !Array.isArray(v);
-/** A value for a message, in 40 characters or so; lists and objects by their size: written out, a deeply nested one would overflow the stack. */
-function describe(v: Json): string {
-  if (v === undefined) return 'nothing';
-  if (typeof v === 'number' && !Number.isFinite(v)) return String(v);
-  if (Array.isArray(v)) return `a list of ${v.length} ${v.length === 1 ? 'entry' : 'entries'}`;
-  if (isObject(v)) return 'an object';
-  return (typeof v === 'string' ? JSON.stringify(v.slice(0, 40)) : JSON.stringify(v)).slice(0, 40);
-}
-
-function object(v: Json, path: string): Record<string, Json> {
-  if (!isObject(v)) throw new StyleError(path, `must be an object (got ${describe(v)})`);
-  return v;
-}
-
-function onlyKeys(o: Record<string, Json>, path: string, allowed: readonly string[]): void {
-  for (const k of Object.keys(o)) if (!allowed.includes(k)) throw new StyleError(join(path, k), `unknown field (expected one of ${allowed.join(', ')})`);
-}
-
-const join = (path: string, key: string | number) => (typeof key === 'number' ? `${path}[${key}]` : path ? `${path}.${key}` : key);
-
-function finite(v: Json, path: string, min = -Infinity, max = Infinity): number {
-  if (typeof v !== 'number' || !Number.isFinite(v)) throw new StyleError(path, `must be a number (got ${describe(v)})`);
-  if (v < min || v > max) throw new StyleError(path, `must be between ${min} and ${max} (got ${v})`);
-  return v;
-}
-
-function boolean(v: Json, path: string, fallback: boolean): boolean {
-  if (v === undefined) return fallback;
-  if (typeof v !== 'boolean') throw new StyleError(path, `must be true or false (got ${describe(v)})`);
-  return v;
-}
-
-function string(v: Json, path: string): string {
-  if (typeof v !== 'string' || v.length === 0 || v.length > 200) throw new StyleError(path, `must be a name of 1 to 200 characters (got ${describe(v)})`);
-  return v;
-}
-
-function array(v: Json, path: string, min: number, max: number): Json[] {
-  if (!Array.isArray(v)) throw new StyleError(path, `must be a list (got ${describe(v)})`);
-  if (v.length < min || v.length > max) throw new StyleError(path, `must hold ${min === max ? min : `${min} to ${max}`} entries (got ${v.length})`);
-  return v;
-}
+const { object, onlyKeys, finite, integer, boolean, string, array, parseJson } = fieldChecks(StyleError);
 
 /** The largest style document read: the replay budget's samples take about 30 MB, an edited scalp of a big head as much again. */
 export const MAX_STYLE_BYTES = 256 << 20;
@@ -215,12 +173,6 @@ function headReference(v: Json, path: string): HeadReference {
   };
   if (o.file !== undefined) out.file = string(o.file, join(path, 'file'));
   return out;
-}
-
-function integer(v: Json, path: string, min: number, max: number): number {
-  const n = finite(v, path, min, max);
-  if (!Number.isInteger(n)) throw new StyleError(path, `must be a whole number (got ${n})`);
-  return n;
 }
 
 /** Parting lines drawn on the scalp. */
@@ -413,33 +365,9 @@ export function readStyleDocument(json: Json): StyleDocument {
   return { head, params, ...(hair ? { hair } : {}), ...(scalp ? { scalp } : {}), ...(colour ? { colour } : {}), operations, ...(modifiers.length ? { modifiers } : {}), ...(references.length ? { references } : {}) };
 }
 
-/** How deep a document's JSON may nest: a document needs 7 levels; JSON.parse holds a deep one whole, at tens of bytes a level. */
-const MAX_NESTING = 32;
-
-/** Throws where `text` nests lists and objects deeper than MAX_NESTING, found in one pass before it is parsed. */
-function checkNesting(text: string, file: string): void {
-  let depth = 0, inString = false;
-  for (let i = 0; i < text.length; i++) {
-    const c = text.charCodeAt(i);
-    if (inString) {
-      if (c === 92) i++; // a backslash: the next character is escaped
-      else if (c === 34) inString = false;
-    } else if (c === 34) inString = true;
-    else if (c === 91 || c === 123) {
-      if (++depth > MAX_NESTING) throw new StyleError('', `${file}: lists and objects nest deeper than ${MAX_NESTING} levels (at character ${i})`);
-    } else if (c === 93 || c === 125) depth--;
-  }
-}
-
 /** Parses and checks document text; `file` names it in the error. */
 export function parseStyleDocument(text: string, file: string): StyleDocument {
-  checkNesting(text, file);
-  let json: Json;
-  try {
-    json = JSON.parse(text);
-  } catch (e) {
-    throw new StyleError('', `${file}: not valid JSON (${(e as Error).message})`);
-  }
+  const json = parseJson(text, file);
   try {
     return readStyleDocument(json);
   } catch (e) {
