@@ -112,6 +112,8 @@ export function hairHooks(hair: () => HairMessage | null, viewport: Viewport): H
       return [p[at], p[at + 1], p[at + 2]];
     },
     project(x, y, z) {
+      // The camera as it is now: moved since the last frame (setCamera, a view key), its matrices are not yet.
+      viewport.camera.updateMatrixWorld();
       const p = viewport.headToWorld(new Vector3(x, y, z)).project(viewport.camera), r = viewport.renderer.domElement.getBoundingClientRect();
       return [r.left + ((p.x + 1) / 2) * r.width, r.top + ((1 - p.y) / 2) * r.height];
     },
