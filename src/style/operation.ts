@@ -78,8 +78,9 @@ export function applyOperation(groom: Groom, op: Operation): void {
       return;
     }
     default: {
-      const stroke = new Stroke(groom, op);
+      const stroke = new Stroke(groom, op, true);
       for (const sample of op.path) stroke.add(sample);
+      finishStep(groom);
     }
   }
 }

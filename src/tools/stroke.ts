@@ -47,7 +47,13 @@ export class Stroke {
   /** Wisps of any pass, ascending. */
   private readonly reach: Uint32Array;
 
-  constructor(private readonly groom: Groom, readonly settings: StrokeSettings) {
+  /**
+   * `deferRegrowth`: regrow the strands once, when the caller ends the stroke
+   * (finishStep), not after every sample: the same strands, bit for bit, since a
+   * strand is a function of its key hair as it ends up (see regrowWisps), and
+   * only the scissors read strands during a stroke. For replays, which show no step.
+   */
+  constructor(private readonly groom: Groom, readonly settings: StrokeSettings, private readonly deferRegrowth = false) {
     const wisps = groom.model.wispOffsets.length - 1;
     const pass = (spec: SelectionSpec | undefined, mirrored: boolean): Pass => {
       const list = selectedWisps(groom, spec), mask = new Uint8Array(wisps);
@@ -102,7 +108,7 @@ export class Stroke {
         break;
       default: changed = this.applyFields(steps.map((s) => fieldOf(s, this.settings)));
     }
-    finishStep(this.groom);
+    if (!this.deferRegrowth || this.settings.tool === 'scissors') finishStep(this.groom);
     // Only samples that were applied are part of the stroke.
     this.samples.push(sample);
     return changed;
