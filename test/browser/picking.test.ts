@@ -7,7 +7,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
 import { STRAND_HIDDEN } from '../../src/core/strand-flags.ts';
-import { quiet, screenOf, settle, state, stats, type Stats } from './page-steps.ts';
+import { LIGHT_DENSITY, quiet, screenOf, settle, state, stats, type Stats } from './page-steps.ts';
 
 /** Strands whose tip moved at all. */
 function moved(a: Stats, b: Stats): number {
@@ -30,7 +30,8 @@ describe('picking', () => {
   let page: Page;
   beforeAll(async () => {
     app = await startApp();
-    page = await app.open();
+    // A quarter of the default density: the hair still hangs past the jaw, and each frame draws a quarter of it.
+    page = await app.open(`?density=${LIGHT_DENSITY}`);
     await settle(page);
   });
   afterAll(async () => { await app?.close(); });
