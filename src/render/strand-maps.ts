@@ -72,7 +72,7 @@ export function projectToMap(viewProj: Matrix4, width: number, height: number, x
 // Per strand point: x px, y px, 1 / depth (0: nearer than the near plane). Grown, never shrunk.
 let pointsPx = new Float32Array(0);
 // Nearest 1 / depth per pixel (0: nothing) and the strand segment there (its first point; -1: none).
-let nearest = new Float64Array(0);
+let nearest = new Float32Array(0);
 let owner = new Int32Array(0);
 // A clipped segment's or polygon's ends (x px, y px, 1 / depth each), and a segment's ends in clip space.
 const clipped = new Float64Array(12), segmentClip = new Float64Array(6);
@@ -87,7 +87,7 @@ export function strandMaps(head: HeadMesh, strands: Strands, camera: MapCamera, 
   }
   const e = mapViewProjection(camera, width, height).elements;
   const n = width * height;
-  if (nearest.length < n) { nearest = new Float64Array(n); owner = new Int32Array(n); }
+  if (nearest.length < n) { nearest = new Float32Array(n); owner = new Int32Array(n); }
   nearest.fill(0, 0, n);
   owner.fill(-1, 0, n);
   const view: View = { e, width, height };
