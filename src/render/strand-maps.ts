@@ -281,9 +281,11 @@ function line(x0: number, y0: number, iw0: number, x1: number, y1: number, iw1: 
 }
 
 /**
- * The orientation map as an RGB PNG (HairStep-like): R = 0.5 + 0.5 dx and
- * G = 0.5 + 0.5 dy (x right, y up) scaled to 0..255, B = 255 where hair is
- * nearest; black elsewhere.
+ * The orientation map as an RGB PNG: R = 0.5 + 0.5 dx and G = 0.5 + 0.5 dy
+ * (x right, y up) scaled to 0..255, B = 255 where hair is nearest; black
+ * elsewhere. (HairStep's own strand maps, its scripts/img2strand.py, hold the
+ * same things in another order: the mask in R, 0.5 on the body, the direction
+ * in G and B.)
  */
 export function orientationPng(m: StrandMaps): Buffer {
   const n = m.width * m.height, data = Buffer.alloc(n * 3);
