@@ -91,6 +91,19 @@ function hairFor(req: RenderRequest): HairModel | null {
   return model;
 }
 
+let given: { key: string; mesh: HeadMesh } | null = null;
+
+/** The head a request draws: its own (kept while the next asks for the same) or the mannequin. */
+function headFor(req: RenderRequest): { key: string; mesh: HeadMesh } {
+  if (!req.head) return { key: 'mannequin', mesh: mannequin };
+  const key = `head ${req.head.positions.length} ${hashText(req.head.positions)} ${hashText(req.head.indices)}`;
+  if (given?.key !== key) {
+    const bytes = (text: string) => fromBase64(text).buffer;
+    given = { key, mesh: { name: 'head', positions: new Float32Array(bytes(req.head.positions)), normals: new Float32Array(bytes(req.head.normals)), indices: new Uint32Array(bytes(req.head.indices)) } };
+  }
+  return given;
+}
+
 /** A short fingerprint of a long text (test scenes are told apart by it). */
 function hashText(text: string): number {
   let h = 2166136261;
@@ -117,9 +130,10 @@ function toBase64(bytes: Uint8Array): string {
 
 /** Draws the page's scene with `engine`, giving it the hair and head first where it holds another. */
 async function drawWith(engine: Engine, req: RenderRequest, settings: RenderSettings): Promise<RenderResult> {
-  const shown = `${loaded} ${req.noHead ? 'no head' : 'head'} ${req.bald ? 'bald' : 'hair'}`;
+  const head = req.noHead ? null : headFor(req);
+  const shown = `${loaded} ${head ? head.key : 'no head'} ${req.bald ? 'bald' : 'hair'}`;
   if (engine.shown !== shown) {
-    engine.setHead(req.noHead ? null : mannequin);
+    engine.setHead(head ? head.mesh : null);
     engine.setHair(req.bald ? new Float32Array(0) : strands.points, req.bald ? new Uint32Array(1) : strands.offsets);
     engine.shown = shown;
   }

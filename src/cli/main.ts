@@ -6,6 +6,7 @@ import { bridgeCommand, BRIDGE_USAGE } from './bridge-command.ts';
 import { exportCommand, EXPORT_USAGE } from './export-command.ts';
 import { importCommand, IMPORT_USAGE } from './import-command.ts';
 import { simulateCommand, SIMULATE_USAGE } from './simulate-command.ts';
+import { datasetCommand, DATASET_USAGE } from './dataset-command.ts';
 import { regrowOverThreads } from './regrowth-threads.ts';
 import { UsageError } from './usage-error.ts';
 
@@ -17,6 +18,7 @@ commands:
   export   write a style's hair for Blender, Unreal, Houdini or research tools
   import   start a style from another tool's strands
   simulate bake a style's hair moving with a turning head into animated Alembic
+  dataset  make many hairstyles drawn from a recipe (strands, renders, orientation maps), here or on a Ray cluster
   bridge   relay OpenTrack's poses to the app's tracker relay
 
 ${MODEL_USAGE}
@@ -30,6 +32,8 @@ ${EXPORT_USAGE}
 ${IMPORT_USAGE}
 
 ${SIMULATE_USAGE}
+
+${DATASET_USAGE}
 
 ${BRIDGE_USAGE}
 
@@ -50,6 +54,7 @@ export async function main(argv: string[]): Promise<number> {
       case 'export': await exportCommand(rest, print, warn); return 0;
       case 'import': await importCommand(rest, print, warn); return 0;
       case 'simulate': await simulateCommand(rest, print); return 0;
+      case 'dataset': return await datasetCommand(rest, print, (text) => process.stderr.write(text));
       case 'bridge': return await bridgeCommand(rest, print, warn);
       case undefined: case '--help': case '-h': case 'help': print(USAGE); return command === undefined ? 2 : 0;
       default: throw new UsageError(`unknown command "${command}"`);
@@ -59,7 +64,7 @@ export async function main(argv: string[]): Promise<number> {
   }
 }
 
-const COMMANDS = ['model', 'apply', 'render', 'export', 'import', 'simulate', 'bridge'];
+const COMMANDS = ['model', 'apply', 'render', 'export', 'import', 'simulate', 'dataset', 'bridge'];
 
 /**
  * Prints any failure as one `coif: …` line with its cause, the last line on

@@ -23,6 +23,8 @@ export interface RenderRequest {
   engine?: RenderEngine;
   /** Strands to draw as they are (head frame, cm, as `imported`), instead of grown hair: test scenes. */
   strands?: { points: string; offsets: string };
+  /** A head other than the mannequin, drawn with `strands` (head frame, cm): its positions, normals and indices (u32) as little-endian base64. */
+  head?: { positions: string; normals: string; indices: string };
   /** Leave the head out (a test scene of hair alone). */
   noHead?: boolean;
 }
