@@ -102,8 +102,6 @@ export class GuideSim {
   private readonly inverseSegment: Float64Array;
   /** Per node: the clearance from the skin a push restores (the rest clearance, at most SKIN_MARGIN). */
   private readonly clearance: Float32Array;
-  private readonly correction: Float64Array;
-  private readonly contact: Uint8Array;
   /** Bending stiffness of each segment, root to tip. */
   private readonly bends: Float64Array;
   private readonly grid: HairGrid | null;
@@ -135,8 +133,6 @@ export class GuideSim {
     this.restSegment = new Float64Array(nodes * count * 3);
     this.inverseSegment = new Float64Array(nodes * count);
     this.clearance = new Float32Array(nodes * count);
-    this.correction = new Float64Array(nodes * 3);
-    this.contact = new Uint8Array(nodes * count);
     this.bends = new Float64Array(nodes);
     for (let j = 1; j < nodes; j++) {
       const f = Math.max(0, 1 - (j - 1) / ((nodes - 1) * settings.rootReach));
@@ -174,8 +170,7 @@ export class GuideSim {
 
   /** One step of SIM_DT. */
   step(wind?: WindField): void {
-    const s = this.settings, dt = SIM_DT, n = this.nodes;
-    const x = this.x, prev = this.prev;
+    const s = this.settings, dt = SIM_DT;
     const keep = Math.exp(-s.drag * dt);
     const [qx, qy, qz, qw] = this.nextQ;
     // Gravity as the head sees it now, less the preload fixed to the head (its weight in the style's pose).
@@ -184,30 +179,40 @@ export class GuideSim {
     const ax = down[0], ay = down[1] + (s.sagFree ? g : 0), az = down[2];
     // The change of frame: the head's last pose as seen from its next, D = T'^-1 T.
     const d = this.frameChange();
-    const wa = this.wind;
+    this.q = this.nextQ; this.t = this.nextT;
+    // Hair–hair interaction changes slowly: every other step, at twice the strength. It needs every node
+    // predicted first; otherwise each key hair is predicted just before its constraints, while it is in cache.
+    const grid = this.grid && this.steps % GRID_EVERY === 0 ? this.grid : null;
+    if (grid) {
+      for (let k = 0; k < this.count; k++) if (this.active[k]) this.predict(k, keep, ax, ay, az, d, wind);
+      this.interact(grid);
+    }
+    this.motion = 0;
     for (let k = 0; k < this.count; k++) {
       if (!this.active[k]) continue;
-      for (let j = 1; j < n; j++) {
-        const o = (k * n + j) * 3;
-        let px = x[o], py = x[o + 1], pz = x[o + 2];
-        let vx = (px - prev[o]) * keep, vy = (py - prev[o + 1]) * keep, vz = (pz - prev[o + 2]) * keep;
-        if (d) {
-          // What the world keeps still moves in the head's frame: carry the node and its motion over.
-          const a = transform(d, px, py, pz); px = a[0]; py = a[1]; pz = a[2];
-          const b = rotate(d[0], d[1], d[2], d[3], vx, vy, vz); vx = b[0]; vy = b[1]; vz = b[2];
-        }
-        let fx = ax, fy = ay, fz = az;
-        if (wind && wind(px, py, pz, wa)) { fx += wa[0] * dt * dt; fy += wa[1] * dt * dt; fz += wa[2] * dt * dt; }
-        x[o] = px + vx + fx; x[o + 1] = py + vy + fy; x[o + 2] = pz + vz + fz;
-        prev[o] = px; prev[o + 1] = py; prev[o + 2] = pz;
-      }
+      if (!grid) this.predict(k, keep, ax, ay, az, d, wind);
+      this.constrain(k);
     }
-    this.q = this.nextQ; this.t = this.nextT;
-    // Hair–hair interaction changes slowly: every other step, at twice the strength.
-    if (this.grid && this.steps % GRID_EVERY === 0) this.interact(this.grid);
-    this.motion = 0;
-    for (let k = 0; k < this.count; k++) if (this.active[k]) this.constrain(k);
     this.steps++;
+  }
+
+  /** Verlet prediction of key hair k's nodes under gravity (a), wind and the change of frame d. */
+  private predict(k: number, keep: number, ax: number, ay: number, az: number, d: Float64Array | null, wind: WindField | undefined): void {
+    const n = this.nodes, x = this.x, prev = this.prev, wa = this.wind, dt = SIM_DT;
+    for (let j = 1; j < n; j++) {
+      const o = (k * n + j) * 3;
+      let px = x[o], py = x[o + 1], pz = x[o + 2];
+      let vx = (px - prev[o]) * keep, vy = (py - prev[o + 1]) * keep, vz = (pz - prev[o + 2]) * keep;
+      if (d) {
+        // What the world keeps still moves in the head's frame: carry the node and its motion over.
+        const a = transform(d, px, py, pz); px = a[0]; py = a[1]; pz = a[2];
+        const b = rotate(d[0], d[1], d[2], d[3], vx, vy, vz); vx = b[0]; vy = b[1]; vz = b[2];
+      }
+      let fx = ax, fy = ay, fz = az;
+      if (wind && wind(px, py, pz, wa)) { fx += wa[0] * dt * dt; fy += wa[1] * dt * dt; fz += wa[2] * dt * dt; }
+      x[o] = px + vx + fx; x[o + 1] = py + vy + fy; x[o + 2] = pz + vz + fz;
+      prev[o] = px; prev[o + 1] = py; prev[o + 2] = pz;
+    }
   }
 
   /**
@@ -272,82 +277,101 @@ export class GuideSim {
 
   /**
    * Key hair k's constraints: bending and shape, then length and the body,
-   * root first, then the follow-the-leader velocity correction.
+   * root first, then the follow-the-leader velocity correction. One pass down
+   * the strand with the stages a node apart, nodes in registers: node j bends
+   * (which moves its parent too), then j-1, whose bending is done, takes its
+   * length from j-2 and leaves the body, then j-2 takes j-1's correction into
+   * its velocity.
    */
   private constrain(k: number): void {
     const s = this.settings, n = this.nodes, x = this.x, prev = this.prev, rest = this.rest, first = k * n;
-    const corr = this.correction, bends = this.bends, seg = this.restSegment, inverse = this.inverseSegment, shape = s.shape, shapeStep = shape > 0 ? 1 / ((n - 1) * s.shapeReach) : 1;
-    // Bending: each segment toward its rest direction in a frame carried down the strand (it maps rest
-    // segments to the current ones). The correction is shared by the segment's two nodes, as TressFX's
-    // local shape constraint does: a one-sided pull on the child would be a follower force, and flutter.
-    let fx = 0, fy = 0, fz = 0, fw = 1;
-    for (let j = 1; j < n; j++) {
-      const i = first + j, o = i * 3, p = o - 3;
-      // Rest segment, turned by the frame: v + 2w (f × v) + 2 f × (f × v).
-      const ex = seg[o], ey = seg[o + 1], ez = seg[o + 2];
-      const tx = fy * ez - fz * ey, ty = fz * ex - fx * ez, tz = fx * ey - fy * ex;
-      const rsx = ex + 2 * (fw * tx + fy * tz - fz * ty);
-      const rsy = ey + 2 * (fw * ty + fz * tx - fx * tz);
-      const rsz = ez + 2 * (fw * tz + fx * ty - fy * tx);
-      const bend = bends[j];
-      const cx = (x[p] + rsx - x[o]) * bend, cy = (x[p + 1] + rsy - x[o + 1]) * bend, cz = (x[p + 2] + rsz - x[o + 2]) * bend;
-      const share = j === 1 ? 1 : 0.5;
-      x[o] += cx * share; x[o + 1] += cy * share; x[o + 2] += cz * share;
-      if (j > 1) { x[p] -= cx * 0.5; x[p + 1] -= cy * 0.5; x[p + 2] -= cz * 0.5; }
-      const reach = j * shapeStep;
-      if (reach < 1) {
-        const a = shape * (1 - reach);
-        x[o] += (rest[o] - x[o]) * a; x[o + 1] += (rest[o + 1] - x[o + 1]) * a; x[o + 2] += (rest[o + 2] - x[o + 2]) * a;
-      }
-      // Carry the frame on: the least rotation from the turned rest segment to the segment now.
-      let sx = x[o] - x[p], sy = x[o + 1] - x[p + 1], sz = x[o + 2] - x[p + 2];
-      const sl = Math.sqrt(sx * sx + sy * sy + sz * sz), il = inverse[i];
-      if (sl < 1e-12 || il === 0) continue;
-      sx /= sl; sy /= sl; sz /= sl;
-      // The frame keeps lengths, so the turned rest segment is a unit vector times its rest length.
-      const ux = rsx * il, uy = rsy * il, uz = rsz * il;
-      let rw = 1 + ux * sx + uy * sy + uz * sz, rx = uy * sz - uz * sy, ry = uz * sx - ux * sz, rz = ux * sy - uy * sx;
-      // Between unit vectors, |(1 + u·s, u × s)| = sqrt(2 (1 + u·s)).
-      if (rw > 1e-9) {
-        const rn = 1 / Math.sqrt(2 * rw);
-        rx *= rn; ry *= rn; rz *= rn; rw *= rn;
-        const nx = rw * fx + rx * fw + ry * fz - rz * fy;
-        const ny = rw * fy - rx * fz + ry * fw + rz * fx;
-        const nz = rw * fz + rx * fy - ry * fx + rz * fw;
-        const nw = rw * fw - rx * fx - ry * fy - rz * fz;
-        fx = nx; fy = ny; fz = nz; fw = nw;
-      }
-    }
-    // Length, then the body; a push is followed by the length again, as in followTheLeader.
-    const segment = this.segment, contact = this.contact, sdf = this.body.sdf, near = sdf.distance, clearance = this.clearance;
-    const inv = sdf.inverseCell, mx0 = sdf.min[0], my0 = sdf.min[1], mz0 = sdf.min[2], snx = sdf.nx, sny = sdf.ny, snz = sdf.nz, cell = sdf.cell;
-    for (let j = 1; j < n; j++) {
-      const i = first + j, o = i * 3, p = o - 3, len = segment[i];
-      const yx = x[o], yy = x[o + 1], yz = x[o + 2];
-      const ex = yx - x[p], ey = yy - x[p + 1], ez = yz - x[p + 2];
-      const l = Math.sqrt(ex * ex + ey * ey + ez * ez);
-      if (l > 1e-12) { const f = len / l; x[o] = x[p] + ex * f; x[o + 1] = x[p + 1] + ey * f; x[o + 2] = x[p + 2] + ez * f; }
-      let touching = 0;
-      // The nearest cell's distance is within half a cell diagonal of the field's: most nodes are clear at one lookup.
-      const ix = ((x[o] - mx0) * inv + 0.5) | 0, iy = ((x[o + 1] - my0) * inv + 0.5) | 0, iz = ((x[o + 2] - mz0) * inv + 0.5) | 0;
-      const far = ix >= 0 && iy >= 0 && iz >= 0 && ix < snx && iy < sny && iz < snz && near[ix + snx * (iy + sny * iz)] > clearance[i] + cell;
-      if (!far) for (let round = 0; round < 2 && this.collide(i); round++) { touching = 1; this.toLength(o, p, len); }
-      contact[i] = touching;
-      corr[j * 3] = x[o] - yx; corr[j * 3 + 1] = x[o + 1] - yy; corr[j * 3 + 2] = x[o + 2] - yz;
-    }
-    // Velocity: the child's correction, partly, as the parent's (Müller 2012, Eq. 9).
+    const bends = this.bends, seg = this.restSegment, inverse = this.inverseSegment, segment = this.segment, clearance = this.clearance;
+    const shape = s.shape, shapeStep = shape > 0 ? 1 / ((n - 1) * s.shapeReach) : 1;
+    const sdf = this.body.sdf, near = sdf.distance, inv = sdf.inverseCell, cell = sdf.cell;
+    const mx0 = sdf.min[0], my0 = sdf.min[1], mz0 = sdf.min[2], snx = sdf.nx, sny = sdf.ny, snz = sdf.nz;
     const keep = 1 - s.bodyFriction, feed = s.ftlDamping;
-    let motion = 0;
-    for (let j = 1; j < n; j++) {
-      const o = (first + j) * 3, c = (j + 1) * 3;
-      const mx = x[o] - prev[o], my = x[o + 1] - prev[o + 1], mz = x[o + 2] - prev[o + 2];
-      motion += mx * mx + my * my + mz * mz;
-      if (j + 1 < n) {
-        prev[o] += feed * corr[c]; prev[o + 1] += feed * corr[c + 1]; prev[o + 2] += feed * corr[c + 2];
+    // The frame carried down the strand: it maps rest segments to the current ones.
+    let fx = 0, fy = 0, fz = 0, fw = 1;
+    // a: node j-2, done but for its velocity; b: node j-1, bending; c: node j. The root is done from the start.
+    const root = first * 3;
+    let ax = x[root], ay = x[root + 1], az = x[root + 2], bx = ax, by = ay, bz = az;
+    // Node j-1's correction by length and body; whether j-1 and j-2 touch the body.
+    let kx = 0, ky = 0, kz = 0, touchB = 0, touchA = 0, motion = 0;
+    for (let j = 1; j <= n + 1; j++) {
+      let cx = 0, cy = 0, cz = 0;
+      if (j < n) {
+        // Bending: segment j toward its rest direction in the frame. The correction is shared by the segment's
+        // two nodes, as TressFX's local shape constraint does: a one-sided pull on the child would be a
+        // follower force, and flutter.
+        const i = first + j, o = i * 3;
+        cx = x[o]; cy = x[o + 1]; cz = x[o + 2];
+        // Rest segment, turned by the frame: v + 2w (f × v) + 2 f × (f × v).
+        const ex = seg[o], ey = seg[o + 1], ez = seg[o + 2];
+        const tx = fy * ez - fz * ey, ty = fz * ex - fx * ez, tz = fx * ey - fy * ex;
+        const rsx = ex + 2 * (fw * tx + fy * tz - fz * ty);
+        const rsy = ey + 2 * (fw * ty + fz * tx - fx * tz);
+        const rsz = ez + 2 * (fw * tz + fx * ty - fy * tx);
+        const bend = bends[j];
+        const dx = (bx + rsx - cx) * bend, dy = (by + rsy - cy) * bend, dz = (bz + rsz - cz) * bend;
+        const share = j === 1 ? 1 : 0.5;
+        cx += dx * share; cy += dy * share; cz += dz * share;
+        if (j > 1) { bx -= dx * 0.5; by -= dy * 0.5; bz -= dz * 0.5; }
+        const reach = j * shapeStep;
+        if (reach < 1) {
+          const pull = shape * (1 - reach);
+          cx += (rest[o] - cx) * pull; cy += (rest[o + 1] - cy) * pull; cz += (rest[o + 2] - cz) * pull;
+        }
+        // Carry the frame on: the least rotation from the turned rest segment to the segment now.
+        let sx = cx - bx, sy = cy - by, sz = cz - bz;
+        const sl = Math.sqrt(sx * sx + sy * sy + sz * sz), il = inverse[i];
+        if (sl >= 1e-12 && il !== 0) {
+          sx /= sl; sy /= sl; sz /= sl;
+          // The frame keeps lengths, so the turned rest segment is a unit vector times its rest length.
+          const ux = rsx * il, uy = rsy * il, uz = rsz * il;
+          let rw = 1 + ux * sx + uy * sy + uz * sz, rx = uy * sz - uz * sy, ry = uz * sx - ux * sz, rz = ux * sy - uy * sx;
+          // Between unit vectors, |(1 + u·s, u × s)| = sqrt(2 (1 + u·s)).
+          if (rw > 1e-9) {
+            const rn = 1 / Math.sqrt(2 * rw);
+            rx *= rn; ry *= rn; rz *= rn; rw *= rn;
+            const qx = rw * fx + rx * fw + ry * fz - rz * fy;
+            const qy = rw * fy - rx * fz + ry * fw + rz * fx;
+            const qz = rw * fz + rx * fy - ry * fx + rz * fw;
+            fw = rw * fw - rx * fx - ry * fy - rz * fz;
+            fx = qx; fy = qy; fz = qz;
+          }
+        }
       }
-      if (contact[first + j]) {
-        prev[o] = x[o] + (prev[o] - x[o]) * keep; prev[o + 1] = x[o + 1] + (prev[o + 1] - x[o + 1]) * keep; prev[o + 2] = x[o + 2] + (prev[o + 2] - x[o + 2]) * keep;
+      if (j >= 2 && j <= n) {
+        // Node j-1: length, then the body; a push is followed by the length again, as in followTheLeader.
+        const i = first + j - 1, o = i * 3, len = segment[i];
+        const yx = bx, yy = by, yz = bz;
+        const ex = bx - ax, ey = by - ay, ez = bz - az;
+        const l = Math.sqrt(ex * ex + ey * ey + ez * ez);
+        if (l > 1e-12) { const f = len / l; bx = ax + ex * f; by = ay + ey * f; bz = az + ez * f; }
+        x[o] = bx; x[o + 1] = by; x[o + 2] = bz;
+        touchB = 0;
+        // The nearest cell's distance is within half a cell diagonal of the field's: most nodes are clear at one lookup.
+        const ix = ((bx - mx0) * inv + 0.5) | 0, iy = ((by - my0) * inv + 0.5) | 0, iz = ((bz - mz0) * inv + 0.5) | 0;
+        const far = ix >= 0 && iy >= 0 && iz >= 0 && ix < snx && iy < sny && iz < snz && near[ix + snx * (iy + sny * iz)] > clearance[i] + cell;
+        if (!far) {
+          for (let round = 0; round < 2 && this.collide(i); round++) { touchB = 1; this.toLength(o, o - 3, len); }
+          bx = x[o]; by = x[o + 1]; bz = x[o + 2];
+        }
+        kx = bx - yx; ky = by - yy; kz = bz - yz;
       }
+      if (j >= 3) {
+        // Node j-2's velocity: its child's correction, partly, as its own (Müller 2012, Eq. 9).
+        const o = (first + j - 2) * 3;
+        let px = prev[o], py = prev[o + 1], pz = prev[o + 2];
+        const mx = ax - px, my = ay - py, mz = az - pz;
+        motion += mx * mx + my * my + mz * mz;
+        if (j <= n) { px += feed * kx; py += feed * ky; pz += feed * kz; }
+        if (touchA) { px = ax + (px - ax) * keep; py = ay + (py - ay) * keep; pz = az + (pz - az) * keep; }
+        prev[o] = px; prev[o + 1] = py; prev[o + 2] = pz;
+      }
+      touchA = touchB;
+      ax = bx; ay = by; az = bz;
+      bx = cx; by = cy; bz = cz;
     }
     this.motion += motion;
   }
