@@ -14,6 +14,7 @@ import type { SelectionSpec } from '../tools/selection.ts';
 import type { ToolSample } from '../tools/tool-sample.ts';
 import { drawAll, drawValue } from './draw.ts';
 import type { BrushOp, RecipeOperation } from './recipe.ts';
+import { SampleError } from './sample-error.ts';
 
 const DEG = Math.PI / 180;
 const UP: Vec3 = [0, 1, 0];
@@ -107,7 +108,13 @@ export function drawOperation(op: RecipeOperation, model: HairModel, random: Ran
     case 'cut': {
       const height = drawValue(op.height, random), slope = drawValue(op.slope, random);
       // A sweep from the front to the back, its blade across the head: higher at the back by the slope.
-      const path = [25, 15, 5, -5, -15, -25].map((z) => sample([0, height + slope * (25 - z) / 50, z], [1, 0, 0]));
+      const bladeAt = (z: number) => height + slope * (25 - z) / 50;
+      // Hair hangs from its roots: a blade above every one of them cuts nothing, and the sample is not what was drawn.
+      const g = model.growth.positions;
+      let above = true;
+      for (let i = 0; i < g.length && above; i += 3) above = g[i + 1] < bladeAt(g[i + 2]);
+      if (above) throw new SampleError(`the cut at ${height} cm${slope ? ` (sloping ${slope} cm)` : ''} is above every root: it would cut no hair`);
+      const path = [25, 15, 5, -5, -15, -25].map((z) => sample([0, bladeAt(z), z], [1, 0, 0]));
       return { ops: [stroke('scissors', { radius: 30, blade: 'sweep' }, path)], drawn: { op: 'cut', height, slope } };
     }
     case 'fringe': {

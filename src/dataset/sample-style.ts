@@ -18,6 +18,7 @@ import { defaultModifierParams } from '../tools/modifiers/modifier-params.ts';
 import { drawAll, drawValue } from './draw.ts';
 import { drawOperation } from './recipe-operations.ts';
 import type { Recipe } from './recipe.ts';
+import { SampleError } from './sample-error.ts';
 
 const enum Stream { Head, Params, Operations, Modifiers, Colour, Views }
 
@@ -87,11 +88,6 @@ export interface SampleDraws {
   views: SampleView[];
 }
 
-/** A reason a sample has no groom: a draw the hair cannot take (a cut above every root, say). */
-export class SampleError extends Error {
-  override name = 'SampleError';
-}
-
 /**
  * Grows and styles sample i on its head (prepared as sampleHead says): the
  * session holds its style document. Throws SampleError when the groom it draws
@@ -113,7 +109,7 @@ export function styleSample(recipe: Recipe, index: number, prepared: PreparedHea
   if (colour) session.setColour(colour);
   const longest = longestStrand(session);
   if (!(longest >= recipe.minLength)) {
-    throw new SampleError(`no strand is ${recipe.minLength} cm long or more (the longest is ${longest.toFixed(2)} cm)${operations.some((o) => o.op === 'cut') ? ': the cut is above the roots' : ''}`);
+    throw new SampleError(`no strand is ${recipe.minLength} cm long or more (the longest is ${longest.toFixed(2)} cm)`);
   }
   return { session, draws: { head: sampleHead(recipe, index), params, operations, modifiers, ...(colour ? { colour } : {}), views: sampleViews(recipe, index) } };
 }
