@@ -281,19 +281,17 @@ function line(x0: number, y0: number, iw0: number, x1: number, y1: number, iw1: 
 }
 
 /**
- * The orientation map as an RGB PNG: R = 0.5 + 0.5 dx and G = 0.5 + 0.5 dy
- * (x right, y up) scaled to 0..255, B = 255 where hair is nearest; black
- * elsewhere. (HairStep's own strand maps, its scripts/img2strand.py, hold the
- * same things in another order: the mask in R, 0.5 on the body, the direction
- * in G and B.)
+ * The orientation map as an RGB PNG in the layout of HairStep's strand maps
+ * (its scripts/img2strand.py): R = 255 where hair is nearest, G = 0.5 + 0.5 dx
+ * and B = 0.5 + 0.5 dy (x right, y up) scaled to 0..255; black elsewhere.
  */
 export function orientationPng(m: StrandMaps): Buffer {
   const n = m.width * m.height, data = Buffer.alloc(n * 3);
   for (let i = 0; i < n; i++) {
     if (!m.hair[i]) continue;
-    data[i * 3] = Math.round((0.5 + 0.5 * m.direction[2 * i]) * 255);
-    data[i * 3 + 1] = Math.round((0.5 + 0.5 * m.direction[2 * i + 1]) * 255);
-    data[i * 3 + 2] = 255;
+    data[i * 3] = 255;
+    data[i * 3 + 1] = Math.round((0.5 + 0.5 * m.direction[2 * i]) * 255);
+    data[i * 3 + 2] = Math.round((0.5 + 0.5 * m.direction[2 * i + 1]) * 255);
   }
   return encode(m, data, 2, 8);
 }

@@ -232,7 +232,7 @@ describe('strand maps', () => {
       hair += h;
       if (!h && m.depth[i] !== Infinity) head++;
       const rgb = [orientation.data[i * 4], orientation.data[i * 4 + 1], orientation.data[i * 4 + 2]];
-      expect(rgb).toEqual(h ? [Math.round((0.5 + 0.5 * m.direction[2 * i]) * 255), Math.round((0.5 + 0.5 * m.direction[2 * i + 1]) * 255), 255] : [0, 0, 0]);
+      expect(rgb).toEqual(h ? [255, Math.round((0.5 + 0.5 * m.direction[2 * i]) * 255), Math.round((0.5 + 0.5 * m.direction[2 * i + 1]) * 255)] : [0, 0, 0]);
       expect(mask.data[i * 4]).toBe(h ? 255 : 0);
       const d = (depth.data as unknown as Uint16Array)[i * 4];
       if (m.depth[i] === Infinity) expect(d).toBe(0);
