@@ -2,7 +2,7 @@ import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { coif, fails } from './run-coif.ts';
+import { coif, failsHere } from './run-coif.ts';
 import { createMannequin } from '../../src/core/mannequin.ts';
 import { resolveParams } from '../../src/core/params.ts';
 import { headReference, writeStyleDocument } from '../../src/style/style-document.ts';
@@ -53,13 +53,13 @@ describe('coif apply', () => {
   it('names the file, the JSON path and the reason for a bad document', async () => {
     const bad = JSON.parse(writeStyleDocument(doc));
     bad.operations[1].params.radius = -1;
-    const r = await fails('apply', file('bad.coif.json', JSON.stringify(bad)));
+    const r = await failsHere('apply', file('bad.coif.json', JSON.stringify(bad)));
     expect(r.code).toBe(1);
     expect(r.stderr).toMatch(/operations\[1\]\.params\.radius: must be between 0.1 and 100 \(got -1\) \(in .*bad\.coif\.json\)/);
     const newer = JSON.parse(writeStyleDocument(doc));
     newer.version = 9;
-    expect((await fails('apply', file('newer.coif.json', JSON.stringify(newer)))).stderr).toMatch(/version 9, newer than this Coif reads/);
-    expect((await fails('apply', join(dir, 'missing.coif.json'))).stderr).toMatch(/missing\.coif\.json: file not found/);
-    expect((await fails('apply')).code).toBe(2);
+    expect((await failsHere('apply', file('newer.coif.json', JSON.stringify(newer)))).stderr).toMatch(/version 9, newer than this Coif reads/);
+    expect((await failsHere('apply', join(dir, 'missing.coif.json'))).stderr).toMatch(/missing\.coif\.json: file not found/);
+    expect((await failsHere('apply')).code).toBe(2);
   });
 });

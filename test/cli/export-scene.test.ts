@@ -7,7 +7,7 @@ import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { coif, fails, failureLine } from './run-coif.ts';
+import { coif, failsHere, failureLine } from './run-coif.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'coif-scene-'));
 const STYLE = 'examples/braid.coif.json';
@@ -60,17 +60,17 @@ describe('coif export --scene', () => {
       [['--specular', '#ffffff', '--background', '#000000'], /--specular, --background: a scene has no highlight colour nor backdrop/],
     ];
     for (const [args, message] of cases) {
-      const r = await fails('export', STYLE, '--scene', out, ...args);
+      const r = await failsHere('export', STYLE, '--scene', out, ...args);
       expect(r.code, args.join(' ')).toBe(2);
       expect(failureLine(r.stderr)).toMatch(message);
     }
-    const r = await fails('export', STYLE, '--scene', join(dir, 'scene.obj'));
+    const r = await failsHere('export', STYLE, '--scene', join(dir, 'scene.obj'));
     expect(failureLine(r.stderr)).toMatch(/--scene .*scene\.obj: a scene is written as USD text, FILE\.usda$/);
     expect(existsSync(out) || existsSync(join(dir, 'x.usda'))).toBe(false);
   });
 
   it('refuses the look options without --scene', async () => {
-    const r = await fails('export', STYLE, '-o', join(dir, 'hair.usda'), '--lights', 'key', '--fov', '20');
+    const r = await failsHere('export', STYLE, '-o', join(dir, 'hair.usda'), '--lights', 'key', '--fov', '20');
     expect(r.code).toBe(2);
     expect(failureLine(r.stderr)).toMatch(/--lights, --fov: only a scene \(--scene FILE\.usda\) has a camera, lights and a look$/);
   });
@@ -79,10 +79,10 @@ describe('coif export --scene', () => {
     const out = join(dir, 'kept.usda');
     writeFileSync(out, 'before');
     // --hairs is checked against the head's hair area, once the style is read.
-    const r = await fails('export', STYLE, '--scene', out, '--hairs', '300');
+    const r = await failsHere('export', STYLE, '--scene', out, '--hairs', '300');
     expect(failureLine(r.stderr)).toMatch(/--hairs must be between/);
     expect(readFileSync(out, 'utf8')).toBe('before');
-    const missing = await fails('export', STYLE, '--scene', join(dir, 'no', 'such.usda'));
+    const missing = await failsHere('export', STYLE, '--scene', join(dir, 'no', 'such.usda'));
     expect(failureLine(missing.stderr)).toMatch(/such\.usda: cannot write it: the folder .*no does not exist$/);
   });
 });

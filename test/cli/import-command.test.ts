@@ -2,7 +2,7 @@ import { mkdtempSync, readFileSync, writeFileSync, copyFileSync, linkSync, symli
 import { tmpdir } from 'node:os';
 import { basename, join, relative } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { coif, fails, failureLine } from './run-coif.ts';
+import { coif, coifHere, failsHere, failureLine } from './run-coif.ts';
 import { writeObjHair } from './fixture-hair.ts';
 import { hasShared, PEER } from '../shared-assets.ts';
 import { readUsdCurves } from '../../src/io/usd-curves.ts';
@@ -70,9 +70,9 @@ describe.skipIf(!hasShared)('coif import: another tool\'s strands as a style', (
     const style = join(dir, 'moved.coif.json');
     const hair = join(dir, 'bangs.hair');
     copyFileSync(peer('Bangs_100.hair'), hair);
-    await coif('import', hair, '-o', style);
+    await coifHere('import', hair, '-o', style);
     writeFileSync(hair, readFileSync(peer('Bangs_100.data')).subarray(0, 200));
-    const { code, stderr } = await fails('apply', style);
+    const { code, stderr } = await failsHere('apply', style);
     expect(code).toBe(1);
     expect(stderr).toMatch(/bangs\.hair: byte \d+: /);
   });
@@ -90,7 +90,7 @@ describe('coif import: never writes over what it reads', () => {
     const hair = writeObjHair(join(dir, `${what.replaceAll(' ', '-')}.obj`));
     const before = readFileSync(hair);
     const out = output(hair);
-    const r = await fails('import', hair, '-o', out);
+    const r = await failsHere('import', hair, '-o', out);
     expect(r.code).toBe(1);
     expect(failureLine(r.stderr)).toMatch(/: this is the strand file .*\.obj, which the command reads: give -o another file$/);
     expect(readFileSync(hair).equals(before)).toBe(true);
@@ -101,7 +101,7 @@ describe('coif import: never writes over what it reads', () => {
     const head = join(dir, 'head.obj');
     writeFileSync(head, readFileSync(hair));
     for (const option of ['--head', '--made-on']) {
-      const r = await fails('import', hair, option, head, '-o', head);
+      const r = await failsHere('import', hair, option, head, '-o', head);
       expect(r.code).toBe(1);
       expect(failureLine(r.stderr)).toMatch(option === '--head' ? /this is the head .*head\.obj/ : /this is the head the strands were made on .*head\.obj/);
       expect(readFileSync(head).equals(readFileSync(hair))).toBe(true);
@@ -109,7 +109,7 @@ describe('coif import: never writes over what it reads', () => {
   });
 
   it('names --wisp-size, not the parameter behind it', async () => {
-    const r = await fails('import', writeObjHair(join(dir, 'wisps.obj')), '-o', join(dir, 'wisps.coif.json'), '--wisp-size', '0');
+    const r = await failsHere('import', writeObjHair(join(dir, 'wisps.obj')), '-o', join(dir, 'wisps.coif.json'), '--wisp-size', '0');
     expect(r.code).toBe(2);
     expect(failureLine(r.stderr)).toBe('coif: --wisp-size must be an integer between 1 and 1000 strands (got "0")');
   });

@@ -2,7 +2,7 @@ import { mkdirSync, mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it, vi } from 'vitest';
-import { coif, fails, failsWith, failureLine } from './run-coif.ts';
+import { coif, fails, failsHere, failsHereWith, failsWith, failureLine } from './run-coif.ts';
 import { reportFailure } from '../../src/cli/main.ts';
 import { writeObjHair } from './fixture-hair.ts';
 
@@ -24,7 +24,8 @@ describe('coif: every failure is one line and a non-zero exit', () => {
     expect(r.stderr).toMatch(/\n\s+at readStrandFile [^]*\ncoif: [^\n]*strands[^\n]*\n$/);
   });
 
-  // A usage mistake: the reason and where to look, never the whole usage after it.
+  // A usage mistake: the reason and where to look, never the whole usage after it. These and the -o cases below are
+  // main's answers, through main() in this process; the command's own process and exit are tested above.
   it.each([
     ['an unknown command', ['frobnicate'], "coif: unknown command \"frobnicate\"", 'coif --help'],
     ['an unknown option', ['model', '--bogus'], "coif: Unknown option '--bogus'", 'coif model --help'],
@@ -33,7 +34,7 @@ describe('coif: every failure is one line and a non-zero exit', () => {
     ['a missing bridge', ['bridge'], 'coif: name the bridge: the only one is "opentrack"', 'coif bridge --help'],
     ['a missing code', ['bridge', 'opentrack'], 'coif: --code is required: the pairing code the app shows', 'coif bridge --help'],
   ])('%s ends with the one coif: line, after a hint to --help', async (_, args, line, help) => {
-    const r = await fails(...args);
+    const r = await failsHere(...args);
     expect(r.code).toBe(2);
     expect(failureLine(r.stderr)).toMatch(new RegExp(`^${line.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}`));
     expect(r.stderr).toContain(help);
@@ -66,19 +67,19 @@ describe('coif: every failure is one line and a non-zero exit', () => {
     const says = (ext: string) => new RegExp(`^coif: .*${message.replace('EXT', ext.replaceAll('.', '\\.'))}$`);
 
     it('import says what is wrong with the output, and writes nothing', async () => {
-      const r = await fails('import', writeObjHair(join(dir, 'hair.obj')), '-o', output('.coif.json'));
+      const r = await failsHere('import', writeObjHair(join(dir, 'hair.obj')), '-o', output('.coif.json'));
       expect(r.code).toBe(1);
       expect(failureLine(r.stderr)).toMatch(says('.coif.json'));
     });
 
     it('export too', async () => {
-      const r = await fails('export', 'examples/braid.coif.json', '-o', output('.usda'));
+      const r = await failsHere('export', 'examples/braid.coif.json', '-o', output('.usda'));
       expect(r.code).toBe(1);
       expect(failureLine(r.stderr)).toMatch(says('.usda'));
     });
 
     it('render too, before it starts Chromium', async () => {
-      const r = await failsWith({ CHROMIUM_PATH: '/no/such/chromium' }, 'render', '-o', output('.png'));
+      const r = await failsHereWith({ CHROMIUM_PATH: '/no/such/chromium' }, 'render', '-o', output('.png'));
       expect(r.code).toBe(1);
       expect(failureLine(r.stderr)).toMatch(says('.png'));
     });

@@ -6,7 +6,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { checkOutputs, writeOutput } from '../../src/cli/output-files.ts';
-import { coif, fails, failureLine } from './run-coif.ts';
+import { coif, failsHere, failureLine } from './run-coif.ts';
 import { writeObjHair } from './fixture-hair.ts';
 
 const run = promisify(execFile);
@@ -107,7 +107,7 @@ describe('-o naming something other than a regular file', () => {
   });
 
   it('a pipe or a device takes one file: export refuses the head beside it before any work', async () => {
-    const r = await fails('export', 'examples/braid.coif.json', '-o', '/dev/null', '--format', 'usd');
+    const r = await failsHere('export', 'examples/braid.coif.json', '-o', '/dev/null', '--format', 'usd');
     expect(r.code).toBe(2);
     expect(failureLine(r.stderr)).toBe('coif: -o /dev/null is a pipe or a device: it takes the hair alone; give --head-out none');
     expect(readdirSync('/dev').filter((f) => f.startsWith('null.'))).toEqual([]);
@@ -118,7 +118,7 @@ describe('-o naming something other than a regular file', () => {
     const server = createServer();
     await new Promise<void>((done) => server.listen(socket, done));
     try {
-      const r = await fails('import', hair, '-o', socket);
+      const r = await failsHere('import', hair, '-o', socket);
       expect(r.code).toBe(1);
       expect(failureLine(r.stderr)).toMatch(/^coif: .*style\.sock: cannot write it: it is a socket, not a file$/);
       expect(lstatSync(socket).isSocket()).toBe(true);
