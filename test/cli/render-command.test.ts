@@ -3,7 +3,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { PNG } from 'pngjs';
-import { coif, fails, failsWith, failureLine } from './run-coif.ts';
+import { coif, coifHere, failsHere, failsHereWith, failureLine } from './run-coif.ts';
 import { writeObjHair } from './fixture-hair.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'coif-render-'));
@@ -30,38 +30,54 @@ describe('coif render', () => {
   // Both engines: WebGPU draws strands at their real width, so the crown is hair only at a real density (the default's:
   // at a quarter of it blonde came out only 1.2 times as bright); WebGL draws each as lines a pixel wide, so a quarter
   // of the default is hair enough there (2.3 times as bright).
-  it.each([['webgpu', []], ['webgl', ['--hairs', '20000']]])('takes the hair colour, background and camera from the command line (%s)', async (engine, hairs) => {
-    const dark = join(dir, `dark-${engine}.png`), blonde = join(dir, `blonde-${engine}.png`);
-    const common = ['--size', '64', '--filter', '1', '--engine', engine, '--background', '#204060', '--camera', '0,4,90', '--target', '0,2,0', ...hairs];
-    await coif('render', '-o', dark, ...common, '--hair-color', '#201008');
-    await coif('render', '-o', blonde, ...common, '--hair-color', '#e0c080', '--tip-color', '#f0d8a0');
-    const a = PNG.sync.read(readFileSync(dark)), b = PNG.sync.read(readFileSync(blonde));
-    // The backdrop is the colour asked for, exactly as a display colour.
-    for (const [v, want] of [[b.data[0], 0x20], [b.data[1], 0x40], [b.data[2], 0x60]]) expect(Math.abs(v - want)).toBeLessThanOrEqual(1);
-    // Seen from the front, the top of the head is hair: brighter for blonde hair.
-    const brightness = (p: PNG) => { let s = 0; for (let y = 22; y < 27; y++) for (let x = 26; x < 38; x++) { const i = (y * 64 + x) * 4; s += p.data[i] + p.data[i + 1] + p.data[i + 2]; } return s; };
-    expect(brightness(b)).toBeGreaterThan(brightness(a) * 1.5);
-  }, 240_000);
+  it('takes the hair colour, background and camera from the command line, and either engine draws the default groom in the same place', async () => {
+    const blondes: PNG[] = [];
+    for (const [engine, hairs] of [['webgpu', []], ['webgl', ['--hairs', '20000']]] as const) {
+      const dark = join(dir, `dark-${engine}.png`), blonde = join(dir, `blonde-${engine}.png`);
+      const common = ['--size', '64', '--filter', '1', '--engine', engine, '--background', '#204060', '--camera', '0,4,90', '--target', '0,2,0', ...hairs];
+      await coif('render', '-o', dark, ...common, '--hair-color', '#201008');
+      const { stdout } = await coif('render', '-o', blonde, ...common, '--hair-color', '#e0c080', '--tip-color', '#f0d8a0', '--json');
+      expect(JSON.parse(stdout)).toMatchObject({ engine, width: 64, height: 64 });
+      const a = PNG.sync.read(readFileSync(dark)), b = PNG.sync.read(readFileSync(blonde));
+      // The backdrop is the colour asked for, exactly as a display colour.
+      for (const [v, want] of [[b.data[0], 0x20], [b.data[1], 0x40], [b.data[2], 0x60]]) expect(Math.abs(v - want), engine).toBeLessThanOrEqual(1);
+      // Seen from the front, the top of the head is hair: brighter for blonde hair.
+      const brightness = (p: PNG) => { let s = 0; for (let y = 22; y < 27; y++) for (let x = 26; x < 38; x++) { const i = (y * 64 + x) * 4; s += p.data[i] + p.data[i + 1] + p.data[i + 2]; } return s; };
+      expect(brightness(b), engine).toBeGreaterThan(brightness(a) * 1.5);
+      blondes.push(b);
+    }
+    // Both show the head and hair over the background, in the same place.
+    const covered = (p: PNG) => {
+      let n = 0, x = 0, y = 0;
+      for (let i = 0; i < p.data.length; i += 4) if (Math.abs(p.data[i] - p.data[0]) > 20) { n++; x += (i / 4) % 64; y += Math.floor(i / 4 / 64); }
+      return { n, x: x / n, y: y / n };
+    };
+    const [gpu, gl] = blondes.map(covered);
+    for (const c of [gpu, gl]) expect(c.n).toBeGreaterThan(64 * 64 * 0.1);
+    expect(Math.hypot(gpu.x - gl.x, gpu.y - gl.y)).toBeLessThan(2);
+  }, 400_000);
 
+  // Refusals, through main() in this process: each answer is main's, and needs no process of its own.
   it('refuses bad options and missing files with clear messages', async () => {
-    expect((await fails('render', '-o', 'x.png', '--hair-color', 'brown')).stderr).toMatch(/--hair-color must be a colour written #rrggbb \(got "brown"\)/);
-    expect((await fails('render', '-o', 'x.png', '--camera', '1,2')).stderr).toMatch(/--camera must be three numbers X,Y,Z in cm \(got "1,2"\)/);
-    expect((await fails('render', '-o', 'x.png', '--fov', '0')).stderr).toMatch(/--fov must be a number of degrees between 1 and 170/);
-    expect((await fails('render', '-o', 'x.png', '--melanin', 'dark')).stderr).toMatch(/--melanin must be a number \(got "dark"\)/);
-    expect((await fails('render', '-o', 'x.png', '--roughness', '1.5')).stderr).toMatch(/--roughness must be .*1/);
-    expect((await fails('render', '-o', 'x.png', '--tip-melanin', '0.5')).stderr).toMatch(/--tip-melanin needs melanin/);
-    expect((await fails('render', '--size', '96')).stderr).toMatch(/give the PNG to write with -o/);
-    expect((await fails('render', '-o', 'x.png', '--size', 'big')).stderr).toMatch(/--size must be an integer between 16 and 4096 \(got "big"\)/);
-    expect((await fails('render', '-o', 'x.png', '--filter', '3')).stderr).toMatch(/--filter must be 1, 2 or 4/);
-    expect((await fails('render', '-o', 'x.png', '--lights', 'disco')).stderr).toMatch(/--lights must be one of studio, backlit, key/);
-    const missing = await fails('render', join(dir, 'none.coif.json'), '-o', 'x.png');
+    expect((await failsHere('render', '-o', 'x.png', '--hair-color', 'brown')).stderr).toMatch(/--hair-color must be a colour written #rrggbb \(got "brown"\)/);
+    expect((await failsHere('render', '-o', 'x.png', '--camera', '1,2')).stderr).toMatch(/--camera must be three numbers X,Y,Z in cm \(got "1,2"\)/);
+    expect((await failsHere('render', '-o', 'x.png', '--fov', '0')).stderr).toMatch(/--fov must be a number of degrees between 1 and 170/);
+    expect((await failsHere('render', '-o', 'x.png', '--melanin', 'dark')).stderr).toMatch(/--melanin must be a number \(got "dark"\)/);
+    expect((await failsHere('render', '-o', 'x.png', '--roughness', '1.5')).stderr).toMatch(/--roughness must be .*1/);
+    expect((await failsHere('render', '-o', 'x.png', '--tip-melanin', '0.5')).stderr).toMatch(/--tip-melanin needs melanin/);
+    expect((await failsHere('render', '--size', '96')).stderr).toMatch(/give the PNG to write with -o/);
+    expect((await failsHere('render', '-o', 'x.png', '--size', 'big')).stderr).toMatch(/--size must be an integer between 16 and 4096 \(got "big"\)/);
+    expect((await failsHere('render', '-o', 'x.png', '--filter', '3')).stderr).toMatch(/--filter must be 1, 2 or 4/);
+    expect((await failsHere('render', '-o', 'x.png', '--lights', 'disco')).stderr).toMatch(/--lights must be one of studio, backlit, key/);
+    expect((await failsHere('render', '-o', 'x.png', '--engine', 'vulkan')).stderr).toMatch(/--engine must be one of auto, webgpu, webgl \(got "vulkan"\)/);
+    const missing = await failsHere('render', join(dir, 'none.coif.json'), '-o', 'x.png');
     expect(missing.code).toBe(1);
     expect(missing.stderr).toMatch(/none\.coif\.json: file not found/);
     // --hairs is checked against the mannequin's hair area the page grows on, not clamped there.
-    const few = await failsWith({ CHROMIUM_PATH: '/no/such/chromium' }, 'render', '-o', join(dir, 'x.png'), '--hairs', '300');
+    const few = await failsHereWith({ CHROMIUM_PATH: '/no/such/chromium' }, 'render', '-o', join(dir, 'x.png'), '--hairs', '300');
     expect(few.code).toBe(2);
     expect(few.stderr).toMatch(/--hairs must be between [\d,]+ and [\d,]+ strands on this head \([\d.]+ cm² of hair area at 1 to 1000 pores\/cm²\) \(got 300\)/);
-    const noBrowser = await failsWith({ CHROMIUM_PATH: '/no/such/chromium' }, 'render', '-o', join(dir, 'x.png'));
+    const noBrowser = await failsHereWith({ CHROMIUM_PATH: '/no/such/chromium' }, 'render', '-o', join(dir, 'x.png'));
     expect(noBrowser.code).toBe(1);
     expect(noBrowser.stderr).toMatch(/no Chromium at \/no\/such\/chromium: install the Debian package "chromium" or set CHROMIUM_PATH/);
   });
@@ -74,7 +90,7 @@ describe('coif render', () => {
       const style = join(dir, 'braid.coif.json');
       copyFileSync('examples/braid.coif.json', style);
       const before = readFileSync(style);
-      const r = await failsWith(noChromium, 'render', style, '-o', style);
+      const r = await failsHereWith(noChromium, 'render', style, '-o', style);
       expect(r.code).toBe(1);
       expect(failureLine(r.stderr)).toMatch(/braid\.coif\.json: this is the style .*braid\.coif\.json, which the command reads: give -o another file$/);
       expect(readFileSync(style).equals(before)).toBe(true);
@@ -82,9 +98,9 @@ describe('coif render', () => {
 
     it('refuses -o naming the strand file the style names', async () => {
       const hair = writeObjHair(join(dir, 'hair.obj')), style = join(dir, 'imported.coif.json');
-      await coif('import', hair, '-o', style);
+      await coifHere('import', hair, '-o', style);
       const before = readFileSync(hair);
-      const r = await failsWith(noChromium, 'render', style, '-o', hair);
+      const r = await failsHereWith(noChromium, 'render', style, '-o', hair);
       expect(r.code).toBe(1);
       expect(failureLine(r.stderr)).toMatch(/hair\.obj: this is the strand file .*hair\.obj, which the command reads/);
       expect(readFileSync(hair).equals(before)).toBe(true);

@@ -1,11 +1,9 @@
 /**
  * The WebGPU engine in real Chromium (WebGPU on SwiftShader): physical coverage,
- * anti-aliasing against a 16x16 reference, bit-identical repeats, the back-lit rim, hair shadows on the head, the fallback
- * to WebGL2 and `coif render --engine`.
+ * anti-aliasing against a 16x16 reference, bit-identical repeats, the back-lit rim, hair shadows on the head and the fallback
+ * to WebGL2 (`coif render --engine` is tested with the command, in test/cli/render-command.test.ts).
  */
-import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PNG } from 'pngjs';
 import { openRenderPage, type RenderReply } from '../../src/cli/render-page-host.ts';
@@ -13,7 +11,6 @@ import { requireChromium } from '../../src/cli/find-chromium.ts';
 import type { RenderRequest } from '../../src/render/render-request.ts';
 import { ROOT_WIDTH_CM } from '../../src/io/strand-export.ts';
 import { startApp } from '../browser/app-harness.ts';
-import { coif, fails } from '../cli/run-coif.ts';
 
 const OUT = 'test-output';
 interface Image { width: number; height: number; data: Buffer; reply: RenderReply }
@@ -248,27 +245,5 @@ describe('engines', () => {
       await app.close();
     }
   });
-
-  it('coif render --engine webgpu writes the default groom, and --engine webgl still does', async () => {
-    const dir = mkdtempSync(join(tmpdir(), 'coif-engine-'));
-    const images: PNG[] = [];
-    for (const engine of ['webgpu', 'webgl']) {
-      const out = join(dir, `${engine}.png`);
-      const { stdout } = await coif('render', '-o', out, '--engine', engine, '--size', '96', '--filter', '1', '--json');
-      expect(JSON.parse(stdout)).toMatchObject({ engine, width: 96, height: 96 });
-      const png = PNG.sync.read(readFileSync(out));
-      writeFileSync(`${OUT}/webgpu-cli-${engine}.png`, readFileSync(out));
-      images.push(png);
-    }
-    // Both show the head and hair over the background, in the same place.
-    const covered = (p: PNG) => {
-      let n = 0, x = 0, y = 0;
-      for (let i = 0; i < p.data.length; i += 4) if (Math.abs(p.data[i] - p.data[0]) > 20) { n++; x += (i / 4) % 96; y += Math.floor(i / 4 / 96); }
-      return { n, x: x / n, y: y / n };
-    };
-    const [gpu, gl] = images.map(covered);
-    for (const c of [gpu, gl]) expect(c.n).toBeGreaterThan(96 * 96 * 0.1);
-    expect(Math.hypot(gpu.x - gl.x, gpu.y - gl.y)).toBeLessThan(3);
-    expect((await fails('render', '-o', join(dir, 'x.png'), '--engine', 'vulkan')).stderr).toMatch(/--engine must be one of auto, webgpu, webgl \(got "vulkan"\)/);
-  }, 400_000);
 });
+
