@@ -106,8 +106,11 @@ def run(args: argparse.Namespace, say) -> None:
     progress = Progress(out, args.start, args.count)
     failed: list[str] = []
     said, said_at = None, 0.0
+    parent = os.getppid()
     try:
         while pending:
+            if os.getppid() != parent:  # the coif command that started this is gone: stop as on Ctrl+C
+                raise KeyboardInterrupt
             ready, _ = ray.wait(list(pending), num_returns=len(pending), timeout=POLL_S)
             for ref in ready:
                 first, count = pending.pop(ref)
@@ -121,10 +124,9 @@ def run(args: argparse.Namespace, say) -> None:
                 except ray.exceptions.RayError as e:
                     failed.append(f"samples {first}-{first + count - 1}: {str(e).strip().splitlines()[0]}")
             progress.poll(list(pending.values()))
-            line = progress.line()
-            if line != said or time.monotonic() - said_at > QUIET_S:
-                say(line)
-                said, said_at = line, time.monotonic()
+            if progress.done != said or time.monotonic() - said_at > QUIET_S:
+                say(progress.line())
+                said, said_at = progress.done, time.monotonic()
     finally:
         for ref in pending:  # on a failure or a stop: end the work still running
             ray.cancel(ref, force=True)

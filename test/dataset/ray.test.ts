@@ -1,0 +1,110 @@
+/**
+ * coif dataset --ray on a Ray cluster of two one-CPU nodes on this machine
+ * (one cluster for the file: starting Ray is slow). The Python with Ray is
+ * .venv-ray, made here when it is missing (npm run setup:ray), or COIF_RAY_PYTHON.
+ */
+import { createHash } from 'node:crypto';
+import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { findRayPython } from '../../src/cli/dataset-ray.ts';
+import { coif, coifHere, failsHereWith, failureLine } from '../cli/run-coif.ts';
+import { freePort, processes, rayPython, startRayCluster, type RayCluster } from './ray-cluster.ts';
+
+const COUNT = 4;
+// Small grooms (density 6: about 3,500 strands), strands only, with cuts and curls drawn.
+const RECIPE = {
+  format: 'coif-recipe', version: 1, seed: 7, heads: ['mannequin'],
+  params: { density: 6, length: [10, 40] },
+  operations: [
+    { op: 'cut', odds: 0.5, height: [-20, -6] },
+    { op: 'curls', odds: 0.5, count: [2, 4], along: [0.5, 0.8], params: { radius: [2, 4] } },
+  ],
+  outputs: ['style', 'data', 'ply'],
+};
+
+let dir: string, recipe: string, python: string, cluster: RayCluster | undefined;
+
+/** Every sample's files, by sample and name, with the sha256 of what is on disk. */
+function hashes(out: string): Record<string, string> {
+  const all: Record<string, string> = {};
+  for (const id of readdirSync(join(out, 'samples')).sort()) {
+    for (const name of readdirSync(join(out, 'samples', id)).filter((n) => n !== 'sample.json').sort()) {
+      all[`${id}/${name}`] = createHash('sha256').update(readFileSync(join(out, 'samples', id, name))).digest('hex');
+    }
+  }
+  return all;
+}
+
+let local: Record<string, string>;
+
+beforeAll(async () => {
+  dir = mkdtempSync(join(tmpdir(), 'coif-dataset-ray-'));
+  recipe = join(dir, 'small.coif-recipe.json');
+  writeFileSync(recipe, JSON.stringify(RECIPE));
+  python = rayPython();
+  // The same samples made by the local pool, while the cluster starts.
+  const [c] = await Promise.all([startRayCluster(python, 2), coifHere('dataset', recipe, '-o', join(dir, 'local'), '--count', String(COUNT), '--workers', '1')]);
+  cluster = c;
+  local = hashes(join(dir, 'local'));
+}, 300_000);
+
+afterAll(async () => {
+  await cluster?.stop();
+  if (dir) rmSync(dir, { recursive: true, force: true });
+}, 60_000);
+
+describe('coif dataset --ray', () => {
+  // One run for both (each Ray run costs tens of seconds here): samples made by a task whose worker
+  // was killed, by a coif that was killed, and by tasks left alone, all as the local pool makes them.
+  it('makes the local pool\'s very files, though a task\'s Ray worker and then a coif it runs are killed', async () => {
+    const out = join(dir, 'ray');
+    const run = coif('dataset', recipe, '-o', out, '--count', String(COUNT), '--ray', cluster!.address, '--json');
+    let finished = false;
+    run.then(() => { finished = true; }, () => { finished = true; });
+    // A shard's coif: `coif dataset … -o OUT --start K` (its parent is the Ray worker running the task).
+    const shardCoif = async (not: Set<number>) => {
+      while (!finished) {
+        const all = await processes();
+        const p = all.find((q) => q.args.includes(`-o ${out} --start`) && !not.has(q.pid));
+        if (p) return { coif: p, worker: all.find((q) => q.pid === p.ppid) };
+        await new Promise((r) => setTimeout(r, 50));
+      }
+      throw new Error('the run ended before a shard could be killed');
+    };
+    const first = await shardCoif(new Set());
+    expect(first.worker?.args).toMatch(/^ray::/);
+    process.kill(first.worker!.pid, 'SIGKILL');
+    const second = await shardCoif(new Set([first.coif.pid]));
+    process.kill(second.coif.pid, 'SIGKILL');
+    const { stdout } = await run;
+    // The killed worker's coif died with it (a retry never races an orphan on the same samples).
+    expect((await processes()).some((p) => p.pid === first.coif.pid)).toBe(false);
+    expect(Object.keys(local)).toHaveLength(COUNT * 3);
+    expect(hashes(out)).toEqual(local);
+    const manifest = readFileSync(join(out, 'manifest.jsonl'), 'utf8').trimEnd().split('\n').map((l) => JSON.parse(l));
+    expect(manifest.map((r) => [r.id, r.error])).toEqual(['s000000', 's000001', 's000002', 's000003'].map((id) => [id, undefined]));
+    expect(JSON.parse(stdout.trimEnd().split('\n').at(-1)!)).toMatchObject({ count: COUNT, made: COUNT, failed: 0, missing: 0 });
+  });
+
+  it('names the address it cannot reach, and the Python it cannot run', async () => {
+    const port = await freePort();
+    const unreachable = await failsHereWith({}, 'dataset', recipe, '-o', join(dir, 'bad'), '--count', '1', '--ray', `127.0.0.1:${port}`);
+    expect(unreachable.code).toBe(1);
+    expect(failureLine(unreachable.stderr)).toMatch(new RegExp(`^coif: on Ray: cannot reach the Ray cluster at 127\\.0\\.0\\.1:${port}: `));
+    const missing = await failsHereWith({ COIF_RAY_PYTHON: join(dir, 'no-python') }, 'dataset', recipe, '-o', join(dir, 'bad'), '--count', '1', '--ray', 'auto');
+    expect(missing.code).toBe(1);
+    expect(failureLine(missing.stderr)).toContain(`cannot run ${join(dir, 'no-python')} for --ray (ENOENT) (COIF_RAY_PYTHON): npm run setup:ray makes .venv-ray`);
+    expect(() => findRayPython({}, dir)).toThrow('no Python with Ray for --ray: run npm run setup:ray');
+  });
+
+  it('says when the Python has no Ray', async () => {
+    const bare = join(dir, 'bare-python');
+    // A Python without Ray: the same interpreter with its site-packages hidden.
+    writeFileSync(bare, `#!/bin/sh\nexec ${JSON.stringify(python)} -S "$@"\n`, { mode: 0o755 });
+    const { code, stderr } = await failsHereWith({ COIF_RAY_PYTHON: bare }, 'dataset', recipe, '-o', join(dir, 'bad'), '--count', '1', '--ray', 'auto');
+    expect(code).toBe(1);
+    expect(failureLine(stderr)).toMatch(/^coif: on Ray: this Python \(.*\) has no Ray: npm run setup:ray makes \.venv-ray with it/);
+  });
+});
