@@ -72,11 +72,10 @@ export class SampleMaker {
     try {
       const { mesh, prepared, file } = await this.head(headName, sampleParams(this.recipe, index).collisionResolution);
       lap('head');
-      const { session, draws } = styleSample(this.recipe, index, prepared, headReference(mesh, file && relative(folder, file)));
+      const { session, shown: model, draws } = styleSample(this.recipe, index, prepared, headReference(mesh, file && relative(folder, file)));
       lap('style');
       styled = true;
       record.drawn = { params: draws.params, operations: draws.operations, modifiers: draws.modifiers, ...(draws.colour ? { colour: draws.colour } : {}), views: draws.views };
-      const model = session.shownModel();
       record.strands = model.strands.strandCount;
       const outputs = new Set(this.recipe.outputs);
       const files: { name: string; bytes: Uint8Array }[] = [];

@@ -8,7 +8,7 @@
  */
 import { createRandom, deriveSeed, type Random } from '../core/random.ts';
 import { resolveParams, type ModelParams } from '../core/params.ts';
-import type { PreparedHead } from '../core/hair-model.ts';
+import type { HairModel, PreparedHead } from '../core/hair-model.ts';
 import type { HairColour } from '../core/hair-colour.ts';
 import type { Vec3 } from '../core/vec3.ts';
 import { StyleSession } from '../style/style-session.ts';
@@ -90,10 +90,10 @@ export interface SampleDraws {
 
 /**
  * Grows and styles sample i on its head (prepared as sampleHead says): the
- * session holds its style document. Throws SampleError when the groom it draws
+ * session holds its style document, `shown` the hair with its modifiers. Throws SampleError when the groom it draws
  * leaves no hair at least recipe.minLength long.
  */
-export function styleSample(recipe: Recipe, index: number, prepared: PreparedHead, head: HeadReference): { session: StyleSession; draws: SampleDraws } {
+export function styleSample(recipe: Recipe, index: number, prepared: PreparedHead, head: HeadReference): { session: StyleSession; shown: HairModel; draws: SampleDraws } {
   const seed = sampleSeed(recipe, index), params = sampleParams(recipe, index);
   const session = StyleSession.grow(prepared, params, head, { limit: 1, strandBudget: 0 });
   const operations: Record<string, unknown>[] = [];
@@ -107,15 +107,15 @@ export function styleSample(recipe: Recipe, index: number, prepared: PreparedHea
   if (modifiers.length) session.setModifiers(modifiers);
   const colour = sampleColour(recipe, seed);
   if (colour) session.setColour(colour);
-  const longest = longestStrand(session);
+  const shown = session.shownModel(), longest = longestStrand(shown);
   if (!(longest >= recipe.minLength)) {
     throw new SampleError(`no strand is ${recipe.minLength} cm long or more (the longest is ${longest.toFixed(2)} cm)`);
   }
-  return { session, draws: { head: sampleHead(recipe, index), params, operations, modifiers, ...(colour ? { colour } : {}), views: sampleViews(recipe, index) } };
+  return { session, shown, draws: { head: sampleHead(recipe, index), params, operations, modifiers, ...(colour ? { colour } : {}), views: sampleViews(recipe, index) } };
 }
 
-function longestStrand(session: StyleSession): number {
-  const s = session.shownModel().strands;
+function longestStrand(model: HairModel): number {
+  const s = model.strands;
   let best = 0;
   for (let i = 0; i < s.strandCount; i++) best = Math.max(best, s.strandLength(i));
   return best;
