@@ -12,6 +12,8 @@ import { StyleSession } from '../../src/style/style-session.ts';
 import { createMannequin } from '../../src/core/mannequin.ts';
 import { prepareHead } from '../../src/core/hair-model.ts';
 import { orientationPng, strandMaps } from '../../src/render/strand-maps.ts';
+import { loadHead, loadStyle } from '../../src/cli/load-head.ts';
+import { hasShared, LEE_PERRY_SMITH } from '../shared-assets.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'coif-dataset-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
@@ -106,6 +108,22 @@ describe('coif dataset', () => {
     expect(worst).toBeLessThan(1e-4);
     const view = records(whole)[1].drawn!.views[0];
     expect(readFileSync(join(folder, 'orientation-front.png')).equals(orientationPng(strandMaps(head, strands, view.camera, 64, 64)))).toBe(true);
+  });
+
+  it.skipIf(!hasShared)('grows samples on the heads the recipe names, by weight, and their documents name the head file', async () => {
+    const heads = write('heads.coif-recipe.json', { ...RECIPE, heads: ['mannequin', { head: LEE_PERRY_SMITH, weight: 2 }], operations: [], modifiers: [], outputs: ['style', 'mask'] });
+    const out = join(dir, 'heads');
+    expect(await run(heads, '-o', out, '--count', '4', '--workers', '1')).toBe(0);
+    const rs = records(out);
+    expect(new Set(rs.map((r) => r.head))).toEqual(new Set(['mannequin', LEE_PERRY_SMITH]));
+    for (const r of rs.filter((x) => x.head !== 'mannequin')) {
+      const { doc, headFile } = await loadStyle(join(out, 'samples', r.id, 'style.coif.json'));
+      expect(headFile).toBe(LEE_PERRY_SMITH);
+      const head = await loadHead(headFile);
+      expect(doc.head).toMatchObject({ vertices: head.positions.length / 3, triangles: head.indices.length / 3 });
+      // The map shows this head's hair: it differs from the mannequin's sample's.
+      expect(r.files.find((f) => f.name === 'mask-front.png')!.sha256).not.toBe(rs.find((x) => x.head === 'mannequin')!.files.find((f) => f.name === 'mask-front.png')!.sha256);
+    }
   });
 
   it('records a sample whose groom fails and makes the others', async () => {
