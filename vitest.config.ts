@@ -1,7 +1,7 @@
 import { configDefaults, defineConfig } from 'vitest/config';
 
 /** Tests that drive Chromium: only a run that includes one of them looks for (or installs) it. */
-const CHROMIUM_TESTS = ['test/browser/**/*.test.ts', 'test/render/**/*.test.ts', 'test/cli/render-command.test.ts', 'test/cli/import-command.test.ts'];
+const CHROMIUM_TESTS = ['test/browser/**/*.test.ts', 'test/render/**/*.test.ts', 'test/cli/render-command.test.ts', 'test/cli/import-command.test.ts', 'test/dataset/dataset-render.test.ts'];
 
 export default defineConfig({
   test: {
