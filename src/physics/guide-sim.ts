@@ -111,6 +111,7 @@ export class GuideSim {
   private nextQ: [number, number, number, number] = [0, 0, 0, 1];
   private nextT: [number, number, number] = [0, 0, 0];
   private readonly scratch = new Float64Array(6);
+  private readonly change = new Float64Array(12);
   private readonly wind = new Float64Array(3);
   private readonly pushed = new Float32Array(3);
   private motion = 0;
@@ -205,8 +206,9 @@ export class GuideSim {
       let vx = (px - prev[o]) * keep, vy = (py - prev[o + 1]) * keep, vz = (pz - prev[o + 2]) * keep;
       if (d) {
         // What the world keeps still moves in the head's frame: carry the node and its motion over.
-        const a = transform(d, px, py, pz); px = a[0]; py = a[1]; pz = a[2];
-        const b = rotate(d[0], d[1], d[2], d[3], vx, vy, vz); vx = b[0]; vy = b[1]; vz = b[2];
+        const qx = d[0] * px + d[1] * py + d[2] * pz + d[9], qy = d[3] * px + d[4] * py + d[5] * pz + d[10], qz = d[6] * px + d[7] * py + d[8] * pz + d[11];
+        const ux = d[0] * vx + d[1] * vy + d[2] * vz, uy = d[3] * vx + d[4] * vy + d[5] * vz, uz = d[6] * vx + d[7] * vy + d[8] * vz;
+        px = qx; py = qy; pz = qz; vx = ux; vy = uy; vz = uz;
       }
       let fx = ax, fy = ay, fz = az;
       if (wind && wind(px, py, pz, wa)) { fx += wa[0] * dt * dt; fy += wa[1] * dt * dt; fz += wa[2] * dt * dt; }
@@ -230,7 +232,7 @@ export class GuideSim {
     return out;
   }
 
-  /** D = T'^-1 T as [quaternion, translation], or null when the pose did not change. */
+  /** D = T'^-1 T as a rotation matrix (row-major) and a translation, or null when the pose did not change. */
   private frameChange(): Float64Array | null {
     const [ax, ay, az, aw] = this.q, [bx, by, bz, bw] = this.nextQ;
     if (ax === bx && ay === by && az === bz && aw === bw && this.t[0] === this.nextT[0] && this.t[1] === this.nextT[1] && this.t[2] === this.nextT[2]) return null;
@@ -239,8 +241,15 @@ export class GuideSim {
     const ry = bw * ay + bx * az - by * aw - bz * ax;
     const rz = bw * az - bx * ay + by * ax - bz * aw;
     const rw = bw * aw + bx * ax + by * ay + bz * az;
+    // A matrix turns a node in 9 products where the quaternion takes 18.
+    const d = this.change;
+    for (let c = 0; c < 3; c++) {
+      const col = rotate(rx, ry, rz, rw, c === 0 ? 1 : 0, c === 1 ? 1 : 0, c === 2 ? 1 : 0);
+      d[c] = col[0]; d[3 + c] = col[1]; d[6 + c] = col[2];
+    }
     const u = rotate(-bx, -by, -bz, bw, this.t[0] - this.nextT[0], this.t[1] - this.nextT[1], this.t[2] - this.nextT[2]);
-    return Float64Array.of(rx, ry, rz, rw, u[0], u[1], u[2]);
+    d[9] = u[0]; d[10] = u[1]; d[11] = u[2];
+    return d;
   }
 
   /** Splats the predicted nodes, then moves each out of hair denser than loose hair packs and draws its velocity to its neighbours'. */
@@ -305,12 +314,14 @@ export class GuideSim {
         // follower force, and flutter.
         const i = first + j, o = i * 3;
         cx = x[o]; cy = x[o + 1]; cz = x[o + 2];
-        // Rest segment, turned by the frame: v + 2w (f × v) + 2 f × (f × v).
+        // Rest segment, turned by the frame f, which is not kept of unit length (that would cost a square root
+        // and a division a node, in the chain that each node waits on): v + 2/|f|² (w (f × v) + f × (f × v)).
         const ex = seg[o], ey = seg[o + 1], ez = seg[o + 2];
         const tx = fy * ez - fz * ey, ty = fz * ex - fx * ez, tz = fx * ey - fy * ex;
-        const rsx = ex + 2 * (fw * tx + fy * tz - fz * ty);
-        const rsy = ey + 2 * (fw * ty + fz * tx - fx * tz);
-        const rsz = ez + 2 * (fw * tz + fx * ty - fy * tx);
+        const h = 2 / (fx * fx + fy * fy + fz * fz + fw * fw);
+        const rsx = ex + h * (fw * tx + fy * tz - fz * ty);
+        const rsy = ey + h * (fw * ty + fz * tx - fx * tz);
+        const rsz = ez + h * (fw * tz + fx * ty - fy * tx);
         const bend = bends[j];
         const dx = (bx + rsx - cx) * bend, dy = (by + rsy - cy) * bend, dz = (bz + rsz - cz) * bend;
         const share = j === 1 ? 1 : 0.5;
@@ -322,17 +333,16 @@ export class GuideSim {
           cx += (rest[o] - cx) * pull; cy += (rest[o + 1] - cy) * pull; cz += (rest[o + 2] - cz) * pull;
         }
         // Carry the frame on: the least rotation from the turned rest segment to the segment now.
-        let sx = cx - bx, sy = cy - by, sz = cz - bz;
-        const sl = Math.sqrt(sx * sx + sy * sy + sz * sz), il = inverse[i];
-        if (sl >= 1e-12 && il !== 0) {
-          sx /= sl; sy /= sl; sz /= sl;
+        const sx = cx - bx, sy = cy - by, sz = cz - bz, il = inverse[i];
+        if (il !== 0) {
           // The frame keeps lengths, so the turned rest segment is a unit vector times its rest length.
           const ux = rsx * il, uy = rsy * il, uz = rsz * il;
-          let rw = 1 + ux * sx + uy * sy + uz * sz, rx = uy * sz - uz * sy, ry = uz * sx - ux * sz, rz = ux * sy - uy * sx;
-          // Between unit vectors, |(1 + u·s, u × s)| = sqrt(2 (1 + u·s)).
-          if (rw > 1e-9) {
-            const rn = 1 / Math.sqrt(2 * rw);
-            rx *= rn; ry *= rn; rz *= rn; rw *= rn;
+          // From the unit u to s: (|s| + u·s, u × s), halved by the rest length to stay near unit length. |s| by one
+          // Newton step from the rest length: exact at rest, and a stretch ε turns the frame short by ε²/4 of its turn.
+          const sl = 0.5 * ((sx * sx + sy * sy + sz * sz) * il + segment[i]), w = sl + ux * sx + uy * sy + uz * sz;
+          if (w > 1e-9 * sl) {
+            const half = 0.5 * il;
+            const rx = (uy * sz - uz * sy) * half, ry = (uz * sx - ux * sz) * half, rz = (ux * sy - uy * sx) * half, rw = w * half;
             const qx = rw * fx + rx * fw + ry * fz - rz * fy;
             const qy = rw * fy - rx * fz + ry * fw + rz * fx;
             const qz = rw * fz + rx * fy - ry * fx + rz * fw;
@@ -420,12 +430,4 @@ function rotate(qx: number, qy: number, qz: number, qw: number, x: number, y: nu
 /** Math.hypot is slow on this hot path. */
 function hypot3(x: number, y: number, z: number): number {
   return Math.sqrt(x * x + y * y + z * z);
-}
-
-const moved = new Float64Array(3);
-/** (x, y, z) under the rigid motion d = [quaternion, translation], in a shared scratch. */
-function transform(d: Float64Array, x: number, y: number, z: number): Float64Array {
-  const r = rotate(d[0], d[1], d[2], d[3], x, y, z);
-  moved[0] = r[0] + d[4]; moved[1] = r[1] + d[5]; moved[2] = r[2] + d[6];
-  return moved;
 }
