@@ -54,10 +54,10 @@ describe('dataset recipes', () => {
   it('draws each kind of value within its bounds, and a sample from its seed and index alone', () => {
     const random = createRandom(7);
     for (let k = 0; k < 200; k++) {
-      const u = drawValue({ uniform: [2, 5], integer: false }, random);
+      const u = drawValue<number>({ uniform: [2, 5], integer: false }, random);
       expect(u).toBeGreaterThanOrEqual(2);
       expect(u).toBeLessThanOrEqual(5);
-      const n = drawValue({ uniform: [2, 5], integer: true }, random);
+      const n = drawValue<number>({ uniform: [2, 5], integer: true }, random);
       expect(Number.isInteger(n) && n >= 2 && n <= 5).toBe(true);
       expect(['a', 'c']).toContain(drawValue({ choice: ['a', 'b', 'c'], weights: [1, 0, 2] }, random));
     }
