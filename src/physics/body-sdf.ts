@@ -60,9 +60,14 @@ export function buildBodySdf(head: HeadMesh, cell = CELL): BodySdf {
     const i0 = Math.max(0, Math.floor((x0 - min[0]) / cell) - reach + 1), i1 = Math.min(nx - 1, Math.ceil((x1 - min[0]) / cell) + reach - 1);
     const j0 = Math.max(0, Math.floor((y0 - min[1]) / cell) - reach + 1), j1 = Math.min(ny - 1, Math.ceil((y1 - min[1]) / cell) + reach - 1);
     const k0 = Math.max(0, Math.floor((z0 - min[2]) / cell) - reach + 1), k1 = Math.min(nz - 1, Math.ceil((z1 - min[2]) / cell) + reach - 1);
+    // A cell whose distance the triangle's bounding sphere cannot beat (by a little, for rounding) is left
+    // alone: most are, once their neighbours' triangles are in.
+    const sx = (x0 + x1) / 2, sy = (y0 + y1) / 2, sz = (z0 + z1) / 2, r = Math.hypot(x1 - sx, y1 - sy, z1 - sz) + 1e-4;
     for (let k = k0; k <= k1; k++) for (let j = j0; j <= j1; j++) for (let i = i0; i <= i1; i++) {
-      const cc = i + nx * (j + ny * k);
-      const d = pointTriangleDistance(min[0] + i * cell, min[1] + j * cell, min[2] + k * cell, pos, a, b1, c1);
+      const cc = i + nx * (j + ny * k), px = min[0] + i * cell, py = min[1] + j * cell, pz = min[2] + k * cell;
+      const beat = r + distance[cc], ex = px - sx, ey = py - sy, ez = pz - sz;
+      if (ex * ex + ey * ey + ez * ez >= beat * beat) continue;
+      const d = pointTriangleDistance(px, py, pz, pos, a, b1, c1);
       if (d < distance[cc]) distance[cc] = d;
     }
   }
