@@ -2,7 +2,10 @@
  * The grooming toolbox in the real app, driven with the pointer and the
  * keys as an artist would: grab, grow, puff, smooth and clump strokes on the
  * hair, a parting line drawn on the scalp, hair deleted and added by dabs,
- * each undoable. One page; each test starts from the grown hair.
+ * each undoable; and the Modifiers panel: a modifier added from its menu
+ * changes the hair shown, a dragged slider re-evaluates it live as one
+ * undoable step, turning it off shows the tools' hair again, and Ctrl+Z takes
+ * each change back. One page; each test starts from the grown hair.
  */
 import { mkdirSync } from 'node:fs';
 import { afterAll, beforeAll, beforeEach, describe, expect, it } from 'vitest';
@@ -112,5 +115,45 @@ describe('the grooming toolbox', () => {
     await page.keyboard.press('Control+z');
     await settle(page);
     expect((await stats(page)).lengths.length).toBe(grown.lengths.length);
+  });
+
+  it('adds frizz from the Modifiers panel, edits it live as one step, turns it off, and Ctrl+Z takes each change back', async () => {
+    const grown = await stats(page);
+    await page.evaluate(() => {
+      const add = document.querySelector('#modifier-add') as HTMLElement & { value: string };
+      add.value = 'frizz';
+      add.dispatchEvent(new CustomEvent('sl-change'));
+    });
+    await settle(page);
+    expect((await doc(page)).modifiers).toMatchObject([{ kind: 'frizz', enabled: true }]);
+    const frizzed = await stats(page);
+    expect(moved(grown, frizzed, 0.01)).toBeGreaterThan(grown.tips.length / 3 * 0.9);
+
+    // A drag of the amount slider: each value live, all of them one step.
+    await page.locator('#modifier-0-amount').scrollIntoViewIfNeeded();
+    for (const v of [0.3, 0.5, 0.8]) {
+      await page.evaluate((value) => {
+        const r = document.querySelector('#modifier-0-amount') as HTMLElement & { value: number };
+        r.value = value;
+        r.dispatchEvent(new CustomEvent('sl-input'));
+      }, v);
+    }
+    await page.waitForFunction(() => JSON.parse(window.coif.document() ?? '{}').modifiers?.[0]?.params.amount > 0.79, undefined, { timeout: 60_000, polling: 100 });
+    await settle(page);
+    expect((await state(page)).history.done).toEqual(['Add frizz', 'Frizz · amount']);
+    const wilder = await stats(page);
+    expect(moved(frizzed, wilder, 0.01)).toBeGreaterThan(grown.tips.length / 3 * 0.5);
+
+    await page.click('#modifier-0-on [part~="control"]');
+    await settle(page);
+    expect((await doc(page)).modifiers[0].enabled).toBe(false);
+    expect(moved(grown, await stats(page), 1e-6)).toBe(0);
+
+    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    for (let k = 0; k < 3; k++) { await page.keyboard.press('Control+z'); await settle(page); }
+    expect((await doc(page)).modifiers).toBeUndefined();
+    expect(await page.locator('#modifier-list > *').count()).toBe(0);
+    expect(moved(grown, await stats(page), 1e-6)).toBe(0);
+    expect((page as Page & { errors: string[] }).errors).toEqual([]);
   });
 });
