@@ -98,7 +98,7 @@ export class SampleMaker {
           if (!this.render) throw new Error('renders were asked for, but this worker has no render page');
           const { render: r } = this.recipe;
           const reply = await this.render({
-            preset: 'final', engine: r.engine, lights: r.lights,
+            preset: r.preset, engine: r.engine, lights: r.lights,
             strands: { points: base64(model.strands.positions()), offsets: base64(model.strands.offsets()) },
             ...(headName === 'mannequin' ? {} : { head: { positions: base64(mesh.positions), normals: base64(mesh.normals), indices: base64(mesh.indices) } }),
             settings: { ...withStyleColour({ lights: LIGHT_PRESETS[r.lights] }, session.colour), width: size, height: size, filter: r.filter, camera: view.camera },

@@ -70,7 +70,8 @@ export interface RecipeColour { melanin: Draw<number>; redness: Draw<number>; ti
 /** A camera about the cranium: azimuth 0 looks from the front (+z), 90 from +x; elevation up from the horizontal; distance and fov as the renderer's camera. */
 export interface RecipeView { name: string; azimuth: Draw<number>; elevation: Draw<number>; distance: Draw<number>; fov: number }
 
-export interface RecipeRender { size: number; filter: 1 | 2 | 4; lights: string; engine: RenderEngine }
+/** preset: the renderer's final look, or the app's rendered shading (interactive: cheaper, fewer samples and simpler shadows). */
+export interface RecipeRender { size: number; filter: 1 | 2 | 4; lights: string; engine: RenderEngine; preset: 'final' | 'interactive' }
 
 export interface Recipe {
   /** Seed of the whole dataset: sample i's seed is derived from it and i. */
@@ -219,14 +220,16 @@ const ENGINES: readonly RenderEngine[] = ['auto', 'webgpu', 'webgl'];
 
 function render(v: Json, path: string): RecipeRender {
   const o = object(v ?? {}, path);
-  onlyKeys(o, path, ['size', 'filter', 'lights', 'engine']);
+  onlyKeys(o, path, ['size', 'filter', 'lights', 'engine', 'preset']);
+  const preset = o.preset ?? 'final';
+  if (preset !== 'final' && preset !== 'interactive') throw new RecipeError(join(path, 'preset'), `must be final or interactive (got ${describe(preset)})`);
   const filter = integer(o.filter ?? 2, join(path, 'filter'), 1, 4);
   if (filter === 3) throw new RecipeError(join(path, 'filter'), 'must be 1, 2 or 4 (got 3)');
   const lights = o.lights ?? 'studio';
   if (typeof lights !== 'string' || !(lights in LIGHT_PRESETS)) throw new RecipeError(join(path, 'lights'), `must be one of ${Object.keys(LIGHT_PRESETS).join(', ')} (got ${describe(lights)})`);
   const engine = o.engine ?? 'auto';
   if (!ENGINES.includes(engine as RenderEngine)) throw new RecipeError(join(path, 'engine'), `must be one of ${ENGINES.join(', ')} (got ${describe(engine)})`);
-  return { size: integer(o.size ?? 512, join(path, 'size'), 16, 4096), filter: filter as 1 | 2 | 4, lights, engine: engine as RenderEngine };
+  return { size: integer(o.size ?? 512, join(path, 'size'), 16, 4096), filter: filter as 1 | 2 | 4, lights, engine: engine as RenderEngine, preset };
 }
 
 /** Checks a parsed recipe and returns it typed; throws RecipeError naming the first bad field. */

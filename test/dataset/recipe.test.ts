@@ -45,6 +45,7 @@ describe('dataset recipes', () => {
     expect(refusal({ ...base, views: [], outputs: ['render'] })).toMatch(/^views: must hold a view for the outputs render/);
     expect(refusal({ ...base, outputs: ['pdf'] })).toMatch(/^outputs\[0\]: must be one of style, data/);
     expect(refusal({ ...base, render: { filter: 3 } })).toMatch(/^render\.filter: must be 1, 2 or 4/);
+    expect(refusal({ ...base, render: { preset: 'draft' } })).toMatch(/^render\.preset: must be final or interactive/);
     expect(refusal({ ...base, heads: [{ head: 'a.glb', weight: 0 }] })).toMatch(/^heads: the weights must not all be 0/);
     expect(refusal({ ...base, colour: { melanin: { choice: [0.2], weights: [0] } } })).toMatch(/^colour\.melanin\.weights: must not all be 0/);
     expect(refusal({ ...base, extra: 1 })).toMatch(/^extra: unknown field/);
