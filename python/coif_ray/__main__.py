@@ -36,7 +36,7 @@ def parse(argv: list[str]) -> argparse.Namespace:
     p.add_argument("--out", required=True, help="the dataset folder, on a filesystem every node shares")
     p.add_argument("--start", type=int, default=0)
     p.add_argument("--count", type=int, required=True)
-    p.add_argument("--shard-size", type=int, help="samples per task (default: about 4 tasks per CPU, at most 32 samples)")
+    p.add_argument("--shard-size", type=int, help="samples per task (default: about 2 tasks per CPU, at most 32 samples)")
     p.add_argument("--max-retries", type=int, default=3, help="retries of a failed task (default 3)")
     p.add_argument("--connect-timeout", type=float, default=60.0, help="seconds to wait for the cluster (default 60)")
     p.add_argument("coif", nargs=argparse.REMAINDER, help="after --: the command that runs coif on every node, e.g. -- node /opt/coif/bin/coif.mjs")

@@ -1,13 +1,14 @@
 """How a run's samples are cut into Ray tasks."""
 import math
 
-#: Shards per CPU of the cluster: enough for the faster nodes to take over the slower ones' work
-#: near the end, few enough that each shard's start (a Node.js process, about 2 s) stays small
-#: against its samples.
-SHARDS_PER_CPU = 4
-#: A shard at most this many samples: a run of thousands still spreads over the cluster and
-#: reports progress as shards end. Retrying a shard costs little whatever its size, as the
-#: rerun skips the samples it already finished and redoes only the one it was making.
+#: Shards per CPU of the cluster. Each shard starts a `coif dataset` process (about 2 s of Node.js
+#: and tsx, and a Chromium where the recipe renders) against 2-4 s a strands-only sample and
+#: 15-30 s one with renders: two per CPU keep those starts near 5% of a strands-only run of a
+#: few dozen samples per CPU, and still let the faster nodes take the last shards from the slow.
+SHARDS_PER_CPU = 2
+#: A shard at most this many samples: a run of thousands still spreads over the cluster, and a
+#: node that is slow or lost holds back at most one shard. Retrying a shard costs little whatever
+#: its size: the rerun skips the samples it had finished and redoes only the one it was making.
 MAX_SHARD = 32
 
 

@@ -4,7 +4,10 @@
  * started with `ray start` in a temporary folder, and stopped by process id
  * (every process whose command line names that folder, and their children),
  * so a cluster someone else runs on this machine is left alone, as
- * `ray stop` would not.
+ * `ray stop` would not. Its workers run at the priority of everything else
+ * here (Ray's default is nice 15, which on this shared machine would leave
+ * the Ray runs the CPU that others leave, and compare them unfairly with the
+ * local pool).
  */
 import { execFile, execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
@@ -44,6 +47,8 @@ export async function freePort(): Promise<number> {
 export interface RayCluster {
   /** host:port of the head. */
   address: string;
+  /** Starts one more node of `cpus` CPUs. */
+  addNode(cpus?: number): Promise<void>;
   /** Stops every process of the cluster and removes its folder. */
   stop(): Promise<void>;
 }
@@ -54,12 +59,12 @@ export async function startRayCluster(python: string, nodes: number, cpus = 1): 
   const port = await freePort();
   const address = `127.0.0.1:${port}`;
   // Each node as small as Ray allows: this machine is shared.
-  const common = [`--num-cpus=${cpus}`, '--num-gpus=0', '--node-ip-address=127.0.0.1', '--object-store-memory=80000000', '--disable-usage-stats'];
-  const ray = (args: string[]) => run(python, ['-m', 'ray.scripts.scripts', 'start', ...args, ...common], { env: { ...process.env, RAY_USAGE_STATS_ENABLED: '0' } });
-  const cluster: RayCluster = { address, stop: () => stopCluster(temp) };
+  const common = ['--num-gpus=0', '--node-ip-address=127.0.0.1', '--object-store-memory=80000000', '--disable-usage-stats'];
+  const ray = (args: string[], n: number) => run(python, ['-m', 'ray.scripts.scripts', 'start', ...args, `--num-cpus=${n}`, ...common], { env: { ...process.env, RAY_USAGE_STATS_ENABLED: '0', RAY_worker_niceness: '0' } });
+  const cluster: RayCluster = { address, addNode: async (n = cpus) => { await ray([`--address=${address}`], n); }, stop: () => stopCluster(temp) };
   try {
-    await ray(['--head', `--port=${port}`, `--temp-dir=${temp}`, '--include-dashboard=false']);
-    for (let n = 1; n < nodes; n++) await ray([`--address=${address}`]);
+    await ray(['--head', `--port=${port}`, `--temp-dir=${temp}`, '--include-dashboard=false'], cpus);
+    for (let n = 1; n < nodes; n++) await cluster.addNode();
   } catch (e) {
     await cluster.stop();
     throw e;

@@ -3,6 +3,7 @@
  * (one cluster for the file: starting Ray is slow). The Python with Ray is
  * .venv-ray, made here when it is missing (npm run setup:ray), or COIF_RAY_PYTHON.
  */
+import { execFileSync } from 'node:child_process';
 import { createHash } from 'node:crypto';
 import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -56,6 +57,18 @@ afterAll(async () => {
 }, 60_000);
 
 describe('coif dataset --ray', () => {
+  it('cuts the samples into about two shards a CPU, at most 32 samples each, covering every sample once', () => {
+    const cut = (start: number, count: number, cpus: number) => JSON.parse(execFileSync(python, ['-c',
+      `import json, coif_ray; print(json.dumps(coif_ray.shard_ranges(${start}, ${count}, coif_ray.shard_size(${count}, ${cpus}))))`],
+    { env: { ...process.env, PYTHONPATH: 'python' }, encoding: 'utf8' })) as [number, number][];
+    expect(cut(0, 4, 2)).toEqual([[0, 1], [1, 1], [2, 1], [3, 1]]);
+    expect(cut(10, 25, 2)).toEqual([[10, 7], [17, 7], [24, 7], [31, 4]]);
+    const big = cut(5, 10_000, 16);
+    expect(big).toHaveLength(313);
+    expect(big.every(([, n]) => n <= 32)).toBe(true);
+    expect(big.flatMap(([k, n]) => Array.from({ length: n }, (_, i) => k + i))).toEqual(Array.from({ length: 10_000 }, (_, i) => 5 + i));
+  });
+
   // One run for both (each Ray run costs tens of seconds here): samples made by a task whose worker
   // was killed, by a coif that was killed, and by tasks left alone, all as the local pool makes them.
   it('makes the local pool\'s very files, though a task\'s Ray worker and then a coif it runs are killed', async () => {
