@@ -59,21 +59,35 @@ export function followTheLeader(
   // Direction of the parent segment, used when a node sits on its parent (hangs down at the root).
   let fx = 0, fy = -1, fz = 0;
   if (start > 1) { fx = px - out[o - 3]; fy = py - out[o - 2]; fz = pz - out[o - 1]; }
+  // pushOut's first test (the node's cell is occupied), hoisted: most nodes are far from the body and stop there.
+  const occupied = buffers ? buffers.occupied : EMPTY, inv = buffers ? buffers.inverseCell : 0;
+  const mx = buffers ? buffers.min[0] : 0, my = buffers ? buffers.min[1] : 0, mz = buffers ? buffers.min[2] : 0;
+  const nx = buffers ? buffers.dims[0] : 0, ny = buffers ? buffers.dims[1] : 0, nz = buffers ? buffers.dims[2] : 0;
   for (let j = start; j < count; j++) {
     o += 3;
     const ex = out[o] - px, ey = out[o + 1] - py, ez = out[o + 2] - pz;
     const len = Math.sqrt(ex * ex + ey * ey + ez * ez);
+    let x: number, y: number, z: number;
     if (len > 1e-9) {
       const s = segment / len;
-      out[o] = px + ex * s; out[o + 1] = py + ey * s; out[o + 2] = pz + ez * s;
+      x = Math.fround(px + ex * s); y = Math.fround(py + ey * s); z = Math.fround(pz + ez * s);
+      out[o] = x; out[o + 1] = y; out[o + 2] = z;
     } else {
       settleNode(out, first + j, segment, undefined, fx, fy, fz);
+      x = out[o]; y = out[o + 1]; z = out[o + 2];
     }
-    // pushOut is called directly (not through a closure) on this hot path; only the rare hit settles.
-    if (buffers && pushOut(buffers, out, first + j, SKIN_MARGIN)) settleNode(out, first + j, segment, collisionWith(buffers), fx, fy, fz);
-    const x = out[o], y = out[o + 1], z = out[o + 2];
+    const ix = ((x - mx) * inv + 0.5) | 0, iy = ((y - my) * inv + 0.5) | 0, iz = ((z - mz) * inv + 0.5) | 0;
+    if (ix >= 0 && iy >= 0 && iz >= 0 && ix < nx && iy < ny && iz < nz) {
+      const bit = ix + nx * (iy + ny * iz);
+      // Only the rare hit settles (pushOut is called directly, not through a closure).
+      if ((occupied[bit >>> 5] & (1 << (bit & 31))) !== 0 && pushOut(buffers!, out, first + j, SKIN_MARGIN)) {
+        settleNode(out, first + j, segment, collisionWith(buffers!), fx, fy, fz);
+        x = out[o]; y = out[o + 1]; z = out[o + 2];
+      }
+    }
     fx = x - px; fy = y - py; fz = z - pz;
     px = x; py = y; pz = z;
   }
   return out;
 }
+const EMPTY = new Uint32Array(0);
