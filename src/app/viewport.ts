@@ -242,6 +242,8 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
 
   /** The hair (a key hair near the ray) or head under the pointer, nearest first; else the point at `fallbackDepth` along the ray. */
   pick(clientX: number, clientY: number, fallbackDepth?: number, headOnly = false): Pick {
+    // The camera as it is now, not as the last frame drew it (a view key or setCamera moves it between frames).
+    this.camera.updateMatrixWorld();
     const rect = this.renderer.domElement.getBoundingClientRect();
     const x = ((clientX - rect.left) / rect.width) * 2 - 1, y = -(((clientY - rect.top) / rect.height) * 2 - 1);
     return pickAt(x, y, {
