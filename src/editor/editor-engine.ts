@@ -197,8 +197,7 @@ export class EditorEngine {
       }
       case 'colour':
         this.endStroke(true);
-        this.requireSession().setColour(msg.colour ?? undefined);
-        this.sendHair('colour', ms());
+        if (this.requireSession().setColour(msg.colour ?? undefined, true)) this.sendHair('colour', ms());
         return;
       case 'undo':
       case 'redo': {

@@ -30,7 +30,7 @@ export function sendScalp(send: Send, area: HairArea, growth: GrowthDirections):
   send({ type: 'scalp', triangles, regions, growth: structuredClone(growth) }, [triangles.buffer, regions.buffer]);
 }
 
-const stepLabel = (s: SessionStep) => (s.tool === 'modifiers' ? s.label : operationLabel(s));
+const stepLabel = (s: SessionStep) => ('label' in s ? s.label : operationLabel(s));
 const redoLabel = (s: HistoryStep) => ('label' in s ? s.label : operationLabel(s.operation));
 
 /** Per strand, the flags of core/strand-flags.ts for `view`. */

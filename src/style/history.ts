@@ -1,12 +1,13 @@
 /**
  * A linear undo history of operations and the records of what they changed
  * (tldraw's HistoryManager, with data diffs instead of replays), and of changes
- * to the modifier list. Undo swaps a record (or a list) back in and moves it to
+ * to the modifier list and the hair's colour. Undo swaps a record (or a list) back in and moves it to
  * the redo stack; a new step clears the redo stack. The oldest steps are dropped beyond `limit`.
  */
 import type { EditRecord } from '../tools/edit-record.ts';
 import type { Modifier } from '../tools/modifiers/modifier-params.ts';
 import type { Operation } from './operation.ts';
+import type { HairColour } from '../core/hair-colour.ts';
 
 export interface OperationStep {
   operation: Operation;
@@ -19,7 +20,13 @@ export interface ModifierStep {
   label: string;
 }
 
-export type HistoryStep = OperationStep | ModifierStep;
+/** A change of the hair's colour: the colour on its other side (null: none), swapped as a modifier list is. */
+export interface ColourStep {
+  colour: HairColour | null;
+  label: string;
+}
+
+export type HistoryStep = OperationStep | ModifierStep | ColourStep;
 
 const strandBytes = (s: HistoryStep) => ('record' in s ? s.record.strandBytes : 0);
 

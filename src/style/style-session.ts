@@ -33,7 +33,7 @@ export interface ImportedHair {
 }
 
 /** A step the session has done, as the history panel lists it: an operation, or a change of the modifier list. */
-export type SessionStep = Operation | { tool: 'modifiers'; label: string };
+export type SessionStep = Operation | { tool: 'modifiers' | 'colour'; label: string };
 
 /** How many steps the history keeps, and how many bytes of strand copies (see History). */
 export interface HistoryOptions {
@@ -123,11 +123,22 @@ export class StyleSession {
 
   /**
    * Sets the hair's colour (checked as a document's is, and copied); undefined:
-   * none. It is kept beside the operations, not among them: it changes no strand, so
-   * undo leaves it, and it is kept when the hair regrows (withParams, withScalp).
+   * none. It is kept beside the operations, not among them (it changes no
+   * strand), and kept when the hair regrows (withParams, withScalp). `undoable`:
+   * a step of the history, as a change of the modifier list is (the user's
+   * edit; a document's colour is not one). Returns whether anything changed.
    */
-  setColour(colour: HairColour | undefined): void {
-    this.hairColour = colour && checkHairColour(colour);
+  setColour(colour: HairColour | undefined, undoable = false): boolean {
+    this.assertIdle();
+    const next = colour && checkHairColour(colour);
+    if (JSON.stringify(next) === JSON.stringify(this.hairColour)) return false;
+    if (undoable) {
+      const label = colourChangeLabel(this.hairColour, next);
+      this.history.push({ colour: this.hairColour ?? null, label });
+      this.steps.push({ tool: 'colour', label });
+    }
+    this.hairColour = next;
+    return true;
   }
   /** The steps done, in order: the operations and the changes of the modifier list. */
   get done(): readonly SessionStep[] { return this.steps; }
@@ -247,7 +258,8 @@ export class StyleSession {
     const step = this.history.takeUndo();
     if (!step) return false;
     this.steps.pop();
-    if ('label' in step) { this.swapModifiers(step); return true; }
+    if ('colour' in step) { this.swapColour(step); return true; }
+    if ('modifiers' in step) { this.swapModifiers(step); return true; }
     swapRecord(this.groom, step.record);
     this.baseChanged(step.record);
     this.ops.pop();
@@ -258,7 +270,12 @@ export class StyleSession {
     this.assertIdle();
     const step = this.history.takeRedo();
     if (!step) return false;
-    if ('label' in step) {
+    if ('colour' in step) {
+      this.swapColour(step);
+      this.steps.push({ tool: 'colour', label: step.label });
+      return true;
+    }
+    if ('modifiers' in step) {
       this.swapModifiers(step);
       this.steps.push({ tool: 'modifiers', label: step.label });
       return true;
@@ -302,9 +319,21 @@ export class StyleSession {
     [step.modifiers, this.mods] = [this.mods, step.modifiers];
   }
 
+  private swapColour(step: { colour: HairColour | null }): void {
+    [step.colour, this.hairColour] = [this.hairColour ?? null, step.colour ?? undefined];
+  }
+
   private assertIdle(): void {
     if (this.live) throw new Error('StyleSession: a stroke is in progress; end or cancel it first');
   }
+}
+
+/** The history's name for a change of colour: a painted dab, the colour taken away, or its values changed. */
+function colourChangeLabel(before: HairColour | undefined, after: HairColour | undefined): string {
+  if (!after) return 'No style colour';
+  if (!before) return 'Style colour';
+  if ((after.paint?.length ?? 0) !== (before.paint?.length ?? 0)) return (after.paint?.length ?? 0) > (before.paint?.length ?? 0) ? 'Paint colour' : 'Clear painted colour';
+  return 'Colour';
 }
 
 /**

@@ -5,6 +5,8 @@ import { StyleSession } from '../../src/style/style-session.ts';
 import { DEFAULT_PARAMS, resolveParams } from '../../src/core/params.ts';
 import { strandPigments, type HairColour } from '../../src/core/hair-colour.ts';
 import { mannequinPrepared, RESOLUTION } from '../tools/fixtures.ts';
+import { EditorEngine } from '../../src/editor/editor-engine.ts';
+import type { FromWorker, HairMessage } from '../../src/editor/editor-protocol.ts';
 
 const colour: HairColour = {
   melanin: 0.7, redness: 0.2, tipMelanin: 0.3, tipRedness: 0.6, variation: 0.15, seed: 42,
@@ -68,5 +70,39 @@ describe('the colour in a style document', () => {
     }
     const replayed = StyleSession.replay(prepared, parseStyleDocument(writeStyleDocument(regrown.document()), 'c.coif.json'));
     expect(replayed.colour).toEqual(regrown.colour);
+  });
+});
+
+describe('colour edits in the history', () => {
+  it('are steps the editor undoes and redoes, between operations, labelled by what changed', async () => {
+    const out: FromWorker[] = [];
+    const engine = new EditorEngine((m) => out.push(m));
+    const hair = () => out.filter((m): m is HairMessage => m.type === 'hair').at(-1)!;
+    await engine.request({ type: 'init', params: resolveParams({ density: 8, wispSize: 8, length: 10, segments: 8, settleSteps: 0, collisionResolution: RESOLUTION }) });
+    const brown = { ...colour, paint: [] };
+    await engine.request({ type: 'colour', colour: brown });
+    await engine.request({ type: 'apply', operation: { tool: 'lock', locked: true, symmetry: false } });
+    await engine.request({ type: 'colour', colour: { ...brown, melanin: 0.2 } });
+    await engine.request({ type: 'colour', colour: { ...brown, melanin: 0.2, paint: colour.paint } });
+    const sent = out.length;
+    // The same colour again is no step, and nothing is sent.
+    await engine.request({ type: 'colour', colour: { ...brown, melanin: 0.2, paint: colour.paint } });
+    expect(out.length).toBe(sent);
+    expect(hair().history.done).toEqual(['Style colour', 'Lock', 'Colour', 'Paint colour']);
+    expect(parseStyleDocument(hair().document!, 'autosave').colour).toEqual({ ...brown, melanin: 0.2, paint: colour.paint });
+    await engine.request({ type: 'undo' });
+    expect(hair().colour).toEqual({ ...brown, melanin: 0.2 });
+    await engine.request({ type: 'undo' });
+    expect(hair().colour).toEqual(brown);
+    await engine.request({ type: 'undo' });
+    await engine.request({ type: 'undo' });
+    expect(hair().colour).toBeUndefined();
+    expect(hair().history).toMatchObject({ done: [], undone: ['Style colour', 'Lock', 'Colour', 'Paint colour'] });
+    await engine.request({ type: 'goto', done: 3 });
+    expect(hair().colour).toEqual({ ...brown, melanin: 0.2 });
+    // A new colour after an undo drops what could be redone.
+    await engine.request({ type: 'colour', colour: null });
+    expect(hair().history).toMatchObject({ done: ['Style colour', 'Lock', 'Colour', 'No style colour'], undone: [] });
+    expect(hair().colour).toBeUndefined();
   });
 });
