@@ -40,7 +40,8 @@ export async function openRenderPage(chromiumPath: string) {
     const page = await browser.newPage();
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(`${server.resolvedUrls!.local[0]}render.html`);
+    // Vite transforms the page's modules on its first load: on a busy machine that takes a while.
+    await page.goto(`${server.resolvedUrls!.local[0]}render.html`, { timeout: 120_000 });
     await page.waitForFunction(() => (window as unknown as { coifRenderReady?: boolean }).coifRenderReady, undefined, { timeout: 120_000 })
       .catch(() => { throw new RenderError(`the render page did not start${errors.length ? ': ' + errors.join('; ') : ''}`); });
     return {
