@@ -26,6 +26,8 @@ export interface BodySdf {
   nz: number;
   /** Signed distance at cell centres: ix + nx (iy + ny iz). */
   distance: Float32Array;
+  /** The field's steepest slope, per cm: a point at distance d from where the field is D is at least D - slope d. */
+  slope: number;
 }
 
 const built = new WeakMap<HeadMesh, BodySdf>();
@@ -84,7 +86,15 @@ export function buildBodySdf(head: HeadMesh, cell = CELL): BodySdf {
       if (above % 2 === 1) distance[i + nx * (j + ny * k)] *= -1;
     }
   }
-  return { cell, inverseCell: 1 / cell, min, nx, ny, nz, distance };
+  // Trilinear, the field's slope along an axis is at most the largest step between neighbours along it.
+  let step = 0;
+  for (let k = 0; k < nz; k++) for (let j = 0; j < ny; j++) for (let i = 0; i < nx; i++) {
+    const c = i + nx * (j + ny * k), v = distance[c];
+    if (i + 1 < nx) step = Math.max(step, Math.abs(distance[c + 1] - v));
+    if (j + 1 < ny) step = Math.max(step, Math.abs(distance[c + nx] - v));
+    if (k + 1 < nz) step = Math.max(step, Math.abs(distance[c + nx * ny] - v));
+  }
+  return { cell, inverseCell: 1 / cell, min, nx, ny, nz, distance, slope: Math.sqrt(3) * step / cell };
 }
 
 /**

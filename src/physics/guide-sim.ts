@@ -102,6 +102,8 @@ export class GuideSim {
   private readonly inverseSegment: Float64Array;
   /** Per node: the clearance from the skin a push restores (the rest clearance, at most SKIN_MARGIN). */
   private readonly clearance: Float32Array;
+  /** Per node: where it was last found clear of the body, and the square of how far it may move from there and be clear still (negative: check). */
+  private readonly checked: Float32Array;
   /** Bending stiffness of each segment, root to tip. */
   private readonly bends: Float64Array;
   private readonly grid: HairGrid | null;
@@ -115,6 +117,8 @@ export class GuideSim {
   private readonly wind = new Float64Array(3);
   private readonly pushed = new Float32Array(3);
   private motion = 0;
+  /** The last collide's node's distance beyond its clearance. */
+  private clearBy = 0;
   steps = 0;
 
   /**
@@ -134,6 +138,8 @@ export class GuideSim {
     this.restSegment = new Float64Array(nodes * count * 3);
     this.inverseSegment = new Float64Array(nodes * count);
     this.clearance = new Float32Array(nodes * count);
+    this.checked = new Float32Array(nodes * count * 4);
+    for (let i = 3; i < this.checked.length; i += 4) this.checked[i] = -1;
     this.bends = new Float64Array(nodes);
     for (let j = 1; j < nodes; j++) {
       const f = Math.max(0, 1 - (j - 1) / ((nodes - 1) * settings.rootReach));
@@ -294,10 +300,9 @@ export class GuideSim {
    */
   private constrain(k: number): void {
     const s = this.settings, n = this.nodes, x = this.x, prev = this.prev, rest = this.rest, first = k * n;
-    const bends = this.bends, seg = this.restSegment, inverse = this.inverseSegment, segment = this.segment, clearance = this.clearance;
+    const bends = this.bends, seg = this.restSegment, inverse = this.inverseSegment, segment = this.segment;
     const shape = s.shape, shapeStep = shape > 0 ? 1 / ((n - 1) * s.shapeReach) : 1;
-    const sdf = this.body.sdf, near = sdf.distance, inv = sdf.inverseCell, cell = sdf.cell;
-    const mx0 = sdf.min[0], my0 = sdf.min[1], mz0 = sdf.min[2], snx = sdf.nx, sny = sdf.ny, snz = sdf.nz;
+    const checked = this.checked, slope = this.body.sdf.slope;
     const keep = 1 - s.bodyFriction, feed = s.ftlDamping;
     // The frame carried down the strand: it maps rest segments to the current ones.
     let fx = 0, fy = 0, fz = 0, fw = 1;
@@ -360,11 +365,13 @@ export class GuideSim {
         if (l > 1e-12) { const f = len / l; bx = ax + ex * f; by = ay + ey * f; bz = az + ez * f; }
         x[o] = bx; x[o + 1] = by; x[o + 2] = bz;
         touchB = 0;
-        // The nearest cell's distance is within half a cell diagonal of the field's: most nodes are clear at one lookup.
-        const ix = ((bx - mx0) * inv + 0.5) | 0, iy = ((by - my0) * inv + 0.5) | 0, iz = ((bz - mz0) * inv + 0.5) | 0;
-        const far = ix >= 0 && iy >= 0 && iz >= 0 && ix < snx && iy < sny && iz < snz && near[ix + snx * (iy + sny * iz)] > clearance[i] + cell;
-        if (!far) {
+        // A node that has not gone farther from where it was last clear than the field's slope allows is clear still.
+        const ci = i * 4, qx = bx - checked[ci], qy = by - checked[ci + 1], qz = bz - checked[ci + 2];
+        if (qx * qx + qy * qy + qz * qz >= checked[ci + 3]) {
           for (let round = 0; round < 2 && this.collide(i); round++) { touchB = 1; this.toLength(o, o - 3, len); }
+          // The store rounds to floats: a micrometre less.
+          const slack = touchB ? 0 : this.clearBy / slope - 1e-4;
+          checked[ci] = bx; checked[ci + 1] = by; checked[ci + 2] = bz; checked[ci + 3] = slack > 0 ? slack * slack : -1;
           bx = x[o]; by = x[o + 1]; bz = x[o + 2];
         }
         kx = bx - yx; ky = by - yy; kz = bz - yz;
@@ -396,11 +403,12 @@ export class GuideSim {
     x[o] = x[p] + ex * f; x[o + 1] = x[p + 1] + ey * f; x[o + 2] = x[p + 2] + ez * f;
   }
 
-  /** Pushes node i out of the body to its clearance; true if it was in. */
+  /** Pushes node i out of the body to its clearance; true if it was in. Leaves in clearBy how far it was clear of it (if at all). */
   private collide(i: number): boolean {
     const o = i * 3, x = this.x, g = this.scratch, sdf = this.body.sdf;
     const want = this.clearance[i];
     const d = sampleSdf(sdf, x[o], x[o + 1], x[o + 2], g);
+    this.clearBy = d - want;
     if (d >= want) return false;
     const gl = hypot3(g[0], g[1], g[2]);
     if (gl > 1e-9) {
