@@ -54,6 +54,10 @@ def parse(argv: list[str]) -> argparse.Namespace:
     return args
 
 
+def plural(n: int, one: str, many: str = "") -> str:
+    return f"{n} {one if n == 1 else many or one + 's'}"
+
+
 def check_reachable(address: str) -> None:
     """Fails at once, with the reason, where nothing listens at host:port (ray.init would wait for minutes)."""
     host, sep, port = address.rpartition(":")
@@ -99,7 +103,7 @@ def run(args: argparse.Namespace, say) -> None:
         raise Failure(f"the Ray cluster at {args.address} has no CPUs")
     size = args.shard_size or shard_size(args.count, cpus)
     shards = shard_ranges(args.start, args.count, size)
-    say(f"Ray: {cpus} CPUs on {nodes} node{'s' if nodes != 1 else ''}; {len(shards)} tasks of up to {size} samples")
+    say(f"Ray: {plural(cpus, 'CPU')} on {plural(nodes, 'node')}; {plural(len(shards), 'task')} of up to {plural(size, 'sample')}")
 
     task = ray.remote(num_cpus=1, max_retries=args.max_retries, retry_exceptions=[ShardFailed])(run_shard)
     pending = {task.remote(args.coif, recipe, out, first, count): (first, count) for first, count in shards}
@@ -128,10 +132,12 @@ def run(args: argparse.Namespace, say) -> None:
                 say(progress.line())
                 said, said_at = progress.done, time.monotonic()
     finally:
+        for stop in (signal.SIGINT, signal.SIGTERM):  # a second Ctrl+C must not cut the cancelling short
+            signal.signal(stop, signal.SIG_IGN)
         for ref in pending:  # on a failure or a stop: end the work still running
             ray.cancel(ref, force=True)
     if failed:
-        raise Failure(f"{len(failed)} of {len(shards)} tasks failed after {args.max_retries} retries; the first: {failed[0]}")
+        raise Failure(f"{len(failed)} of {plural(len(shards), 'task')} failed after {plural(args.max_retries, 'retry', 'retries')}; the first: {failed[0]}")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -36,7 +36,16 @@ export function findRayPython(env: NodeJS.ProcessEnv = process.env, repo = REPO)
   throw new Error('no Python with Ray for --ray: run npm run setup:ray (it makes .venv-ray), or set COIF_RAY_PYTHON to a Python that has ray');
 }
 
-/** Runs the samples on the cluster; throws with coif_ray's reason when they could not all be run. */
+/** Ctrl+C stopped a run on the cluster: its tasks were cancelled, and the samples made are kept. */
+export class RayStopped extends Error {
+  override name = 'RayStopped';
+}
+
+/**
+ * Runs the samples on the cluster; throws with coif_ray's reason when they
+ * could not all be run, or RayStopped after Ctrl+C (which coif_ray gets too:
+ * it cancels the tasks, then exits).
+ */
 export async function runOnRay(run: RayRun): Promise<void> {
   const python = findRayPython();
   const args = ['-m', 'coif_ray', '--address', run.address, '--recipe', run.recipe, '--out', run.out,
@@ -47,11 +56,15 @@ export async function runOnRay(run: RayRun): Promise<void> {
   let stderr = '';
   child.stderr.setEncoding('utf8').on('data', (s: string) => { stderr = (stderr + s).slice(-STDERR_TAIL); });
   createInterface({ input: child.stdout }).on('line', (line) => run.progress(line));
+  // Ctrl+C reaches coif_ray from the terminal too; a SIGINT sent to this process alone is passed on.
+  const onInt = () => { child.kill('SIGINT'); };
+  process.on('SIGINT', onInt);
   const code = await new Promise<number | string>((done, fail) => {
     child.once('error', (e: NodeJS.ErrnoException) => fail(new Error(`cannot run ${python} for --ray (${e.code ?? e.message})${process.env.COIF_RAY_PYTHON ? ' (COIF_RAY_PYTHON)' : ''}: npm run setup:ray makes .venv-ray`)));
     child.once('close', (c, signal) => done(c ?? signal ?? 'unknown'));
-  });
+  }).finally(() => process.off('SIGINT', onInt));
   if (code === 0) return;
+  if (code === 130) throw new RayStopped('stopped: the tasks on the cluster are cancelled; run the same command again to resume');
   const lines = stderr.trimEnd().split('\n');
   const ours = lines.filter((l) => l.startsWith('coif-ray: ')).at(-1);
   const reason = ours?.slice('coif-ray: '.length) ?? `${python} -m coif_ray ended with ${typeof code === 'number' ? `exit code ${code}` : code}: ${lines.at(-1) || '(no message)'}`;

@@ -49,6 +49,8 @@ export interface RayCluster {
   address: string;
   /** Starts one more node of `cpus` CPUs. */
   addNode(cpus?: number): Promise<void>;
+  /** The ids of its processes now. */
+  pids(): Promise<number[]>;
   /** Stops every process of the cluster and removes its folder. */
   stop(): Promise<void>;
 }
@@ -61,7 +63,7 @@ export async function startRayCluster(python: string, nodes: number, cpus = 1): 
   // Each node as small as Ray allows: this machine is shared.
   const common = ['--num-gpus=0', '--node-ip-address=127.0.0.1', '--object-store-memory=80000000', '--disable-usage-stats'];
   const ray = (args: string[], n: number) => run(python, ['-m', 'ray.scripts.scripts', 'start', ...args, `--num-cpus=${n}`, ...common], { env: { ...process.env, RAY_USAGE_STATS_ENABLED: '0', RAY_worker_niceness: '0' } });
-  const cluster: RayCluster = { address, addNode: async (n = cpus) => { await ray([`--address=${address}`], n); }, stop: () => stopCluster(temp) };
+  const cluster: RayCluster = { address, addNode: async (n = cpus) => { await ray([`--address=${address}`], n); }, pids: () => clusterProcesses(temp), stop: () => stopCluster(temp) };
   try {
     await ray(['--head', `--port=${port}`, `--temp-dir=${temp}`, '--include-dashboard=false'], cpus);
     for (let n = 1; n < nodes; n++) await cluster.addNode();

@@ -3,16 +3,18 @@
  * (one cluster for the file: starting Ray is slow). The Python with Ray is
  * .venv-ray, made here when it is missing (npm run setup:ray), or COIF_RAY_PYTHON.
  */
-import { execFileSync } from 'node:child_process';
+import { execFile, execFileSync, spawn } from 'node:child_process';
 import { createHash } from 'node:crypto';
 import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { promisify } from 'node:util';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { findRayPython } from '../../src/cli/dataset-ray.ts';
 import { coif, coifHere, failsHereWith, failureLine } from '../cli/run-coif.ts';
 import { freePort, processes, rayPython, startRayCluster, type RayCluster } from './ray-cluster.ts';
 
+const run = promisify(execFile);
 const COUNT = 4;
 // Small grooms (density 6: about 3,500 strands), strands only, with cuts and curls drawn.
 const RECIPE = {
@@ -73,9 +75,9 @@ describe('coif dataset --ray', () => {
   // was killed, by a coif that was killed, and by tasks left alone, all as the local pool makes them.
   it('makes the local pool\'s very files, though a task\'s Ray worker and then a coif it runs are killed', async () => {
     const out = join(dir, 'ray');
-    const run = coif('dataset', recipe, '-o', out, '--count', String(COUNT), '--ray', cluster!.address, '--json');
+    const making = coif('dataset', recipe, '-o', out, '--count', String(COUNT), '--ray', cluster!.address, '--json');
     let finished = false;
-    run.then(() => { finished = true; }, () => { finished = true; });
+    making.then(() => { finished = true; }, () => { finished = true; });
     // A shard's coif: `coif dataset … -o OUT --start K` (its parent is the Ray worker running the task).
     const shardCoif = async (not: Set<number>) => {
       while (!finished) {
@@ -91,7 +93,7 @@ describe('coif dataset --ray', () => {
     process.kill(first.worker!.pid, 'SIGKILL');
     const second = await shardCoif(new Set([first.coif.pid]));
     process.kill(second.coif.pid, 'SIGKILL');
-    const { stdout } = await run;
+    const { stdout } = await making;
     // The killed worker's coif died with it (a retry never races an orphan on the same samples).
     expect((await processes()).some((p) => p.pid === first.coif.pid)).toBe(false);
     expect(Object.keys(local)).toHaveLength(COUNT * 3);
@@ -99,6 +101,36 @@ describe('coif dataset --ray', () => {
     const manifest = readFileSync(join(out, 'manifest.jsonl'), 'utf8').trimEnd().split('\n').map((l) => JSON.parse(l));
     expect(manifest.map((r) => [r.id, r.error])).toEqual(['s000000', 's000001', 's000002', 's000003'].map((id) => [id, undefined]));
     expect(JSON.parse(stdout.trimEnd().split('\n').at(-1)!)).toMatchObject({ count: COUNT, made: COUNT, failed: 0, missing: 0 });
+  });
+
+  it('stops on Ctrl+C, its tasks on the cluster cancelled', async () => {
+    const out = join(dir, 'stopped');
+    const child = spawn(process.execPath, ['bin/coif.mjs', 'dataset', recipe, '-o', out, '--count', String(COUNT), '--ray', cluster!.address], { stdio: ['ignore', 'ignore', 'pipe'] });
+    let stderr = '';
+    child.stderr.setEncoding('utf8').on('data', (t: string) => { stderr += t; });
+    const exited = new Promise<number | null>((done) => child.once('close', done));
+    const shards = async () => (await processes()).filter((p) => p.args.includes(`-o ${out} --start`));
+    while (!(await shards()).length) await new Promise((r) => setTimeout(r, 50));
+    child.kill('SIGINT');
+    expect(await exited).toBe(1);
+    expect(failureLine(stderr)).toBe('coif: stopped: the tasks on the cluster are cancelled; run the same command again to resume');
+    for (let t = 0; t < 100 && (await shards()).length; t++) await new Promise((r) => setTimeout(r, 100));
+    expect(await shards()).toEqual([]);
+  });
+
+  it('ends with the reason when a shard still fails after its retries, and at once when coif refuses its options', async () => {
+    // coif_ray itself, with a "coif" that fails as coif does: its attempts counted in a file.
+    const shard = async (exit: number) => {
+      const tries = join(dir, `tries-${exit}`);
+      const coifThatFails = ['sh', '-c', `echo try >> ${tries}; echo "coif: no space left" >&2; exit ${exit}`];
+      const error = await run(python, ['-m', 'coif_ray', '--address', cluster!.address, '--recipe', recipe, '--out', join(dir, `failing-${exit}`),
+        '--count', '2', '--shard-size', '2', '--max-retries', '1', '--', ...coifThatFails], { env: { ...process.env, PYTHONPATH: 'python' } })
+        .then(() => { throw new Error('coif_ray succeeded'); }, (e: { code: number; stderr: string }) => e);
+      return { code: error.code, last: error.stderr.trimEnd().split('\n').at(-1), tries: readFileSync(tries, 'utf8').split('\n').length - 1 };
+    };
+    const [failing, refused] = await Promise.all([shard(1), shard(2)]);
+    expect(failing).toEqual({ code: 1, tries: 2, last: 'coif-ray: 1 of 1 task failed after 1 retry; the first: samples 0-1: coif dataset failed (exit code 1): coif: no space left' });
+    expect(refused).toEqual({ code: 1, tries: 1, last: 'coif-ray: samples 0-1: coif dataset refused its options (exit code 2): coif: no space left' });
   });
 
   it('names the address it cannot reach, and the Python it cannot run', async () => {
