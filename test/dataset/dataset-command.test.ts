@@ -93,6 +93,17 @@ describe('coif dataset', () => {
     expect(hashes(alone, 's000003')).toEqual(hashes(whole, 's000003'));
   });
 
+  it('makes sample 57 of a run of 100 as it makes it alone', async () => {
+    // Hair as light as it gets: the samples' independence, not their detail, is checked.
+    const tiny = write('tiny.coif-recipe.json', { ...RECIPE, params: { density: 1, wispSize: 4, segments: 4, length: [10, 26], settleSteps: 2 }, outputs: ['style', 'data'] });
+    const hundred = join(dir, 'hundred'), one = join(dir, 'one');
+    expect(await run(tiny, '-o', hundred, '--count', '100', '--workers', '2')).toBe(0);
+    expect(records(hundred)).toHaveLength(100);
+    expect(await run(tiny, '-o', one, '--start', '57', '--count', '1', '--workers', '1')).toBe(0);
+    expect(hashes(one, 's000057')).toEqual(hashes(hundred, 's000057'));
+    expect(hashes(hundred, 's000057')).not.toEqual(hashes(hundred, 's000056'));
+  });
+
   it("writes .data strands that read back as the sample's style document replays, and its orientation map", () => {
     const id = 's000001', folder = join(whole, 'samples', id);
     const doc = parseStyleDocument(readFileSync(join(folder, 'style.coif.json'), 'utf8'), 'style.coif.json');
