@@ -2,7 +2,7 @@
  * Benchmark of hair physics (issue 16) on the default hair of the mannequin and
  * the Lee Perry-Smith scan: how it drapes (spikes, face covered; drape-metrics.ts)
  * and the time each measurement takes. One JSON object per line: {"case", "ms"
- * (median over the runs), "runs", and the case's values}. Run: npm run bench:physics
+ * (median over the runs), "cpuMs" (the same in CPU time), "runs", and the case's values}. Run: npm run bench:physics
  */
 import { FACE_OVAL, faceCoverage, faceRaster, spikeShare } from '../src/core/drape-metrics.ts';
 import { defaultHairs, type DefaultHair } from './default-hair.ts';
@@ -22,11 +22,15 @@ import { StyleSession } from '../src/style/style-session.ts';
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
 
-/** A row: `measure` is timed RUNS times and its last values are printed. */
+/** A row: `measure` is timed `runs` (or RUNS) times and its last values are printed. */
 interface BenchCase {
   name: string;
+  runs?: number;
   measure(): Record<string, number>;
 }
+
+/** A simulation step takes milliseconds, and a loaded machine's noise needs more of them for a steady median. */
+const STEP_RUNS = Math.max(RUNS, 30);
 
 const round = (x: number, digits: number) => Math.round(x * 10 ** digits) / 10 ** digits;
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
@@ -66,9 +70,9 @@ function speedCases(): BenchCase[] {
   const live = turningSim(prepared, big.model, LIVE_SETTINGS), drape = turningSim(prepared, big.model, drapeSettings(DEFAULT_DRAPE, big.params.gravity));
   const keys = usual.model.keys.positions(), out = new Float32Array(usual.model.strands.positions().length);
   return [
-    { name: `simulation step live, 144,360-strand groom, one core`, measure: () => { live(); return { guides, nodes }; } },
+    { name: `simulation step live, 144,360-strand groom, one core`, runs: STEP_RUNS, measure: () => { live(); return { guides, nodes }; } },
     // The drape meets the hair grid every other step: two steps, halved.
-    { name: `simulation step drape, 144,360-strand groom, one core`, measure: () => { drape(); drape(); return { guides, nodes, stepsTimed: 2 }; } },
+    { name: `simulation step drape, 144,360-strand groom, one core`, runs: STEP_RUNS, measure: () => { drape(); drape(); return { guides, nodes, stepsTimed: 2 }; } },
     ...LOD_STRIDES.map((stride) => {
       const which = Uint32Array.from({ length: Math.ceil(usual.model.strands.strandCount / stride) }, (_, k) => k * stride);
       return { name: `strands follow the guides, 80,100 strands, every ${stride}`, measure: () => { followGuides(usual.model, keys, usual.params, which, out); return { strands: which.length }; } };
@@ -104,14 +108,18 @@ const cases: BenchCase[] = [
 ];
 for (const c of cases) {
   c.measure(); // warm-up: JIT
-  const times: number[] = [];
+  const times: number[] = [], cpu: number[] = [];
   let values: Record<string, number> = {};
-  for (let r = 0; r < RUNS; r++) {
-    const t = performance.now();
+  const runs = c.runs ?? RUNS;
+  for (let r = 0; r < runs; r++) {
+    const t = performance.now(), u = process.cpuUsage();
     values = c.measure();
     times.push(performance.now() - t);
+    const used = process.cpuUsage(u);
+    cpu.push((used.user + used.system) / 1000);
   }
-  // A case that times several steps at once reports one.
+  // A case that times several steps at once reports one. cpuMs: the process's CPU time (all its threads), which a
+  // loaded machine inflates less than the wall clock's ms.
   const per = values.stepsTimed ?? 1;
-  emit({ case: c.name, ms: round(median(times) / per, 1), runs: RUNS, ...values });
+  emit({ case: c.name, ms: round(median(times) / per, 1), cpuMs: round(median(cpu) / per, 1), runs, ...values });
 }
