@@ -85,8 +85,13 @@ export async function datasetCommand(argv: string[], print: (line: string) => vo
   let stopped = false;
   if (values.ray !== undefined) {
     // Loaded only for a cluster run: it starts Python.
-    const { runOnRay } = await import('./dataset-ray.ts');
-    await runOnRay({ recipe: recipeFile, out, start, count, address: values.ray, coif: [process.execPath, COIF_BIN], progress: (line) => progress(`${line}\n`) });
+    const { runOnRay, RayStopped } = await import('./dataset-ray.ts');
+    try {
+      await runOnRay({ recipe: recipeFile, out, start, count, address: values.ray, coif: [process.execPath, COIF_BIN], progress: (line) => progress(`${line}\n`) });
+    } catch (e) {
+      if (!(e instanceof RayStopped)) throw e;
+      stopped = true;
+    }
   } else if (todo.length) {
     const bar = new ProgressBar(count, 'samples', progress, process.stderr.isTTY === true);
     let made = 0;
