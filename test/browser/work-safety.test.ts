@@ -45,6 +45,13 @@ function writeStore(page: Page, records: Record<string, unknown>, remove: string
 const setParams = (page: Page, p: object) => page.evaluate((q) => window.coif.setParams(q), p);
 const savedStyle = async (page: Page) => ((await readStore(page, 'style')) as { style: string } | undefined)?.style;
 const notices = (page: Page, title: string) => page.locator('sl-alert[open]', { hasText: title });
+/**
+ * The address each test opens the app at: fresh hair of 8 pores/cm² (about
+ * 4,700 strands), not the default's 136 (80,000), as each regrowth and frame
+ * on the software GPU costs in proportion; the densities the tests set (10 and
+ * up) differ from it.
+ */
+const FRESH = '?density=8';
 
 describe('never losing work', () => {
   let app: AppHarness;
@@ -52,8 +59,8 @@ describe('never losing work', () => {
   afterAll(async () => { await app?.close(); });
 
   it('keeps saved work whose files storage lost, offers all of it, and lets it go only when discarded', async () => {
-    // Opened as a user would: the fresh hair a reload grows must differ from the style saved here.
-    const page = await app.open();
+    // The fresh hair a reload grows (FRESH's) must differ from the style saved here.
+    const page = await app.open(FRESH);
     await settle(page);
     await setParams(page, { density: 10 });
     await settle(page);
@@ -97,7 +104,7 @@ describe('never losing work', () => {
   });
 
   it.skipIf(!hasShared)('tries work set aside again: once back, its style and strand file are autosaved before the record goes', async () => {
-    const page = await app.open();
+    const page = await app.open(FRESH);
     await settle(page);
     await page.locator('#hair-file').setInputFiles(join(PEER, 'Bangs_100.hair'));
     await page.locator('#import').click();
@@ -167,7 +174,7 @@ describe('never losing work', () => {
   });
 
   it('reports every failed autosave, and clears the warning once a save succeeds', async () => {
-    const page = await app.open('', undefined, () => {
+    const page = await app.open(FRESH, undefined, () => {
       const put = IDBObjectStore.prototype.put;
       IDBObjectStore.prototype.put = function (this: IDBObjectStore, ...args: Parameters<IDBObjectStore['put']>) {
         if ((window as unknown as { refusePuts?: boolean }).refusePuts) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
@@ -207,12 +214,12 @@ describe('never losing work', () => {
   });
 
   it('lets one tab autosave, tells the other, and hands the slot over on request', async () => {
-    const first = await app.open();
+    const first = await app.open(FRESH);
     await settle(first);
     await setParams(first, { density: 10 });
     await settle(first);
     const firstStyle = await savedStyle(first);
-    const second = await app.open('', first);
+    const second = await app.open(FRESH, first);
     await settle(second);
     await expect.poll(() => notices(second, 'Coif is open in another tab').count()).toBe(1);
     expect((await state(second)).autosave.writer).toBe(false);
@@ -236,7 +243,7 @@ describe('never losing work', () => {
   });
 
   it('asks before unsaved work is replaced, and not once it is saved', async () => {
-    const page = await app.open();
+    const page = await app.open(FRESH);
     await settle(page);
     expect((await state(page)).unsaved).toBe(false);
     await setParams(page, { density: 10 });
