@@ -105,15 +105,15 @@ describe('coif dataset --ray', () => {
 
   it('stops on Ctrl+C, its tasks on the cluster cancelled', async () => {
     const out = join(dir, 'stopped');
-    const child = spawn(process.execPath, ['bin/coif.mjs', 'dataset', recipe, '-o', out, '--count', String(COUNT), '--ray', cluster!.address], { stdio: ['ignore', 'ignore', 'pipe'] });
-    let stderr = '';
-    child.stderr.setEncoding('utf8').on('data', (t: string) => { stderr += t; });
+    const child = spawn(process.execPath, ['bin/coif.mjs', 'dataset', recipe, '-o', out, '--count', String(COUNT), '--ray', cluster!.address], { stdio: ['ignore', 'pipe', 'ignore'] });
+    let stdout = '';
+    child.stdout.setEncoding('utf8').on('data', (t: string) => { stdout += t; });
     const exited = new Promise<number | null>((done) => child.once('close', done));
     const shards = async () => (await processes()).filter((p) => p.args.includes(`-o ${out} --start`));
     while (!(await shards()).length) await new Promise((r) => setTimeout(r, 50));
     child.kill('SIGINT');
-    expect(await exited).toBe(1);
-    expect(failureLine(stderr)).toBe('coif: stopped: the tasks on the cluster are cancelled; run the same command again to resume');
+    expect(await exited).toBe(130);
+    expect(stdout).toMatch(new RegExp(`^stopped \\d of ${COUNT} samples in .*; manifest ${out}/manifest.jsonl\n`));
     for (let t = 0; t < 100 && (await shards()).length; t++) await new Promise((r) => setTimeout(r, 100));
     expect(await shards()).toEqual([]);
   });
