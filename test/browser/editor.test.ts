@@ -68,6 +68,9 @@ async function styleAndSave(page: Page): Promise<{ text: string; tips: number[] 
   await page.keyboard.press('Control+s');
   return { text: readFileSync(await (await download).path(), 'utf8'), tips };
 }
+/** The address of a page whose fresh hair is replaced at once: a few thousand strands, as each costs its growth and frames. */
+const FEW_DENSITY = 5;
+const FEW = `?density=${FEW_DENSITY}`;
 /** Time for a test that styles the whole session itself (where it runs alone). */
 const SESSION_MS = 300_000;
 
@@ -312,7 +315,8 @@ describe('a styling session', () => {
 
     it('opens the saved file in a fresh app and gets the same hair', async () => {
       const saved = await savedSession();
-      const fresh = await app.open();
+      // The fresh app's own hair is replaced by the file's (its parameters with it): as little of it as may be.
+      const fresh = await app.open(FEW);
       await settle(fresh);
       await fresh.setInputFiles('#open-file', { name: 'style.coif.json', mimeType: 'application/json', buffer: Buffer.from(saved.text) });
       await fresh.waitForFunction(() => window.coif.state().history.done.length === 7, undefined, { timeout: 120_000 });
@@ -393,7 +397,8 @@ describe('a styling session', () => {
       };
       open.onerror = () => reject(open.error);
     }), [JSON.stringify(bad), bad.operations.length] as const);
-    await page.reload();
+    // Opened again (as a reload does) at an address that grows little fresh hair: the saved style's is LIGHT_DENSITY.
+    await page.goto(app.url + FEW);
     await settle(page);
     const notice = page.locator('sl-alert[variant="warning"]').first();
     await expect.poll(() => notice.textContent()).toContain('could not be restored');
@@ -401,8 +406,10 @@ describe('a styling session', () => {
     const href = await notice.locator('a[download]').getAttribute('href');
     expect(href).toMatch(/^blob:/);
     await shot(page, '12-unrestorable');
+    // Fresh hair, grown with the address's parameters, not the saved style's.
     const s = await state(page);
     expect(s.history.done).toEqual([]);
-    expect(s.strands).toBeGreaterThan(70_000);
+    expect(s.params.density).toBe(FEW_DENSITY);
+    expect(s.strands).toBeGreaterThan(1_000);
   }, SESSION_MS);
 });
