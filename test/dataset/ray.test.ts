@@ -51,7 +51,7 @@ beforeAll(async () => {
   const [c] = await Promise.all([startRayCluster(python, 2), coifHere('dataset', recipe, '-o', join(dir, 'local'), '--count', String(COUNT), '--workers', '1')]);
   cluster = c;
   local = hashes(join(dir, 'local'));
-}, 300_000);
+}, 600_000); // making .venv-ray (once) takes minutes on a loaded machine
 
 afterAll(async () => {
   await cluster?.stop();
