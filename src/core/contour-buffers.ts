@@ -174,6 +174,16 @@ export function pushOut(buf: ContourBuffers, points: Float32Array, i: number, ma
   if (!(ix >= 0 && iy >= 0 && iz >= 0 && ix < nx && iy < ny && iz < nz)) return false;
   const bit = ix + nx * (iy + ny * iz);
   if ((buf.occupied[bit >>> 5] & (1 << (bit & 31))) === 0) return false;
+  return pushOutOfCell(buf, points, i, margin, ix, iy, iz);
+}
+
+/**
+ * pushOut past its first test, for loops that make that test themselves (with
+ * the buffers' fields at hand): point i lies nearest cell (ix, iy, iz), which is occupied.
+ */
+export function pushOutOfCell(buf: ContourBuffers, points: Float32Array, i: number, margin: number, ix: number, iy: number, iz: number): boolean {
+  const nx = buf.dims[0], ny = buf.dims[1];
+  const x = points[i * 3], y = points[i * 3 + 1], z = points[i * 3 + 2];
   const up = buf.up[ix + iz * nx];
   const pu = up - y;
   if (!(pu > 0)) return false;

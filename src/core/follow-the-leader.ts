@@ -6,7 +6,7 @@
  */
 import { length3 } from './vec3.ts';
 import type { ContourBuffers } from './contour-buffers.ts';
-import { pushOut, SKIN_MARGIN } from './contour-buffers.ts';
+import { pushOut, pushOutOfCell, SKIN_MARGIN } from './contour-buffers.ts';
 
 /** May move node `index` of `out` (collision) and says whether it did. */
 export type NodeConstraint = (out: Float32Array, index: number) => boolean;
@@ -27,6 +27,16 @@ export function settleNode(
   for (let round = 0; constraint && round < 8 && constraint(out, index); round++) {
     project(out, o, px, py, pz, segment, fx, fy, fz);
   }
+}
+
+/** settleNode with collisionWith(buffers) as the constraint, pushOut called directly (nodes that hit the body are many near the scalp). */
+export function settleOutside(
+  out: Float32Array, index: number, segment: number, buffers: ContourBuffers, fx: number, fy: number, fz: number,
+): void {
+  const o = index * 3, q = o - 3;
+  const px = out[q], py = out[q + 1], pz = out[q + 2];
+  project(out, o, px, py, pz, segment, fx, fy, fz);
+  for (let round = 0; round < 8 && pushOut(buffers, out, index, SKIN_MARGIN); round++) project(out, o, px, py, pz, segment, fx, fy, fz);
 }
 
 function project(out: Float32Array, o: number, px: number, py: number, pz: number, segment: number, fx: number, fy: number, fz: number): void {
@@ -79,9 +89,8 @@ export function followTheLeader(
     const ix = ((x - mx) * inv + 0.5) | 0, iy = ((y - my) * inv + 0.5) | 0, iz = ((z - mz) * inv + 0.5) | 0;
     if (ix >= 0 && iy >= 0 && iz >= 0 && ix < nx && iy < ny && iz < nz) {
       const bit = ix + nx * (iy + ny * iz);
-      // Only the rare hit settles (pushOut is called directly, not through a closure).
-      if ((occupied[bit >>> 5] & (1 << (bit & 31))) !== 0 && pushOut(buffers!, out, first + j, SKIN_MARGIN)) {
-        settleNode(out, first + j, segment, collisionWith(buffers!), fx, fy, fz);
+      if ((occupied[bit >>> 5] & (1 << (bit & 31))) !== 0 && pushOutOfCell(buffers!, out, first + j, SKIN_MARGIN, ix, iy, iz)) {
+        settleOutside(out, first + j, segment, buffers!, fx, fy, fz);
         x = out[o]; y = out[o + 1]; z = out[o + 2];
       }
     }

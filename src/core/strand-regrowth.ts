@@ -8,9 +8,10 @@
  */
 import type { HairModel } from './hair-model.ts';
 import type { ClumpParams } from './wisp.ts';
-import { firstNodeFollowing, followKey, wispClump } from './wisp.ts';
-import { followTheLeader } from './follow-the-leader.ts';
+import { clumpFactors, firstNodeFollowing, wispClump } from './wisp.ts';
+import { settleNode, settleOutside } from './follow-the-leader.ts';
 import type { ContourBuffers } from './contour-buffers.ts';
+import { pushOutOfCell, SKIN_MARGIN } from './contour-buffers.ts';
 import { shareableFloat32 } from './strands.ts';
 
 export interface RegrowthParams extends ClumpParams {
@@ -68,8 +69,6 @@ export function relayoutStrands(model: HairModel, segments: number, candidates: 
   return changed;
 }
 
-let scratch = new Float32Array(0);
-
 /** What regrowth reads and writes of a model. */
 export type RegrowthModel = Pick<HairModel, 'keys' | 'strands' | 'length' | 'cut' | 'pore' | 'wispOffsets' | 'lengthScale' | 'clump'> & { growth: Pick<HairModel['growth'], 'positions'> };
 
@@ -97,8 +96,6 @@ export function regrowWisps(model: RegrowthModel, wisps: ArrayLike<number>, para
 /** regrowWisps on this thread. */
 export function regrowWispsHere(model: RegrowthModel, wisps: ArrayLike<number>, params: RegrowthParams, buffers: ContourBuffers, grown?: Float32Array): void {
   const nodes = params.segments + 1;
-  if (scratch.length < nodes * 3) scratch = new Float32Array(nodes * 3);
-  const tmp = scratch;
   const kp = model.keys.positions(), ko = model.keys.offsets();
   const gp = model.growth.positions;
   const sp = model.strands.positionsForWrite(), so = model.strands.offsets();
@@ -114,34 +111,107 @@ export function regrowWispsHere(model: RegrowthModel, wisps: ArrayLike<number>, 
       if (changed === nodes) continue;
       grown.set(kp.subarray(a, a + n), a);
     }
-    const clump = wispClump(params, model.clump[w]), sized = model.lengthScale[w];
+    const sized = model.lengthScale[w], size = wispOffsets[w + 1] - wispOffsets[w];
+    if (plan.from.length < size) plan = newPlan(size);
+    const { first, from: fromOf, end, scale: scaleOf, offset, segment: segmentOf, tip } = plan;
+    let m = 0;
     for (let i = wispOffsets[w]; i < wispOffsets[w + 1]; i++) {
-      const r = pore[i] * 3, scale = length[i] / params.length, o = so[i] * 3;
+      const r = pore[i] * 3, scale = length[i] / params.length;
       const isCut = cut[i] < length[i];
       // The layout and where the cut falls come from the lengths as grown; the length brush scales the segments.
-      const grownSegment = length[i] / params.segments, segment = grownSegment * sized;
+      const grownSegment = length[i] / params.segments;
       const full = isCut ? Math.min(Math.floor(cut[i] / grownSegment), params.segments - 1) : params.segments;
       // Nodes before `from` stay; the tip of a cut strand comes from nodes full and full + 1.
       const from = changed > 0 ? firstNodeFollowing(changed, nodes, scale) : 0;
       if (from > full + (isCut ? 1 : 0)) continue;
-      const ox = gp[r] - gp[c], oy = gp[r + 1] - gp[c + 1], oz = gp[r + 2] - gp[c + 2];
-      if (!isCut) {
-        // Whole strands are regrown where they lie.
-        followKey(sp, so[i], kp, ko[w], nodes, ox, oy, oz, scale, clump, from);
-        followTheLeader(sp, so[i], nodes, segment, buffers, Math.max(1, from));
-        continue;
+      // A cut strand is regrown in place up to its last point (node full + 1 goes where its tip will be): later nodes would be cut off.
+      const hasTip = isCut && so[i + 1] - so[i] === full + 2;
+      first[m] = so[i]; fromOf[m] = from; end[m] = hasTip ? full + 2 : full + 1;
+      scaleOf[m] = scale; segmentOf[m] = grownSegment * sized;
+      offset[m * 3] = gp[r] - gp[c]; offset[m * 3 + 1] = gp[r + 1] - gp[c + 1]; offset[m * 3 + 2] = gp[r + 2] - gp[c + 2];
+      tip[m] = hasTip ? (cut[i] - full * grownSegment) / grownSegment : NaN;
+      m++;
+    }
+    regrowPlanned(sp, m, kp, ko[w], nodes, wispClump(params, model.clump[w]), buffers);
+  }
+}
+
+/** The strands of the wisp being regrown: where each starts in the strands, its nodes [from, end), its root offset, scale, segment and cut tip. */
+interface Plan { first: Int32Array; from: Int32Array; end: Int32Array; scale: Float64Array; offset: Float64Array; segment: Float64Array; tip: Float64Array }
+const newPlan = (n: number): Plan => ({
+  first: new Int32Array(n), from: new Int32Array(n), end: new Int32Array(n),
+  scale: new Float64Array(n), offset: new Float64Array(n * 3), segment: new Float64Array(n), tip: new Float64Array(n),
+});
+let plan = newPlan(64);
+
+/**
+ * followKey then followTheLeader (with collision) on each of the `count`
+ * strands of `plan`, in one pass over each strand's nodes, writing the same
+ * bits as those two would (a test holds it to that), then the cut tips.
+ * (Node by node across the strands was slower: it touches more of the contour buffers at once.)
+ */
+function regrowPlanned(
+  sp: Float32Array, count: number, key: Float32Array, keyFirst: number, nodes: number, clump: ClumpParams, buffers: ContourBuffers,
+): void {
+  const { first, from: fromOf, end, scale: scaleOf, offset, segment: segmentOf, tip } = plan;
+  const factors = clumpFactors(nodes, clump), last = nodes - 1, lastSpan = Math.max(last - 1, 0);
+  // pushOut's first test (the node's cell is occupied), hoisted: most nodes are far from the body and stop there.
+  const occupied = buffers.occupied, inv = buffers.inverseCell;
+  const mx = buffers.min[0], my = buffers.min[1], mz = buffers.min[2];
+  const nx = buffers.dims[0], ny = buffers.dims[1], nz = buffers.dims[2];
+  for (let s = 0; s < count; s++) {
+    for (let j = fromOf[s], e = end[s]; j < e; j++) {
+      const c = factors[j];
+      // followKey's node j.
+      const f = j * scaleOf[s];
+      const i0 = Math.min(Math.floor(f), lastSpan);
+      const a = f - i0;
+      const k0 = (keyFirst + i0) * 3, k1 = (keyFirst + Math.min(i0 + 1, last)) * 3;
+      const index = first[s] + j, o = index * 3;
+      let x = Math.fround(key[k0] + (key[k1] - key[k0]) * a + offset[s * 3] * c);
+      let y = Math.fround(key[k0 + 1] + (key[k1 + 1] - key[k0 + 1]) * a + offset[s * 3 + 1] * c);
+      let z = Math.fround(key[k0 + 2] + (key[k1 + 2] - key[k0 + 2]) * a + offset[s * 3 + 2] * c);
+      if (j === 0) { sp[o] = x; sp[o + 1] = y; sp[o + 2] = z; continue; }
+      // followTheLeader's node j: onto the sphere about its parent, then out of the body.
+      const px = sp[o - 3], py = sp[o - 2], pz = sp[o - 1];
+      const ex = x - px, ey = y - py, ez = z - pz;
+      const len = Math.sqrt(ex * ex + ey * ey + ez * ez);
+      if (len > 1e-9) {
+        const t = segmentOf[s] / len;
+        x = Math.fround(px + ex * t); y = Math.fround(py + ey * t); z = Math.fround(pz + ez * t);
+        sp[o] = x; sp[o + 1] = y; sp[o + 2] = z;
+      } else {
+        sp[o] = x; sp[o + 1] = y; sp[o + 2] = z;
+        settleAt(sp, index, j, segmentOf[s], null);
+        x = sp[o]; y = sp[o + 1]; z = sp[o + 2];
       }
-      if (from > 0) tmp.set(sp.subarray(o, o + from * 3));
-      followKey(tmp, 0, kp, ko[w], nodes, ox, oy, oz, scale, clump, from);
-      followTheLeader(tmp, 0, nodes, segment, buffers, Math.max(1, from));
-      // Cut: the full segments, then a last node exactly at the kept length.
-      sp.set(tmp.subarray(from * 3, (full + 1) * 3), o + from * 3);
-      if (so[i + 1] - so[i] === full + 2) {
-        const t = (cut[i] - full * grownSegment) / grownSegment, a = full * 3, e = o + (full + 1) * 3;
-        sp[e] = tmp[a] + (tmp[a + 3] - tmp[a]) * t;
-        sp[e + 1] = tmp[a + 1] + (tmp[a + 4] - tmp[a + 1]) * t;
-        sp[e + 2] = tmp[a + 2] + (tmp[a + 5] - tmp[a + 2]) * t;
+      const ix = ((x - mx) * inv + 0.5) | 0, iy = ((y - my) * inv + 0.5) | 0, iz = ((z - mz) * inv + 0.5) | 0;
+      if (ix >= 0 && iy >= 0 && iz >= 0 && ix < nx && iy < ny && iz < nz) {
+        const bit = ix + nx * (iy + ny * iz);
+        if ((occupied[bit >>> 5] & (1 << (bit & 31))) !== 0 && pushOutOfCell(buffers, sp, index, SKIN_MARGIN, ix, iy, iz)) {
+          settleAt(sp, index, j, segmentOf[s], buffers);
+        }
       }
     }
   }
+  // Cut: the full segments, then a last node exactly at the kept length.
+  for (let s = 0; s < count; s++) {
+    const t = tip[s];
+    if (t !== t) continue;
+    const e = (first[s] + end[s] - 1) * 3, a = e - 3;
+    sp[e] = sp[a] + (sp[e] - sp[a]) * t;
+    sp[e + 1] = sp[a + 1] + (sp[e + 1] - sp[a + 1]) * t;
+    sp[e + 2] = sp[a + 2] + (sp[e + 2] - sp[a + 2]) * t;
+  }
+}
+
+/**
+ * followTheLeader's settling of node j (point `index`), out of the body in `buffers`
+ * (null: onto its sphere only), with its fallback direction: the parent segment, or down at the root.
+ */
+function settleAt(p: Float32Array, index: number, j: number, segment: number, buffers: ContourBuffers | null): void {
+  const o = index * 3, root = j <= 1;
+  const fx = root ? 0 : p[o - 3] - p[o - 6], fy = root ? -1 : p[o - 2] - p[o - 5], fz = root ? 0 : p[o - 1] - p[o - 4];
+  if (buffers) settleOutside(p, index, segment, buffers, fx, fy, fz);
+  else settleNode(p, index, segment, undefined, fx, fy, fz);
 }

@@ -58,7 +58,7 @@ export function followKey(
 
 /** clumpFactor at each of `count` nodes, kept for the last parameters asked (they rarely change). */
 let factorCache = { count: -1, degree: NaN, rate: NaN, factors: new Float64Array(0) };
-function clumpFactors(count: number, clump: ClumpParams): Float64Array {
+export function clumpFactors(count: number, clump: ClumpParams): Float64Array {
   const c = factorCache;
   if (c.count === count && c.degree === clump.clumpDegree && c.rate === clump.clumpRate) return c.factors;
   const factors = new Float64Array(count), last = count - 1;
