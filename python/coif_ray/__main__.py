@@ -109,6 +109,7 @@ def run(args: argparse.Namespace, say) -> None:
     pending = {task.remote(args.coif, recipe, out, first, count): (first, count) for first, count in shards}
     progress = Progress(out, args.start, args.count)
     failed: list[str] = []
+    coif_cpu, worker_cpu = 0.0, {}
     said, said_at = None, 0.0
     parent = os.getppid()
     try:
@@ -119,8 +120,10 @@ def run(args: argparse.Namespace, say) -> None:
             for ref in ready:
                 first, count = pending.pop(ref)
                 try:
-                    ray.get(ref)
+                    cpu = ray.get(ref)
                     progress.finished(first, count)
+                    coif_cpu += cpu["coif_cpu"]
+                    worker_cpu[cpu["worker"]] = max(worker_cpu.get(cpu["worker"], 0.0), cpu["worker_cpu"])
                 except ShardRefused as e:
                     raise Failure(str(e.args[0] if e.args else e)) from None
                 except ShardFailed as e:
@@ -136,6 +139,7 @@ def run(args: argparse.Namespace, say) -> None:
             signal.signal(stop, signal.SIG_IGN)
         for ref in pending:  # on a failure or a stop: end the work still running
             ray.cancel(ref, force=True)
+    say(f"CPU: {coif_cpu:.1f} s in coif, {sum(worker_cpu.values()):.1f} s in Ray's workers")
     if failed:
         raise Failure(f"{len(failed)} of {plural(len(shards), 'task')} failed after {plural(args.max_retries, 'retry', 'retries')}; the first: {failed[0]}")
 

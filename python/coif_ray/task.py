@@ -1,6 +1,9 @@
 """The Ray task: one shard of samples, made by `coif dataset` on the node that runs it."""
 import ctypes
+import os
+import resource
 import signal
+import socket
 import subprocess
 import sys
 
@@ -27,16 +30,21 @@ def shard_command(coif: list[str], recipe: str, out: str, first: int, count: int
     return [*coif, "dataset", recipe, "-o", out, "--start", str(first), "--count", str(count), "--workers", "1"]
 
 
-def run_shard(coif: list[str], recipe: str, out: str, first: int, count: int) -> tuple[int, int]:
-    """Makes samples [first, first + count) of the recipe into `out`; returns (first, count)."""
-    proc = subprocess.run(
+def run_shard(coif: list[str], recipe: str, out: str, first: int, count: int) -> dict:
+    """Makes samples [first, first + count) of the recipe into `out`. Returns the CPU seconds its
+    coif took, and those this worker has taken in all (its process, by id): Ray reaps neither."""
+    with subprocess.Popen(
         shard_command(coif, recipe, out, first, count),
         stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
         preexec_fn=_die_with_parent,
-    )
+    ) as proc:
+        stderr = proc.stderr.read()
+        _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
     if proc.returncode == 0:
-        return first, count
-    tail = proc.stderr.decode("utf-8", "replace").strip()[-STDERR_TAIL:]
+        me = resource.getrusage(resource.RUSAGE_SELF)
+        return {"coif_cpu": usage.ru_utime + usage.ru_stime, "worker": f"{socket.gethostname()}:{os.getpid()}", "worker_cpu": me.ru_utime + me.ru_stime}
+    tail = stderr.decode("utf-8", "replace").strip()[-STDERR_TAIL:]
     last = tail.splitlines()[-1] if tail else "(no message)"
     how = f"killed by signal {-proc.returncode}" if proc.returncode < 0 else f"exit code {proc.returncode}"
     where = f"samples {first}-{first + count - 1}"
