@@ -160,36 +160,39 @@ function regrowPlanned(
   const mx = buffers.min[0], my = buffers.min[1], mz = buffers.min[2];
   const nx = buffers.dims[0], ny = buffers.dims[1], nz = buffers.dims[2];
   for (let s = 0; s < count; s++) {
+    // The strand's constants in registers: stores to the strands might otherwise make them be read again.
+    const scale = scaleOf[s], segment = segmentOf[s], base = first[s];
+    const ox = offset[s * 3], oy = offset[s * 3 + 1], oz = offset[s * 3 + 2];
     for (let j = fromOf[s], e = end[s]; j < e; j++) {
       const c = factors[j];
       // followKey's node j.
-      const f = j * scaleOf[s];
+      const f = j * scale;
       const i0 = Math.min(Math.floor(f), lastSpan);
       const a = f - i0;
       const k0 = (keyFirst + i0) * 3, k1 = (keyFirst + Math.min(i0 + 1, last)) * 3;
-      const index = first[s] + j, o = index * 3;
-      let x = Math.fround(key[k0] + (key[k1] - key[k0]) * a + offset[s * 3] * c);
-      let y = Math.fround(key[k0 + 1] + (key[k1 + 1] - key[k0 + 1]) * a + offset[s * 3 + 1] * c);
-      let z = Math.fround(key[k0 + 2] + (key[k1 + 2] - key[k0 + 2]) * a + offset[s * 3 + 2] * c);
+      const index = base + j, o = index * 3;
+      let x = Math.fround(key[k0] + (key[k1] - key[k0]) * a + ox * c);
+      let y = Math.fround(key[k0 + 1] + (key[k1 + 1] - key[k0 + 1]) * a + oy * c);
+      let z = Math.fround(key[k0 + 2] + (key[k1 + 2] - key[k0 + 2]) * a + oz * c);
       if (j === 0) { sp[o] = x; sp[o + 1] = y; sp[o + 2] = z; continue; }
       // followTheLeader's node j: onto the sphere about its parent, then out of the body.
       const px = sp[o - 3], py = sp[o - 2], pz = sp[o - 1];
       const ex = x - px, ey = y - py, ez = z - pz;
       const len = Math.sqrt(ex * ex + ey * ey + ez * ez);
       if (len > 1e-9) {
-        const t = segmentOf[s] / len;
+        const t = segment / len;
         x = Math.fround(px + ex * t); y = Math.fround(py + ey * t); z = Math.fround(pz + ez * t);
         sp[o] = x; sp[o + 1] = y; sp[o + 2] = z;
       } else {
         sp[o] = x; sp[o + 1] = y; sp[o + 2] = z;
-        settleAt(sp, index, j, segmentOf[s], null);
+        settleAt(sp, index, j, segment, null);
         x = sp[o]; y = sp[o + 1]; z = sp[o + 2];
       }
       const ix = ((x - mx) * inv + 0.5) | 0, iy = ((y - my) * inv + 0.5) | 0, iz = ((z - mz) * inv + 0.5) | 0;
       if (ix >= 0 && iy >= 0 && iz >= 0 && ix < nx && iy < ny && iz < nz) {
         const bit = ix + nx * (iy + ny * iz);
         if ((occupied[bit >>> 5] & (1 << (bit & 31))) !== 0 && pushOutOfCell(buffers, sp, index, SKIN_MARGIN, ix, iy, iz)) {
-          settleAt(sp, index, j, segmentOf[s], buffers);
+          settleAt(sp, index, j, segment, buffers);
         }
       }
     }
