@@ -194,31 +194,36 @@ describe('two-handed styling', () => {
     await phone.goto(`${app.url}phone.html#code=${code}`);
     expect(await phone.locator('#code').inputValue()).toBe(code);
     await phone.locator('#start').click();
-    await phone.waitForFunction(() => document.querySelector('#state')?.textContent?.startsWith('Paired'), undefined, { timeout: 5000 });
+    await phone.waitForFunction(() => document.querySelector('#state')?.textContent?.startsWith('Paired'), undefined, { timeout: 30_000 });
     const orient = (alpha: number) => phone.evaluate((a) => window.dispatchEvent(new DeviceOrientationEvent('deviceorientation', { alpha: a, beta: 0, gamma: 0 })), alpha);
     await orient(10);
     await wait(50);
     await orient(40);
-    await page.waitForFunction(() => Math.abs(window.coif.headPose().yaw - 30) < 0.01, undefined, { timeout: 5000 });
+    await page.waitForFunction(() => Math.abs(window.coif.headPose().yaw - 30) < 0.01, undefined, { timeout: 30_000 });
     expect(Math.abs((await headPose(page)).pitch)).toBeLessThan(0.01);
     await phone.close();
-    await page.waitForFunction(() => document.querySelector('#devices')?.textContent === 'No device paired', undefined, { timeout: 5000 });
+    await page.waitForFunction(() => document.querySelector('#devices')?.textContent === 'No device paired', undefined, { timeout: 30_000 });
   });
 
   it('styles in WebXR: the left grip turns the head, the right trigger combs', async () => {
     await page.locator('#calibrate').click();
     await page.locator('#enter-vr').click();
     await page.waitForFunction(() => window.coif.xrActive(), undefined, { timeout: 10_000 });
+    // Each frame of the session reads the controllers: every change is waited on for frames, not for a time, which the load stretches.
+    const xrFrames = async (n = 2) => {
+      const at = await page.evaluate(() => window.coif.state().frames);
+      await page.waitForFunction((f) => window.coif.state().frames >= f, at + n, { timeout: 60_000, polling: 20 });
+    };
     type Device = { controllers: Record<'left' | 'right', { position: { set(x: number, y: number, z: number): void }; quaternion: { set(x: number, y: number, z: number, w: number): void }; updateButtonValue(id: string, v: number): void }> };
     const xr = <T>(fn: (d: Device, arg: T) => void, arg: T) => page.evaluate(([f, a]) => new Function('d', 'a', `(${f})(d, a)`)((window as unknown as { xrDevice: Device }).xrDevice, a), [fn.toString(), arg] as const);
     // Grip with the left hand and turn it 30° about the vertical.
     await xr((d) => { d.controllers.left.quaternion.set(0, 0, 0, 1); d.controllers.left.updateButtonValue('squeeze', 1); }, 0);
-    await wait(300);
+    await xrFrames();
     const s = Math.sin(Math.PI / 12), c = Math.cos(Math.PI / 12);
     await xr((d, q) => d.controllers.left.quaternion.set(q[0], q[1], q[2], q[3]), [0, s, 0, c]);
-    await wait(300);
+    await xrFrames();
     await xr((d) => d.controllers.left.updateButtonValue('squeeze', 0), 0);
-    await wait(200);
+    await xrFrames();
     expect((await headPose(page)).yaw).toBeCloseTo(30, 0);
     const before = await stats(page), done = (await state(page)).history.done;
     // The right controller sweeps through the hair in front of the head with the trigger held.
@@ -232,11 +237,11 @@ describe('two-handed styling', () => {
     // The tip is 4 cm ahead of the hand, which points at the head (-z).
     const hand = (p: number[]) => [p[0], p[1], p[2] + 0.04];
     await xr((d, p) => { d.controllers.right.position.set(p[0], p[1], p[2]); d.controllers.right.quaternion.set(0, 0, 0, 1); }, hand(path[0]));
-    await wait(200);
+    await xrFrames();
     await xr((d) => d.controllers.right.updateButtonValue('trigger', 1), 0);
-    for (const p of path) { await xr((d, q) => d.controllers.right.position.set(q[0], q[1], q[2]), hand(p)); await wait(150); }
+    for (const p of path) { await xr((d, q) => d.controllers.right.position.set(q[0], q[1], q[2]), hand(p)); await xrFrames(); }
     await xr((d) => d.controllers.right.updateButtonValue('trigger', 0), 0);
-    await wait(300);
+    await xrFrames();
     await shot(page, '3-webxr');
     await page.waitForFunction(() => !window.coif.state().busy, undefined, { timeout: 60_000 });
     expect((await state(page)).history.done).toEqual([...done, 'Comb']);
