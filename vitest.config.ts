@@ -9,6 +9,9 @@ export default defineConfig({
     maxWorkers: 2,
     testTimeout: 90_000,
     hookTimeout: 120_000,
+    // What the browser tests poll for (a notice, a saved record) comes a frame or a save later; under the full run's
+    // load that can be over expect.poll's default second, and a poll ends as soon as its condition holds.
+    expect: { poll: { timeout: 10_000 } },
     projects: [
       { extends: true, test: { name: 'node', include: ['test/**/*.test.ts'], exclude: [...configDefaults.exclude, ...CHROMIUM_TESTS] } },
       // Finds (or, as root with apt, installs) the Chromium these tests drive.
