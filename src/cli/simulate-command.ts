@@ -8,6 +8,7 @@ import { extname } from 'node:path';
 import { prepareHead } from '../core/hair-model.ts';
 import { resolveParams } from '../core/params.ts';
 import { StyleSession } from '../style/style-session.ts';
+import { modifiersShaper } from '../tools/modifier-stack.ts';
 import { headReference } from '../style/style-document.ts';
 import { AlembicCurvesWriter } from '../io/alembic-curves.ts';
 import { exportGuides, exportStrands } from '../io/strand-export.ts';
@@ -77,7 +78,7 @@ export async function simulateCommand(argv: string[], print: (line: string) => v
   const prepared = prepareHead(head, doc.params.collisionResolution);
   const params = hairs === undefined ? doc.params : resolveParams({ density: densityForHairs(hairs, styleHairAreaCm2(prepared, doc)) }, doc.params);
   const replayed = { ...doc, params, head: values.head ? headReference(head) : doc.head };
-  const { groom } = StyleSession.replay(prepared, replayed, { limit: 1, strandBudget: 0 }, await loadImportedHair(doc.hair, styleFile));
+  const session = StyleSession.replay(prepared, replayed, { limit: 1, strandBudget: 0 }, await loadImportedHair(doc.hair, styleFile)), { groom } = session;
   const data = values.guides ? exportGuides(groom.model, { units: 'cm', up: 'y' }) : exportStrands(groom.model, { units: 'cm', up: 'y' });
   const points = data.points.length / 3, curves = data.offsets.length - 1;
   if (points * frames > MAX_POINT_SAMPLES) {
@@ -88,7 +89,7 @@ export async function simulateCommand(argv: string[], print: (line: string) => v
   let bakeMs = 0, writeMs = 0;
   streamAtomically(out, (sink) => {
     const writer = new AlembicCurvesWriter([{ name: values.guides ? 'Guides' : 'Strands', data, guide: !!values.guides }], sink, { units: 'cm', fps, startFrame: 1 });
-    const baked = bake(groom, { motion, fps, frames, guides: values.guides });
+    const baked = bake(groom, { motion, fps, frames, guides: values.guides, shape: modifiersShaper(groom, session.modifiers) });
     for (;;) {
       const a = performance.now();
       const next = baked.next();

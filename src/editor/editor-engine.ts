@@ -17,6 +17,7 @@ import { selectionStroke } from '../tools/selection-stroke.ts';
 import type { PoseMessage, ToWorker } from './editor-protocol.ts';
 import { LivePhysics } from './live-physics.ts';
 import { bakeAlembic } from './motion-bake.ts';
+import { modifiersShaper } from '../tools/modifier-stack.ts';
 import { RequestQueue } from './request-queue.ts';
 import { ScalpDraft } from './scalp-draft.ts';
 import { sendFlags, sendHair, sendHead, sendScalp, sendStrokeHair, type Send, type View } from './hair-messages.ts';
@@ -257,10 +258,11 @@ export class EditorEngine {
       }
       case 'bake': {
         this.endStroke(true);
-        const file = await bakeAlembic(this.requireSession().groom, msg.base, msg.options, {
+        const session = this.requireSession();
+        const file = await bakeAlembic(session.groom, msg.base, msg.options, {
           frame: (frame, frames) => this.send({ type: 'bakeProgress', frame, frames }),
           cancelled: () => msg.id <= this.cancelledBakes,
-        });
+        }, modifiersShaper(session.groom, session.modifiers));
         this.send({ type: 'exported', files: [file], ms: ms() }, [file.bytes.buffer as ArrayBuffer]);
         return;
       }

@@ -52,9 +52,10 @@ const MB = (bytes: number) => `${Math.ceil(bytes / 1e6).toLocaleString('en')} MB
  * recorded motion that is not a valid head motion (naming its file), and a
  * bake over BAKE_BUDGET_BYTES (saying what to choose instead). Yields to the
  * worker's other messages after each frame, and stops where `progress` says
- * it is cancelled: before the first frame, or after any.
+ * it is cancelled: before the first frame, or after any. `shape`: the style's
+ * modifiers on each frame's strands (see BakeOptions).
  */
-export async function bakeAlembic(groom: BakeGroom, base: string, o: MotionBakeOptions, progress: BakeProgress): Promise<ExportedFile> {
+export async function bakeAlembic(groom: BakeGroom, base: string, o: MotionBakeOptions, progress: BakeProgress, shape?: (strands: Float32Array) => Float32Array): Promise<ExportedFile> {
   if (!(o.seconds > 0 && o.seconds <= MAX_BAKE_SECONDS)) throw new Error(`seconds is ${o.seconds}: a bake takes above 0 and at most ${MAX_BAKE_SECONDS} s`);
   if (!(o.fps >= 1 && o.fps <= MAX_BAKE_FPS)) throw new Error(`fps is ${o.fps}: a bake takes 1 to ${MAX_BAKE_FPS} frames a second`);
   const motion = motionOf(o.motion);
@@ -67,7 +68,7 @@ export async function bakeAlembic(groom: BakeGroom, base: string, o: MotionBakeO
 
   const sink = new GrowingSink(bytes + (1 << 20));
   const writer = new AlembicCurvesWriter([{ name: guides ? 'Guides' : 'Strands', data, guide: guides }], sink, { units: 'cm', fps: o.fps, startFrame: 1 });
-  for (const f of bake(groom, { motion, fps: o.fps, frames, guides })) {
+  for (const f of bake(groom, { motion, fps: o.fps, frames, guides, shape })) {
     // The bake reuses its points; the sink copies what the writer gives it.
     writer.addFrame([f.points]);
     progress.frame(f.index + 1, frames);

@@ -53,6 +53,12 @@ export interface BakeOptions {
   frames: number;
   /** The key hairs (one a wisp, the model's key layout) rather than every strand. */
   guides?: boolean;
+  /**
+   * The strands as the style shows them, from each frame's regrown strands (the
+   * head frame, the model's layout): its modifiers (tools/modifier-stack.ts's
+   * modifiersShaper), which physics knows nothing of. Not applied to guides.
+   */
+  shape?: (strands: Float32Array) => Float32Array;
 }
 
 export interface BakeFrame {
@@ -108,7 +114,8 @@ export function* bake(groom: BakeGroom, o: BakeOptions): Generator<BakeFrame, vo
     copy.keys.positionsForWrite().set(sim.headFrame(simulated));
     if (!o.guides) regrowWisps(copy, moved, params, prepared.buffers, grown);
     const pose = o.motion.pose(time);
-    yield { index, time, step, pose, points: toWorld(headPoints, pose, points) };
+    const shown = o.shape && !o.guides ? o.shape(headPoints) : headPoints;
+    yield { index, time, step, pose, points: toWorld(shown, pose, points) };
   }
 }
 

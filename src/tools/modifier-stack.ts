@@ -38,6 +38,17 @@ function scopeMask(groom: Groom, m: Modifier): Uint8Array {
 }
 
 /**
+ * The groom's strands in some other shape (a frame of a simulation, in the
+ * same layout) with `list` applied, into an array it reuses; undefined when
+ * no modifier is on.
+ */
+export function modifiersShaper(groom: Groom, list: readonly Modifier[]): ((strands: Float32Array) => Float32Array) | undefined {
+  if (activeModifiers(list).length === 0) return undefined;
+  const out = new Float32Array(groom.model.strands.positions().length);
+  return (strands) => { evaluateModifiers(groom, list, out, undefined, strands); return out; };
+}
+
+/**
  * Writes the groom's strands with `list` applied into `out` (as long as the
  * strands' points), for the strands in the (first, count) runs of `runs`, or
  * all. `from`: the strands to apply it to, in the strands' layout (another

@@ -3,6 +3,8 @@ import { bake, frameCount, type BakeFrame, type BakeOptions } from '../../src/ph
 import { BUILTIN_MOTIONS, recordedMotion, type HeadPose } from '../../src/physics/head-motion.ts';
 import { headGroom } from '../tools/fixtures.ts';
 import type { Groom } from '../../src/tools/groom.ts';
+import { evaluateModifiers, modifiersShaper } from '../../src/tools/modifier-stack.ts';
+import { newModifier } from '../../src/tools/modifiers/modifier-params.ts';
 
 let small: Groom | undefined;
 /** About 12,000 strands in 1,500 wisps on the mannequin. */
@@ -95,6 +97,31 @@ describe('bake', () => {
     }
     expect(moved[0]).toBeLessThan(1e-4);
     expect(moved[1]).toBeGreaterThan(0.1);
+  });
+
+  it("shows each frame with the style's modifiers, applied to the hair as it moves", () => {
+    const g = groom(), mods = [newModifier('frizz', 3), newModifier('noise', 4)];
+    expect(modifiersShaper(g, [])).toBeUndefined();
+    const o: BakeOptions = { motion: BUILTIN_MOTIONS.turntable, fps: 12, frames: 4 };
+    const plain = frames(g, o), shaped = frames(g, { ...o, shape: modifiersShaper(g, mods) });
+    const shown = (points: ArrayLike<number>) => { const out = new Float32Array(points.length); evaluateModifiers(g, mods, out, undefined, Float32Array.from(points)); return out; };
+    // The head at rest at frame 0: the style as it is shown.
+    expect(shaped[0].pose.q).toEqual([0, 0, 0, 1]);
+    let worst = 0;
+    const style = shown(g.model.strands.positions());
+    for (let i = 0; i < style.length; i++) worst = Math.max(worst, Math.abs(shaped[0].points[i] - style[i]));
+    expect(worst).toBeLessThan(1e-4);
+    for (const k of [1, 3]) {
+      // Frizz and noise on the frame's own strands, not the style's: they turn and swing with them.
+      const expected = shown(toHead(plain[k].points, plain[k].pose)), got = toHead(shaped[k].points, shaped[k].pose);
+      let off = 0, fromPlain = 0;
+      for (let i = 0; i < got.length; i++) { off = Math.max(off, Math.abs(got[i] - expected[i])); fromPlain = Math.max(fromPlain, Math.abs(shaped[k].points[i] - plain[k].points[i])); }
+      expect(off).toBeLessThan(1e-3);
+      expect(fromPlain).toBeGreaterThan(0.1);
+    }
+    // The guides are the simulation's own: no modifier reaches them.
+    const guides = frames(g, { ...o, guides: true, shape: modifiersShaper(g, mods) }), bare = frames(g, { ...o, guides: true });
+    expect(Buffer.from(guides[2].points.buffer).equals(Buffer.from(bare[2].points.buffer))).toBe(true);
   });
 
   it('takes the hair at the step nearest each frame and the pose at the frame\'s own time', () => {
