@@ -83,7 +83,7 @@ export async function datasetCommand(argv: string[], print: (line: string) => vo
   const indices = Array.from({ length: count }, (_, i) => start + i);
   const todo = indices.filter((i) => !isDone(out, i));
   let stopped = false;
-  if (values.ray !== undefined) {
+  if (values.ray !== undefined && todo.length) {
     // Loaded only for a cluster run: it starts Python.
     const { runOnRay, RayStopped } = await import('./dataset-ray.ts');
     try {
