@@ -25,8 +25,8 @@ const example = JSON.parse(readFileSync('examples/hairstyles.coif-recipe.json', 
 const dir = mkdtempSync(join(tmpdir(), 'coif-dataset-bench-'));
 
 const cases = [
-  { name: 'samples, strands only (style + .data), 80,100-strand grooms', outputs: ['style', 'data'], count: 16 },
-  { name: 'samples, every strand format (style, .data, PLY, Alembic), 80,100-strand grooms', outputs: ['style', 'data', 'ply', 'abc'], count: 8 },
+  { name: 'samples, strands only (style + .data), 80,100-strand grooms', outputs: ['style', 'data'], count: 32 },
+  { name: 'samples, every strand format (style, .data, PLY, Alembic), 80,100-strand grooms', outputs: ['style', 'data', 'ply', 'abc'], count: 16 },
   { name: 'samples, 2 views at 512² rendered, with orientation maps, 80,100-strand grooms', outputs: ['style', 'render', 'orientation'], count: 4 },
 ];
 
