@@ -3,7 +3,7 @@ import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
 export default tseslint.config(
-  { ignores: ['dist/', 'node_modules/', 'scratch/', 'test-output/'] },
+  { ignores: ['dist/', 'node_modules/', 'scratch/', 'test-output/', '.venv-*/', 'python/build/'] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
