@@ -13,13 +13,14 @@ describe('coif dataset renders', () => {
   it("renders each view of each sample in its worker's Chromium, its hair where the sample's mask says, in the drawn colour", async () => {
     const recipe = join(dir, 'render.coif-recipe.json');
     writeFileSync(recipe, JSON.stringify({
-      format: 'coif-recipe', version: 1, seed: 3,
+      format: 'coif-recipe', version: 1, seed: 6,
       params: { density: 30, segments: 12, length: 24, settleSteps: 0 },
       colour: { melanin: { choice: [0.05, 0.95] }, redness: 0.1, variation: 0 },
       views: [{ name: 'front', distance: 55 }], render: { size: 96, filter: 1, engine: 'webgl' }, outputs: ['render', 'mask'],
     }));
     const out = join(dir, 'out');
-    expect(await datasetCommand([recipe, '-o', out, '--count', '4', '--workers', '1'], () => undefined, () => undefined)).toBe(0);
+    // Seed 6 draws blond hair for sample 0 and black for sample 1.
+    expect(await datasetCommand([recipe, '-o', out, '--count', '2', '--workers', '1'], () => undefined, () => undefined)).toBe(0);
     const records: SampleRecord[] = readFileSync(join(out, 'manifest.jsonl'), 'utf8').trim().split('\n').map((l) => JSON.parse(l));
     const hairLuminance = records.map((r) => {
       expect(r.error).toBeUndefined();
