@@ -246,7 +246,7 @@ export function startApp(doc: Document): void {
   const references = createReferencePanel(referenceRoot, {
     show: (v, layer) => viewport.setReference(v, layer), saveFile: (v, f) => keeper.saveReference(v, f), changed: referencesChanged, notify,
   }, loadReferences(REFERENCE_VIEWS));
-  // The style's colour: its panel after the hair's; the view draws each strand in it, the rendered shading its root and tip.
+  // The style's colour: its panel after the hair's; the view and the rendered shading draw each strand in it (the settings keep its root and tip).
   const colourRoot = el('section', { id: 'colour-panel', 'aria-label': 'Colour' });
   $('params').closest('section')!.after(colourRoot);
   const showRenderedColour = (c: HairColour | null | undefined) => {

@@ -2,7 +2,8 @@
  * A page that only renders: `coif render` and the render tests drive it in
  * headless Chromium through `window.coifRender.render(request)`, which grows the
  * hair (or replays a style document) on the mannequin and returns the image,
- * drawn by the engine asked for: WebGPU splatting or the WebGL2 rasteriser.
+ * drawn by the engine asked for: WebGPU splatting or the WebGL2 rasteriser,
+ * each strand in its own pigment where the groom has a colour.
  */
 import { WebGLRenderer } from 'three';
 import { createMannequin } from '../core/mannequin.ts';
@@ -10,7 +11,9 @@ import { hairAreaCm2 } from '../core/hair-area.ts';
 import { prepareHead, type HairModel } from '../core/hair-model.ts';
 import { growDrapedHair } from '../physics/grown-hair.ts';
 import { resolveParams } from '../core/params.ts';
-import { parseStyleDocument } from '../style/read-style.ts';
+import { checkHairColour, parseStyleDocument } from '../style/read-style.ts';
+import { strandPigments, type HairColour, type StrandPigments } from '../core/hair-colour.ts';
+import { styleColourOver, withStyleColour } from '../render/colour-settings.ts';
 import { StyleSession } from '../style/style-session.ts';
 import { HairRenderer, type RenderResult } from '../render/hair-renderer.ts';
 import { WebGpuHairRenderer } from '../render/webgpu/webgpu-renderer.ts';
@@ -23,7 +26,7 @@ import type { HeadMesh } from '../core/head-mesh.ts';
 interface Engine {
   name: 'webgpu' | 'webgl';
   setHead(head: HeadMesh | null): void;
-  setHair(points: Float32Array, offsets: Uint32Array): void;
+  setHair(points: Float32Array, offsets: Uint32Array, pigments: StrandPigments | null): void;
   invalidateLightMaps(): void;
   render(settings: RenderSettings, sync: boolean): Promise<RenderResult>;
   /** The scene it holds: hair key and head shown. */
@@ -35,6 +38,8 @@ let prepared = prepareHead(mannequin, 256);
 let loaded = '';
 let model: HairModel | null = null;
 let strands: { points: Float32Array; offsets: Uint32Array } = { points: new Float32Array(0), offsets: new Uint32Array(1) };
+/** The loaded style document's colour, if it has one. */
+let documentColour: HairColour | undefined;
 
 let webgl: Engine | null = null;
 function webglEngine(): Engine {
@@ -42,7 +47,7 @@ function webglEngine(): Engine {
   const renderer = new HairRenderer(new WebGLRenderer({ antialias: false }));
   webgl = {
     name: 'webgl', shown: '',
-    setHead: (h) => renderer.setHead(h), setHair: (p, o) => renderer.setHair(p, o), invalidateLightMaps: () => renderer.invalidateLightMaps(),
+    setHead: (h) => renderer.setHead(h), setHair: (p, o, c) => renderer.setHair(p, o, c), invalidateLightMaps: () => renderer.invalidateLightMaps(),
     render: async (s, sync) => renderer.render(s, sync),
   };
   return webgl;
@@ -56,7 +61,7 @@ function webgpuEngine(): Promise<Engine | string> {
     const renderer = new WebGpuHairRenderer(device);
     const engine: Engine = {
       name: 'webgpu', shown: '',
-      setHead: (h) => renderer.setHead(h), setHair: (p, o) => renderer.setHair(p, o), invalidateLightMaps: () => renderer.invalidateLightMaps(),
+      setHead: (h) => renderer.setHead(h), setHair: (p, o, c) => renderer.setHair(p, o, c), invalidateLightMaps: () => renderer.invalidateLightMaps(),
       render: (s, sync) => renderer.render(s, sync),
     };
     // A lost device (a crashed GPU process) is gone for good: the next request starts again.
@@ -71,6 +76,7 @@ function hairFor(req: RenderRequest): HairModel | null {
     strands = { points: new Float32Array(fromBase64(req.strands.points).buffer), offsets: new Uint32Array(fromBase64(req.strands.offsets).buffer) };
     loaded = `strands ${req.strands.points.length} ${hashText(req.strands.points)}`;
     model = null;
+    documentColour = undefined;
     return null;
   }
   const key = JSON.stringify([req.hairs, req.style?.name, req.style?.text, req.imported?.points.length]);
@@ -81,7 +87,9 @@ function hairFor(req: RenderRequest): HairModel | null {
     if (prepared.bufferResolution !== params.collisionResolution) prepared = prepareHead(mannequin, params.collisionResolution);
     const imported = doc.hair && req.imported ? { ref: doc.hair, strands: { points: new Float32Array(fromBase64(req.imported.points).buffer), offsets: new Uint32Array(fromBase64(req.imported.offsets).buffer) } } : undefined;
     model = StyleSession.replay(prepared, { ...doc, params }, { limit: 1, strandBudget: 0 }, imported).shownModel();
+    documentColour = doc.colour;
   } else {
+    documentColour = undefined;
     const params = resolveParams(req.hairs ? { density: densityFor(req.hairs) } : {});
     if (prepared.bufferResolution !== params.collisionResolution) prepared = prepareHead(mannequin, params.collisionResolution);
     model = growDrapedHair(prepared, params).model;
@@ -128,13 +136,14 @@ function toBase64(bytes: Uint8Array): string {
   return btoa(s);
 }
 
-/** Draws the page's scene with `engine`, giving it the hair and head first where it holds another. */
-async function drawWith(engine: Engine, req: RenderRequest, settings: RenderSettings): Promise<RenderResult> {
+/** Draws the page's scene with `engine`, giving it the hair (each strand in `colour`, if any) and head first where it holds another. */
+async function drawWith(engine: Engine, req: RenderRequest, settings: RenderSettings, colour: HairColour | undefined): Promise<RenderResult> {
   const head = req.noHead ? null : headFor(req);
-  const shown = `${loaded} ${head ? head.key : 'no head'} ${req.bald ? 'bald' : 'hair'}`;
+  const shown = `${loaded} ${head ? head.key : 'no head'} ${req.bald ? 'bald' : `hair ${colour ? hashText(JSON.stringify(colour)) : 'uniform'}`}`;
   if (engine.shown !== shown) {
     engine.setHead(head ? head.mesh : null);
-    engine.setHair(req.bald ? new Float32Array(0) : strands.points, req.bald ? new Uint32Array(1) : strands.offsets);
+    if (req.bald) engine.setHair(new Float32Array(0), new Uint32Array(1), null);
+    else engine.setHair(strands.points, strands.offsets, colour ? strandPigments(colour, strands.points, strands.offsets) : null);
     engine.shown = shown;
   }
   if (req.freshMaps) engine.invalidateLightMaps();
@@ -147,10 +156,14 @@ async function drawWith(engine: Engine, req: RenderRequest, settings: RenderSett
     if (req.lights !== undefined && !(req.lights in LIGHT_PRESETS)) {
       throw new RenderSettingsError('lights', `unknown preset "${req.lights}" (presets: ${Object.keys(LIGHT_PRESETS).join(', ')})`);
     }
-    const settings = resolveRenderSettings({ ...(req.lights ? { lights: LIGHT_PRESETS[req.lights] } : {}), ...req.settings }, base);
+    const asked = req.settings ?? {};
+    const given = req.colour === undefined ? undefined : checkHairColour(req.colour);
     const t = performance.now();
     const m = hairFor(req);
     const modelMs = performance.now() - t;
+    // The groom's colour where the request gives none of its own: its root and tip in the settings, each strand's pigment with the hair.
+    const colour = styleColourOver(asked, given ?? documentColour);
+    const settings = resolveRenderSettings({ ...(req.lights ? { lights: LIGHT_PRESETS[req.lights] } : {}), ...withStyleColour(asked, colour) }, base);
     const notices: string[] = [];
     const wanted = req.engine ?? 'webgl';
     let image: RenderResult | null = null;
@@ -161,7 +174,7 @@ async function drawWith(engine: Engine, req: RenderRequest, settings: RenderSett
         notices.push(`${gpu}: drawing with WebGL2`);
       } else {
         try {
-          image = await drawWith(gpu, req, settings);
+          image = await drawWith(gpu, req, settings, colour);
           engine = gpu;
         } catch (e) {
           // A bad setting is the user's to fix, whichever engine draws.
@@ -171,7 +184,7 @@ async function drawWith(engine: Engine, req: RenderRequest, settings: RenderSett
         }
       }
     }
-    image ??= await drawWith(engine, req, settings);
+    image ??= await drawWith(engine, req, settings, colour);
     return {
       width: image.width, height: image.height, pixels: toBase64(image.pixels), passes: image.passes, engine: engine.name, notices,
       strands: m ? m.strands.strandCount : strands.offsets.length - 1, segments: m ? m.strands.pointCount - m.strands.strandCount : strands.points.length / 3 - (strands.offsets.length - 1), modelMs,

@@ -132,7 +132,7 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
 
   setHair(msg: HairMessage): void {
     this.hair.set(msg);
-    this.rendered.setHair(msg.points, msg.offsets);
+    this.rendered.setHair(msg.points, msg.offsets, msg.colour);
     this.scheduler.hairFrames = 0;
     this.invalidate();
   }
@@ -186,13 +186,14 @@ export class Viewport implements PointerView, HeadSurface, XrPlacement {
     this.invalidate();
   }
 
-  /** The style's colour on `hair`, each strand its own in the quick lines (a preview while it is edited); undefined: the one colour of setHairColour. */
+  /** The style's colour on `hair`, each strand its own in the quick lines and the rendered shading (a preview while it is edited); undefined: the one colour of setHairColour. */
   setStyleColour(colour: HairColour | undefined, hair: HairMessage): void {
     this.hair.setStyleColour(colour, hair.points, hair.offsets);
+    this.rendered.setColour(colour, hair);
     this.invalidate();
   }
 
-  /** Root and tip colours (linear light): the rendered shading uses them as they are, the quick lines their display average. */
+  /** Root and tip colours (linear light) of hair with no style colour: the rendered shading uses them as they are, the quick lines their display average. */
   setHairColour(base: RenderSettings['hairBase'], tip: RenderSettings['hairTip']): void {
     this.settings = { ...this.settings, hairBase: base, hairTip: tip };
     this.hair.setColour(base, tip);

@@ -17,7 +17,6 @@ import { headReference, writeStyleDocument } from '../style/style-document.ts';
 import { exportGroom } from '../io/groom-export.ts';
 import { writeAtomically } from '../io/write-atomically.ts';
 import { depthPng, maskPng, orientationPng, strandMaps } from '../render/strand-maps.ts';
-import { withStyleColour } from '../render/colour-settings.ts';
 import { LIGHT_PRESETS } from '../render/render-settings.ts';
 import type { RenderRequest } from '../render/render-request.ts';
 import type { RenderReply } from './render-page-host.ts';
@@ -101,7 +100,9 @@ export class SampleMaker {
             preset: r.preset, engine: r.engine, lights: r.lights,
             strands: { points: base64(model.strands.positions()), offsets: base64(model.strands.offsets()) },
             ...(headName === 'mannequin' ? {} : { head: { positions: base64(mesh.positions), normals: base64(mesh.normals), indices: base64(mesh.indices) } }),
-            settings: { ...withStyleColour({ lights: LIGHT_PRESETS[r.lights] }, session.colour), width: size, height: size, filter: r.filter, camera: view.camera },
+            // Each strand in the style's colour, painted and varied (the page gives the settings its root and tip).
+            colour: session.colour,
+            settings: { lights: LIGHT_PRESETS[r.lights], width: size, height: size, filter: r.filter, camera: view.camera },
           });
           const png = new PNG({ width: reply.width, height: reply.height });
           png.data = Buffer.from(reply.pixels, 'base64');

@@ -11,7 +11,6 @@ import { createMannequin } from '../core/mannequin.ts';
 import { detectHairArea, hairAreaCm2 } from '../core/hair-area.ts';
 import { FINAL, LIGHT_PRESETS } from '../render/render-settings.ts';
 import { FIBRE_USAGE, LOOK_OPTIONS, lookSettings } from './render-options.ts';
-import { withStyleColour } from '../render/colour-settings.ts';
 import { loadImportedHair, loadStyle } from './load-head.ts';
 import { requireChromium } from './find-chromium.ts';
 import { openRenderPage, RenderError } from './render-page-host.ts';
@@ -95,7 +94,8 @@ export async function renderCommand(argv: string[], print: (line: string) => voi
     // A style on imported hair brings its strands along: the page cannot read files.
     const hair = doc ? await loadImportedHair(doc.hair, styleFile) : undefined;
     const imported = hair ? { points: Buffer.from(hair.strands.points.buffer).toString('base64'), offsets: Buffer.from(hair.strands.offsets.buffer).toString('base64') } : undefined;
-    const request: RenderRequest = { preset: 'final', engine: engine as RenderEngine, lights: values.lights, hairs, style, imported, settings: { ...withStyleColour(look, doc?.colour), width: size, height: size, filter: filter as 1 | 2 | 4 } };
+    // The page draws the style's colour, strand by strand, where the options give no colour of their own.
+    const request: RenderRequest = { preset: 'final', engine: engine as RenderEngine, lights: values.lights, hairs, style, imported, settings: { ...look, width: size, height: size, filter: filter as 1 | 2 | 4 } };
     const result = await host.render(request);
     for (const notice of result.notices) progress(`notice: ${notice}`);
     const png = new PNG({ width: result.width, height: result.height });

@@ -57,6 +57,25 @@ export interface StrandPigments {
   tipRedness: Float32Array;
 }
 
+/** Numbers per strand of packPigments: root melanin, root redness, tip melanin, tip redness. */
+export const PIGMENT_STRIDE = 4;
+
+/** Each strand's pigment as its four numbers together (PIGMENT_STRIDE a strand), as the renderers take it per strand. */
+export function packPigments(p: StrandPigments): Float32Array {
+  const n = p.melanin.length, out = new Float32Array(n * PIGMENT_STRIDE);
+  for (let s = 0; s < n; s++) out.set([p.melanin[s], p.redness[s], p.tipMelanin[s], p.tipRedness[s]], s * PIGMENT_STRIDE);
+  return out;
+}
+
+/** Throws unless `p` is the pigment of `strands` strands, each number 0..1 (pigments a renderer is given). */
+export function checkStrandPigments(p: StrandPigments, strands: number): void {
+  for (const key of ['melanin', 'redness', 'tipMelanin', 'tipRedness'] as const) {
+    const a = p[key] as Float32Array | undefined;
+    if (!(a instanceof Float32Array) || a.length !== strands) throw new Error(`strand pigments: ${key} has ${a instanceof Float32Array ? a.length : 'no'} values for ${strands} strands`);
+    for (let s = 0; s < strands; s++) if (!(a[s] >= 0 && a[s] <= 1)) throw new Error(`strand pigments: ${key} of strand ${s} is ${a[s]}, not 0..1`);
+  }
+}
+
 /** The linear RGB a mass of fibres of melanin `melanin` and redness `redness` shows (Chiang 2016 eq. 9 on Cycles' absorption). */
 export function melaninColour(melanin: number, redness: number, radialRoughness = COLOUR_RADIAL_ROUGHNESS): Vec3 {
   const q = melaninQuantity(melanin);

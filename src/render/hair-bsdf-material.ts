@@ -139,7 +139,19 @@ export function strandMaterial(u: HairShading, seed: number, along: number): Hai
   };
 }
 
-/** The WGSL twin of this file: the structs, the hash and strandMaterial. */
+/**
+ * strandMaterial for a strand of its own pigment: `pigment` is its root
+ * melanin, root redness, tip melanin and tip redness (hair-colour.ts's
+ * packPigments), already painted and varied, so its melanin is not varied
+ * again; its roughness is, by `seed`, and the rest is `u`'s.
+ */
+export function strandPigmentMaterial(u: HairShading, seed: number, along: number, pigment: ArrayLike<number>): HairMaterial {
+  return strandMaterial({
+    ...u, rootMelanin: pigment[0], rootPigment: pigmentOfMelanin(pigment[1]), tipMelanin: pigment[2], tipPigment: pigmentOfMelanin(pigment[3]), melaninVariation: 0,
+  }, seed, along);
+}
+
+/** The WGSL twin of this file: the structs, the hash, strandMaterial and strandPigmentMaterial. */
 export const HAIR_MATERIAL_WGSL = /* wgsl */ `
 // Fields as HairMaterial in hair-bsdf-material.ts: absorption sigma_a per unit
 // fibre radius; roughness and radialRoughness 0..1; cuticleTilt in radians;
@@ -192,5 +204,18 @@ fn strandMaterial(u: HairShading, seed: f32, along: f32) -> HairMaterial {
     u.ior,
     u.specularTint,
   );
+}
+
+const HAIR_EUMELANIN = vec3f(${EUMELANIN_ABSORPTION.join(', ')});
+const HAIR_PHEOMELANIN = vec3f(${PHEOMELANIN_ABSORPTION.join(', ')});
+
+fn strandPigmentMaterial(u: HairShading, seed: f32, along: f32, pigment: vec4f) -> HairMaterial {
+  var v = u;
+  v.rootMelanin = pigment.x;
+  v.rootPigment = mix(HAIR_EUMELANIN, HAIR_PHEOMELANIN, pigment.y);
+  v.tipMelanin = pigment.z;
+  v.tipPigment = mix(HAIR_EUMELANIN, HAIR_PHEOMELANIN, pigment.w);
+  v.melaninVariation = 0.0;
+  return strandMaterial(v, seed, along);
 }
 `;

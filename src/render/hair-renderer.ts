@@ -6,7 +6,8 @@
  *     (Kajiya-Kay diffuse and specular times rho_reflect / rho_transmit by the
  *     side it is lit from), self-shadowed through the density maps, which gives
  *     the back-lit halo; colours are computed at segment end points and
- *     interpolated, as in the paper, and strands thin from root to tip by
+ *     interpolated, as in the paper (each strand's own pigment where the hair
+ *     has one, see setHair), and strands thin from root to tip by
  *     sub-pixel coverage (stochastic, so the filter turns it into partial coverage);
  *  4. the hair image averaged down to output size and blended over the head by coverage.
  * Used by the app and, in headless Chromium, by `coif render`.
@@ -16,6 +17,8 @@ import {
   Vector3, WebGLRenderTarget, type WebGLRenderer, Box3, HalfFloatType, NearestFilter, PlaneGeometry, OrthographicCamera,
 } from 'three';
 import type { HeadMesh } from '../core/head-mesh.ts';
+import { checkStrandPigments, COLOUR_RADIAL_ROUGHNESS, packPigments, PIGMENT_STRIDE, type StrandPigments } from '../core/hair-colour.ts';
+import { chiangColourFactor, EUMELANIN_ABSORPTION, PHEOMELANIN_ABSORPTION } from '../core/melanin.ts';
 import { subdivideCardinal, subdivideStrands } from '../core/cardinal-spline.ts';
 import { buildHairGeometry, sameLayout, strandsMoved } from './hair-lines.ts';
 import { createHeadObject } from './head-view.ts';
@@ -46,6 +49,8 @@ export class HairRenderer {
   private hairOffsets: Uint32Array = new Uint32Array(1);
   /** The renderer's own copy of the hair, written by setHair and patchHair. */
   private hairSource: { points: Float32Array; offsets: Uint32Array } | null = null;
+  /** Each source strand's pigment (packPigments), or null: the hair is the settings' colour. */
+  private hairPigments: Float32Array | null = null;
   private hairSubdivisions = 0;
   private hairStride = 0;
   /** The hair as the lights see it: straight segments, every `mapStride`-th strand. */
@@ -73,18 +78,25 @@ export class HairRenderer {
   }
 
   /**
-   * The hair (head frame, cm), copied. In the strand layout the renderer has (a
-   * stroke's end, an undo), only the strands that differ are written, and resampled
-   * at the next draw as patchHair's; a new layout's geometry is made again then.
+   * The hair (head frame, cm), copied, and each strand's pigment (the groom's
+   * colour, painted and varied: hair-colour.ts's strandPigments), which it is
+   * drawn in instead of the settings' hairBase and hairTip; null: those. In the
+   * strand layout the renderer has (a stroke's end, an undo), only the strands
+   * that differ are written, and resampled at the next draw as patchHair's; a
+   * new layout's geometry is made again then.
    */
-  setHair(points: Float32Array, offsets: Uint32Array): void {
+  setHair(points: Float32Array, offsets: Uint32Array, pigments: StrandPigments | null = null): void {
+    if (pigments) checkStrandPigments(pigments, offsets.length - 1);
+    const packed = pigments && packPigments(pigments);
     const source = this.hairSource;
     if (source && sameLayout(source.offsets, offsets) && points.length === source.points.length) {
       if (copyChanged(source.points, points, offsets, this.hairDirty, this.mapDirty)) this.sceneVersion++;
+      this.setPigments(packed);
       return;
     }
     this.sceneVersion++;
     this.hairSource = { points: points.slice(), offsets: offsets.slice() };
+    this.hairPigments = packed;
     this.hairSubdivisions = 0;
     this.mapHair?.geometry.dispose();
     this.mapHair = null;
@@ -93,13 +105,35 @@ export class HairRenderer {
   }
 
   /**
+   * The pigments of setHair for the hair the renderer has (packed): only the
+   * strands whose pigment differs are drawn again; the light maps stay (they
+   * do not depend on the colour). Pigments given or taken away make the drawn
+   * hair again.
+   */
+  private setPigments(packed: Float32Array | null): void {
+    const had = this.hairPigments;
+    if (!packed || !had) {
+      if (packed || had) { this.hairPigments = packed; this.hairSubdivisions = 0; }
+      return;
+    }
+    for (let s = 0; s < this.hairDirty.length; s++) {
+      const i = s * PIGMENT_STRIDE;
+      if (had[i] === packed[i] && had[i + 1] === packed[i + 1] && had[i + 2] === packed[i + 2] && had[i + 3] === packed[i + 3]) continue;
+      had.set(packed.subarray(i, i + PIGMENT_STRIDE), i);
+      this.hairDirty[s] = 1;
+    }
+  }
+
+  /**
    * Some strands moved, the layout unchanged (a stroke's sample): `strands` is
-   * (first strand, count) runs, `points` their points one after another. They are
+   * (first strand, count) runs, `points` their points one after another, and
+   * `pigments` their pigments (the runs' strands one after another) where they
+   * change colour too; without, each keeps its own. They are
    * written into the renderer's hair now; the next draw subdivides and uploads
    * only them and redraws the light maps. Refused whole, the hair unchanged, if
-   * the runs do not fit the hair or `points` is not their size.
+   * the runs do not fit the hair or `points` or `pigments` is not their size.
    */
-  patchHair(strands: Uint32Array, points: Float32Array): void {
+  patchHair(strands: Uint32Array, points: Float32Array, pigments: StrandPigments | null = null): void {
     const source = this.hairSource;
     if (!source) throw new Error('hair patch: the renderer has no hair to patch');
     const { offsets } = source, count = offsets.length - 1;
@@ -110,11 +144,18 @@ export class HairRenderer {
       n += offsets[strands[k] + strands[k + 1]] - offsets[strands[k]];
     }
     if (points.length !== n * 3) throw new Error(`hair patch: points has ${points.length / 3} points, the strands patched have ${n}`);
-    let at = 0;
+    let runStrands = 0;
+    for (let k = 1; k < strands.length; k += 2) runStrands += strands[k];
+    if (pigments && !this.hairPigments) throw new Error('hair patch: pigments for hair drawn in the settings\' one colour (give setHair pigments first)');
+    if (pigments) checkStrandPigments(pigments, runStrands);
+    const packed = pigments && packPigments(pigments);
+    let at = 0, atStrand = 0;
     for (let k = 0; k < strands.length; k += 2) {
       const s0 = strands[k], s1 = s0 + strands[k + 1], a = offsets[s0] * 3, b = offsets[s1] * 3;
       source.points.set(points.subarray(at, at + b - a), a);
       at += b - a;
+      if (packed) this.hairPigments!.set(packed.subarray(atStrand * PIGMENT_STRIDE, (atStrand + s1 - s0) * PIGMENT_STRIDE), s0 * PIGMENT_STRIDE);
+      atStrand += s1 - s0;
       this.hairDirty.fill(1, s0, s1);
       this.mapDirty.fill(1, s0, s1);
     }
@@ -228,7 +269,7 @@ export class HairRenderer {
         draw(gl, scene, this.head, depthOnly, camera);
       }
       if (hair) {
-        draw(gl, scene, hair, shadedMaterial(lit, settings, 'hair'), camera);
+        draw(gl, scene, hair, shadedMaterial(lit, settings, this.hairPigments ? 'pigmented hair' : 'hair'), camera);
       }
       mark('hair', hairTarget);
       yield 'hair';
@@ -262,7 +303,7 @@ export class HairRenderer {
   private hairFor(subdivisions: number, stride: number): LineSegments | null {
     if (!this.hairSource) return null;
     if (this.hair && this.hairSubdivisions === subdivisions && this.hairStride === stride) {
-      patchSubset(this.hair, this.hairOffsets, this.hairSource, this.hairDirty, stride, subdivisions);
+      patchSubset(this.hair, this.hairOffsets, this.hairSource, this.hairDirty, stride, subdivisions, this.hairPigments);
       return this.hair;
     }
     this.hair?.geometry.dispose();
@@ -275,6 +316,11 @@ export class HairRenderer {
     const seed = new Float32Array(points.length / 3);
     for (let s = 0; s + 1 < offsets.length; s++) seed.fill(((s * 2654435761) >>> 0) / 4294967296, offsets[s], offsets[s + 1]);
     g.setAttribute('seed', new BufferAttribute(seed, 1));
+    if (this.hairPigments) {
+      const pigment = new Float32Array(offsets[offsets.length - 1] * PIGMENT_STRIDE);
+      strandPigmentsOnPoints(pigment, offsets, this.hairPigments, stride, 0, offsets.length - 1);
+      g.setAttribute('pigment', new BufferAttribute(pigment, PIGMENT_STRIDE));
+    }
     this.hair = new LineSegments(g);
     this.hair.frustumCulled = false;
     this.hairSubdivisions = subdivisions;
@@ -289,7 +335,7 @@ export class HairRenderer {
   private lightHair(): LineSegments | null {
     if (!this.hairSource) return this.mapHair;
     if (this.mapHair) {
-      patchSubset(this.mapHair, this.mapOffsets, this.hairSource, this.mapDirty, this.mapStride, 1);
+      patchSubset(this.mapHair, this.mapOffsets, this.hairSource, this.mapDirty, this.mapStride, 1, null);
       return this.mapHair;
     }
     const { points, offsets } = this.hairSource;
@@ -349,14 +395,26 @@ function copyChanged(into: Float32Array, from: Float32Array, offsets: Uint32Arra
   return any;
 }
 
+/** Drawn strands j0 .. j1 - 1 (split by `offsets`; source strand j * stride) each take their strand's `pigments` (packed) at every point. */
+function strandPigmentsOnPoints(out: Float32Array, offsets: Uint32Array, pigments: Float32Array, stride: number, j0: number, j1: number): void {
+  for (let j = j0; j < j1; j++) {
+    const p = j * stride * PIGMENT_STRIDE, m0 = pigments[p], r0 = pigments[p + 1], m1 = pigments[p + 2], r1 = pigments[p + 3];
+    for (let i = offsets[j] * PIGMENT_STRIDE, end = offsets[j + 1] * PIGMENT_STRIDE; i < end; i += PIGMENT_STRIDE) {
+      out[i] = m0; out[i + 1] = r0; out[i + 2] = m1; out[i + 3] = r1;
+    }
+  }
+}
+
 /**
  * Writes the strands marked in `dirty` (source numbering) into `lines`, made
  * from every `stride`-th strand of `source` resampled with `subdivisions`
  * points a segment (its strands split by `offsets`), as hairFor would make
- * them; strands off the stride are not drawn there. Clears the marks.
+ * them, with their `pigments` where the lines have them; strands off the
+ * stride are not drawn there. Clears the marks.
  */
-function patchSubset(lines: LineSegments, offsets: Uint32Array, source: { points: Float32Array; offsets: Uint32Array }, dirty: Uint8Array, stride: number, subdivisions: number): void {
+function patchSubset(lines: LineSegments, offsets: Uint32Array, source: { points: Float32Array; offsets: Uint32Array }, dirty: Uint8Array, stride: number, subdivisions: number, pigments: Float32Array | null): void {
   const g = lines.geometry, pos = g.getAttribute('position').array as Float32Array;
+  const pigment = pigments && g.getAttribute('pigment') as BufferAttribute | undefined;
   const src = source.points, so = source.offsets;
   // Runs of dirty strands on the stride are runs of the subset too: one upload range each.
   for (let j = 0, count = offsets.length - 1; j < count; j++) {
@@ -369,6 +427,11 @@ function patchSubset(lines: LineSegments, offsets: Uint32Array, source: { points
       else if (pos !== src) pos.set(src.subarray(so[s] * 3, so[s + 1] * 3), offsets[j] * 3);
     }
     strandsMoved(g, offsets, j0, j);
+    if (pigment) {
+      strandPigmentsOnPoints(pigment.array as Float32Array, offsets, pigments!, stride, j0, j);
+      pigment.addUpdateRange(offsets[j0] * PIGMENT_STRIDE, (offsets[j] - offsets[j0]) * PIGMENT_STRIDE);
+      pigment.needsUpdate = true;
+    }
   }
   dirty.fill(0);
 }
@@ -387,7 +450,9 @@ const materials = new Map<string, ShaderMaterial>();
  * The head's or the hair's shading for these lights. GLSL is generated per light
  * (so samplers are indexed by constants) and compiled once per light setup.
  */
-function shadedMaterial(lit: Lit, s: RenderSettings, what: 'head' | 'hair'): ShaderMaterial {
+type Shaded = 'head' | 'hair' | 'pigmented hair';
+
+function shadedMaterial(lit: Lit, s: RenderSettings, what: Shaded): ShaderMaterial {
   const key = what + lit.map((l) => (l.maps ? 's' : 'n')).join('');
   let material = materials.get(key);
   if (!material) { material = buildMaterial(lit, what); materials.set(key, material); }
@@ -404,7 +469,20 @@ function shadedMaterial(lit: Lit, s: RenderSettings, what: 'head' | 'hair'): Sha
   return material;
 }
 
-function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
+/**
+ * GLSL: the colour of a mass of fibres of the strand's pigment (its `pigment`
+ * attribute, as packPigments packs it) at `along`, as hair-colour.ts's
+ * pointColours gives each point of the quick lines.
+ */
+const PIGMENT_COLOUR_GLSL = /* glsl */ `
+      in vec4 pigment;
+      vec3 pigmentColour(vec4 p, float t) {
+        float q = -log(max(1.0 - mix(p.x, p.z, t), 1e-4));
+        vec3 sigma = q * mix(vec3(${EUMELANIN_ABSORPTION.join(', ')}), vec3(${PHEOMELANIN_ABSORPTION.join(', ')}), mix(p.y, p.w, t));
+        return exp(-sqrt(sigma) * ${chiangColourFactor(COLOUR_RADIAL_ROUGHNESS)});
+      }`;
+
+function buildMaterial(lit: Lit, what: Shaded): ShaderMaterial {
   const uniforms: Record<string, { value: unknown }> = {
     hairBase: { value: new Vector3() }, hairTip: { value: new Vector3() }, specularColor: { value: new Vector3() },
     shininess: { value: 1 }, reflectance: { value: 1 }, transmittance: { value: 0 }, tipWidth: { value: 1 }, coverage: { value: 1 },
@@ -417,7 +495,7 @@ function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
     chunks.push(`uniform vec3 lightDir${i};\nuniform vec3 lightColor${i};`);
     if (maps) chunks.push(transmittanceChunk(i));
     const shadow = maps ? `transmittance${i}(world, ${SURFACE_BIAS.toFixed(4)})` : '1.0';
-    terms.push(what === 'hair'
+    terms.push(what !== 'head'
       ? `c += lightColor${i} * ${shadow} * goldman(T, lightDir${i}, E, base);`
       : `c += lightColor${i} * ${shadow} * albedo * max(dot(N, lightDir${i}), 0.0);`);
   });
@@ -446,6 +524,7 @@ function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
       out vec3 vColor; out float vAlong; out float vSeed;
       uniform vec3 hairBase, hairTip, specularColor;
       uniform float shininess, reflectance, transmittance;
+      ${what === 'pigmented hair' ? PIGMENT_COLOUR_GLSL : ''}
       ${chunks.join('\n')}
       // Goldman 1997: Kajiya-Kay diffuse and specular, attenuated by the side the light comes from.
       vec3 goldman(vec3 T, vec3 L, vec3 E, vec3 base) {
@@ -460,7 +539,7 @@ function buildMaterial(lit: Lit, what: 'head' | 'hair'): ShaderMaterial {
       void main() {
         vec3 world = position;
         vec3 T = normalize(tangent), E = normalize(cameraPosition - world);
-        vec3 base = mix(hairBase, hairTip, along);
+        vec3 base = ${what === 'pigmented hair' ? 'pigmentColour(pigment, along)' : 'mix(hairBase, hairTip, along)'};
         vec3 c = base * ${AMBIENT.toFixed(3)};
         ${terms.join('\n        ')}
         vColor = c; vAlong = along; vSeed = seed;

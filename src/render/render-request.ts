@@ -1,4 +1,5 @@
 /** What the render page (src/app/render-page.ts) is asked to draw, by `coif render`, the benchmark and the tests. */
+import type { HairColour } from '../core/hair-colour.ts';
 import type { RenderSettings } from './render-settings.ts';
 
 /** The render engines: WebGPU compute splatting, the WebGL2 rasteriser, or WebGPU where the browser gives an adapter. */
@@ -8,6 +9,12 @@ export interface RenderRequest {
   preset?: 'final' | 'interactive';
   lights?: string;
   settings?: Partial<RenderSettings>;
+  /**
+   * The groom's colour (a style document's `colour`; absent: the style's own,
+   * if any): each strand is drawn in its pigment, painted and varied, unless
+   * `settings` give a colour of their own (colour-settings.ts's COLOUR_FIELDS).
+   */
+  colour?: HairColour;
   /** Strands wanted (default: the default density). */
   hairs?: number;
   style?: { name: string; text: string };

@@ -3,12 +3,15 @@
  * the view's overlays (cursor, key hairs, scalp, tool) drawn on top. The
  * renderer keeps its own copy of the hair; during a stroke it is given the
  * strands that moved (the stroke's patches) only when it draws (sync), and
- * subdivides and uploads only those.
+ * subdivides and uploads only those. The hair is drawn in the style's colour,
+ * each strand its own pigment (painted and varied), as the quick lines are;
+ * a patched strand keeps its pigment (a stroke leaves the roots where they are).
  */
 import { DirectionalLight, type Group, type Object3D, type PerspectiveCamera, type Scene, type WebGLRenderer } from 'three';
 import { HairRenderer } from '../../render/hair-renderer.ts';
 import type { RenderSettings } from '../../render/render-settings.ts';
 import type { HeadMesh } from '../../core/head-mesh.ts';
+import { strandPigments, type HairColour } from '../../core/hair-colour.ts';
 import type { HairMessage, HairPatchMessage } from '../../editor/editor-protocol.ts';
 
 export class RenderedShading {
@@ -18,6 +21,8 @@ export class RenderedShading {
   private pendingFloats = 0;
   /** Patched more than the whole hair holds (a long stroke in quick shading): the renderer is given this whole hair instead. */
   private whole: HairMessage | null = null;
+  /** A colour to give the renderer at its next sync, on this hair (painting: only the last of a stroke's previews is computed). */
+  private recolour: { colour: HairColour | undefined; hair: HairMessage } | null = null;
 
   constructor(private readonly gl: WebGLRenderer) {
     this.renderer = new HairRenderer(gl);
@@ -25,10 +30,16 @@ export class RenderedShading {
 
   setHead(head: HeadMesh): void { this.renderer.setHead(head); }
 
-  /** New hair, given to the renderer now (it copies it: the view's buffers change under it). */
-  setHair(points: Float32Array, offsets: Uint32Array): void {
+  /** New hair in the style's `colour` (undefined: the settings' one colour), given to the renderer now (it copies it: the view's buffers change under it). */
+  setHair(points: Float32Array, offsets: Uint32Array, colour?: HairColour): void {
     this.dropPending();
-    this.renderer.setHair(points, offsets);
+    this.recolour = null;
+    this.renderer.setHair(points, offsets, colour ? strandPigments(colour, points, offsets) : null);
+  }
+
+  /** The style's colour changed (a preview while it is edited) on `hair`, the view's: the renderer gets it at its next sync. */
+  setColour(colour: HairColour | undefined, hair: HairMessage): void {
+    this.recolour = { colour, hair };
   }
 
   /** Some strands of `hair` moved (a stroke's patch, already written into `hair`): the renderer gets them at its next sync. */
@@ -46,6 +57,12 @@ export class RenderedShading {
     if (this.whole) this.renderer.setHair(this.whole.points, this.whole.offsets);
     for (const p of this.pending) this.renderer.patchHair(p.strands, p.points);
     this.dropPending();
+    if (this.recolour) {
+      // The view's hair, patches and all: the renderer takes the strands whose points or pigment differ.
+      const { colour, hair } = this.recolour;
+      this.renderer.setHair(hair.points, hair.offsets, colour ? strandPigments(colour, hair.points, hair.offsets) : null);
+      this.recolour = null;
+    }
     return this.renderer;
   }
 

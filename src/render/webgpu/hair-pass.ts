@@ -5,7 +5,7 @@
  *     samples);
  *  2. shade: a thread per control point (before the Cardinal subdivision)
  *     shades it (tangent from its neighbours, the hair BSDF for its strand's
- *     material, every light through its deep opacity map) into a colour per
+ *     material, of the strand's own pigment where the hair has them, every light through its deep opacity map) into a colour per
  *     control point; the subdivided points between interpolate them, as the
  *     paper does (colours at segment end points), which divides the BSDF's
  *     cost by `subdivisions`. A point the camera cannot see (off the image or
@@ -30,8 +30,12 @@ import { SPLAT_VIEW_WGSL, SPLAT_WALK_WGSL, SPLAT_WORKGROUP } from './strand-spla
 import { COLOR_SOURCE_SHIFT, type PackedStrands } from './strand-buffers.ts';
 
 export interface GpuStrands { points: GPUBuffer; strandOf: GPUBuffer; firsts: GPUBuffer; pointCount: number; strandCount: number }
-/** The hair the camera sees: its control points (shaded), the subdivided points (splatted) and where each takes its colour (`colorSources`). */
-export interface CameraHair { control: GpuStrands; drawn: GpuStrands; colorSources: GPUBuffer }
+/**
+ * The hair the camera sees: its control points (shaded), the subdivided points
+ * (splatted), where each takes its colour (`colorSources`) and each source
+ * strand's pigment (`strandPigmentsBuffer`).
+ */
+export interface CameraHair { control: GpuStrands; drawn: GpuStrands; colorSources: GPUBuffer; pigments: GPUBuffer }
 
 export function uploadStrands(device: GPUDevice, s: PackedStrands): GpuStrands {
   return {
@@ -65,6 +69,8 @@ ${transmittanceBindings(4)}
 @group(0) @binding(7) var<uniform> hairShading: HairShading;
 @group(0) @binding(8) var<storage, read> headRange: array<vec2f>;
 @group(0) @binding(9) var<uniform> headSize: vec4u;
+// Each strand's pigment (packPigments), or one entry of x < 0: the uniform's melanin for all.
+@group(0) @binding(10) var<storage, read> pigments: array<vec4f>;
 ${TRANSMITTANCE_WGSL}
 ${HAIR_SHADING_WGSL}
 ${flatIndex(SHADE_WORKGROUP)}
@@ -97,7 +103,7 @@ fn unseen(x: vec3f) -> bool {
   let d = b - a;
   let T = select(vec3f(0.0, 1.0, 0.0), normalize(d), dot(d, d) > 1e-20);
   let E = normalize(scene.camPos.xyz - p.xyz);
-  let c = clamp(shadeHair(T, E, p.w, f32(s), p.xyz), vec3f(0.0), vec3f(64.0));
+  let c = clamp(shadeHair(T, E, p.w, f32(s), p.xyz, pigments[min(s, arrayLength(&pigments) - 1u)]), vec3f(0.0), vec3f(64.0));
   colors[i] = vec2u(pack2x16float(c.rg), pack2x16float(vec2f(c.b, 0.0)));
 }
 `;
@@ -268,7 +274,7 @@ export class HairPass {
     pass.setBindGroup(0, device.createBindGroup({
       layout: this.shadePipeline.getBindGroupLayout(0),
       entries: [{ binding: 0, resource: { buffer: scene } }, { binding: 1, resource: { buffer: control.points } }, { binding: 2, resource: { buffer: control.strandOf } }, colors, ...maps.entries(4), { binding: 7, resource: { buffer: shading } },
-        { binding: 8, resource: range }, { binding: 9, resource: { buffer: head.size } }],
+        { binding: 8, resource: range }, { binding: 9, resource: { buffer: head.size } }, { binding: 10, resource: { buffer: hair.pigments } }],
     }));
     pass.dispatchWorkgroups(...workgroups(control.pointCount, SHADE_WORKGROUP));
     pass.end();

@@ -50,6 +50,15 @@ export function packStrands(points: Float32Array, offsets: Uint32Array, subdivis
   return { points: packed, strandOf, firsts, pointCount: total, strandCount: strands };
 }
 
+/**
+ * The shading's pigment per source strand (vec4f each, packPigments' four
+ * numbers): `packed` itself, or, for hair of the settings' one colour, a single
+ * entry whose negative melanin says so.
+ */
+export function strandPigmentsBuffer(packed: Float32Array | null): Float32Array {
+  return packed ?? Float32Array.of(-1, 0, 0, 0);
+}
+
 /** The sphere around the bounding box of point sets (xyz every `stride` floats), cm: [cx, cy, cz, r]; r = 30 around the origin when empty. */
 export function boundingSphere(sets: { data: Float32Array; stride: number }[]): [number, number, number, number] {
   const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];

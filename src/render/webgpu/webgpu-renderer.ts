@@ -5,6 +5,7 @@
  * but asynchronous: `render` resolves once the pixels are read back.
  */
 import type { HeadMesh } from '../../core/head-mesh.ts';
+import { checkStrandPigments, packPigments, type StrandPigments } from '../../core/hair-colour.ts';
 import { ROOT_WIDTH_CM } from '../../io/strand-export.ts';
 import { hairShadingFromSettings, packHairShading } from '../hair-bsdf.ts';
 import type { PassTime, RenderResult } from '../hair-renderer.ts';
@@ -17,7 +18,7 @@ import { DepthOnly, HeadShading, uploadHead, type HeadGeometry } from './head-pa
 import { undisplay } from '../render-look.ts';
 import { ResolvePass } from './resolve-pass.ts';
 import { packScene, type SceneLight } from './scene-uniforms.ts';
-import { boundingSphere, colorSources, packStrands } from './strand-buffers.ts';
+import { boundingSphere, colorSources, packStrands, strandPigmentsBuffer } from './strand-buffers.ts';
 import { packSplatView } from './strand-splat-wgsl.ts';
 import { cameraView, lightView } from './views.ts';
 
@@ -28,6 +29,8 @@ export class WebGpuHairRenderer {
   private head: HeadGeometry | null = null;
   private headPositions: Float32Array | null = null;
   private hairSource: { points: Float32Array; offsets: Uint32Array } | null = null;
+  /** Each source strand's pigment (packPigments), or null: the hair is the settings' colour. */
+  private hairPigments: Float32Array | null = null;
   private hair: { gpu: CameraHair; subdivisions: number; stride: number } | null = null;
   private mapHair: { gpu: GpuStrands; stride: number } | null = null;
   private bounds: [number, number, number, number] | null = null;
@@ -56,10 +59,13 @@ export class WebGpuHairRenderer {
     if (head) this.head = uploadHead(this.device, head);
   }
 
-  setHair(points: Float32Array, offsets: Uint32Array): void {
+  /** The hair (head frame, cm) and each strand's pigment (as HairRenderer.setHair takes them; null: the settings' colour). */
+  setHair(points: Float32Array, offsets: Uint32Array, pigments: StrandPigments | null = null): void {
+    if (pigments) checkStrandPigments(pigments, offsets.length - 1);
     this.sceneVersion++;
     this.bounds = null;
     this.hairSource = { points, offsets };
+    this.hairPigments = pigments && packPigments(pigments);
     this.destroyHair();
   }
 
@@ -198,14 +204,15 @@ export class WebGpuHairRenderer {
     const control = uploadStrands(this.device, packStrands(points, offsets, 1, stride));
     const drawn = subdivisions === 1 ? control : uploadStrands(this.device, packStrands(points, offsets, subdivisions, stride));
     const sources = bufferWith(this.device, colorSources(offsets, subdivisions, stride), GPUBufferUsage.STORAGE, 'hair colour sources');
-    this.hair = { gpu: { control, drawn, colorSources: sources }, subdivisions, stride };
+    const pigments = bufferWith(this.device, strandPigmentsBuffer(this.hairPigments), GPUBufferUsage.STORAGE, 'hair pigment per strand');
+    this.hair = { gpu: { control, drawn, colorSources: sources, pigments }, subdivisions, stride };
     return this.hair;
   }
 
   private destroyCameraHair(): void {
     if (!this.hair) return;
-    const { control, drawn, colorSources: sources } = this.hair.gpu;
-    for (const b of new Set([control.points, control.strandOf, control.firsts, drawn.points, drawn.strandOf, drawn.firsts, sources])) b.destroy();
+    const { control, drawn, colorSources: sources, pigments } = this.hair.gpu;
+    for (const b of new Set([control.points, control.strandOf, control.firsts, drawn.points, drawn.strandOf, drawn.firsts, sources, pigments])) b.destroy();
     this.hair = null;
   }
 
