@@ -8,7 +8,7 @@
  * stays in its test. Each step saves a screenshot in test-output/. The app
  * opens with the default hair; the session then styles a quarter of its
  * density (LIGHT_DENSITY), so the strand counts asked for below are a quarter
- * of the default's (the curler's test excepted).
+ * of the default's.
  */
 import { mkdirSync, readFileSync } from 'node:fs';
 import { afterAll, beforeAll, beforeEach, describe, expect, it } from 'vitest';
@@ -17,7 +17,6 @@ import type { Page } from 'playwright-core';
 import { startApp, type AppHarness } from './app-harness.ts';
 import { STRAND_HIDDEN, STRAND_LOCKED } from '../../src/core/strand-flags.ts';
 import { RADIUS_STEP } from '../../src/app/shortcuts.ts';
-import { DEFAULT_PARAMS } from '../../src/core/params.ts';
 import { autosaved, drag, LIGHT_DENSITY, quiet, reloadSaved, screenOf, setDensity, settle, startOver, state, stats, type State, type Stats, type Vec } from './page-steps.ts';
 
 const OUT = 'test-output';
@@ -36,9 +35,10 @@ const totalLength = (s: Stats) => s.lengths.reduce((x, y) => x + y, 0);
 // The session's steps, as a user takes them; each waits until the editor has answered.
 const comb = async (page: Page) => { await page.keyboard.press('2'); await drag(page, [-6, 16, 8], [8, 10, -6]); };
 const cut = async (page: Page) => { await page.keyboard.press('3'); await drag(page, [-16, -6, 8], [14, -6, 8], 12); };
+/** Clicks the curler on the hair beside the left cheek: hair in front of it (at a quarter density the hair nearest a point further out, [-13, -2, 4], lies behind the cheek as the home view sees it, and the click lands on bare skin). */
 async function curl(page: Page): Promise<void> {
   await page.keyboard.press('4');
-  const at = await screenOf(page, [-13, -2, 4]);
+  const at = await screenOf(page, [-10, -2, 6]);
   await page.mouse.click(at[0], at[1]);
   await settle(page);
 }
@@ -256,15 +256,13 @@ describe('a styling session', () => {
       expect((await stats(page)).lengths).toEqual(undone.lengths);
     }, SESSION_MS);
 
-    // At the default density: at a quarter of it the click on the cheek's sparse hair curls nothing.
     it('curls the hair it is clicked on, keeping every strand its length', async () => {
-      const doc = JSON.parse(await sessionUpTo(2));
-      await startOver(page, JSON.stringify({ ...doc, params: { ...doc.params, density: DEFAULT_PARAMS.density, wispSize: DEFAULT_PARAMS.wispSize } }));
+      await startOver(page, await sessionUpTo(2));
       const before = await stats(page);
       await curl(page);
       await shot(page, '4-curl');
       const after = await stats(page);
-      expect(moved(before, after, 1)).toBeGreaterThan(200);
+      expect(moved(before, after, 1)).toBeGreaterThan(50);
       for (let i = 0; i < after.lengths.length; i++) expect(Math.abs(after.lengths[i] - before.lengths[i])).toBeLessThan(0.02 * before.lengths[i] + 0.05);
       expect((await state(page)).history.done.at(-1)).toBe('Curl (helix)');
     }, SESSION_MS);
