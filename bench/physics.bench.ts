@@ -19,6 +19,8 @@ import { LOD_STRIDES } from '../src/render/hair-lines.ts';
 import { readFileSync } from 'node:fs';
 import { parseStyleDocument } from '../src/style/read-style.ts';
 import { StyleSession } from '../src/style/style-session.ts';
+import { LivePhysics } from '../src/editor/live-physics.ts';
+import { MODIFIER_KINDS, newModifier } from '../src/tools/modifiers/modifier-params.ts';
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
 
@@ -80,6 +82,32 @@ function speedCases(): BenchCase[] {
   ];
 }
 
+/**
+ * A frame of the editor's live physics (LivePhysics.frame: a step, the followed
+ * strands, the style's modifiers on them) on the 80,100-strand groom, the head
+ * turning at 90°/s, every 4th strand (the app's stride in motion): without
+ * modifiers, and with every kind on.
+ */
+function liveFrameCases(prepared: PreparedHead): BenchCase[] {
+  const params = resolveParams({ density: 80_100 / hairAreaCm2(prepared.head, prepared.hairArea) }, DEFAULT_PARAMS);
+  const head = { name: 'mannequin', vertices: prepared.head.positions.length / 3, triangles: prepared.head.indices.length / 3 };
+  return [[], MODIFIER_KINDS.map((kind, k) => newModifier(kind, k + 1))].map((modifiers) => {
+    const session = StyleSession.grow(prepared, params, head, { limit: 1, strandBudget: 0 });
+    session.setModifiers(modifiers);
+    const physics = new LivePhysics();
+    let time = 0, angle = 0;
+    const frame = () => {
+      time += SIM_DT * 1000; angle += Math.PI / 2 * SIM_DT;
+      return physics.frame(session, { type: 'pose', q: [0, Math.sin(angle / 2), 0, Math.cos(angle / 2)], time, stride: 4 }).message;
+    };
+    for (let f = 0; f < 30; f++) frame();
+    return {
+      name: `live physics frame, 80,100 strands, every 4, ${modifiers.length ? 'all modifiers' : 'no modifiers'}`, runs: STEP_RUNS,
+      measure: () => { const m = frame(); return { followMs: round(m.ms.followMs, 1), points: (m.points?.length ?? 0) / 3 }; },
+    };
+  });
+}
+
 /** A styled groom (examples/braid.coif.json) with physics on and the head still for 5 s: the most any key node moves. */
 function sagCase(prepared: PreparedHead): BenchCase {
   const file = new URL('../examples/braid.coif.json', import.meta.url);
@@ -102,6 +130,7 @@ function sagCase(prepared: PreparedHead): BenchCase {
 // The paper's hair (neither parted from the face nor draped, as before issue 16) beside the default hair.
 const cases: BenchCase[] = [
   ...speedCases(),
+  ...liveFrameCases(prepareHead(createMannequin(), DEFAULT_PARAMS.collisionResolution)),
   sagCase(prepareHead(createMannequin(), DEFAULT_PARAMS.collisionResolution)),
   ...(await defaultHairs({ settleSteps: 0, faceClear: 0 })).flatMap((h) => drapeCases(h, ' paper')),
   ...(await defaultHairs()).flatMap((h) => drapeCases(h, '')),

@@ -5,9 +5,10 @@
  * draws while moving (every stride-th) following them (followGuides). It is a
  * view: the session is never changed. The styled key hairs are the rest shape,
  * taken again after every change of the hair; what is shown is the style's own
- * strands moved by the displacement the simulation gives them (so a stroke's
- * changes show in motion too). When the motion dies down the view goes back to
- * the style's own strands.
+ * strands, with the style's modifiers (frizz, curls…) as the view shows them,
+ * moved by the displacement the simulation gives them (so a stroke's changes
+ * show in motion too). When the motion dies down the view goes back to the
+ * style's own strands.
  *
  * Times are the page's performance.now() milliseconds; positions head frame cm.
  */
@@ -136,14 +137,22 @@ export class LivePhysics {
   /**
    * Strands 0, stride, 2 stride…, packed one after another: the style's own,
    * moved by how far the fast follow of the simulated key hairs lies from the
-   * fast follow of their rest. Still hair is the style's, exactly, and the
-   * follow's own error (no collision, no follow-the-leader) never shows.
+   * fast follow of their rest. Still hair is the style's (exactly, without
+   * modifiers), and the follow's own error (no collision, no
+   * follow-the-leader) never shows. The modifiers' displacement of each node
+   * at rest moves with it, as the strands' own shape does: evaluating them
+   * again on the moved strands each frame, as the bake does on its regrown
+   * ones, costs several times the frame (bench:physics, live physics frame).
    */
   private follow(session: StyleSession, sim: GuideSim, stride: number): Float32Array<ArrayBuffer> {
     const model = session.model, which = this.strandsOf(model.strands.strandCount, stride), so = model.strands.offsets();
     if (this.restFollow?.stride !== stride) {
       followGuides(model, this.rest, session.params, which, this.out);
-      this.restFollow = { stride, points: this.shifted(so, which, this.out, null, null) };
+      const rest = this.shifted(so, which, this.out, null, null), all = model.strands.positions(), shown = session.shownPoints();
+      // Less what the modifiers move each node by at rest, so that the strands moved are the ones the style shows.
+      let at = 0;
+      if (shown !== all) for (const i of which) for (let k = so[i] * 3; k < so[i + 1] * 3; k++, at++) rest[at] -= shown[k] - all[k];
+      this.restFollow = { stride, points: rest };
     }
     followGuides(model, sim.headFrame(this.keys), session.params, which, this.out);
     return this.shifted(so, which, model.strands.positions(), this.out, this.restFollow.points);

@@ -6,6 +6,7 @@ import { resolveParams } from '../../src/core/params.ts';
 import { writeStyleDocument } from '../../src/style/style-document.ts';
 import { defaultToolParams } from '../../src/tools/tool-params.ts';
 import type { Operation } from '../../src/style/operation.ts';
+import { defaultModifierParams } from '../../src/tools/modifiers/modifier-params.ts';
 import { RESOLUTION } from '../tools/fixtures.ts';
 
 const PARAMS = resolveParams({ density: 12, wispSize: 8, length: 24, segments: 16, collisionResolution: RESOLUTION });
@@ -109,4 +110,30 @@ describe('live physics in the editor', () => {
     await engine.request({ type: 'physics', on: false });
     for (let f = 0; f < 3; f++) expect(pose(yaw(80 + 10 * f))).toMatchObject({ moving: false, points: null });
   });
+
+  it('shows the moving strands with the style’s modifiers on them: at rest the strands the style shows, with or without', async () => {
+    const { engine, pose } = await live();
+    const offsets = engine.session!.model.strands.offsets();
+    /** The first frame of a turn too small to move the hair visibly. */
+    const barelyTurned = (degrees: number) => {
+      pose(yaw(degrees));
+      const a = pose(yaw(degrees + 0.001));
+      expect(a.moving).toBe(true);
+      return a.points!;
+    };
+    const base = engine.session!.model.strands.positions().slice();
+    expect(farthest(barelyTurned(0), base, offsets, 2)).toBeLessThan(1e-3);
+    await engine.request({ type: 'modifiers', modifiers: [{ kind: 'frizz', enabled: true, seed: 1, params: { ...defaultModifierParams('frizz'), amount: 1 } }] });
+    const frizzed = engine.session!.shownPoints().slice();
+    // The frizz moves the nodes by far more than the tolerance: the check tells the two apart.
+    expect(farthest(packedOf(frizzed, offsets, 2), base, offsets, 2)).toBeGreaterThan(0.1);
+    expect(farthest(barelyTurned(10), frizzed, offsets, 2)).toBeLessThan(1e-3);
+  });
 });
+
+/** Strands 0, stride, … of `all`, packed as a motion answer has them. */
+function packedOf(all: Float32Array, offsets: Uint32Array, stride: number): Float32Array {
+  const out: number[] = [];
+  for (let i = 0; i + 1 < offsets.length; i += stride) out.push(...all.subarray(offsets[i] * 3, offsets[i + 1] * 3));
+  return Float32Array.from(out);
+}
