@@ -1,0 +1,58 @@
+/**
+ * Strand colours through HairRenderer's patches in real Chromium (WebGL2 on
+ * SwiftShader): whether patched strands bring new pigments or keep theirs, or
+ * the whole hair comes again with new pigments or none, the renderer draws
+ * bit for bit what a fresh renderer given the result draws; pigments that do
+ * not fit are refused whole.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { createServer, type ViteDevServer } from 'vite';
+import { chromium, type Browser, type Page } from 'playwright-core';
+import { requireChromium } from '../../src/cli/find-chromium.ts';
+import type { ColourPatchResult } from './strand-colour-page.ts';
+
+const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+const STRANDS = 6_000;
+/** Runs that start and end off the drawn stride (every 3rd strand), a single strand and the last one. */
+const RUNS = [301, 700, 2_000, 1, 4_001, 1_500, STRANDS - 1, 1];
+
+describe('strand colours through the renderer\'s patches', () => {
+  let server: ViteDevServer;
+  let browser: Browser;
+  let page: Page;
+  beforeAll(async () => {
+    server = await createServer({ root: ROOT, configFile: resolve(ROOT, 'vite.config.ts'), logLevel: 'silent', server: { port: 0, host: '127.0.0.1', hmr: false } });
+    await server.listen();
+    browser = await chromium.launch({ executablePath: requireChromium(), args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'] });
+    page = await browser.newPage();
+    await page.goto(`${server.resolvedUrls!.local[0]}test/render/strand-colour-page.html`);
+    await page.waitForFunction(() => (window as unknown as { coifColourPatchReady?: boolean }).coifColourPatchReady, undefined, { timeout: 120_000 });
+  }, 180_000);
+  afterAll(async () => {
+    await browser?.close();
+    await server?.close();
+  });
+
+  const run = (what: string) => page.evaluate(([w, n, runs]) => (window as unknown as { coifColourPatch: { run(w: string, n: number, runs: number[]): ColourPatchResult } }).coifColourPatch.run(w, n, runs), [what, STRANDS, RUNS] as const);
+  const PIXELS = 120 * 120;
+
+  it.each(['patch', 'keep', 'recolour', 'uncolour'])('%s: draws what a fresh renderer draws, and refuses pigments that do not fit', async (what) => {
+    const r = await run(what);
+    // The change shows, and the renderer drew it exactly.
+    expect(r.startVsFresh).toBeGreaterThan(PIXELS * 0.01);
+    expect(r.changedVsFresh).toBe(0);
+    expect(r.refusals).toHaveLength(3);
+    // Hair with no pigments left takes none in a patch.
+    const none = /hair patch: pigments for hair drawn in the settings' one colour/;
+    expect(r.refusals[0]).toMatch(what === 'uncolour' ? none : /strand pigments: melanin has 701 values for 700 strands/);
+    expect(r.refusals[1]).toMatch(what === 'uncolour' ? none : /strand pigments: redness of strand 0 is 2, not 0\.\.1/);
+    expect(r.refusals[2]).toMatch(/strand pigments: melanin has 5999 values for 6000 strands/);
+  }, 60_000);
+
+  it('refuses a patch with pigments for hair drawn in the settings\' colour', async () => {
+    const message = await page.evaluate((n) => (window as unknown as { coifColourPatch: { refusedWithout(n: number): string } }).coifColourPatch.refusedWithout(n), STRANDS);
+    expect(message).toMatch(/hair patch: pigments for hair drawn in the settings' one colour/);
+  });
+});
