@@ -1,6 +1,7 @@
 /**
- * The history: the grown hair, then every operation in order; redoable ones
- * follow, dimmed. Clicking one steps back (or forward) to just after it.
+ * The history: the grown hair, then every step in order (operations, scalp
+ * edits, modifier and colour changes); redoable ones follow, dimmed. Clicking
+ * one steps back (or forward) to just after it.
  */
 import type { HistoryState } from '../editor/editor-protocol.ts';
 import { el } from './ui-kit.ts';
@@ -12,7 +13,7 @@ export function createHistoryPanel(root: HTMLElement, goto: (done: number) => vo
     show(h) {
       const items: HTMLElement[] = [];
       const item = (label: string, done: number, kind: 'done' | 'current' | 'undone' | 'fixed') => {
-        const li = el('li', { class: kind, 'data-done': done, tabindex: kind === 'fixed' || kind === 'current' ? -1 : 0, title: kind === 'fixed' ? 'Beyond the undo limit' : kind === 'current' ? 'The hair as it is now' : 'Step to just after this operation' }, label);
+        const li = el('li', { class: kind, 'data-done': done, tabindex: kind === 'fixed' || kind === 'current' ? -1 : 0, title: kind === 'fixed' ? 'Beyond the undo limit' : kind === 'current' ? 'The hair as it is now' : 'Go to just after this step' }, label);
         if (kind === 'done' || kind === 'undone') {
           li.addEventListener('click', () => goto(done));
           li.addEventListener('keydown', (e) => { if (e.key === 'Enter') goto(done); });

@@ -18,17 +18,12 @@ import type { PoseMessage, ToWorker } from './editor-protocol.ts';
 import { LivePhysics } from './live-physics.ts';
 import { bakeAlembic } from './motion-bake.ts';
 import { modifiersShaper } from '../tools/modifier-stack.ts';
+import { regrowthLabel } from '../style/operation-label.ts';
 import { RequestQueue } from './request-queue.ts';
 import { ScalpDraft } from './scalp-draft.ts';
+import { historyState, type Regrown } from './history-state.ts';
 import { sendFlags, sendHair, sendHead, sendScalp, sendStrokeHair, type Send, type View } from './hair-messages.ts';
 import { prepareFor, readHair, startImported, startSession, type Started } from './session-start.ts';
-
-/**
- * A session, the head it was prepared on, and how many steps it had done when
- * a regrowth made it (`base`: an undo there goes to the session before) or when
- * an undo left it (`at`: a redo there comes back to it).
- */
-interface Regrown { session: StyleSession; prepared: PreparedHead; base: number; at: number }
 
 /** Regrowths an undo can go back through (each keeps a whole groom). */
 const MAX_EARLIER = 3;
@@ -56,8 +51,9 @@ export class EditorEngine {
    */
   private readonly earlier: Regrown[] = [];
   private later: Regrown[] = [];
-  /** The current session's done steps when a regrowth made it: the regrowth is the step before them. */
+  /** The current session's done steps when a regrowth made it: the regrowth is the step before them; and its name. */
   private base = 0;
+  private madeBy = '';
   /** Live physics, while the app has it on. */
   private physics: LivePhysics | null = null;
   /** Bakes up to this id are to stop (ids increase). */
@@ -156,7 +152,7 @@ export class EditorEngine {
         this.endStroke(true);
         const s = this.requireSession();
         const ready = prepareFor(this.requirePrepared(), checked);
-        this.regrown(StyleSession.replay(ready, { ...s.document(), params: checked }, {}, s.imported), ready);
+        this.regrown(StyleSession.replay(ready, { ...s.document(), params: checked }, {}, s.imported), regrowthLabel(['params']), ready);
         this.sendHair('params', ms());
         return;
       }
@@ -193,31 +189,28 @@ export class EditorEngine {
       }
       case 'modifiers': {
         this.endStroke(true);
-        if (this.requireSession().setModifiers(msg.modifiers, msg.merge)) this.sendHair('modifiers', ms());
+        if (this.requireSession().setModifiers(msg.modifiers, msg.merge)) { this.later = []; this.sendHair('modifiers', ms()); }
         return;
       }
       case 'colour':
         this.endStroke(true);
-        if (this.requireSession().setColour(msg.colour ?? undefined, true)) this.sendHair('colour', ms());
+        if (this.requireSession().setColour(msg.colour ?? undefined, true)) { this.later = []; this.sendHair('colour', ms()); }
         return;
       case 'undo':
       case 'redo': {
         this.endStroke(true);
-        const s = this.requireSession();
-        const regrowth = msg.type === 'undo'
-          ? s.done.length <= this.base && this.earlier.length > 0
-          : this.later.length > 0 && this.later.at(-1)!.at === s.done.length;
-        if (regrowth) this.stepRegrowth(msg.type);
-        if (regrowth || (msg.type === 'undo' ? s.undo() : s.redo())) this.sendHair(msg.type, ms());
+        const from = this.requireSession();
+        if (this.step(msg.type)) this.stepped(from, msg.type, ms());
         return;
       }
       case 'goto': {
         this.endStroke(true);
-        const s = this.requireSession();
-        let moved = false;
-        while (s.done.length > msg.done && s.undo()) moved = true;
-        while (s.done.length < msg.done && s.redo()) moved = true;
-        if (moved) this.sendHair('history', ms());
+        const from = this.requireSession();
+        // Every step, a regrowth's included, is one entry of the history.
+        let at = this.history().done.length, moved = false;
+        while (at > msg.done && this.step('undo')) { at--; moved = true; }
+        while (at < msg.done && this.step('redo')) { at++; moved = true; }
+        if (moved) this.stepped(from, 'history', ms());
         return;
       }
       case 'scalpPaint': {
@@ -244,7 +237,7 @@ export class EditorEngine {
       case 'scalpReset': {
         this.endStroke(true);
         const s = this.requireSession();
-        this.regrown(StyleSession.replay(this.requirePrepared(), { ...s.document(), scalp: undefined }, {}, s.imported));
+        this.regrown(StyleSession.replay(this.requirePrepared(), { ...s.document(), scalp: undefined }, {}, s.imported), regrowthLabel(['reset']));
         this.scalp.clear();
         this.sendScalp(this.requireSession());
         this.sendHair('scalp', ms());
@@ -288,6 +281,7 @@ export class EditorEngine {
     this.earlier.length = 0;
     this.later = [];
     this.base = 0;
+    this.madeBy = '';
     this.scalp.clear();
     this.sendScalp(next.session);
     this.sendHair(cause, performance.now() - t);
@@ -300,23 +294,47 @@ export class EditorEngine {
 
   private regrowScalp(): void {
     const s = this.requireSession(), t = performance.now();
-    this.regrown(s.withScalp(this.scalp.edit(s)));
+    const next = s.withScalp(this.scalp.edit(s));
+    this.regrown(next, this.scalp.takeLabel());
     this.sendHair('scalp', performance.now() - t);
   }
 
-  /** `next` replaces the session with a fresh history; the one it replaces stays within an undo's reach. */
-  private regrown(next: StyleSession, prepared = this.requirePrepared()): void {
+  /** `next` replaces the session with a fresh history (`label`: the regrowth's name there); the one it replaces stays within an undo's reach. */
+  private regrown(next: StyleSession, label: string, prepared = this.requirePrepared()): void {
     this.earlier.push(this.here());
     if (this.earlier.length > MAX_EARLIER) this.earlier.shift();
     this.later = [];
     this.current = next;
     this.prepared = prepared;
     this.base = next.done.length;
+    this.madeBy = label;
   }
 
   private here(): Regrown {
     const session = this.requireSession();
-    return { session, prepared: this.requirePrepared(), base: this.base, at: session.done.length };
+    return { session, prepared: this.requirePrepared(), base: this.base, at: session.done.length, label: this.madeBy };
+  }
+
+  /** What the history panel lists: every step an undo or a redo can reach. */
+  private history() {
+    return historyState(this.earlier, this.here(), this.later);
+  }
+
+  /** One undo or redo, through a regrowth where the session's own steps end there; whether anything changed. */
+  private step(how: 'undo' | 'redo'): boolean {
+    const s = this.requireSession();
+    const regrowth = how === 'undo'
+      ? s.done.length <= this.base && this.earlier.length > 0
+      : this.later.length > 0 && this.later.at(-1)!.at === s.done.length;
+    if (!regrowth) return how === 'undo' ? s.undo() : s.redo();
+    this.stepRegrowth(how);
+    return true;
+  }
+
+  /** After undos or redos from session `from`: the scalp where a regrowth was crossed, and the hair. */
+  private stepped(from: StyleSession, cause: string, ms: number): void {
+    if (this.current !== from) this.sendScalp(this.requireSession());
+    this.sendHair(cause, ms);
   }
 
   /** Undoes or redoes a regrowth: back to the session before it, or forward to the one after. */
@@ -328,8 +346,8 @@ export class EditorEngine {
     this.current = next.session;
     this.prepared = next.prepared;
     this.base = next.base;
+    this.madeBy = next.label;
     this.scalp.clear();
-    this.sendScalp(next.session);
   }
 
   /** The session keeps the scalp it had; the overlay goes back to it. */
@@ -341,7 +359,7 @@ export class EditorEngine {
 
   private sendSampleHair(): void {
     const stroke = this.stroke;
-    if (stroke) sendStrokeHair(this.send, this.requireSession(), this.view, stroke.ms / stroke.samples, stroke.tool === 'scissors');
+    if (stroke) sendStrokeHair(this.send, this.requireSession(), this.view, this.history(), stroke.ms / stroke.samples, stroke.tool === 'scissors');
   }
 
   private endStroke(commit: boolean): void {
@@ -362,7 +380,7 @@ export class EditorEngine {
     if (!this.current) return;
     // The page shows the new hair as it is: the motion starts again from it.
     this.physics?.restyle();
-    sendHair(this.send, this.current, this.view, cause, ms, whole);
+    sendHair(this.send, this.current, this.view, this.history(), cause, ms, whole);
   }
 
   private requirePrepared(): PreparedHead {

@@ -105,12 +105,12 @@ export interface HeadMessage {
   indices: Uint32Array;
 }
 
-/** What the history panel shows. */
+/** What the history panel shows: every step undo or redo reaches, in order (operations, scalp edits and other regrowths, modifier and colour changes). */
 export interface HistoryState {
   done: string[];
   /** Redoable, the next one first. */
   undone: string[];
-  /** Operations at the start that can no longer be undone (beyond the history's limit). */
+  /** Steps at the start that can no longer be undone (beyond the history's limit). */
   fixed: number;
 }
 

@@ -8,11 +8,9 @@ import type { HairArea } from '../core/hair-area.ts';
 import { REGION_NAMES } from '../core/hair-area.ts';
 import { STRAND_HIDDEN, STRAND_LOCKED, STRAND_SELECTED } from '../core/strand-flags.ts';
 import { writeStyleDocument } from '../style/style-document.ts';
-import type { SessionStep, StyleSession } from '../style/style-session.ts';
-import type { HistoryStep } from '../style/history.ts';
-import { operationLabel } from '../style/operation-label.ts';
+import type { StyleSession } from '../style/style-session.ts';
 import { selectionMask, type RegionName, type SelectionSpec } from '../tools/selection.ts';
-import type { FromWorker } from './editor-protocol.ts';
+import type { FromWorker, HistoryState } from './editor-protocol.ts';
 
 /** Where the engine's messages go; `transfer`: buffers the message hands over. */
 export type Send = (message: FromWorker, transfer?: ArrayBuffer[]) => void;
@@ -29,9 +27,6 @@ export function sendScalp(send: Send, area: HairArea, growth: GrowthDirections):
   const triangles = area.triangles.slice(), regions = area.regions.slice();
   send({ type: 'scalp', triangles, regions, growth: structuredClone(growth) }, [triangles.buffer, regions.buffer]);
 }
-
-const stepLabel = (s: SessionStep) => ('label' in s ? s.label : operationLabel(s));
-const redoLabel = (s: HistoryStep) => ('label' in s ? s.label : operationLabel(s.operation));
 
 /** Per strand, the flags of core/strand-flags.ts for `view`. */
 export function strandFlags(s: StyleSession, view: View): Uint8Array<ArrayBuffer> {
@@ -58,16 +53,15 @@ export function sendFlags(send: Send, s: StyleSession, view: View): void {
   send({ type: 'flags', flags }, [flags.buffer]);
 }
 
-/** The whole hair as shown (the modifiers applied); `ms`: what the change took; `whole`: the change is done (the document goes with it, for autosave). */
-export function sendHair(send: Send, s: StyleSession, view: View, cause: string, ms: number, whole = true): void {
+/** The whole hair as shown (the modifiers applied), with the history as the panel lists it; `ms`: what the change took; `whole`: the change is done (the document goes with it, for autosave). */
+export function sendHair(send: Send, s: StyleSession, view: View, history: HistoryState, cause: string, ms: number, whole = true): void {
   const model = s.model;
   const points = s.shownPoints().slice(), offsets = model.strands.offsets().slice();
   const keyPoints = model.keys.positions().slice(), keyOffsets = model.keys.offsets().slice(), wispOffsets = model.wispOffsets.slice();
   const flags = strandFlags(s, view);
-  const done = s.done.map(stepLabel);
   send({
     type: 'hair', points, offsets, keyPoints, keyOffsets, wispOffsets, flags, params: { ...s.params }, imported: !!s.imported, modifiers: structuredClone([...s.modifiers]),
-    history: { done, undone: s.history.redoSteps().map(redoLabel), fixed: done.length - s.history.undoCount },
+    history,
     ...(s.colour ? { colour: s.colour } : {}),
     ...(whole ? { document: writeStyleDocument(s.document()) } : {}),
     cause, ms,
@@ -79,9 +73,9 @@ export function sendHair(send: Send, s: StyleSession, view: View, cause: string,
  * (a copy of 2 million points and their upload per sample would be most of its
  * cost); the whole hair where the stroke changes the strand layout (`layoutChanges`: the scissors).
  */
-export function sendStrokeHair(send: Send, s: StyleSession, view: View, ms: number, layoutChanges: boolean): void {
+export function sendStrokeHair(send: Send, s: StyleSession, view: View, history: HistoryState, ms: number, layoutChanges: boolean): void {
   const record = s.groom.record;
-  if (!record || layoutChanges) { sendHair(send, s, view, 'stroke sample', ms, false); return; }
+  if (!record || layoutChanges) { sendHair(send, s, view, history, 'stroke sample', ms, false); return; }
   const model = s.model, wo = model.wispOffsets;
   const wisps = [...record.wisps].sort((a, b) => a - b);
   const wispRanges = runsOf(wisps);

@@ -10,6 +10,7 @@ import { validateGrowthDirections, type GrowthDirections } from '../core/growth-
 import type { Vec3 } from '../core/vec3.ts';
 import type { Parting } from '../core/parting.ts';
 import type { ScalpEdit } from '../style/style-document.ts';
+import { regrowthLabel, type Regrowth } from '../style/operation-label.ts';
 import type { StyleSession } from '../style/style-session.ts';
 import { hairAreaOf, heldTriangles, paintScalp, regionPerTriangle } from '../tools/scalp-paint.ts';
 import type { KeepHair } from './editor-protocol.ts';
@@ -18,18 +19,30 @@ export class ScalpDraft {
   /** Per head triangle (see paintScalp); null until the first dab since the draft was cleared. */
   private area: Int8Array | null = null;
   private growth: GrowthDirections | null = null;
+  /** What was drafted since the hair last regrew from the draft, for the history. */
+  private changes: Regrowth[] = [];
 
   /** Back to the session's own scalp. */
   clear(): void {
     this.area = null;
     this.growth = null;
+    this.changes = [];
+  }
+
+  /** The history's name for what was drafted since the hair last regrew from the draft; the next regrowth starts a new one. */
+  takeLabel(): string {
+    const label = regrowthLabel(this.changes);
+    this.changes = [];
+    return label;
   }
 
   /** A dab of the scalp brush (head frame, cm); whether it changed anything. */
   paint(s: StyleSession, mode: 'add' | 'remove' | 'region', centre: Vec3, radius: number, region?: number, keep?: KeepHair): boolean {
     this.area ??= regionPerTriangle(s.prepared.head, s.prepared.hairArea);
     const held = keep ? heldTriangles(s.groom, this.area.length, keep.selection) : undefined;
-    return paintScalp(s.prepared.head, this.area, mode, centre, radius, region, held) > 0;
+    if (!(paintScalp(s.prepared.head, this.area, mode, centre, radius, region, held) > 0)) return false;
+    this.changes.push(mode);
+    return true;
   }
 
   /** Region `region` leans toward `dir` (head frame); a bad one throws and leaves the draft as it was. */
@@ -40,6 +53,7 @@ export class ScalpDraft {
     validateGrowthDirections(next);
     if (!(Math.hypot(...dir) > 0)) throw new Error('a growth direction must not be zero');
     this.growth = next;
+    this.changes.push('lean');
   }
 
   /** A parting line on the scalp, or (null) none at all; a bad one throws and leaves the draft as it was. */
@@ -48,6 +62,7 @@ export class ScalpDraft {
     next.parts = part ? [...next.parts ?? [], part] : [];
     validateGrowthDirections(next);
     this.growth = next;
+    this.changes.push(part ? 'part' : 'unpart');
   }
 
   /** The hair area and growth as drafted on `s`'s scalp. */

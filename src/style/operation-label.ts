@@ -1,4 +1,4 @@
-/** A short human name for an operation, as the history panel lists it. */
+/** Short human names for the history panel: an operation, and a regrowth of the hair (a scalp edit, new parameters). */
 import type { Operation } from './operation.ts';
 import type { SelectionSpec } from '../tools/selection.ts';
 
@@ -28,4 +28,16 @@ export function operationLabel(op: Operation): string {
     case 'settle': return `Settle · ${op.params.steps} steps${selectionLabel(op.selection)}${mirror}`;
     default: return `${TOOL_LABELS[op.tool]}${selectionLabel(op.selection)}${mirror}`;
   }
+}
+
+/** What makes the hair regrow with a fresh history: a scalp brush's dab (add, delete, paint a region), a growth direction, a parting line or all removed, the scalp reset, new parameters. */
+export type Regrowth = 'add' | 'remove' | 'region' | 'lean' | 'part' | 'unpart' | 'reset' | 'params';
+
+const REGROWTH_LABELS: Record<Regrowth, string> = {
+  add: 'Add hair', remove: 'Delete hair', region: 'Paint region', lean: 'Growth direction', part: 'Part', unpart: 'Clear parts', reset: 'Reset scalp', params: 'Parameters',
+};
+
+/** One regrowth, of the changes drafted before it (several when dabs come while the hair regrows), each named once in order. */
+export function regrowthLabel(changes: Iterable<Regrowth>): string {
+  return [...new Set(changes)].map((c) => REGROWTH_LABELS[c]).join(' + ') || 'Scalp';
 }

@@ -8,6 +8,7 @@ import { defaultToolParams } from '../../src/tools/tool-params.ts';
 import type { StrokeSettings } from '../../src/tools/stroke.ts';
 import { COIF_AXES } from '../../src/core/axes.ts';
 import { writeStyleDocument } from '../../src/style/style-document.ts';
+import { newModifier } from '../../src/tools/modifiers/modifier-params.ts';
 import { firstDifference, RESOLUTION } from '../tools/fixtures.ts';
 
 const PARAMS = resolveParams({ density: 12, wispSize: 8, length: 24, segments: 16, collisionResolution: RESOLUTION });
@@ -151,6 +152,7 @@ describe('editor engine', () => {
     const expected = ['scalp', 'scalp', 'scalp', 'scalp'];
     for (const causes of causesAt) expect(causes).toEqual(expected);
     expect(lastHair(out).document).toContain('"scalp"');
+    expect(lastHair(out).history.done).toEqual(['Delete hair']);
     // A dab that changes nothing regrows nothing, and is answered at once.
     const quiet = out.length;
     await engine.request({ ...BARE, centre: [0, 60, 0], radius: 1 });
@@ -163,7 +165,7 @@ describe('editor engine', () => {
     const before = lastHair(out);
     await engine.request(BARE);
     const regrown = lastHair(out);
-    expect(regrown.history.done).toEqual(['Comb']);
+    expect(regrown.history.done).toEqual(['Comb', 'Delete hair']);
     expect(regrown.points.length).toBeLessThan(before.points.length);
     await engine.request({ type: 'apply', operation: combOp([-5, 12, 4], [-8, -2, -4]) });
     const combed = lastHair(out);
@@ -212,4 +214,44 @@ describe('editor engine', () => {
     await engine.request({ type: 'scalpPartsClear' });
     expect(lastHair(out).document).toContain('"parts": []');
   });
+
+  it('lists every step in the history, scalp edits and colour changes among the operations, and goes to each as it was', async () => {
+    const { engine, out } = await started();
+    const after: HairMessage[] = [lastHair(out)], scalps: ScalpMessage[] = [of(out, 'scalp').at(-1)!];
+    const steps: ToWorker[] = [
+      { type: 'apply', operation: combOp([5, 12, 4], [8, -2, -4]) },
+      { type: 'scalpPart', points: [[2, 11, 8], [2, 12, 2], [2, 11.5, -3]], reach: 3 },
+      BARE,
+      { type: 'colour', colour: { melanin: 0.3, redness: 0.6, variation: 0.1, seed: 0 } },
+      { type: 'modifiers', modifiers: [newModifier('frizz')] },
+      { type: 'apply', operation: combOp([-5, 12, 4], [-8, -2, -4]) },
+    ];
+    for (const step of steps) {
+      await engine.request(step);
+      after.push(lastHair(out));
+      scalps.push(of(out, 'scalp').at(-1)!);
+    }
+    const labels = ['Comb', 'Part', 'Delete hair', 'Style colour', 'Add frizz', 'Comb'];
+    expect(lastHair(out).history).toEqual({ done: labels, undone: [], fixed: 0 });
+    // Each the state right after its step: hair, document (scalp, colour, modifiers), the scalp shown and the history.
+    for (const done of [3, 0, 6, 2, 1, 5, 4, 2, 6]) {
+      await engine.request({ type: 'goto', done });
+      const h = lastHair(out);
+      expect(h.history, `goto ${done}`).toEqual({ done: labels.slice(0, done), undone: labels.slice(done), fixed: 0 });
+      expect(samePoints(h, after[done]), `goto ${done}`).toBe(true);
+      expect(h.document, `goto ${done}`).toBe(after[done].document);
+      const scalp = of(out, 'scalp').at(-1)!;
+      expect(firstDifference(scalp.triangles, scalps[done].triangles), `goto ${done}`).toBe(-1);
+      expect(scalp.growth, `goto ${done}`).toEqual(scalps[done].growth);
+    }
+    // Undo and redo step through the same entries, one each.
+    await engine.request({ type: 'goto', done: 3 });
+    await engine.request({ type: 'undo' });
+    expect(lastHair(out).history.done).toEqual(labels.slice(0, 2));
+    await engine.request({ type: 'redo' });
+    await engine.request({ type: 'redo' });
+    expect(lastHair(out).history.done).toEqual(labels.slice(0, 4));
+    expect(samePoints(lastHair(out), after[4])).toBe(true);
+  });
 });
+
