@@ -99,12 +99,19 @@ export function createToolTargets(host: ToolTargetHost): { apply: ToolTarget; se
     // A line off the mid plane has its mirror image; one along it is its own.
     if (tools.symmetry && points.some(([x]) => Math.abs(x) > reach / 2)) post({ type: 'scalpPart', points: points.map(([x, y, z]): Vec3 => [-x, y, z]), reach });
   };
+  /** A scalp dab is dragged on: the dabs after the drag's first go on it, as one step of the history. */
+  let dragging = false;
+  const joins = (): { joins?: true } => {
+    const on = dragging;
+    dragging = true;
+    return on ? { joins: true } : {};
+  };
   /** A dab of the add or delete brush, and its mirror image with symmetry; delete keeps locked and unselected hair. */
   const dab = (tool: 'add' | 'delete', p: Vector3): void => {
     const radius = Number(tools.params[tool].radius);
     const centres: Vec3[] = tools.symmetry && Math.abs(p.x) > radius / 2 ? [[p.x, p.y, p.z], [-p.x, p.y, p.z]] : [[p.x, p.y, p.z]];
     const keep = tool === 'delete' ? { keep: { ...(selectionOf(tools) ? { selection: selectionOf(tools) } : {}) } } : {};
-    for (const centre of centres) post({ type: 'scalpPaint', mode: tool === 'add' ? 'add' : 'remove', centre, radius, ...keep });
+    for (const centre of centres) post({ type: 'scalpPaint', mode: tool === 'add' ? 'add' : 'remove', centre, radius, ...keep, ...joins() });
   };
   const apply: ToolTarget = {
     mode,
@@ -125,9 +132,9 @@ export function createToolTargets(host: ToolTargetHost): { apply: ToolTarget; se
       if (tools.tool !== 'scalp') { paintSelection(at.point); return; }
       const { mode: how, region, radius } = tools.scalp;
       if (how === 'growth') return;
-      post({ type: 'scalpPaint', mode: how, centre: [at.point.x, at.point.y, at.point.z], radius, ...(region === 'auto' ? {} : { region: REGION_NAMES.indexOf(region) }) });
+      post({ type: 'scalpPaint', mode: how, centre: [at.point.x, at.point.y, at.point.z], radius, ...(region === 'auto' ? {} : { region: REGION_NAMES.indexOf(region) }), ...joins() });
     },
-    idle: () => { viewport.showArrow(null); colour.strokeDone(); if (tools.tool === 'part') finishPart(); },
+    idle: () => { viewport.showArrow(null); colour.strokeDone(); dragging = false; if (tools.tool === 'part') finishPart(); },
   };
   return { apply, select: { ...apply, mode: () => ({ kind: 'paint' }), paint: (at) => paintSelection(at.point) }, reach };
 }

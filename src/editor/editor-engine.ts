@@ -18,7 +18,7 @@ import type { PoseMessage, ToWorker } from './editor-protocol.ts';
 import { LivePhysics } from './live-physics.ts';
 import { bakeAlembic } from './motion-bake.ts';
 import { modifiersShaper } from '../tools/modifier-stack.ts';
-import { regrowthLabel } from '../style/operation-label.ts';
+import { regrowthLabel, type Regrowth } from '../style/operation-label.ts';
 import { RequestQueue } from './request-queue.ts';
 import { ScalpDraft } from './scalp-draft.ts';
 import { historyState, type Regrown } from './history-state.ts';
@@ -54,6 +54,15 @@ export class EditorEngine {
   /** The current session's done steps when a regrowth made it: the regrowth is the step before them; and its name. */
   private base = 0;
   private madeBy = '';
+  /**
+   * The session was made by a regrowth from dabs, and nothing came after
+   * them: a drag's later dabs (`joins`) regrow into it, one step with it. With
+   * `draftJoins`: every dab drafted since then goes on that drag.
+   */
+  private dragOpen = false;
+  private draftJoins = true;
+  /** What the regrowths of the open drag changed, for its name. */
+  private dragChanges: Regrowth[] = [];
   /** Live physics, while the app has it on. */
   private physics: LivePhysics | null = null;
   /** Bakes up to this id are to stop (ids increase). */
@@ -111,6 +120,9 @@ export class EditorEngine {
   private async handle(msg: ToWorker): Promise<void> {
     // Whatever reads or replaces the session first takes the pending regrowth, so none comes between a dab and its regrowth.
     if (msg.type !== 'scalpPaint' && msg.type !== 'scalpGrowth' && msg.type !== 'select') this.regrowth.flush();
+    // Anything but a dab ends the drag; a dab that does not go on it starts another.
+    if (msg.type !== 'scalpPaint' && msg.type !== 'select') this.dragOpen = false;
+    if (msg.type !== 'select' && !(msg.type === 'scalpPaint' && msg.joins)) this.draftJoins = false;
     const t = performance.now(), ms = () => performance.now() - t;
     switch (msg.type) {
       case 'init': {
@@ -294,8 +306,19 @@ export class EditorEngine {
 
   private regrowScalp(): void {
     const s = this.requireSession(), t = performance.now();
-    const next = s.withScalp(this.scalp.edit(s));
-    this.regrown(next, this.scalp.takeLabel());
+    const next = s.withScalp(this.scalp.edit(s)), changes = this.scalp.takeChanges();
+    if (this.dragOpen && this.draftJoins && s.done.length === this.base && this.later.length === 0) {
+      // The drag goes on: its hair as regrown so far is no step of its own.
+      this.dragChanges.push(...changes);
+      this.current = next;
+      this.base = next.done.length;
+      this.madeBy = regrowthLabel(this.dragChanges);
+    } else {
+      this.dragChanges = changes;
+      this.regrown(next, regrowthLabel(changes));
+    }
+    this.dragOpen = true;
+    this.draftJoins = true;
     this.sendHair('scalp', performance.now() - t);
   }
 

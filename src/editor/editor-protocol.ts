@@ -44,8 +44,11 @@ export type ToWorker =
   | { type: 'redo' }
   /** Undo or redo until `done` operations are applied. */
   | { type: 'goto'; done: number }
-  /** A dab of the scalp brush: hair grows there, or not, or in another region; the hair regrows. */
-  | { type: 'scalpPaint'; mode: 'add' | 'remove' | 'region'; centre: Vec3; radius: number; region?: number; keep?: KeepHair }
+  /**
+   * A dab of the scalp brush: hair grows there, or not, or in another region; the hair regrows.
+   * `joins`: the dab goes on the drag of the dab before it, with nothing between: the drag is one step of the history.
+   */
+  | { type: 'scalpPaint'; mode: 'add' | 'remove' | 'region'; centre: Vec3; radius: number; region?: number; keep?: KeepHair; joins?: boolean }
   /** A region's hair leans toward `dir` (head frame), and regrows. */
   | { type: 'scalpGrowth'; region: number; dir: Vec3 }
   /** A parting line drawn on the scalp (head frame): hair near it flows away from it, and regrows; or all parts removed. */

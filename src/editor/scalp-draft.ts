@@ -10,7 +10,7 @@ import { validateGrowthDirections, type GrowthDirections } from '../core/growth-
 import type { Vec3 } from '../core/vec3.ts';
 import type { Parting } from '../core/parting.ts';
 import type { ScalpEdit } from '../style/style-document.ts';
-import { regrowthLabel, type Regrowth } from '../style/operation-label.ts';
+import type { Regrowth } from '../style/operation-label.ts';
 import type { StyleSession } from '../style/style-session.ts';
 import { hairAreaOf, heldTriangles, paintScalp, regionPerTriangle } from '../tools/scalp-paint.ts';
 import type { KeepHair } from './editor-protocol.ts';
@@ -29,11 +29,11 @@ export class ScalpDraft {
     this.changes = [];
   }
 
-  /** The history's name for what was drafted since the hair last regrew from the draft; the next regrowth starts a new one. */
-  takeLabel(): string {
-    const label = regrowthLabel(this.changes);
+  /** What was drafted since the hair last regrew from the draft, for the history's name of it (regrowthLabel); the next regrowth starts a new list. */
+  takeChanges(): Regrowth[] {
+    const changes = this.changes;
     this.changes = [];
-    return label;
+    return changes;
   }
 
   /** A dab of the scalp brush (head frame, cm); whether it changed anything. */

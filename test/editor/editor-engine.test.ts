@@ -159,6 +159,35 @@ describe('editor engine', () => {
     expect(out.length).toBe(quiet);
   });
 
+  it('makes a dragged scalp brush one step of the history, however often the hair regrew during the drag', async () => {
+    const { engine, out } = await started();
+    await engine.request({ type: 'apply', operation: combOp([5, 12, 4], [8, -2, -4]) });
+    const before = lastHair(out);
+    // One drag: each dab awaited, so the hair regrows after each; those after the first go on it.
+    const drag = (centres: Vec3[], mode: 'remove' | 'add') => centres.reduce((p, centre, k) =>
+      p.then(() => engine.request({ type: 'scalpPaint', mode, centre, radius: 3, ...(k > 0 ? { joins: true } : {}) })), Promise.resolve());
+    const regrowths = of(out, 'hair').length;
+    await drag([[0, 12, 2], [2, 12, 0], [4, 11, -2]], 'remove');
+    expect(of(out, 'hair').length - regrowths, 'a regrowth per dab').toBe(3);
+    const dragged = lastHair(out);
+    expect(dragged.history).toEqual({ done: ['Comb', 'Delete hair'], undone: [], fixed: 0 });
+    // A second drag is a step of its own, even one that dabs where the first left off.
+    await drag([[4, 11, -2], [6, 10, -4]], 'remove');
+    expect(lastHair(out).history.done).toEqual(['Comb', 'Delete hair', 'Delete hair']);
+    await engine.request({ type: 'undo' });
+    expect(samePoints(lastHair(out), dragged)).toBe(true);
+    // One undo takes the whole first drag back, to the hair before it.
+    await engine.request({ type: 'undo' });
+    expect(samePoints(lastHair(out), before)).toBe(true);
+    expect(lastHair(out).document).toBe(before.document);
+    expect(lastHair(out).history).toEqual({ done: ['Comb'], undone: ['Delete hair', 'Delete hair'], fixed: 0 });
+    await engine.request({ type: 'redo' });
+    expect(samePoints(lastHair(out), dragged)).toBe(true);
+    // A dab that goes on a drag after another step (the redo) is a step of its own.
+    await engine.request({ type: 'scalpPaint', mode: 'add', centre: [0, 12, 2], radius: 3, joins: true });
+    expect(lastHair(out).history.done).toEqual(['Comb', 'Delete hair', 'Add hair']);
+  });
+
   it('undoes and redoes a scalp edit as one step, and the steps around it', async () => {
     const { engine, out } = await started();
     await engine.request({ type: 'apply', operation: combOp([5, 12, 4], [8, -2, -4]) });
