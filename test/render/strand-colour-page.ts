@@ -2,12 +2,15 @@
  * The strand colour patch test's page (test/render/strand-colour-patch.test.ts),
  * served from the sources by Vite: HairRenderer given each strand's pigment,
  * then patches, new pigments or none, against a fresh renderer given the
- * result whole, on a sheet of hair.
+ * result whole, on a sheet of hair; and the app's rendered shading given the
+ * style's colour.
  */
 import { WebGLRenderer } from 'three';
 import { HairRenderer } from '../../src/render/hair-renderer.ts';
 import { FINAL, resolveRenderSettings } from '../../src/render/render-settings.ts';
 import { strandPigments, type HairColour, type StrandPigments } from '../../src/core/hair-colour.ts';
+import { RenderedShading } from '../../src/app/viewport/rendered-shading.ts';
+import type { HairMessage, HairPatchMessage } from '../../src/editor/editor-protocol.ts';
 
 export interface ColourPatchResult {
   /** Pixels where the renderer after the case differs from a fresh one given its end state, and where its start differs from that. */
@@ -138,5 +141,29 @@ function refusedWithout(n: number): string {
   }
 }
 
-(window as unknown as { coifColourPatch: unknown }).coifColourPatch = { run, refusedWithout };
+/**
+ * The app's rendered shading: new hair in the painted colour, a stroke's
+ * patches, then the colour changed (a preview): at each sync its renderer
+ * draws what a fresh one given the view's hair and that colour's pigments draws.
+ */
+function shading(n: number, runs: number[]): { paintedVsFresh: number; recolouredVsFresh: number; paintedVsBrown: number } {
+  const h = hair(n), target = moved(h, runs);
+  const view = { points: h.points.slice(), offsets: h.offsets, colour: PAINTED } as HairMessage;
+  const rendered = new RenderedShading(gl);
+  rendered.setHair(view.points, view.offsets, view.colour);
+  rendered.sync().render(settings);
+  // The view writes a patch into its hair before the shading is told.
+  const points = pointsOf(target, h.offsets, runs);
+  view.points.set(target);
+  rendered.patch(view, { type: 'hairPatch', strands: Uint32Array.from(runs), points } as HairPatchMessage);
+  const painted = rendered.sync().render(settings).pixels;
+  rendered.setColour(BROWN, view);
+  const recoloured = rendered.sync().render(settings).pixels;
+  rendered.sync().dispose();
+  const freshPainted = freshImage(target, h.offsets, strandPigments(PAINTED, target, h.offsets));
+  const freshBrown = freshImage(target, h.offsets, strandPigments(BROWN, target, h.offsets));
+  return { paintedVsFresh: differing(painted, freshPainted), recolouredVsFresh: differing(recoloured, freshBrown), paintedVsBrown: differing(freshPainted, freshBrown) };
+}
+
+(window as unknown as { coifColourPatch: unknown }).coifColourPatch = { run, refusedWithout, shading };
 (window as unknown as { coifColourPatchReady: boolean }).coifColourPatchReady = true;

@@ -3,7 +3,8 @@
  * SwiftShader): whether patched strands bring new pigments or keep theirs, or
  * the whole hair comes again with new pigments or none, the renderer draws
  * bit for bit what a fresh renderer given the result draws; pigments that do
- * not fit are refused whole.
+ * not fit are refused whole. The app's rendered shading gives its renderer the
+ * style's colour so.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { dirname, resolve } from 'node:path';
@@ -49,6 +50,13 @@ describe('strand colours through the renderer\'s patches', () => {
     expect(r.refusals[0]).toMatch(what === 'uncolour' ? none : /strand pigments: melanin has 701 values for 700 strands/);
     expect(r.refusals[1]).toMatch(what === 'uncolour' ? none : /strand pigments: redness of strand 0 is 2, not 0\.\.1/);
     expect(r.refusals[2]).toMatch(/strand pigments: melanin has 5999 values for 6000 strands/);
+  }, 60_000);
+
+  it('the app\'s rendered shading draws the style\'s colour through a stroke\'s patches and a colour change', async () => {
+    const r = await page.evaluate(([n, runs]) => (window as unknown as { coifColourPatch: { shading(n: number, runs: number[]): Record<string, number> } }).coifColourPatch.shading(n, runs), [STRANDS, RUNS] as const);
+    expect(r.paintedVsBrown).toBeGreaterThan(PIXELS * 0.01);
+    expect(r.paintedVsFresh).toBe(0);
+    expect(r.recolouredVsFresh).toBe(0);
   }, 60_000);
 
   it('refuses a patch with pigments for hair drawn in the settings\' colour', async () => {
