@@ -317,9 +317,10 @@ export class HairRenderer {
     for (let s = 0; s + 1 < offsets.length; s++) seed.fill(((s * 2654435761) >>> 0) / 4294967296, offsets[s], offsets[s + 1]);
     g.setAttribute('seed', new BufferAttribute(seed, 1));
     if (this.hairPigments) {
-      const pigment = new Float32Array(offsets[offsets.length - 1] * PIGMENT_STRIDE);
+      // In 65536ths (normalized): half the floats' bytes, on every point of a big groom.
+      const pigment = new Uint16Array(offsets[offsets.length - 1] * PIGMENT_STRIDE);
       strandPigmentsOnPoints(pigment, offsets, this.hairPigments, stride, 0, offsets.length - 1);
-      g.setAttribute('pigment', new BufferAttribute(pigment, PIGMENT_STRIDE));
+      g.setAttribute('pigment', new BufferAttribute(pigment, PIGMENT_STRIDE, true));
     }
     this.hair = new LineSegments(g);
     this.hair.frustumCulled = false;
@@ -395,10 +396,11 @@ function copyChanged(into: Float32Array, from: Float32Array, offsets: Uint32Arra
   return any;
 }
 
-/** Drawn strands j0 .. j1 - 1 (split by `offsets`; source strand j * stride) each take their strand's `pigments` (packed) at every point. */
-function strandPigmentsOnPoints(out: Float32Array, offsets: Uint32Array, pigments: Float32Array, stride: number, j0: number, j1: number): void {
+/** Drawn strands j0 .. j1 - 1 (split by `offsets`; source strand j * stride) each take their strand's `pigments` (packed) at every point, in 65535ths. */
+function strandPigmentsOnPoints(out: Uint16Array, offsets: Uint32Array, pigments: Float32Array, stride: number, j0: number, j1: number): void {
+  const q = (v: number) => Math.round(v * 65535);
   for (let j = j0; j < j1; j++) {
-    const p = j * stride * PIGMENT_STRIDE, m0 = pigments[p], r0 = pigments[p + 1], m1 = pigments[p + 2], r1 = pigments[p + 3];
+    const p = j * stride * PIGMENT_STRIDE, m0 = q(pigments[p]), r0 = q(pigments[p + 1]), m1 = q(pigments[p + 2]), r1 = q(pigments[p + 3]);
     for (let i = offsets[j] * PIGMENT_STRIDE, end = offsets[j + 1] * PIGMENT_STRIDE; i < end; i += PIGMENT_STRIDE) {
       out[i] = m0; out[i + 1] = r0; out[i + 2] = m1; out[i + 3] = r1;
     }
@@ -428,7 +430,7 @@ function patchSubset(lines: LineSegments, offsets: Uint32Array, source: { points
     }
     strandsMoved(g, offsets, j0, j);
     if (pigment) {
-      strandPigmentsOnPoints(pigment.array as Float32Array, offsets, pigments!, stride, j0, j);
+      strandPigmentsOnPoints(pigment.array as Uint16Array, offsets, pigments!, stride, j0, j);
       pigment.addUpdateRange(offsets[j0] * PIGMENT_STRIDE, (offsets[j] - offsets[j0]) * PIGMENT_STRIDE);
       pigment.needsUpdate = true;
     }

@@ -28,7 +28,8 @@ describe('strand colours through the renderer\'s patches', () => {
     await server.listen();
     browser = await chromium.launch({ executablePath: requireChromium(), args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'] });
     page = await browser.newPage();
-    await page.goto(`${server.resolvedUrls!.local[0]}test/render/strand-colour-page.html`);
+    // Vite transforms the page's modules on its first load: on a busy machine that takes a while.
+    await page.goto(`${server.resolvedUrls!.local[0]}test/render/strand-colour-page.html`, { timeout: 120_000 });
     await page.waitForFunction(() => (window as unknown as { coifColourPatchReady?: boolean }).coifColourPatchReady, undefined, { timeout: 120_000 });
   }, 180_000);
   afterAll(async () => {
