@@ -317,7 +317,7 @@ export class HairRenderer {
     for (let s = 0; s + 1 < offsets.length; s++) seed.fill(((s * 2654435761) >>> 0) / 4294967296, offsets[s], offsets[s + 1]);
     g.setAttribute('seed', new BufferAttribute(seed, 1));
     if (this.hairPigments) {
-      // In 65536ths (normalized): half the floats' bytes, on every point of a big groom.
+      // In 65535ths (normalized): half the floats' bytes, on every point of a big groom.
       const pigment = new Uint16Array(offsets[offsets.length - 1] * PIGMENT_STRIDE);
       strandPigmentsOnPoints(pigment, offsets, this.hairPigments, stride, 0, offsets.length - 1);
       g.setAttribute('pigment', new BufferAttribute(pigment, PIGMENT_STRIDE, true));
