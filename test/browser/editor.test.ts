@@ -32,37 +32,40 @@ function moved(a: Stats, b: Stats, cm: number): number {
 }
 const totalLength = (s: Stats) => s.lengths.reduce((x, y) => x + y, 0);
 
-// The session's steps, as a user takes them; each waits until the editor has answered.
-const comb = async (page: Page) => { await page.keyboard.press('2'); await drag(page, [-6, 16, 8], [8, 10, -6]); };
-const cut = async (page: Page) => { await page.keyboard.press('3'); await drag(page, [-16, -6, 8], [14, -6, 8], 12); };
+// The session's steps, as a user takes them; each waits until the editor has answered, with `done`: settle, until the
+// hair is drawn too (for a screenshot), or quiet, as a full frame on a software GPU costs seconds.
+type Wait = typeof settle;
+const comb = async (page: Page, done: Wait = settle) => { await page.keyboard.press('2'); await drag(page, [-6, 16, 8], [8, 10, -6], 8, done); };
+const cut = async (page: Page, done: Wait = settle) => { await page.keyboard.press('3'); await drag(page, [-16, -6, 8], [14, -6, 8], 12, done); };
 /** Clicks the curler on the hair beside the left cheek: hair in front of it (at a quarter density the hair nearest a point further out, [-13, -2, 4], lies behind the cheek as the home view sees it, and the click lands on bare skin). */
-async function curl(page: Page): Promise<void> {
+async function curl(page: Page, done: Wait = settle): Promise<void> {
   await page.keyboard.press('4');
   const at = await screenOf(page, [-10, -2, 6]);
   await page.mouse.click(at[0], at[1]);
-  await settle(page);
+  await done(page);
 }
 /** Paints a selection on the right of the crown. */
-const paint = async (page: Page) => { await page.keyboard.press('1'); await drag(page, [6, 12, 10], [12, 4, 6], 6); };
-const lock = async (page: Page, id: 'lock' | 'unlock') => { await page.click(`#${id}`); await settle(page); };
+const paint = async (page: Page, done: Wait = settle) => { await page.keyboard.press('1'); await drag(page, [6, 12, 10], [12, 4, 6], 6, done); };
+const lock = async (page: Page, id: 'lock' | 'unlock', done: Wait = settle) => { await page.click(`#${id}`); await done(page); };
 /** Combs over the painted selection with the selection cleared. */
-async function combOver(page: Page): Promise<void> {
+async function combOver(page: Page, done: Wait = settle): Promise<void> {
   await page.click('#select-clear');
   await page.keyboard.press('2');
-  await drag(page, [6, 12, 10], [12, 2, 14], 6);
+  await drag(page, [6, 12, 10], [12, 2, 14], 6, done);
 }
-const braid = async (page: Page) => { await page.keyboard.press('8'); await page.click('#braid-apply'); await settle(page); };
+const braid = async (page: Page, done: Wait = settle) => { await page.keyboard.press('8'); await page.click('#braid-apply'); await done(page); };
 
 /** The whole session's operations in order (comb, cut, curl, lock, comb, unlock, braid), saved with Ctrl+S: its text and tips. */
 async function styleAndSave(page: Page): Promise<{ text: string; tips: number[] }> {
-  await comb(page);
-  await cut(page);
-  await curl(page);
-  await paint(page);
-  await lock(page, 'lock');
-  await combOver(page);
-  await lock(page, 'unlock');
-  await braid(page);
+  // No screenshot on the way: each step waits for the editor only.
+  await comb(page, quiet);
+  await cut(page, quiet);
+  await curl(page, quiet);
+  await paint(page, quiet);
+  await lock(page, 'lock', quiet);
+  await combOver(page, quiet);
+  await lock(page, 'unlock', quiet);
+  await braid(page, quiet);
   const tips = (await stats(page)).tips;
   const download = page.waitForEvent('download');
   await page.keyboard.press('Control+s');
@@ -85,7 +88,7 @@ describe('a styling session', () => {
   /** The styled session: made once, by the test that saves it or else by the first that needs it. */
   async function savedSession(): Promise<{ text: string; tips: number[] }> {
     if (!session) {
-      await startOver(page, grownStyle);
+      await startOver(page, grownStyle, quiet);
       session = await styleAndSave(page);
     }
     return session;
@@ -99,7 +102,8 @@ describe('a styling session', () => {
     mkdirSync(OUT, { recursive: true });
     app = await startApp();
     page = await app.open();
-    await settle(page);
+    // The default hair's strand count, not a frame of it: the first screenshot is of the session's hair.
+    await quiet(page);
     opened = await state(page);
     await setDensity(page);
     grownStyle = (await page.evaluate(() => window.coif.document()))!;
@@ -191,7 +195,7 @@ describe('a styling session', () => {
         }
         return at as Vec;
       }, [16, 6, 6, STRAND_HIDDEN]);
-      await drag(page, start, [-16, 6, 6], 10);
+      await drag(page, start, [-16, 6, 6], 10, quiet);
       const after = await stats(page);
       const f = await flags();
       let movedHidden = 0, movedShown = 0;
@@ -217,10 +221,10 @@ describe('a styling session', () => {
     }, SESSION_MS);
   });
 
-  // Each starts where it did in the session: its first operations, opened as a file.
+  // Each starts where it did in the session: its first operations, opened as a file (waited for with quiet: each draws the hair before its screenshot).
   describe('from the start of the styled session', () => {
     it('cuts along a line drawn across the hair: strands get shorter, none longer', async () => {
-      await startOver(page, await sessionUpTo(1));
+      await startOver(page, await sessionUpTo(1), quiet);
       const before = await stats(page);
       await cut(page);
       expect((await state(page)).tool).toBe('scissors');
@@ -238,7 +242,7 @@ describe('a styling session', () => {
     }, SESSION_MS);
 
     it('undoes the cut with Ctrl+Z and redoes it with Ctrl+Shift+Z', async () => {
-      await startOver(page, await sessionUpTo(2));
+      await startOver(page, await sessionUpTo(2), quiet);
       const cutHair = await stats(page);
       await page.keyboard.press('Control+z');
       await settle(page);
@@ -248,16 +252,16 @@ describe('a styling session', () => {
       expect((await state(page)).history).toEqual({ done: ['Comb'], undone: ['Cut'], fixed: 0 });
       // Back to the cut hair, exactly.
       await page.keyboard.press('Control+Shift+z');
-      await settle(page);
+      await quiet(page);
       expect((await stats(page)).lengths).toEqual(cutHair.lengths);
       // The history panel steps back too: click "Comb".
       await page.locator('#history li', { hasText: 'Comb' }).click();
-      await settle(page);
+      await quiet(page);
       expect((await stats(page)).lengths).toEqual(undone.lengths);
     }, SESSION_MS);
 
     it('curls the hair it is clicked on, keeping every strand its length', async () => {
-      await startOver(page, await sessionUpTo(2));
+      await startOver(page, await sessionUpTo(2), quiet);
       const before = await stats(page);
       await curl(page);
       await shot(page, '4-curl');
@@ -269,8 +273,8 @@ describe('a styling session', () => {
 
     it('paints a selection, locks it, and a comb over it leaves it alone', async () => {
       // Combed, cut and curled first, as in the session: the second comb then has hair to move beside the locked.
-      await startOver(page, await sessionUpTo(3));
-      await paint(page);
+      await startOver(page, await sessionUpTo(3), quiet);
+      await paint(page, quiet);
       expect((await state(page)).tool).toBe('select');
       const painted = await stats(page);
       expect(painted.selected).toBeGreaterThan(25);
@@ -278,7 +282,7 @@ describe('a styling session', () => {
       const locked = await stats(page);
       expect(locked.locked).toBe(painted.selected);
       await shot(page, '5-locked');
-      await combOver(page);
+      await combOver(page, quiet);
       const combed = await stats(page);
       // Locked strands kept their tips, bit for bit; others under the comb moved.
       const flags = await page.evaluate(() => window.coif.viewportFlags());
@@ -292,14 +296,14 @@ describe('a styling session', () => {
       expect(lockedMoved).toBe(0);
       expect(moved(locked, combed, 0.5)).toBeGreaterThan(25);
       // Unlock with nothing selected: all hair.
-      await lock(page, 'unlock');
+      await lock(page, 'unlock', quiet);
       expect((await stats(page)).locked).toBe(0);
     }, SESSION_MS);
 
     it('braids three parts picked in the braid panel', async () => {
-      await startOver(page, await sessionUpTo(6));
+      await startOver(page, await sessionUpTo(6), quiet);
       const before = await stats(page);
-      await braid(page);
+      await braid(page, quiet);
       await page.evaluate(() => window.coif.setCamera(-20, 10, -80));
       await settle(page);
       await shot(page, '6-braid');
@@ -309,16 +313,17 @@ describe('a styling session', () => {
   });
 
   describe('from the styled session, saved to a file', () => {
-    beforeEach(async () => { await startOver(page, (await savedSession()).text); }, SESSION_MS);
+    // Each draws the hair (settle) before a screenshot of the page.
+    beforeEach(async () => { await startOver(page, (await savedSession()).text, quiet); }, SESSION_MS);
 
     it('opens the saved file in a fresh app and gets the same hair', async () => {
       const saved = await savedSession();
       // The fresh app's own hair is replaced by the file's (its parameters with it): as little of it as may be.
       const fresh = await app.open(FEW);
-      await settle(fresh);
+      await quiet(fresh);
       await fresh.setInputFiles('#open-file', { name: 'style.coif.json', mimeType: 'application/json', buffer: Buffer.from(saved.text) });
       await fresh.waitForFunction(() => window.coif.state().history.done.length === 7, undefined, { timeout: 120_000 });
-      await settle(fresh);
+      await quiet(fresh);
       expect((await stats(fresh)).tips).toEqual(saved.tips);
       await fresh.close();
     }, SESSION_MS);
@@ -349,10 +354,11 @@ describe('a styling session', () => {
       await page.mouse.up();
       await quiet(page);
       const leaned = await stats(page);
-      // The same strands, the fringe's regrown along the new direction; the operations replayed on them.
+      // The same strands, the fringe's regrown along the new direction; the operations replayed on them, the edit a step after them.
       expect(leaned.tips.length).toBe(beforeStats.tips.length);
       expect(moved(beforeStats, leaned, 0.5)).toBeGreaterThan(leaned.tips.length / 3 * 0.01);
-      expect((await state(page)).history.done).toEqual(before.history.done);
+      const leanedDone = [...before.history.done, 'Growth direction'];
+      expect((await state(page)).history.done).toEqual(leanedDone);
       // Paint a stripe over the top bare.
       await page.click('#scalp-mode sl-radio-button[value="remove"]');
       const a = await page.evaluate(() => window.coif.project(-3, 11, 4));
@@ -365,7 +371,11 @@ describe('a styling session', () => {
       await shot(page, '10-scalp-bare');
       const bare = await state(page);
       expect(bare.strands).toBeLessThan(before.strands * 0.99);
-      expect(bare.history.done).toEqual(before.history.done);
+      // The operations kept; the stripe's dabs steps after them.
+      expect(bare.history.done.slice(0, leanedDone.length)).toEqual(leanedDone);
+      const dabs = bare.history.done.slice(leanedDone.length);
+      expect(dabs.length).toBeGreaterThan(0);
+      expect(dabs.every((d) => d === 'Delete hair')).toBe(true);
       await page.keyboard.press('2');
       await settle(page);
       await shot(page, '11-scalp-regrown');

@@ -37,13 +37,17 @@ export async function setDensity(page: Page, density = LIGHT_DENSITY): Promise<v
   await settle(page);
 }
 
-/** Waits until the editor has answered everything, with the hair hidden (the scalp tool). */
+/**
+ * Waits until the editor has answered everything, not for a frame of all the
+ * hair: with the hair hidden (the scalp tool), or after a step whose frame no
+ * one looks at (on a software GPU a full frame costs seconds).
+ */
 export async function quiet(page: Page): Promise<void> {
   await page.waitForFunction(() => !window.coif.state().busy, undefined, { timeout: 120_000, polling: 100 });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 }
 
-/** Where on the page the outermost hair nearest a head-frame point shows. */
+/** Where on the page the hair node nearest a head-frame point shows, or lies hidden behind the head. */
 export function screenOf(page: Page, p: Vec): Promise<[number, number]> {
   return page.evaluate(([x, y, z]) => {
     const c = window.coif;
@@ -52,14 +56,14 @@ export function screenOf(page: Page, p: Vec): Promise<[number, number]> {
   }, p);
 }
 
-/** Presses on the hair near `from`, drags to the hair near `to` in `steps` moves, releases. */
-export async function drag(page: Page, from: Vec, to: Vec, steps = 8): Promise<void> {
+/** Presses on the hair near `from`, drags to the hair near `to` in `steps` moves, releases, and waits with `done`. */
+export async function drag(page: Page, from: Vec, to: Vec, steps = 8, done = settle): Promise<void> {
   const a = await screenOf(page, from), b = await screenOf(page, to);
   await page.mouse.move(a[0], a[1]);
   await page.mouse.down();
   for (let k = 1; k <= steps; k++) await page.mouse.move(a[0] + ((b[0] - a[0]) * k) / steps, a[1] + ((b[1] - a[1]) * k) / steps);
   await page.mouse.up();
-  await settle(page);
+  await done(page);
 }
 
 /**
@@ -69,9 +73,10 @@ export async function drag(page: Page, from: Vec, to: Vec, steps = 8): Promise<v
  * notices are closed; the style is opened again only where the work differs
  * from it (through the Open hook, which asks nothing, and leaves the work saved
  * to a file); then the comb, nothing selected or isolated, symmetry off, quick
- * shading and the home view, each only where it is not so already.
+ * shading and the home view, each only where it is not so already. Waits with
+ * `done` (quiet: the test's next step draws a frame of its own before a screenshot).
  */
-export async function startOver(page: Page, style: string): Promise<void> {
+export async function startOver(page: Page, style: string, done = settle): Promise<void> {
   if (await page.locator('#unsaved-dialog[open]').count()) {
     await page.click('#unsaved-cancel');
     await page.waitForFunction(() => !document.querySelector('#unsaved-dialog[open]'));
@@ -82,7 +87,7 @@ export async function startOver(page: Page, style: string): Promise<void> {
   const isStyle = async () => { const d = await page.evaluate(() => window.coif.document()); return !!d && JSON.stringify(JSON.parse(d)) === JSON.stringify(JSON.parse(style)); };
   if (s.unsaved || s.error || s.history.undone.length || !await isStyle()) {
     await page.evaluate((text) => window.coif.loadStyle('style.coif.json', text), style);
-    await settle(page);
+    await done(page);
     if (!await isStyle() || (await state(page)).unsaved) throw new Error(`startOver: the style did not open (${(await state(page)).error || 'another document'})`);
   }
   // The keys go to the app, not to a panel's control that has the focus.
@@ -100,5 +105,5 @@ export async function startOver(page: Page, style: string): Promise<void> {
   if (s.shading === 'rendered') await page.keyboard.press('z');
   // Draws nothing where the view is home already.
   await page.keyboard.press('Home');
-  await settle(page);
+  await done(page);
 }
