@@ -1,8 +1,9 @@
 """python -m coif_ray: runs samples [start, start + count) of a Coif recipe on a Ray cluster.
 
-Each shard of samples is one Ray task (one CPU) that runs `coif dataset RECIPE -o OUT --start K
---count M --workers 1` on its node, into OUT on a filesystem every node shares. Ray retries a
-shard whose task fails or whose worker dies; the rerun skips the samples already made. Progress
+One Ray worker a CPU (an actor) keeps a `coif dataset RECIPE -o OUT --stdin-shards` on its node
+and is given shards of samples one at a time, into OUT on a filesystem every node shares. A shard
+whose coif fails, or whose worker dies (Ray restarts it), is tried again; the rerun skips the
+samples already made. Progress
 goes to stdout, one line at a time; a failure ends with one `coif-ray: …` line on stderr and
 exit code 1 (2 for a mistake in the options).
 """
@@ -17,7 +18,7 @@ import time
 
 from .progress import Progress
 from .shards import shard_ranges, shard_size
-from .task import ShardFailed, ShardRefused, run_shard
+from .task import CoifWorker, ShardFailed, ShardRefused
 
 #: Seconds between looks at the output folder for samples done.
 POLL_S = 1.0
@@ -105,41 +106,63 @@ def run(args: argparse.Namespace, say) -> None:
     shards = shard_ranges(args.start, args.count, size)
     say(f"Ray: {plural(cpus, 'CPU')} on {plural(nodes, 'node')}; {plural(len(shards), 'task')} of up to {plural(size, 'sample')}")
 
-    task = ray.remote(num_cpus=1, max_retries=args.max_retries, retry_exceptions=[ShardFailed])(run_shard)
-    pending = {task.remote(args.coif, recipe, out, first, count): (first, count) for first, count in shards}
+    # One worker a CPU, each keeping its coif between shards; a worker whose process dies is
+    # restarted by Ray, and the shard it had is tried again.
+    worker = ray.remote(num_cpus=1, max_restarts=-1)(CoifWorker)
+    workers = [worker.remote(args.coif, recipe, out) for _ in range(min(cpus, len(shards)))]
+    queue, tries, idle = list(shards), {}, list(workers)
+    pending = {}
     progress = Progress(out, args.start, args.count)
     failed: list[str] = []
-    coif_cpu, worker_cpu = 0.0, {}
+    cpu: dict[str, tuple[float, float]] = {}
     said, said_at = None, 0.0
     parent = os.getppid()
+    finished = False
     try:
-        while pending:
+        while queue or pending:
             if os.getppid() != parent:  # the coif command that started this is gone: stop as on Ctrl+C
                 raise KeyboardInterrupt
+            while idle and queue:
+                w, shard = idle.pop(), queue.pop(0)
+                pending[w.run_shard.remote(*shard)] = (shard, w)
             ready, _ = ray.wait(list(pending), num_returns=len(pending), timeout=POLL_S)
             for ref in ready:
-                first, count = pending.pop(ref)
+                shard, w = pending.pop(ref)
+                idle.append(w)
+                first, count = shard
                 try:
-                    cpu = ray.get(ref)
+                    used = ray.get(ref)
                     progress.finished(first, count)
-                    coif_cpu += cpu["coif_cpu"]
-                    worker_cpu[cpu["worker"]] = max(worker_cpu.get(cpu["worker"], 0.0), cpu["worker_cpu"])
+                    cpu[used["worker"]] = (used["coif_cpu"], used["worker_cpu"])
+                    continue
                 except ShardRefused as e:
                     raise Failure(str(e.args[0] if e.args else e)) from None
                 except ShardFailed as e:
-                    failed.append(str(e.args[0] if e.args else e))
+                    why = str(e.args[0] if e.args else e)
                 except ray.exceptions.RayError as e:
-                    failed.append(f"samples {first}-{first + count - 1}: {str(e).strip().splitlines()[0]}")
-            progress.poll(list(pending.values()))
+                    # A task's own error first (its first line names only the task), else Ray's (a worker that died).
+                    why = f"samples {first}-{first + count - 1}: {(str(getattr(e, 'cause', None) or e).strip().splitlines() or [type(e).__name__])[0]}"
+                tries[shard] = tries.get(shard, 0) + 1
+                if tries[shard] <= args.max_retries:
+                    queue.insert(0, shard)  # the rerun skips the samples already made
+                else:
+                    failed.append(why)
+            progress.poll([s for s, _ in pending.values()])
             if progress.done != said or time.monotonic() - said_at > QUIET_S:
                 say(progress.line())
                 said, said_at = progress.done, time.monotonic()
+        if not failed:
+            # The workers' coifs end, one having rebuilt the manifest.
+            ray.get([w.close.remote(k == 0) for k, w in enumerate(workers)])
+            finished = True
     finally:
         for stop in (signal.SIGINT, signal.SIGTERM):  # a second Ctrl+C must not cut the cancelling short
             signal.signal(stop, signal.SIG_IGN)
-        for ref in pending:  # on a failure or a stop: end the work still running
-            ray.cancel(ref, force=True)
-    say(f"CPU: {coif_cpu:.1f} s in coif, {sum(worker_cpu.values()):.1f} s in Ray's workers")
+        if not finished:  # on a failure or a stop: end the work still running (a worker's coif dies with it)
+            for w in workers:
+                ray.kill(w, no_restart=True)
+    coif_cpu, worker_cpu = sum(c for c, _ in cpu.values()), sum(w for _, w in cpu.values())
+    say(f"CPU: {coif_cpu:.1f} s in coif, {worker_cpu:.1f} s in Ray's workers")
     if failed:
         raise Failure(f"{len(failed)} of {plural(len(shards), 'task')} failed after {plural(args.max_retries, 'retry', 'retries')}; the first: {failed[0]}")
 

@@ -1,10 +1,8 @@
-"""How a run's samples are cut into Ray tasks."""
+"""How a run's samples are cut into shards, which the workers (one a CPU) are given one at a time."""
 import math
 
-#: Shards per CPU of the cluster. Each shard starts a `coif dataset` process (about 2 s of Node.js
-#: and tsx, and a Chromium where the recipe renders) against 2-4 s a strands-only sample and
-#: 15-30 s one with renders: two per CPU keep those starts near 5% of a strands-only run of a
-#: few dozen samples per CPU, and still let the faster nodes take the last shards from the slow.
+#: Shards per CPU. A worker keeps its coif between shards, so a shard costs a line each way:
+#: two a CPU let the faster nodes take the last shards from the slow, and a retry redo less.
 SHARDS_PER_CPU = 2
 #: A shard at most this many samples: a run of thousands still spreads over the cluster, and a
 #: node that is slow or lost holds back at most one shard. Retrying a shard costs little whatever

@@ -9,6 +9,7 @@ import { parseArgs } from 'node:util';
 import { fork, type ChildProcess } from 'node:child_process';
 import { availableParallelism } from 'node:os';
 import { resolve } from 'node:path';
+import { createInterface } from 'node:readline';
 import { fileURLToPath } from 'node:url';
 import { MAX_RECIPE_BYTES, parseRecipe, RecipeError, type Recipe } from '../dataset/recipe.ts';
 import { readInputFile } from '../io/read-input-file.ts';
@@ -25,8 +26,8 @@ export const DATASET_USAGE = `usage: coif dataset RECIPE.coif-recipe.json -o DIR
   --count N       how many samples to make
   --start K       the first sample's index (default 0): sample i is the same whatever else is made
   --workers W     worker processes (default: one per core, ${availableParallelism()} here), each with its own Chromium for renders
-  --ray ADDRESS   run on a Ray cluster (ADDRESS host:port, or auto) instead: one task per shard of samples,
-                  each running coif dataset on a node; DIR must be a folder every node sees
+  --ray ADDRESS   run on a Ray cluster (ADDRESS host:port, or auto) instead: one worker a CPU, each keeping
+                  a coif dataset on its node and giving it shards of samples; DIR must be a folder every node sees
   --json          print one JSON object at the end
   A rerun with the same recipe and folder skips the samples already complete; Ctrl+C stops cleanly.`;
 
@@ -56,7 +57,7 @@ export async function datasetCommand(argv: string[], print: (line: string) => vo
       args: argv,
       options: {
         out: { type: 'string', short: 'o' }, count: { type: 'string' }, start: { type: 'string' }, workers: { type: 'string' },
-        ray: { type: 'string' }, json: { type: 'boolean' }, help: { type: 'boolean', short: 'h' }, serve: { type: 'boolean' },
+        ray: { type: 'string' }, json: { type: 'boolean' }, help: { type: 'boolean', short: 'h' }, serve: { type: 'boolean' }, 'stdin-shards': { type: 'boolean' },
       },
       strict: true, allowPositionals: true,
     }));
@@ -68,16 +69,13 @@ export async function datasetCommand(argv: string[], print: (line: string) => vo
   if (!values.out) throw new UsageError('give the dataset\'s folder with -o');
   const recipeFile = resolve(positionals[0]), out = resolve(values.out);
   if (values.serve) { await serveSamples(recipeFile, out); return 0; }
+  if (values['stdin-shards']) { await serveShards(positionals[0], recipeFile, out, print); return 0; }
   const count = integer(values.count, 'count', 1, MAX_COUNT);
   const start = integer(values.start, 'start', 0, MAX_COUNT, 0);
   const workers = integer(values.workers, 'workers', 1, 256, availableParallelism());
   if (values.ray !== undefined && values.workers !== undefined) throw new UsageError('--ray and --workers: the cluster gives the workers (one task per core); give one');
 
-  // Everything that can be refused is refused before any sample is made.
-  const recipe = await loadRecipe(positionals[0]);
-  for (const h of new Set(recipe.heads.map((e) => e.head))) if (h !== 'mannequin') await loadHead(resolve(positionals[0], '..', h));
-  if (recipe.outputs.includes('render')) requireChromium(process.env, undefined, (message) => new RenderError(message));
-  await openDatasetFolder(out, recipe);
+  const recipe = await checkedRun(positionals[0], out);
 
   const t0 = performance.now();
   const indices = Array.from({ length: count }, (_, i) => start + i);
@@ -116,6 +114,44 @@ export async function datasetCommand(argv: string[], print: (line: string) => vo
 }
 
 const readFailure = (out: string, index: number) => readRecord(out, index)?.error ?? null;
+
+/** The recipe, once everything that can be refused is refused, before any sample is made. */
+async function checkedRun(recipeArg: string, out: string): Promise<Recipe> {
+  const recipe = await loadRecipe(recipeArg);
+  for (const h of new Set(recipe.heads.map((e) => e.head))) if (h !== 'mannequin') await loadHead(resolve(recipeArg, '..', h));
+  if (recipe.outputs.includes('render')) requireChromium(process.env, undefined, (message) => new RenderError(message));
+  await openDatasetFolder(out, recipe);
+  return recipe;
+}
+
+/**
+ * `coif dataset … --stdin-shards`, how coif_ray keeps one coif a CPU between
+ * shards (its start, and Chromium's, paid once): reads shards from stdin, a
+ * line `FIRST COUNT` each, makes the samples of each not yet complete, and
+ * answers each with a line `{"first":…,"count":…}` on stdout. A sample that
+ * could not be made fails the command (exit 1), as a shard run with --start
+ * does. A line `manifest` rebuilds the manifest (one worker does, at the end)
+ * and is answered `{"manifest":RECORDS}`.
+ */
+async function serveShards(recipeArg: string, recipeFile: string, out: string, print: (line: string) => void): Promise<void> {
+  const recipe = await checkedRun(recipeArg, out);
+  const host = recipe.outputs.includes('render') ? await openRenderPage(requireChromium(process.env, undefined, (message) => new RenderError(message))) : undefined;
+  try {
+    const maker = new SampleMaker(recipe, recipeFile, out, host?.render);
+    for await (const line of createInterface({ input: process.stdin, crlfDelay: Infinity })) {
+      if (line.trim() === 'manifest') { print(JSON.stringify({ manifest: await rebuildManifest(out) })); continue; }
+      const m = /^(\d+) (\d+)$/.exec(line.trim());
+      if (!m) throw new UsageError(`--stdin-shards reads lines "FIRST COUNT" or "manifest" (got ${JSON.stringify(line.slice(0, 80))})`);
+      const first = Number(m[1]), count = Number(m[2]);
+      for (let i = first; i < first + count; i++) if (!isDone(out, i)) await maker.make(i);
+      const missing = Array.from({ length: count }, (_, k) => first + k).filter((i) => !isDone(out, i)).length;
+      if (missing) throw new Error(`${missing} of the ${count} samples from ${first} could not be made (see the manifest's transient errors); a rerun makes them`);
+      print(JSON.stringify({ first, count }));
+    }
+  } finally {
+    await host?.close();
+  }
+}
 
 /** The coif command, as a worker process or a cluster node runs it. */
 const COIF_BIN = fileURLToPath(new URL('../../bin/coif.mjs', import.meta.url));

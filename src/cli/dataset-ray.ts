@@ -1,8 +1,8 @@
 /**
  * `coif dataset --ray`: the samples go to python/coif_ray, which runs them on a
- * Ray cluster, one task per shard, each running `coif dataset … --start K
- * --count M` on its node. Its progress lines are relayed; its failure becomes
- * this command's.
+ * Ray cluster: one worker a CPU, each keeping a `coif dataset … --stdin-shards`
+ * on its node and giving it shards. Its progress lines are relayed; its
+ * failure becomes this command's.
  */
 import { spawn } from 'node:child_process';
 import { existsSync } from 'node:fs';

@@ -71,18 +71,18 @@ describe('coif dataset --ray', () => {
     expect(big.flatMap(([k, n]) => Array.from({ length: n }, (_, i) => k + i))).toEqual(Array.from({ length: 10_000 }, (_, i) => 5 + i));
   });
 
-  // One run for both (each Ray run costs tens of seconds here): samples made by a task whose worker
-  // was killed, by a coif that was killed, and by tasks left alone, all as the local pool makes them.
-  it('makes the local pool\'s very files, though a task\'s Ray worker and then a coif it runs are killed', async () => {
+  // One run for both (each Ray run costs tens of seconds here): samples made by a Ray worker that was
+  // killed (and restarted), by a coif that was killed, and by workers left alone, all as the local pool makes them.
+  it('makes the local pool\'s very files, though a Ray worker and then a coif it runs are killed', async () => {
     const out = join(dir, 'ray');
     const making = coif('dataset', recipe, '-o', out, '--count', String(COUNT), '--ray', cluster!.address, '--json');
     let finished = false;
     making.then(() => { finished = true; }, () => { finished = true; });
-    // A shard's coif: `coif dataset … -o OUT --start K` (its parent is the Ray worker running the task).
+    // A worker's coif: `coif dataset … -o OUT --stdin-shards` (its parent is the Ray worker, which gives it shards).
     const shardCoif = async (not: Set<number>) => {
       while (!finished) {
         const all = await processes();
-        const p = all.find((q) => q.args.includes(`-o ${out} --start`) && !not.has(q.pid));
+        const p = all.find((q) => q.args.includes(`-o ${out} --stdin-shards`) && !not.has(q.pid));
         if (p) return { coif: p, worker: all.find((q) => q.pid === p.ppid) };
         await new Promise((r) => setTimeout(r, 50));
       }
@@ -103,13 +103,13 @@ describe('coif dataset --ray', () => {
     expect(JSON.parse(stdout.trimEnd().split('\n').at(-1)!)).toMatchObject({ count: COUNT, made: COUNT, failed: 0, missing: 0 });
   });
 
-  it('stops on Ctrl+C, its tasks on the cluster cancelled', async () => {
+  it('stops on Ctrl+C, its workers on the cluster ended', async () => {
     const out = join(dir, 'stopped');
     const child = spawn(process.execPath, ['bin/coif.mjs', 'dataset', recipe, '-o', out, '--count', String(COUNT), '--ray', cluster!.address], { stdio: ['ignore', 'pipe', 'ignore'] });
     let stdout = '';
     child.stdout.setEncoding('utf8').on('data', (t: string) => { stdout += t; });
     const exited = new Promise<number | null>((done) => child.once('close', done));
-    const shards = async () => (await processes()).filter((p) => p.args.includes(`-o ${out} --start`));
+    const shards = async () => (await processes()).filter((p) => p.args.includes(`-o ${out} --stdin-shards`));
     while (!(await shards()).length) await new Promise((r) => setTimeout(r, 50));
     child.kill('SIGINT');
     expect(await exited).toBe(130);
