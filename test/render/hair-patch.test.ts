@@ -5,35 +5,22 @@
  * the strides of the drawn hair and of the light maps' hair.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { dirname, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { createServer, type ViteDevServer } from 'vite';
-import { chromium, type Browser, type Page } from 'playwright-core';
-import { requireChromium } from '../../src/cli/find-chromium.ts';
+import type { Page } from 'playwright-core';
+import { openVitePage } from './vite-page.ts';
 import type { PatchCase, PatchResult, ShadingCase } from './patch-page.ts';
 
-const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 /** Over 60,000 strands the light maps draw every second strand (MAP_STRANDS in hair-renderer.ts). */
 const STRANDS = 64_000;
 /** Moved strands: runs that start and end off every stride, a single strand, and the last one; their neighbours stay. */
 const RUNS = [301, 700, 9_000, 1, 20_003, 2_500, STRANDS - 1, 1];
 
 describe('the renderer, patched', () => {
-  let server: ViteDevServer;
-  let browser: Browser;
   let page: Page;
+  let close: (() => Promise<void>) | undefined;
   beforeAll(async () => {
-    server = await createServer({ root: ROOT, configFile: resolve(ROOT, 'vite.config.ts'), logLevel: 'silent', server: { port: 0, host: '127.0.0.1', hmr: false } });
-    await server.listen();
-    browser = await chromium.launch({ executablePath: requireChromium(), args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'] });
-    page = await browser.newPage();
-    await page.goto(`${server.resolvedUrls!.local[0]}test/render/patch-page.html`);
-    await page.waitForFunction(() => (window as unknown as { coifPatchReady?: boolean }).coifPatchReady, undefined, { timeout: 120_000 });
-  });
-  afterAll(async () => {
-    await browser?.close();
-    await server?.close();
-  });
+    ({ page, close } = await openVitePage('test/render/patch-page.html', 'coifPatchReady'));
+  }, 180_000);
+  afterAll(async () => { await close?.(); });
 
   const run = (c: PatchCase) => page.evaluate((q) => (window as unknown as { coifPatch: { run(c: PatchCase): PatchResult } }).coifPatch.run(q), c);
 

@@ -7,35 +7,21 @@
  * style's colour so.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { dirname, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { createServer, type ViteDevServer } from 'vite';
-import { chromium, type Browser, type Page } from 'playwright-core';
-import { requireChromium } from '../../src/cli/find-chromium.ts';
+import type { Page } from 'playwright-core';
+import { openVitePage } from './vite-page.ts';
 import type { ColourPatchResult } from './strand-colour-page.ts';
 
-const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const STRANDS = 6_000;
 /** Runs that start and end off the drawn stride (every 3rd strand), a single strand and the last one. */
 const RUNS = [301, 700, 2_000, 1, 4_001, 1_500, STRANDS - 1, 1];
 
 describe('strand colours through the renderer\'s patches', () => {
-  let server: ViteDevServer;
-  let browser: Browser;
   let page: Page;
+  let close: (() => Promise<void>) | undefined;
   beforeAll(async () => {
-    server = await createServer({ root: ROOT, configFile: resolve(ROOT, 'vite.config.ts'), logLevel: 'silent', server: { port: 0, host: '127.0.0.1', hmr: false } });
-    await server.listen();
-    browser = await chromium.launch({ executablePath: requireChromium(), args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'] });
-    page = await browser.newPage();
-    // Vite transforms the page's modules on its first load: on a busy machine that takes a while.
-    await page.goto(`${server.resolvedUrls!.local[0]}test/render/strand-colour-page.html`, { timeout: 120_000 });
-    await page.waitForFunction(() => (window as unknown as { coifColourPatchReady?: boolean }).coifColourPatchReady, undefined, { timeout: 120_000 });
+    ({ page, close } = await openVitePage('test/render/strand-colour-page.html', 'coifColourPatchReady'));
   }, 180_000);
-  afterAll(async () => {
-    await browser?.close();
-    await server?.close();
-  });
+  afterAll(async () => { await close?.(); });
 
   const run = (what: string) => page.evaluate(([w, n, runs]) => (window as unknown as { coifColourPatch: { run(w: string, n: number, runs: number[]): ColourPatchResult } }).coifColourPatch.run(w, n, runs), [what, STRANDS, RUNS] as const);
   const PIXELS = 120 * 120;
