@@ -28,36 +28,24 @@ describe('coif render', () => {
   });
 
   // The colour on the default engine, WebGPU: it draws strands at their real width, so the crown is hair only at a
-  // real density (the default's: at a quarter of it blonde came out only 1.2 times as bright). WebGL then draws the
-  // blonde groom, from the same options, in the same place; it draws each strand as lines a pixel wide, so a quarter
-  // of the default is hair enough there. (Each render costs seconds of shader compiling under SwiftShader.)
-  it('takes the hair colour, background and camera from the command line, and either engine draws the default groom in the same place', async () => {
-    const blondes: PNG[] = [];
-    const render = async (engine: 'webgpu' | 'webgl', colour: string[], hairs: string[] = []) => {
-      const out = join(dir, `${engine}-${colour[1].slice(1)}.png`);
-      const { stdout } = await coif('render', '-o', out, '--size', '64', '--filter', '1', '--engine', engine, '--background', '#204060', '--camera', '0,4,90', '--target', '0,2,0', ...hairs, ...colour, '--json');
-      expect(JSON.parse(stdout)).toMatchObject({ engine, width: 64, height: 64 });
+  // real density (the default's: at a quarter of it blonde came out only 1.2 times as bright). (Each render costs seconds
+  // of shader compiling under SwiftShader; that both engines draw the groom in the same place is webgpu-engine.test.ts's.)
+  it('takes the hair colour, background and camera from the command line', async () => {
+    const render = async (colour: string[]) => {
+      const out = join(dir, `${colour[1].slice(1)}.png`);
+      const { stdout } = await coif('render', '-o', out, '--size', '64', '--filter', '1', '--engine', 'webgpu', '--background', '#204060', '--camera', '0,4,90', '--target', '0,2,0', ...colour, '--json');
+      expect(JSON.parse(stdout)).toMatchObject({ engine: 'webgpu', width: 64, height: 64 });
       const p = PNG.sync.read(readFileSync(out));
       // The backdrop is the colour asked for, exactly as a display colour.
-      for (const [v, want] of [[p.data[0], 0x20], [p.data[1], 0x40], [p.data[2], 0x60]]) expect(Math.abs(v - want), engine).toBeLessThanOrEqual(1);
+      for (const [v, want] of [[p.data[0], 0x20], [p.data[1], 0x40], [p.data[2], 0x60]]) expect(Math.abs(v - want)).toBeLessThanOrEqual(1);
       return p;
     };
-    const blonde = ['--hair-color', '#e0c080', '--tip-color', '#f0d8a0'];
-    const dark = await render('webgpu', ['--hair-color', '#201008']);
-    blondes.push(await render('webgpu', blonde), await render('webgl', blonde, ['--hairs', '20000']));
-    // Seen from the front, the top of the head is hair: brighter for blonde hair.
+    const dark = await render(['--hair-color', '#201008']);
+    const blonde = await render(['--hair-color', '#e0c080', '--tip-color', '#f0d8a0']);
+    // Seen from the front (the camera asked for), the top of the head is hair: brighter for blonde hair.
     const brightness = (p: PNG) => { let s = 0; for (let y = 22; y < 27; y++) for (let x = 26; x < 38; x++) { const i = (y * 64 + x) * 4; s += p.data[i] + p.data[i + 1] + p.data[i + 2]; } return s; };
-    expect(brightness(blondes[0])).toBeGreaterThan(brightness(dark) * 1.5);
-    // Both show the head and hair over the background, in the same place.
-    const covered = (p: PNG) => {
-      let n = 0, x = 0, y = 0;
-      for (let i = 0; i < p.data.length; i += 4) if (Math.abs(p.data[i] - p.data[0]) > 20) { n++; x += (i / 4) % 64; y += Math.floor(i / 4 / 64); }
-      return { n, x: x / n, y: y / n };
-    };
-    const [gpu, gl] = blondes.map(covered);
-    for (const c of [gpu, gl]) expect(c.n).toBeGreaterThan(64 * 64 * 0.1);
-    expect(Math.hypot(gpu.x - gl.x, gpu.y - gl.y)).toBeLessThan(2);
-  }, 300_000);
+    expect(brightness(blonde)).toBeGreaterThan(brightness(dark) * 1.5);
+  }, 240_000);
 
   // Refusals, through main() in this process: each answer is main's, and needs no process of its own.
   it('refuses bad options and missing files with clear messages', async () => {

@@ -1,7 +1,7 @@
 /**
  * The WebGPU engine in real Chromium (WebGPU on SwiftShader): physical coverage,
  * anti-aliasing against a 16x16 reference, bit-identical repeats, the back-lit rim, hair shadows on the head and the fallback
- * to WebGL2 (`coif render --engine` is tested with the command, in test/cli/render-command.test.ts).
+ * to WebGL2, which draws the default groom in the same place (`coif render`'s options are tested with the command, in test/cli/render-command.test.ts).
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -152,6 +152,23 @@ describe('the WebGPU engine', () => {
     const hair = [...Array(dark.width * dark.height).keys()].filter((i) => Math.abs(luma(dark, i) - luma(blond, i)) > 8);
     expect(hair.length).toBeGreaterThan(dark.width * dark.height * 0.05);
     expect(mean(hair.map((i) => luma(blond, i)))).toBeGreaterThan(1.5 * mean(hair.map((i) => luma(dark, i))));
+  });
+
+  it('draws the default groom where WebGL draws it, from the same settings (camera, size, backdrop)', async () => {
+    const settings = { width: 64, height: 64, filter: 1 as const, background: [0.125, 0.25, 0.375] as [number, number, number] };
+    const [gpu, gl] = [await render('same-place', { ...scene, settings }), await render('same-place-webgl', { ...scene, engine: 'webgl', settings })];
+    // The head and hair over the backdrop: how much of the image, and its centre.
+    const covered = (im: Image) => {
+      let n = 0, x = 0, y = 0;
+      for (let i = 0; i < im.width * im.height; i++) {
+        if (![0, 1, 2].some((c) => Math.abs(im.data[i * 4 + c] - im.data[c]) > 20)) continue;
+        n++; x += i % im.width; y += Math.floor(i / im.width);
+      }
+      return { n, x: x / n, y: y / n };
+    };
+    const [a, b] = [covered(gpu), covered(gl)];
+    for (const c of [a, b]) expect(c.n).toBeGreaterThan(64 * 64 * 0.1);
+    expect(Math.hypot(a.x - b.x, a.y - b.y)).toBeLessThan(2);
   });
 
   it('gives the same pixels bit for bit on a repeat from fresh light maps', async () => {
