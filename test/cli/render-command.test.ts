@@ -27,13 +27,14 @@ describe('coif render', () => {
     expect(other).toBeGreaterThan(96 * 96 * 0.1);
   });
 
-  // The colour on the default engine, WebGPU: it draws strands at their real width, so the crown is hair only at a
-  // real density (the default's: at a quarter of it blonde came out only 1.2 times as bright). (Each render costs seconds
-  // of shader compiling under SwiftShader; that both engines draw the groom in the same place is webgpu-engine.test.ts's.)
+  // The colour on the default engine, WebGPU, at a quarter of the default density: the hair is told by the pixels the
+  // two colours tell apart, as it is partly the scalp behind at that density (strands are drawn at their real width).
+  // (Each render costs seconds of shader compiling under SwiftShader; that both engines draw the groom in the same
+  // place is webgpu-engine.test.ts's.)
   it('takes the hair colour, background and camera from the command line', async () => {
     const render = async (colour: string[]) => {
       const out = join(dir, `${colour[1].slice(1)}.png`);
-      const { stdout } = await coif('render', '-o', out, '--size', '64', '--filter', '1', '--engine', 'webgpu', '--background', '#204060', '--camera', '0,4,90', '--target', '0,2,0', ...colour, '--json');
+      const { stdout } = await coif('render', '-o', out, '--size', '64', '--filter', '1', '--engine', 'webgpu', '--background', '#204060', '--camera', '0,4,90', '--target', '0,2,0', '--hairs', '20000', ...colour, '--json');
       expect(JSON.parse(stdout)).toMatchObject({ engine: 'webgpu', width: 64, height: 64 });
       const p = PNG.sync.read(readFileSync(out));
       // The backdrop is the colour asked for, exactly as a display colour.
@@ -42,9 +43,14 @@ describe('coif render', () => {
     };
     const dark = await render(['--hair-color', '#201008']);
     const blonde = await render(['--hair-color', '#e0c080', '--tip-color', '#f0d8a0']);
-    // Seen from the front (the camera asked for), the top of the head is hair: brighter for blonde hair.
-    const brightness = (p: PNG) => { let s = 0; for (let y = 22; y < 27; y++) for (let x = 26; x < 38; x++) { const i = (y * 64 + x) * 4; s += p.data[i] + p.data[i + 1] + p.data[i + 2]; } return s; };
-    expect(brightness(blonde)).toBeGreaterThan(brightness(dark) * 1.5);
+    const luma = (p: PNG, i: number) => p.data[i * 4] + p.data[i * 4 + 1] + p.data[i * 4 + 2];
+    // The hair: what the two colours tell apart (the head and the backdrop are the same in both), the crown among it
+    // where the camera asked for sees it (rows 20 to 27); there blonde is far brighter (2.3 times here).
+    const hair = [...Array(64 * 64).keys()].filter((i) => Math.abs(luma(blonde, i) - luma(dark, i)) > 24);
+    expect(hair.length).toBeGreaterThan(64 * 64 * 0.05);
+    expect(hair.filter((i) => i >= 20 * 64 && i < 27 * 64).length).toBeGreaterThan(60);
+    const mean = (p: PNG) => hair.reduce((s, i) => s + luma(p, i), 0) / hair.length;
+    expect(mean(blonde)).toBeGreaterThan(mean(dark) * 1.8);
   }, 240_000);
 
   // Refusals, through main() in this process: each answer is main's, and needs no process of its own.
