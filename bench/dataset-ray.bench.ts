@@ -7,8 +7,8 @@
  * fresh folder. One JSON object per line: "case", "ms" (the command's wall
  * time per sample, Ray's connection and process starts included), "cpuMs"
  * (CPU time per sample of every process that took part: the command and its
- * children, the cluster's daemons, and Ray's workers and the coif each task
- * runs, which coif_ray reports), "perMinute", "samples", the load average over the
+ * children, the cluster's daemons, and Ray's workers and the coif each one
+ * keeps, which coif_ray reports), "perMinute", "samples", the load average over the
  * last minute before and after ("load": this machine is shared, so wall times
  * move with what else runs; CPU times much less). The Ray cases also give
  * "overhead" (one node against the local pool, in wall and in CPU time; goal
@@ -78,10 +78,10 @@ async function dataset(name: string, how: string[]) {
   // The job's workers end as it does: they and their coif count in the raylet's time once reaped.
   await new Promise((r) => setTimeout(r, 3000));
   const [m, ss, m2, ss2] = stdout.trim().split('\n')[1].match(/[\d.]+/g)!.map(Number);
-  // What the cluster's processes took while the run went on, and what its tasks' coif and workers took (Ray reaps neither).
-  const tasks = /CPU: ([\d.]+) s in coif, ([\d.]+) s in Ray's workers/.exec(stderr);
-  if (cluster && !tasks) throw new Error(`${name}: coif_ray gave no CPU times:\n${stderr}`);
-  const cpu = m * 60 + ss + m2 * 60 + ss2 + (cluster ? await clusterCpu(before) + Number(tasks![1]) + Number(tasks![2]) : 0);
+  // What the cluster's processes took while the run went on, and what its workers and their coifs took (Ray reaps neither).
+  const workers = /CPU: ([\d.]+) s in coif, ([\d.]+) s in Ray's workers/.exec(stderr);
+  if (cluster && !workers) throw new Error(`${name}: coif_ray gave no CPU times:\n${stderr}`);
+  const cpu = m * 60 + ss + m2 * 60 + ss2 + (cluster ? await clusterCpu(before) + Number(workers![1]) + Number(workers![2]) : 0);
   const summary = JSON.parse(readFileSync(join(dir, 'summary.json'), 'utf8').trim().split('\n').at(-1)!);
   if (summary.made !== count) throw new Error(`${name}: made ${summary.made} of ${count} samples`);
   const files = hashes(out);
